@@ -1,0 +1,35 @@
+# The algorithms of Mesh2Fab, free of VTK: Eigen, CGAL (and Ceres for the
+# angle stage). A static, position-independent library linked into the VTK
+# module, the command line and the unit tests.
+set(mesh2fab_core_sources
+  Geometry.cxx
+  MeshIndex.cxx
+  Model.cxx
+  OrientedBoxFit.cxx
+  PartAnalysis.cxx
+  Primitives.cxx)
+set(mesh2fab_core_headers
+  Geometry.h
+  MeshIndex.h
+  Model.h
+  OrientedBoxFit.h
+  PartAnalysis.h
+  Primitives.h
+  Status.h)
+
+add_library(Mesh2FabCore STATIC ${mesh2fab_core_sources} ${mesh2fab_core_headers})
+add_library(Mesh2Fab::Core ALIAS Mesh2FabCore)
+set_target_properties(Mesh2FabCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(Mesh2FabCore PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mesh2fab/Core>")
+target_link_libraries(Mesh2FabCore PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+target_compile_options(Mesh2FabCore PRIVATE ${MESH2FAB_WARNING_FLAGS})
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  # CGAL's exact predicates need the default rounding behaviour.
+  target_compile_options(Mesh2FabCore PRIVATE -frounding-math)
+endif ()
+
+if (BUILD_TESTING)
+  add_subdirectory(Testing)
+endif ()

@@ -1,0 +1,89 @@
+// Small geometric helpers over triangle meshes (#V by 3 vertices, #F by 3 faces).
+#pragma once
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+namespace mesh2fab
+{
+
+// Axis-aligned box.
+struct AlignedBox
+{
+  Eigen::Vector3d min = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d max = Eigen::Vector3d::Constant(-std::numeric_limits<double>::infinity());
+
+  void extend(const Eigen::Vector3d& p)
+  {
+    this->min = this->min.cwiseMin(p);
+    this->max = this->max.cwiseMax(p);
+  }
+  bool empty() const { return (this->max.array() < this->min.array()).any(); }
+  // The box grown by margin on every side.
+  AlignedBox inflated(double margin) const
+  {
+    AlignedBox b = *this;
+    b.min.array() -= margin;
+    b.max.array() += margin;
+    return b;
+  }
+  bool contains(const Eigen::Vector3d& p) const
+  {
+    return (p.array() >= this->min.array()).all() && (p.array() <= this->max.array()).all();
+  }
+  bool intersects(const AlignedBox& o) const
+  {
+    return (this->min.array() <= o.max.array()).all() && (o.min.array() <= this->max.array()).all();
+  }
+  AlignedBox intersection(const AlignedBox& o) const
+  {
+    AlignedBox b;
+    b.min = this->min.cwiseMax(o.min);
+    b.max = this->max.cwiseMin(o.max);
+    return b;
+  }
+};
+
+// Bounding box of all vertices.
+AlignedBox boundingBox(const Eigen::MatrixX3d& vertices);
+// Bounding box of one triangle.
+AlignedBox triangleBox(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, int face);
+
+// Area of triangle `face`.
+double triangleArea(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, int face);
+// Total surface area.
+double surfaceArea(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces);
+// Unit normal of triangle `face` (by its vertex order); zero for a degenerate triangle.
+Eigen::Vector3d triangleNormal(
+  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, int face);
+
+// A point on a surface, with the triangle it lies on.
+struct SurfaceSample
+{
+  Eigen::Vector3d position;
+  int face;
+};
+
+// Draws `count` points uniformly by area over the triangles listed in `faceSubset`
+// (all triangles when empty). Deterministic for a given generator state.
+std::vector<SurfaceSample> sampleSurface(const Eigen::MatrixX3d& vertices,
+  const Eigen::MatrixX3i& faces, std::size_t count, std::mt19937_64& generator,
+  const std::vector<int>& faceSubset = {});
+
+// Draws points at about one per spacing^2 of area over the triangles in `faceSubset`,
+// at most maxCount of them (the density is lowered to respect it).
+std::vector<SurfaceSample> sampleSurfaceBySpacing(const Eigen::MatrixX3d& vertices,
+  const Eigen::MatrixX3i& faces, double spacing, std::size_t maxCount, std::mt19937_64& generator,
+  const std::vector<int>& faceSubset = {});
+
+// Dominant principal direction (unit) of a point set; zero when fewer than two points.
+Eigen::Vector3d principalDirection(const std::vector<Eigen::Vector3d>& points);
+
+// Angle in degrees between two lines (directions up to sign), in [0, 90].
+double lineAngleDegrees(const Eigen::Vector3d& a, const Eigen::Vector3d& b);
+
+} // namespace mesh2fab

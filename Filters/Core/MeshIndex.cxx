@@ -1,0 +1,135 @@
+#include "MeshIndex.h"
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+#include <CGAL/Simple_cartesian.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+
+#include <limits>
+#include <vector>
+
+namespace mesh2fab
+{
+
+namespace
+{
+using Kernel = CGAL::Simple_cartesian<double>;
+using Point = Kernel::Point_3;
+using Triangle = Kernel::Triangle_3;
+using Ray = Kernel::Ray_3;
+using TriangleIterator = std::vector<Triangle>::const_iterator;
+using Primitive = CGAL::AABB_triangle_primitive<Kernel, TriangleIterator>;
+using Traits = CGAL::AABB_traits<Kernel, Primitive>;
+using Tree = CGAL::AABB_tree<Traits>;
+
+Point toPoint(const Eigen::Vector3d& p)
+{
+  return Point(p.x(), p.y(), p.z());
+}
+} // namespace
+
+struct MeshIndex::Impl
+{
+  std::vector<Triangle> triangles;
+  std::vector<int> faceOf; // source face index of each stored triangle
+  Tree tree;
+};
+
+MeshIndex::MeshIndex(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces)
+  : Internals(new Impl)
+{
+  auto& in = *this->Internals;
+  in.triangles.reserve(static_cast<std::size_t>(faces.rows()));
+  for (int f = 0; f < static_cast<int>(faces.rows()); ++f)
+  {
+    const Eigen::Vector3d a = vertices.row(faces(f, 0)).transpose();
+    const Eigen::Vector3d b = vertices.row(faces(f, 1)).transpose();
+    const Eigen::Vector3d c = vertices.row(faces(f, 2)).transpose();
+    if ((b - a).cross(c - a).squaredNorm() <= 0.0)
+    {
+      continue; // degenerate: CGAL's ray traversal must not see it
+    }
+    in.triangles.emplace_back(toPoint(a), toPoint(b), toPoint(c));
+    in.faceOf.push_back(f);
+  }
+  if (!in.triangles.empty())
+  {
+    in.tree.insert(in.triangles.cbegin(), in.triangles.cend());
+    in.tree.build();
+    in.tree.accelerate_distance_queries();
+  }
+}
+
+MeshIndex::~MeshIndex() = default;
+MeshIndex::MeshIndex(MeshIndex&&) noexcept = default;
+MeshIndex& MeshIndex::operator=(MeshIndex&&) noexcept = default;
+
+bool MeshIndex::valid() const
+{
+  return !this->Internals->triangles.empty();
+}
+
+double MeshIndex::squaredDistance(const Eigen::Vector3d& p) const
+{
+  if (!this->valid())
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  return this->Internals->tree.squared_distance(toPoint(p));
+}
+
+bool MeshIndex::closestPoint(const Eigen::Vector3d& p, Eigen::Vector3d& closest) const
+{
+  if (!this->valid())
+  {
+    return false;
+  }
+  const Point c = this->Internals->tree.closest_point(toPoint(p));
+  closest = Eigen::Vector3d(c.x(), c.y(), c.z());
+  return true;
+}
+
+bool MeshIndex::firstHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+  int skipFace, double minDistance, double& distance) const
+{
+  if (!this->valid())
+  {
+    return false;
+  }
+  const auto& in = *this->Internals;
+  const Eigen::Vector3d start = origin + minDistance * direction;
+  const Ray ray(toPoint(start), Kernel::Vector_3(direction.x(), direction.y(), direction.z()));
+  const auto begin = in.triangles.cbegin();
+  auto skip = [&](TriangleIterator id) {
+    return in.faceOf[static_cast<std::size_t>(id - begin)] == skipFace;
+  };
+  const auto hit = in.tree.first_intersection(ray, skip);
+  if (!hit)
+  {
+    return false;
+  }
+  const Point* p = boost::get<Point>(&hit->first);
+  if (!p)
+  {
+    // The ray runs inside a triangle's plane: take the segment's near end.
+    const auto* s = boost::get<Kernel::Segment_3>(&hit->first);
+    if (!s)
+    {
+      return false;
+    }
+    const Point a = s->source();
+    const Point b = s->target();
+    const double da = CGAL::squared_distance(a, toPoint(start));
+    const double db = CGAL::squared_distance(b, toPoint(start));
+    distance = std::sqrt(std::min(da, db)) + minDistance;
+    return true;
+  }
+  distance = std::sqrt(CGAL::squared_distance(*p, toPoint(start))) + minDistance;
+  return true;
+}
+
+} // namespace mesh2fab

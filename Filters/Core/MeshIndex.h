@@ -1,0 +1,44 @@
+// A spatial search tree over one triangle mesh: closest point and first ray hit.
+//
+// Backed by CGAL's AABB tree; CGAL types stay in MeshIndex.cxx so that the
+// heavy headers are compiled once.
+#pragma once
+
+#include <Eigen/Core>
+
+#include <memory>
+
+namespace mesh2fab
+{
+
+class MeshIndex
+{
+public:
+  // Builds the tree over the non-degenerate triangles of the mesh.
+  MeshIndex(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces);
+  ~MeshIndex();
+  MeshIndex(MeshIndex&&) noexcept;
+  MeshIndex& operator=(MeshIndex&&) noexcept;
+  MeshIndex(const MeshIndex&) = delete;
+  MeshIndex& operator=(const MeshIndex&) = delete;
+
+  // False when the mesh has no non-degenerate triangle (queries then find nothing).
+  bool valid() const;
+
+  // Squared distance from p to the mesh; +inf for an invalid index.
+  double squaredDistance(const Eigen::Vector3d& p) const;
+  // Closest point of the mesh to p; returns false for an invalid index.
+  bool closestPoint(const Eigen::Vector3d& p, Eigen::Vector3d& closest) const;
+
+  // Distance along the ray (origin, unit direction) to its first hit on the mesh,
+  // ignoring triangle `skipFace` (the one the ray starts on, -1 for none) and
+  // hits closer than minDistance. Returns false when nothing is hit.
+  bool firstHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, int skipFace,
+    double minDistance, double& distance) const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> Internals;
+};
+
+} // namespace mesh2fab

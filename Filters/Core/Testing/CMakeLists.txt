@@ -1,0 +1,9 @@
+find_package(GTest REQUIRED)
+add_executable(Mesh2FabCoreTests
+  TestOrientedBox.cxx
+  TestPartAnalysis.cxx
+  TestShapes.cxx
+  TestShapes.h)
+target_link_libraries(Mesh2FabCoreTests PRIVATE Mesh2Fab::Core GTest::gtest GTest::gtest_main)
+target_compile_options(Mesh2FabCoreTests PRIVATE ${MESH2FAB_WARNING_FLAGS})
+gtest_discover_tests(Mesh2FabCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,179 @@
+// Part analysis against models with known answers.
+#include "PartAnalysis.h"
+#include "Primitives.h"
+#include "TestShapes.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mesh2fab
+{
+namespace
+{
+
+using testing::makePart;
+
+Model oneAndRotated(const TriangleMesh& mesh, unsigned seed, const std::string& name)
+{
+  Eigen::Affine3d pose = Eigen::Affine3d::Identity();
+  pose.linear() = testing::randomRotation(seed);
+  pose.translation() = Eigen::Vector3d(0.3, -0.1, 0.2);
+  Model model;
+  model.parts.push_back(makePart(name, transformed(mesh, pose)));
+  return model;
+}
+
+TEST(PartAnalysis, RotatedBoardExtentsAndThickness)
+{
+  for (unsigned seed : { 1u, 7u, 19u })
+  {
+    Model model = oneAndRotated(makeBox(Eigen::Vector3d(0.40, 0.05, 0.02)), seed, "board");
+    Warnings warnings;
+    ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+    const Part& part = model.parts[0];
+    EXPECT_NEAR(part.box.extent[0], 0.40, 0.005 * 0.40);
+    EXPECT_NEAR(part.box.extent[1], 0.05, 0.005 * 0.05);
+    EXPECT_NEAR(part.box.extent[2], 0.02, 0.005 * 0.02);
+    EXPECT_NEAR(part.thickness, 0.02, 0.02 * 0.02);
+    EXPECT_NEAR(part.areaRatio, 1.0, 1e-9);
+    EXPECT_NEAR(part.area, 2 * (0.4 * 0.05 + 0.4 * 0.02 + 0.05 * 0.02), 1e-12);
+    EXPECT_EQ(part.shapeClass, ShapeClass::Linear);
+    EXPECT_NEAR(model.scale, std::sqrt(0.16 + 0.0025 + 0.0004), 1e-3);
+    // A single part is analysed, with a warning.
+    EXPECT_EQ(warnings.size(), 1u);
+  }
+}
+
+TEST(PartAnalysis, HollowTubeThicknessIsTheWall)
+{
+  Model model = oneAndRotated(makeTube(0.0125, 0.011, 0.6, 48), 5, "tube");
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  EXPECT_NEAR(model.parts[0].thickness, 0.0015, 0.05 * 0.0015);
+}
+
+TEST(PartAnalysis, SolidRodThicknessIsTheDiameter)
+{
+  Model model = oneAndRotated(makeCylinder(0.006, 0.5, 48), 11, "rod");
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  // Rays along the normals of a polygonal cylinder cross it through (near) its axis.
+  EXPECT_NEAR(model.parts[0].thickness, 0.012, 0.02 * 0.012);
+  EXPECT_EQ(model.parts[0].shapeClass, ShapeClass::Linear);
+}
+
+TEST(PartAnalysis, FiveBoxTableContactsAndRepetitions)
+{
+  Model model = testing::makeFiveBoxTable();
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  EXPECT_TRUE(warnings.empty());
+  ASSERT_EQ(model.contacts.size(), 4u);
+  for (const auto& contact : model.contacts)
+  {
+    // Leg k to the top (part 4), at the top of leg k.
+    EXPECT_EQ(contact.parts[1], 4);
+    const Part& leg = model.parts[static_cast<std::size_t>(contact.parts[0])];
+    const Eigen::Vector3d legTop = leg.box.center + Eigen::Vector3d(0, 0, 0.35);
+    EXPECT_LT((contact.point - legTop).norm(), 0.01);
+    EXPECT_NEAR(contact.distance, 0.0, 1e-9);
+    // The top is a board: angles with it are N/A.
+    EXPECT_TRUE(std::isnan(contact.angle));
+  }
+  const std::vector<std::array<int, 2>> expected{ { { 0, 1 } }, { { 0, 2 } }, { { 0, 3 } },
+    { { 1, 2 } }, { { 1, 3 } }, { { 2, 3 } } };
+  EXPECT_EQ(model.repetitions, expected);
+  EXPECT_EQ(model.parts[4].shapeClass, ShapeClass::Planar);
+  EXPECT_EQ(model.parts[0].shapeClass, ShapeClass::Linear);
+}
+
+TEST(PartAnalysis, PartsThatTouchNothing)
+{
+  Model model;
+  model.parts.push_back(makePart("a", makeBox(Eigen::Vector3d(0.1, 0.1, 0.1))));
+  model.parts.push_back(makePart("b",
+    transformed(makeBox(Eigen::Vector3d(0.1, 0.2, 0.1)),
+      Eigen::Affine3d(Eigen::Translation3d(1.0, 0.0, 0.0)))));
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  EXPECT_TRUE(model.contacts.empty());
+  EXPECT_TRUE(model.repetitions.empty());
+  EXPECT_EQ(warnings.size(), 2u); // each part touches nothing
+}
+
+TEST(PartAnalysis, CrossingBeamsMeetAtRightAngle)
+{
+  // Two beams crossing: one along x, one along y resting on it. Neither has a
+  // vertex near the crossing, so only dense sampling finds the contact.
+  Model model;
+  model.parts.push_back(makePart("x", makeBox(Eigen::Vector3d(1.0, 0.04, 0.04))));
+  model.parts.push_back(makePart("y",
+    transformed(makeBox(Eigen::Vector3d(0.04, 1.0, 0.04)),
+      Eigen::Affine3d(Eigen::Translation3d(0.1, 0.0, 0.04)))));
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  ASSERT_EQ(model.contacts.size(), 1u);
+  EXPECT_NEAR(model.contacts[0].angle, 90.0, 0.5);
+  EXPECT_LT((model.contacts[0].point - Eigen::Vector3d(0.1, 0.0, 0.02)).norm(), 0.01);
+  EXPECT_EQ(model.repetitions.size(), 1u); // the same beam turned
+}
+
+TEST(PartAnalysis, BadInputIsRejected)
+{
+  Warnings warnings;
+  Model empty;
+  EXPECT_FALSE(analyzeModel(empty, PartAnalysisOptions(), warnings).ok());
+
+  Model nan;
+  nan.parts.push_back(makePart("n", makeBox(Eigen::Vector3d(1, 1, 1))));
+  nan.parts[0].vertices(2, 1) = std::nan("");
+  const Status s = analyzeModel(nan, PartAnalysisOptions(), warnings);
+  EXPECT_FALSE(s.ok());
+  EXPECT_NE(s.message().find("NaN"), std::string::npos);
+
+  Model range;
+  range.parts.push_back(makePart("r", makeBox(Eigen::Vector3d(1, 1, 1))));
+  range.parts[0].faces(0, 0) = 99;
+  EXPECT_FALSE(analyzeModel(range, PartAnalysisOptions(), warnings).ok());
+
+  Model flat;
+  flat.parts.push_back(makePart("f", makeBox(Eigen::Vector3d(1, 1, 1))));
+  flat.parts[0].vertices.setZero();
+  EXPECT_FALSE(analyzeModel(flat, PartAnalysisOptions(), warnings).ok());
+}
+
+TEST(PartAnalysis, AbortStopsTheAnalysis)
+{
+  Model model = testing::makeFiveBoxTable();
+  Warnings warnings;
+  int calls = 0;
+  const Status s = analyzeModel(model, PartAnalysisOptions(), warnings, [&](double) {
+    return ++calls < 3;
+  });
+  EXPECT_TRUE(s.wasAborted());
+}
+
+TEST(PartAnalysis, OpenFlatSheetGetsZeroThicknessAndAWarning)
+{
+  TriangleMesh sheet;
+  sheet.vertices.resize(4, 3);
+  sheet.vertices << 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0;
+  sheet.faces.resize(2, 3);
+  sheet.faces << 0, 1, 2, 0, 2, 3;
+  Model model;
+  model.parts.push_back(makePart("sheet", sheet));
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  EXPECT_EQ(model.parts[0].thickness, 0.0);
+  bool named = false;
+  for (const auto& w : warnings)
+  {
+    named = named || w.find("'sheet'") != std::string::npos;
+  }
+  EXPECT_TRUE(named);
+}
+
+} // namespace
+} // namespace mesh2fab

@@ -1,0 +1,53 @@
+#include "TestShapes.h"
+
+#include <random>
+
+namespace mesh2fab
+{
+namespace testing
+{
+
+Part makePart(const std::string& name, const TriangleMesh& mesh)
+{
+  Part part;
+  part.name = name;
+  part.vertices = mesh.vertices;
+  part.faces = mesh.faces;
+  return part;
+}
+
+Eigen::Matrix3d randomRotation(unsigned seed)
+{
+  std::mt19937 generator(seed);
+  std::normal_distribution<double> normal;
+  Eigen::Quaterniond q(normal(generator), normal(generator), normal(generator), normal(generator));
+  return q.normalized().toRotationMatrix();
+}
+
+Model makeFiveBoxTable()
+{
+  Model model;
+  const double legSide = 0.05;
+  const double height = 0.7;
+  const double inset = 0.05;
+  const Eigen::Vector3d topSize(1.0, 0.6, 0.03);
+  int index = 0;
+  for (int sx : { -1, 1 })
+  {
+    for (int sy : { -1, 1 })
+    {
+      const Eigen::Vector3d center(sx * (0.5 * topSize.x() - inset - 0.5 * legSide),
+        sy * (0.5 * topSize.y() - inset - 0.5 * legSide), 0.5 * height);
+      const TriangleMesh leg = transformed(makeBox(Eigen::Vector3d(legSide, legSide, height)),
+        Eigen::Affine3d(Eigen::Translation3d(center)));
+      model.parts.push_back(makePart("leg" + std::to_string(index++), leg));
+    }
+  }
+  const TriangleMesh top = transformed(makeBox(topSize),
+    Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, height + 0.5 * topSize.z())));
+  model.parts.push_back(makePart("top", top));
+  return model;
+}
+
+} // namespace testing
+} // namespace mesh2fab

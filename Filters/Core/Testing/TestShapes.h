@@ -1,0 +1,28 @@
+// Models built for the tests, with known answers.
+#pragma once
+
+#include "Model.h"
+#include "Primitives.h"
+
+#include <Eigen/Geometry>
+
+#include <string>
+
+namespace mesh2fab
+{
+namespace testing
+{
+
+// A part named `name` with the given mesh.
+Part makePart(const std::string& name, const TriangleMesh& mesh);
+
+// A random rotation from the given seed (uniform over rotations).
+Eigen::Matrix3d randomRotation(unsigned seed);
+
+// A table of five boxes: a 1.0 x 0.6 x 0.03 top whose underside is at z = 0.7,
+// and four 0.05 x 0.05 x 0.7 legs under its corners, inset by 0.05.
+// Parts 0..3 are the legs, part 4 the top.
+Model makeFiveBoxTable();
+
+} // namespace testing
+} // namespace mesh2fab

@@ -1,0 +1,78 @@
+/**
+ * @file   vtkMesh2FabArrayNames.h
+ * @brief  The names of every array Mesh2Fab reads or writes (DESIGN.md).
+ *
+ * A Mesh2Fab model travels the pipeline as one vtkPolyData of triangles:
+ *
+ * Cell data (one value per triangle)
+ * - PartId (vtkIdType): the part the triangle belongs to, 0..N-1.
+ * - Material (int): its part's material, for colouring (0 unknown, 1 wood, 2 metal).
+ *
+ * Field data, one tuple per part (N)
+ * - PartName (string), PartMaterial (int), PartMaterialConfidence (double),
+ * - PartOBBCenter (3), PartOBBAxes (9: axis 0, axis 1, axis 2, largest extent
+ *   first), PartOBBExtent (3, full side lengths, descending),
+ * - PartArea, PartAreaRatio (A_P / A_obb), PartThickness (voted d*),
+ *   PartShapeClass (int: 0 linear, 1 curvilinear, 2 planar, 3 other),
+ * - PartSourceModel, PartSourcePart (after reform: which database part).
+ *
+ * Field data, one tuple per contact (E)
+ * - ContactPair (2 ids), ContactPoint (3), ContactDistance, ContactAngle
+ *   (degrees in [0, 90], NaN for N/A), ContactAngleFeasibility (after the angle
+ *   stage), JointType (string), JointTenonPart, JointMortisePart (-1 where not
+ *   a tenon joint), JointConfidence, JointAmbiguous.
+ *
+ * Field data, one tuple per repetition edge: RepetitionPair (2 ids).
+ *
+ * Model-level field data: ModelScale (OBB diagonal, section 4.1),
+ * ModelCategory (string, where known).
+ *
+ * The graph output of a filter holds lines between part centres and contact
+ * points with the per-contact arrays as cell data, plus GraphEdgeKind
+ * (0 contact, 1 repetition).
+ */
+#ifndef vtkMesh2FabArrayNames_h
+#define vtkMesh2FabArrayNames_h
+
+namespace mesh2fab
+{
+namespace arrays
+{
+// Cell data.
+constexpr const char* PartId = "PartId";
+constexpr const char* Material = "Material";
+// Per part.
+constexpr const char* PartName = "PartName";
+constexpr const char* PartMaterial = "PartMaterial";
+constexpr const char* PartMaterialConfidence = "PartMaterialConfidence";
+constexpr const char* PartOBBCenter = "PartOBBCenter";
+constexpr const char* PartOBBAxes = "PartOBBAxes";
+constexpr const char* PartOBBExtent = "PartOBBExtent";
+constexpr const char* PartArea = "PartArea";
+constexpr const char* PartAreaRatio = "PartAreaRatio";
+constexpr const char* PartThickness = "PartThickness";
+constexpr const char* PartShapeClass = "PartShapeClass";
+constexpr const char* PartSourceModel = "PartSourceModel";
+constexpr const char* PartSourcePart = "PartSourcePart";
+// Per contact.
+constexpr const char* ContactPair = "ContactPair";
+constexpr const char* ContactPoint = "ContactPoint";
+constexpr const char* ContactDistance = "ContactDistance";
+constexpr const char* ContactAngle = "ContactAngle";
+constexpr const char* ContactAngleFeasibility = "ContactAngleFeasibility";
+constexpr const char* JointType = "JointType";
+constexpr const char* JointTenonPart = "JointTenonPart";
+constexpr const char* JointMortisePart = "JointMortisePart";
+constexpr const char* JointConfidence = "JointConfidence";
+constexpr const char* JointAmbiguous = "JointAmbiguous";
+// Per repetition edge.
+constexpr const char* RepetitionPair = "RepetitionPair";
+// Per model.
+constexpr const char* ModelScale = "ModelScale";
+constexpr const char* ModelCategory = "ModelCategory";
+// Graph output.
+constexpr const char* GraphEdgeKind = "GraphEdgeKind";
+} // namespace arrays
+} // namespace mesh2fab
+
+#endif
