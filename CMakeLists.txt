@@ -23,7 +23,7 @@ include(CTest)
 
 set(MESH2FAB_WARNING_FLAGS)
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  set(MESH2FAB_WARNING_FLAGS -Wall -Wextra -Wpedantic)
+  set(MESH2FAB_WARNING_FLAGS -Wall -Wextra)
 endif ()
 if (MESH2FAB_ENABLE_SANITIZERS)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)

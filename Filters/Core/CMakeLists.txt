@@ -5,6 +5,7 @@ set(mesh2fab_core_sources
   Geometry.cxx
   MeshIndex.cxx
   Model.cxx
+  ObjParts.cxx
   OrientedBoxFit.cxx
   PartAnalysis.cxx
   Primitives.cxx)
@@ -12,6 +13,7 @@ set(mesh2fab_core_headers
   Geometry.h
   MeshIndex.h
   Model.h
+  ObjParts.h
   OrientedBoxFit.h
   PartAnalysis.h
   Primitives.h

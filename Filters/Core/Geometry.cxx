@@ -4,6 +4,8 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
+#include <set>
 #include <cmath>
 #include <numeric>
 
@@ -138,6 +140,38 @@ std::vector<SurfaceSample> sampleSurfaceBySpacing(const Eigen::MatrixX3d& vertic
   const std::size_t count = static_cast<std::size_t>(
     std::min(static_cast<double>(maxCount), std::max(1.0, wanted)));
   return sampleSurface(vertices, faces, count, generator, faceSubset);
+}
+
+Eigen::MatrixX3i uniqueFaces(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces)
+{
+  using Corner = std::array<double, 3>;
+  std::set<std::array<Corner, 3>> seen;
+  std::vector<int> keep;
+  keep.reserve(static_cast<std::size_t>(faces.rows()));
+  for (int f = 0; f < static_cast<int>(faces.rows()); ++f)
+  {
+    if (faces(f, 0) == faces(f, 1) || faces(f, 1) == faces(f, 2) || faces(f, 0) == faces(f, 2))
+    {
+      continue;
+    }
+    std::array<Corner, 3> key;
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto v = faces(f, k);
+      key[static_cast<std::size_t>(k)] = { { vertices(v, 0), vertices(v, 1), vertices(v, 2) } };
+    }
+    std::sort(key.begin(), key.end());
+    if (seen.insert(key).second)
+    {
+      keep.push_back(f);
+    }
+  }
+  Eigen::MatrixX3i out(static_cast<Eigen::Index>(keep.size()), 3);
+  for (std::size_t i = 0; i < keep.size(); ++i)
+  {
+    out.row(static_cast<Eigen::Index>(i)) = faces.row(keep[i]);
+  }
+  return out;
 }
 
 Eigen::Vector3d principalDirection(const std::vector<Eigen::Vector3d>& points)

@@ -80,6 +80,12 @@ std::vector<SurfaceSample> sampleSurfaceBySpacing(const Eigen::MatrixX3d& vertic
   const Eigen::MatrixX3i& faces, double spacing, std::size_t maxCount, std::mt19937_64& generator,
   const std::vector<int>& faceSubset = {});
 
+// The faces without duplicates: a triangle whose three vertex positions (in any
+// order or orientation) repeat an earlier one's is dropped, as are degenerate
+// triangles with a repeated vertex index. Real meshes often hold both sides of a
+// surface as twin triangles, which would double the area.
+Eigen::MatrixX3i uniqueFaces(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces);
+
 // Dominant principal direction (unit) of a point set; zero when fewer than two points.
 Eigen::Vector3d principalDirection(const std::vector<Eigen::Vector3d>& points);
 

@@ -98,6 +98,7 @@ struct Model
   std::vector<std::array<int, 2>> repetitions; // edges of G_r
   double scale = 0.0;                          // ModelScale: OBB diagonal of the whole model
   std::string category;                        // ModelCategory, where known
+  bool analysed = false;                       // part analysis has filled the fields above
 
   int numberOfParts() const { return static_cast<int>(parts.size()); }
   std::size_t numberOfTriangles() const;

@@ -417,6 +417,26 @@ Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& 
     return valid;
   }
   const ProgressRange range(progress);
+  // The analysis sees each surface once: twin and degenerate triangles are set
+  // aside while it runs, and the user's faces are put back whatever happens.
+  struct FacesGuard
+  {
+    Model& model;
+    std::vector<Eigen::MatrixX3i> original;
+    ~FacesGuard()
+    {
+      for (std::size_t i = 0; i < original.size(); ++i)
+      {
+        model.parts[i].faces = std::move(original[i]);
+      }
+    }
+  } guard{ model, {} };
+  for (auto& part : model.parts)
+  {
+    Eigen::MatrixX3i unique = uniqueFaces(part.vertices, part.faces);
+    guard.original.push_back(std::move(part.faces));
+    part.faces = std::move(unique);
+  }
   model.scale = computeModelScale(model, options.box);
   if (!(model.scale > 0.0) || !std::isfinite(model.scale))
   {
@@ -570,6 +590,7 @@ Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& 
     }
     std::sort(model.repetitions.begin(), model.repetitions.end());
   }
+  model.analysed = true;
   range.report(1.0);
   return Status::success();
 }

@@ -1,0 +1,21 @@
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Offscreen pictures, shared by the command line and the image tests.
+add_library(Mesh2FabPicture STATIC Picture.cxx Picture.h)
+target_include_directories(Mesh2FabPicture PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+set_target_properties(Mesh2FabPicture PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_link_libraries(Mesh2FabPicture
+  PUBLIC Mesh2Fab::Filters VTK::CommonCore VTK::CommonDataModel
+  PRIVATE VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::IOImage
+          VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle)
+vtk_module_autoinit(TARGETS Mesh2FabPicture MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+target_compile_options(Mesh2FabPicture PRIVATE ${MESH2FAB_WARNING_FLAGS})
+
+add_executable(mesh2fab main.cxx)
+target_link_libraries(mesh2fab PRIVATE Mesh2FabPicture Mesh2Fab::Filters
+  VTK::IOXML VTK::CommonSystem CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_compile_options(mesh2fab PRIVATE ${MESH2FAB_WARNING_FLAGS})
+set_target_properties(mesh2fab PROPERTIES
+  INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+install(TARGETS mesh2fab RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,0 +1,178 @@
+#include "Picture.h"
+
+#include "vtkMesh2FabArrayNames.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellData.h"
+#include "vtkDataArray.h"
+#include "vtkLookupTable.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkThreshold.h"
+#include "vtkTubeFilter.h"
+#include "vtkGeometryFilter.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace mesh2fab
+{
+
+namespace
+{
+// Tubes along the graph edges of one kind (0 contact, 1 repetition).
+vtkSmartPointer<vtkActor> graphActor(vtkPolyData* graph, int kind, double radius,
+  const double color[3])
+{
+  vtkNew<vtkThreshold> select;
+  select->SetInputData(graph);
+  select->SetInputArrayToProcess(
+    0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_CELLS, arrays::GraphEdgeKind);
+  select->SetLowerThreshold(kind - 0.5);
+  select->SetUpperThreshold(kind + 0.5);
+  select->SetThresholdFunction(vtkThreshold::THRESHOLD_BETWEEN);
+  vtkNew<vtkGeometryFilter> surface;
+  surface->SetInputConnection(select->GetOutputPort());
+  vtkNew<vtkTubeFilter> tubes;
+  tubes->SetInputConnection(surface->GetOutputPort());
+  tubes->SetRadius(radius);
+  tubes->SetNumberOfSides(10);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(tubes->GetOutputPort());
+  mapper->ScalarVisibilityOff();
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(color[0], color[1], color[2]);
+  return actor;
+}
+} // namespace
+
+bool CanRender()
+{
+  const char* display = std::getenv("DISPLAY");
+  return display && *display;
+}
+
+vtkSmartPointer<vtkRenderWindow> RenderModel(
+  vtkPolyData* model, vtkPolyData* graph, const PictureOptions& options)
+{
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(1.0, 1.0, 1.0);
+
+  vtkNew<vtkPolyDataNormals> normals;
+  normals->SetInputData(model);
+  normals->SplittingOn();
+  normals->SetFeatureAngle(40.0);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(normals->GetOutputPort());
+  vtkNew<vtkLookupTable> colors;
+  if (options.colorBy == ColorBy::Material)
+  {
+    colors->SetNumberOfTableValues(3);
+    colors->SetTableValue(0, 0.85, 0.85, 0.80);
+    colors->SetTableValue(1, 0.72, 0.50, 0.28); // wood
+    colors->SetTableValue(2, 0.55, 0.60, 0.66); // metal
+    colors->SetTableRange(0, 2);
+    mapper->SelectColorArray(arrays::Material);
+    mapper->SetScalarRange(0, 2);
+  }
+  else
+  {
+    vtkDataArray* ids = model->GetCellData()->GetArray(arrays::PartId);
+    const int parts = ids ? static_cast<int>(ids->GetRange()[1]) + 1 : 1;
+    colors->SetNumberOfTableValues(parts);
+    for (int p = 0; p < parts; ++p)
+    {
+      // Golden-ratio hues: neighbouring ids get distant colours.
+      const double hue = std::fmod(0.11 + 0.618033988749895 * p, 1.0);
+      double rgb[3];
+      vtkMath::HSVToRGB(hue, 0.55, 0.95, rgb, rgb + 1, rgb + 2);
+      colors->SetTableValue(p, rgb[0], rgb[1], rgb[2]);
+    }
+    colors->SetTableRange(0, parts - 1);
+    mapper->SelectColorArray(arrays::PartId);
+    mapper->SetScalarRange(0, parts - 1);
+  }
+  mapper->SetLookupTable(colors);
+  mapper->SetScalarModeToUseCellFieldData();
+  mapper->ScalarVisibilityOn();
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  if (options.drawGraph && graph && graph->GetNumberOfCells() > 0)
+  {
+    actor->GetProperty()->SetOpacity(0.55);
+  }
+  renderer->AddActor(actor);
+
+  double bounds[6];
+  model->GetBounds(bounds);
+  const double diagonal = std::sqrt(std::pow(bounds[1] - bounds[0], 2) +
+    std::pow(bounds[3] - bounds[2], 2) + std::pow(bounds[5] - bounds[4], 2));
+  if (options.drawGraph && graph && graph->GetNumberOfCells() > 0)
+  {
+    const double red[3] = { 0.85, 0.1, 0.1 };
+    const double blue[3] = { 0.1, 0.3, 0.9 };
+    renderer->AddActor(graphActor(graph, 0, 0.004 * diagonal, red));
+    renderer->AddActor(graphActor(graph, 1, 0.0025 * diagonal, blue));
+  }
+
+  // A three-quarter view from the front, right and above.
+  const int up = options.upAxis;
+  double upVector[3] = { 0, 0, 0 };
+  upVector[up] = 1.0;
+  double direction[3] = { 0, 0, 0 };
+  const int a = (up + 1) % 3;
+  const int b = (up + 2) % 3;
+  direction[a] = 1.0;
+  direction[b] = -1.6;
+  direction[up] = 0.9;
+  vtkCamera* camera = renderer->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(direction);
+  camera->SetViewUp(upVector);
+  renderer->ResetCamera();
+  camera->Zoom(1.15);
+
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(options.width, options.height);
+  window->AddRenderer(renderer);
+  return window;
+}
+
+bool WritePicture(vtkPolyData* model, vtkPolyData* graph, const PictureOptions& options,
+  const std::string& fileName, std::string& error)
+{
+  if (!CanRender())
+  {
+    error = "no X display to render in (DISPLAY is not set); run under xvfb-run -a for a picture";
+    return false;
+  }
+  auto window = RenderModel(model, graph, options);
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(fileName.c_str());
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->Write();
+  if (writer->GetErrorCode() != 0)
+  {
+    error = "cannot write '" + fileName + "'";
+    return false;
+  }
+  return true;
+}
+
+} // namespace mesh2fab

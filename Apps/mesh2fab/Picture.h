@@ -1,0 +1,41 @@
+// Offscreen pictures of a Mesh2Fab model, shared by the command line and the
+// image-baseline tests.
+#pragma once
+
+#include "vtkSmartPointer.h"
+
+#include <string>
+
+class vtkPolyData;
+class vtkRenderWindow;
+
+namespace mesh2fab
+{
+
+enum class ColorBy
+{
+  Part,     // one hue per part
+  Material, // wood brown, metal grey, unknown pale
+};
+
+struct PictureOptions
+{
+  ColorBy colorBy = ColorBy::Part;
+  int upAxis = 2; // 0 x, 1 y, 2 z: the model's up direction, for the camera
+  int width = 800;
+  int height = 600;
+  bool drawGraph = true; // contact edges red, repetition edges blue
+};
+
+// A render window (offscreen) showing the model and, when given, its graph.
+vtkSmartPointer<vtkRenderWindow> RenderModel(
+  vtkPolyData* model, vtkPolyData* graph, const PictureOptions& options);
+
+// Whether an X display is available to render in (VTK needs one here).
+bool CanRender();
+
+// Renders and writes a PNG; returns false with a message when it cannot.
+bool WritePicture(vtkPolyData* model, vtkPolyData* graph, const PictureOptions& options,
+  const std::string& fileName, std::string& error);
+
+} // namespace mesh2fab

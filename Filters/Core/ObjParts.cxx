@@ -1,0 +1,213 @@
+#include "ObjParts.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+namespace mesh2fab
+{
+
+namespace
+{
+struct Group
+{
+  std::string name;
+  std::vector<std::array<long long, 3>> triangles; // global vertex indices
+};
+
+// Parses the vertex index of a face token "v", "v/vt", "v//vn" or "v/vt/vn".
+bool parseIndex(const std::string& token, long long vertexCount, long long& index)
+{
+  const std::string head = token.substr(0, token.find('/'));
+  if (head.empty())
+  {
+    return false;
+  }
+  errno = 0;
+  char* end = nullptr;
+  const long long value = std::strtoll(head.c_str(), &end, 10);
+  if (errno != 0 || end == head.c_str() || *end != '\0' || value == 0)
+  {
+    return false;
+  }
+  index = value > 0 ? value - 1 : vertexCount + value;
+  return true;
+}
+
+std::string trimmed(const std::string& s)
+{
+  const auto begin = s.find_first_not_of(" \t\r");
+  if (begin == std::string::npos)
+  {
+    return std::string();
+  }
+  const auto end = s.find_last_not_of(" \t\r");
+  return s.substr(begin, end - begin + 1);
+}
+} // namespace
+
+Status parseObjParts(std::istream& input, const std::string& defaultName,
+  std::vector<Part>& parts, Warnings& warnings)
+{
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<Group> groups;
+  std::map<std::string, std::size_t> groupByName;
+  std::size_t current = 0;
+  bool haveCurrent = false;
+  auto openGroup = [&](const std::string& name) {
+    auto it = groupByName.find(name);
+    if (it == groupByName.end())
+    {
+      it = groupByName.emplace(name, groups.size()).first;
+      groups.push_back({ name, {} });
+    }
+    current = it->second;
+    haveCurrent = true;
+  };
+
+  std::string line;
+  long long lineNumber = 0;
+  std::size_t skippedFaces = 0;
+  while (std::getline(input, line))
+  {
+    ++lineNumber;
+    std::istringstream words(line);
+    std::string keyword;
+    if (!(words >> keyword) || keyword[0] == '#')
+    {
+      continue;
+    }
+    if (keyword == "v")
+    {
+      double xyz[3];
+      for (double& c : xyz)
+      {
+        std::string token;
+        if (!(words >> token))
+        {
+          return Status::error("line " + std::to_string(lineNumber) + ": a vertex needs 3 coordinates");
+        }
+        char* end = nullptr;
+        c = std::strtod(token.c_str(), &end);
+        if (end == token.c_str() || *end != '\0')
+        {
+          return Status::error(
+            "line " + std::to_string(lineNumber) + ": '" + token + "' is not a number");
+        }
+      }
+      vertices.emplace_back(xyz[0], xyz[1], xyz[2]);
+    }
+    else if (keyword == "o" || keyword == "g")
+    {
+      std::string rest;
+      std::getline(words, rest);
+      rest = trimmed(rest);
+      openGroup(rest.empty() ? defaultName : rest);
+    }
+    else if (keyword == "f")
+    {
+      std::vector<long long> polygon;
+      std::string token;
+      bool valid = true;
+      while (words >> token)
+      {
+        long long index = 0;
+        if (!parseIndex(token, static_cast<long long>(vertices.size()), index) || index < 0 ||
+          index >= static_cast<long long>(vertices.size()))
+        {
+          valid = false;
+          break;
+        }
+        polygon.push_back(index);
+      }
+      if (!valid)
+      {
+        return Status::error("line " + std::to_string(lineNumber) +
+          ": a face refers to a vertex that does not exist ('" + token + "')");
+      }
+      if (polygon.size() < 3)
+      {
+        ++skippedFaces;
+        continue;
+      }
+      if (!haveCurrent)
+      {
+        openGroup(defaultName);
+      }
+      for (std::size_t k = 1; k + 1 < polygon.size(); ++k)
+      {
+        groups[current].triangles.push_back({ { polygon[0], polygon[k], polygon[k + 1] } });
+      }
+    }
+    // Other statements (vt, vn, usemtl, mtllib, s, l, p...) carry nothing a part needs.
+  }
+  if (input.bad())
+  {
+    return Status::error("the input could not be read");
+  }
+  if (skippedFaces > 0)
+  {
+    warnings.push_back(std::to_string(skippedFaces) + " faces with fewer than 3 vertices were skipped");
+  }
+  parts.clear();
+  for (const auto& group : groups)
+  {
+    if (group.triangles.empty())
+    {
+      continue;
+    }
+    Part part;
+    part.name = group.name;
+    std::unordered_map<long long, int> local;
+    std::vector<Eigen::Vector3d> used;
+    part.faces.resize(static_cast<Eigen::Index>(group.triangles.size()), 3);
+    for (std::size_t t = 0; t < group.triangles.size(); ++t)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const long long global = group.triangles[t][static_cast<std::size_t>(k)];
+        auto it = local.find(global);
+        if (it == local.end())
+        {
+          it = local.emplace(global, static_cast<int>(used.size())).first;
+          used.push_back(vertices[static_cast<std::size_t>(global)]);
+        }
+        part.faces(static_cast<Eigen::Index>(t), k) = it->second;
+      }
+    }
+    part.vertices.resize(static_cast<Eigen::Index>(used.size()), 3);
+    for (std::size_t v = 0; v < used.size(); ++v)
+    {
+      part.vertices.row(static_cast<Eigen::Index>(v)) = used[v].transpose();
+    }
+    parts.push_back(std::move(part));
+  }
+  if (parts.empty())
+  {
+    return Status::error("no faces were found");
+  }
+  return Status::success();
+}
+
+Status readObjParts(const std::string& fileName, std::vector<Part>& parts, Warnings& warnings)
+{
+  std::ifstream file(fileName);
+  if (!file)
+  {
+    return Status::error("cannot open '" + fileName + "'");
+  }
+  std::string stem = fileName.substr(fileName.find_last_of("/\\") + 1);
+  stem = stem.substr(0, stem.find_last_of('.'));
+  const Status status = parseObjParts(file, stem.empty() ? "part" : stem, parts, warnings);
+  if (!status)
+  {
+    return Status::error("'" + fileName + "': " + status.message());
+  }
+  return status;
+}
+
+} // namespace mesh2fab

@@ -1,0 +1,101 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="sources">
+    <SourceProxy name="Mesh2FabPartReader" class="vtkMesh2FabPartReader" label="Mesh2Fab Part Reader">
+      <Documentation long_help="Reads a multi-part furniture model." short_help="Read a multi-part model.">
+        Reads a Wavefront OBJ (each o/g statement a part, named by it), a single PLY,
+        STL or VTP mesh (parts by face connectivity unless it has a PartId cell
+        array), or, through the FolderName form, a folder of per-part mesh files
+        (each file one part named by its file name: the PartNet and IKEA layout).
+        The output carries the PartId cell array and the PartName field array.
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>The OBJ, PLY, STL or VTP file to read.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="SplitByConnectivity" command="SetSplitByConnectivity" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Where the file has no part structure (one OBJ group, no PartId), split it into parts by face connectivity.</Documentation>
+      </IntVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="obj ply stl vtp" file_description="Mesh2Fab multi-part model"/>
+        <ShowInMenu category="Mesh2Fab"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="Mesh2FabPartFolderReader" class="vtkMesh2FabPartReader" label="Mesh2Fab Part Folder Reader">
+      <Documentation long_help="Reads a folder of per-part mesh files as one model." short_help="Read a folder of parts.">
+        Reads every .obj, .ply, .stl and .vtp file of a folder (sorted by name), each
+        file one part named by its file name without extension: the layout of
+        PartNet and of the IKEA-Manuals-at-Work parts.
+      </Documentation>
+      <StringVectorProperty name="FolderName" command="SetFileName" number_of_elements="1" animateable="0">
+        <FileListDomain name="files"/>
+        <Hints>
+          <UseDirectoryName/>
+        </Hints>
+        <Documentation>The folder that holds one mesh file per part.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="Mesh2Fab"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+
+  <ProxyGroup name="filters">
+    <SourceProxy name="Mesh2FabPartAnalysis" class="vtkMesh2FabPartAnalysis" label="Mesh2Fab Part Analysis">
+      <Documentation long_help="Stage 1: oriented boxes, thickness, contact and repetition graphs." short_help="Analyse the parts of a model.">
+        Section 4.1 of Mesh2Fab: per part an oriented bounding box (PCA refined by
+        rotating calipers), area ratio, voted thickness and shape class; over the
+        model the contact graph (with contact points and angles) and the repetition
+        graph. Output 0 is the model with the analysis arrays as field data; output 1
+        the graphs as lines from part centres to contact points.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A multi-part model: polygons with a PartId cell array (parts by face connectivity where it is absent).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="ContactDistance" command="SetContactDistance" number_of_elements="1" default_values="0.01">
+        <DoubleRangeDomain name="range" min="0" max="0.2"/>
+        <Documentation>Contact threshold d_c: parts closer than this fraction of the model's OBB diagonal touch.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ThicknessSamples" command="SetThicknessSamples" number_of_elements="1" default_values="1000">
+        <IntRangeDomain name="range" min="1" max="100000"/>
+        <Documentation>Number of surface samples whose rays vote for a part's thickness (1000 in the paper).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ThicknessBinWidth" command="SetThicknessBinWidth" number_of_elements="1" default_values="0.001">
+        <DoubleRangeDomain name="range" min="0.00001" max="0.1"/>
+        <Documentation>Width of a thickness vote bin, as a fraction of the model's OBB diagonal; the thickness is the mean distance in the bin with most votes.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RepetitionTolerance" command="SetRepetitionTolerance" number_of_elements="1" default_values="0.005">
+        <DoubleRangeDomain name="range" min="0" max="0.1"/>
+        <Documentation>Two parts are congruent when, with their OBBs aligned, their RMS distance is below this fraction of the model's OBB diagonal.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MirroredRepetitions" command="SetMirroredRepetitions" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Count mirror images (a left and a right arm) as repetitions.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="ElongationRatio" command="SetElongationRatio" number_of_elements="1" default_values="3">
+        <DoubleRangeDomain name="range" min="1" max="20"/>
+        <Documentation>A part whose longest OBB side is this many times its middle side is elongated (linear when its area ratio is near 1).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="AngleNeighborhood" command="SetAngleNeighborhood" number_of_elements="1" default_values="0.05">
+        <DoubleRangeDomain name="range" min="0.001" max="0.5"/>
+        <Documentation>Radius, as a fraction of the model's OBB diagonal, of the samples whose dominant direction gives a curved part's direction at a contact.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="20140101">
+        <Documentation>Seed of the random surface sampling: the analysis is deterministic for a seed.</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Model" index="0"/>
+      <OutputPort name="Graph" index="1"/>
+      <Hints>
+        <ShowInMenu category="Mesh2Fab"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>
