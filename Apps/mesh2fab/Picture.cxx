@@ -140,7 +140,7 @@ vtkSmartPointer<vtkRenderWindow> RenderModel(
   camera->SetPosition(direction);
   camera->SetViewUp(upVector);
   renderer->ResetCamera();
-  camera->Zoom(1.15);
+  camera->Zoom(1.0);
 
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   window->SetOffScreenRendering(1);

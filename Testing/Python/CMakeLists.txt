@@ -1,0 +1,22 @@
+# Python: the package from /usr/bin/python3 and from pvpython, the plugin in
+# ParaView, and the analysis of real models.
+find_program(MESH2FAB_PVPYTHON pvpython)
+set(system_python /usr/bin/python3)
+
+add_test(NAME Mesh2Fab.Python.Import
+  COMMAND ${system_python} "${CMAKE_CURRENT_SOURCE_DIR}/test_import.py")
+add_test(NAME Mesh2Fab.Python.RealData
+  COMMAND ${system_python} "${CMAKE_CURRENT_SOURCE_DIR}/test_real_data.py")
+set_tests_properties(Mesh2Fab.Python.Import Mesh2Fab.Python.RealData PROPERTIES
+  ENVIRONMENT "${mesh2fab_python_env}")
+set_tests_properties(Mesh2Fab.Python.RealData PROPERTIES SKIP_RETURN_CODE 77)
+
+if (MESH2FAB_PVPYTHON)
+  add_test(NAME Mesh2Fab.Python.PvpythonImport
+    COMMAND ${MESH2FAB_PVPYTHON} --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/test_import.py")
+  add_test(NAME Mesh2Fab.Python.Plugin
+    COMMAND ${MESH2FAB_PVPYTHON} --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py"
+      "$<TARGET_FILE:Mesh2Fab>")
+  set_tests_properties(Mesh2Fab.Python.PvpythonImport Mesh2Fab.Python.Plugin PROPERTIES
+    ENVIRONMENT "${mesh2fab_python_env}" LABELS "render")
+endif ()

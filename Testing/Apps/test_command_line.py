@@ -1,0 +1,73 @@
+"""mesh2fab analyze: what it writes, its exit codes, and what it refuses."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+tool, data = sys.argv[1], sys.argv[2]
+chair = os.path.join(data, "ikea", "chair_stefan")
+work = tempfile.mkdtemp(prefix="mesh2fab-cli-")
+
+
+def run(*args, env=None):
+    result = subprocess.run([tool, *args], capture_output=True, text=True, env=env, timeout=300)
+    return result.returncode, result.stdout + result.stderr
+
+
+def check(condition, message):
+    if not condition:
+        print("FAIL:", message)
+        sys.exit(1)
+
+
+code, text = run("--help")
+check(code == 0 and "analyze" in text, "--help: %d %s" % (code, text))
+code, text = run("analyze", "--help")
+check(code == 0 and "--out" in text, "analyze --help: %d" % code)
+
+out = os.path.join(work, "out")
+code, text = run("analyze", chair, "--out", out)
+check(code == 0, "analyze: exit %d: %s" % (code, text))
+expected = {"model.vtp", "graph.vtp", "parts.csv", "contacts.csv", "report.json"}
+if os.environ.get("DISPLAY"):
+    expected.add("model.png")
+check(expected <= set(os.listdir(out)), "outputs: %s" % os.listdir(out))
+report = json.load(open(os.path.join(out, "report.json")))
+check(report["parts"] == 6 and report["contacts"] > 0, "report: %s" % report)
+with open(os.path.join(out, "parts.csv")) as f:
+    rows = f.read().splitlines()
+check(len(rows) == 7 and rows[0].startswith("part,name,material,length"), "parts.csv: %s" % rows[:2])
+
+# A non-empty output folder is not overwritten unless asked.
+before = {f: os.path.getmtime(os.path.join(out, f)) for f in os.listdir(out)}
+code, text = run("analyze", chair, "--out", out)
+check(code == 2 and "--overwrite" in text, "refuse: %d %s" % (code, text))
+check(before == {f: os.path.getmtime(os.path.join(out, f)) for f in os.listdir(out)}, "files changed")
+code, text = run("analyze", chair, "--out", out, "--overwrite")
+check(code == 0, "overwrite: %d %s" % (code, text))
+
+# Bad input: exit code 2 and a message, no crash.
+bad = os.path.join(work, "bad.obj")
+with open(bad, "w") as f:
+    f.write("v 0 0 0\nv 1 0 0\nf 1 2 7\n")
+nan = os.path.join(work, "nan.obj")
+with open(nan, "w") as f:
+    f.write("v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+for args, words in (
+    (("analyze", os.path.join(work, "missing.obj"), "--out", os.path.join(work, "o1")), "does not exist"),
+    (("analyze", bad, "--out", os.path.join(work, "o2")), "does not exist"),
+    (("analyze", nan, "--out", os.path.join(work, "o3")), "NaN"),
+    (("analyze", chair, "--out", "/proc/mesh2fab-cannot-write"), "output folder"),
+    (("frobnicate",), ""),
+):
+    code, text = run(*args)
+    check(code == 2 and words in text, "%s: exit %d: %s" % (args, code, text))
+
+# Without a display: everything but the picture, and a message saying so.
+env = dict(os.environ)
+env.pop("DISPLAY", None)
+code, text = run("analyze", chair, "--out", os.path.join(work, "headless"), env=env)
+check(code == 0 and "xvfb-run" in text, "headless: %d %s" % (code, text))
+check("model.png" not in os.listdir(os.path.join(work, "headless")), "a picture without display")
+print("command line ok")

@@ -1,0 +1,41 @@
+"""The ParaView plugin loads; its reader and analysis proxies run and give the arrays."""
+import os
+import sys
+
+from paraview import servermanager as sm
+from paraview.simple import LoadPlugin
+
+LoadPlugin(sys.argv[1], ns=globals())  # defines the Mesh2Fab proxies here
+data = os.environ["MESH2FAB_DATA"]
+
+folder = Mesh2FabPartFolderReader(FolderName=os.path.join(data, "ikea", "table_lack"))
+analysis = Mesh2FabPartAnalysis(Input=folder)
+analysis.ContactDistance = 0.01
+analysis.ThicknessSamples = 500
+analysis.RepetitionTolerance = 0.005
+analysis.MirroredRepetitions = 1
+analysis.ElongationRatio = 3.0
+analysis.AngleNeighborhood = 0.05
+analysis.ThicknessBinWidth = 0.001
+analysis.Seed = 7
+analysis.UpdatePipeline()
+model = sm.Fetch(analysis)
+fd = model.GetFieldData()
+names = fd.GetAbstractArray("PartName")
+assert names.GetNumberOfValues() == 6, names.GetNumberOfValues()
+assert [names.GetValue(i) for i in range(6)] == ["00", "01", "02", "03", "04", "05"]
+# LACK: a top and a shelf on four legs; every leg touches both.
+pairs = fd.GetArray("ContactPair")
+edges = sorted(tuple(int(v) for v in pairs.GetTuple2(i)) for i in range(pairs.GetNumberOfTuples()))
+assert edges == [(0, 2), (0, 3), (0, 4), (0, 5), (1, 2), (1, 3), (1, 4), (1, 5)], edges
+assert fd.GetArray("RepetitionPair").GetNumberOfTuples() == 6
+graph = sm.Fetch(analysis, idx=1)
+assert graph.GetNumberOfLines() == 8 + 6, graph.GetNumberOfLines()
+
+# The file reader splits a one-group OBJ by connectivity.
+reader = Mesh2FabPartReader(FileName=os.path.join(data, "ikea", "table_lack", "02.obj"))
+reader.SplitByConnectivity = 0
+reader.UpdatePipeline()
+single = sm.Fetch(reader)
+assert single.GetFieldData().GetAbstractArray("PartName").GetValue(0) == "model.001_model.085"
+print("plugin ok:", len(edges), "contacts")

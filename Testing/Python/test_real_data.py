@@ -1,0 +1,84 @@
+"""Part analysis on real IKEA models (CC-BY-4.0, see Data/ikea/README.md).
+
+Every model: one part per file, every part with a positive thickness or a
+warning that names it (open flat sheets), and a connected contact graph.
+The three bundled models always run; six more from the shared data set when it
+is present.
+"""
+import glob
+import os
+import sys
+
+import mesh2fab
+from vtkmodules.util.misc import calldata_type
+from vtkmodules.util.vtkConstants import VTK_STRING
+
+bundled = os.path.join(os.environ["MESH2FAB_DATA"], "ikea")
+shared = os.environ.get("MESH2FAB_SHARED_DATA", "")
+folders = [os.path.join(bundled, m) for m in ("table_lack", "chair_stefan", "chair_skogsta_2")]
+extra = ["Chair/perjohan", "Table/klingsbo_1", "Bench/applaro_3", "Shelf/laiva", "Desk/alex",
+         "Misc/satsumas"]
+if os.path.isdir(shared):
+    folders += [os.path.join(shared, m) for m in extra]
+else:
+    print("shared IKEA set not found at %r: testing the bundled models only" % shared)
+
+
+def components(count, pairs):
+    parent = list(range(count))
+
+    def find(x):
+        while parent[x] != x:
+            x = parent[x]
+        return x
+
+    for a, b in pairs:
+        parent[find(a)] = find(b)
+    return len({find(i) for i in range(count)})
+
+
+failures = []
+for folder in folders:
+    warnings = []
+
+    @calldata_type(VTK_STRING)
+    def on_warning(caller, event, message, warnings=warnings):
+        warnings.append(message)
+
+    @calldata_type(VTK_STRING)
+    def on_error(caller, event, message):
+        failures.append("%s: error %s" % (folder, message))
+
+    reader = mesh2fab.vtkMesh2FabPartReader()
+    reader.SetFileName(folder)
+    reader.AddObserver("ErrorEvent", on_error)
+    analysis = mesh2fab.vtkMesh2FabPartAnalysis()
+    analysis.SetInputConnection(reader.GetOutputPort())
+    analysis.AddObserver("WarningEvent", on_warning)
+    analysis.AddObserver("ErrorEvent", on_error)
+    analysis.Update()
+    model = analysis.GetOutput()
+    parts = mesh2fab.part_table(model)
+    contacts = mesh2fab.contact_table(model)
+    files = sorted(os.path.splitext(os.path.basename(f))[0] for f in glob.glob(folder + "/*.obj"))
+    if [p["PartName"] for p in parts] != files:
+        failures.append("%s: parts %s are not the files %s" % (folder, [p["PartName"] for p in parts], files))
+    for p in parts:
+        if not p["PartThickness"] > 0 and not any("'%s'" % p["PartName"] in w for w in warnings):
+            failures.append("%s: part %s has thickness %r and no warning" % (folder, p["PartName"], p["PartThickness"]))
+        extent = p["PartOBBExtent"]
+        if not (extent[0] >= extent[1] >= extent[2] >= 0):
+            failures.append("%s: part %s has unsorted extents %s" % (folder, p["PartName"], extent))
+    count = components(len(parts), [c["ContactPair"] for c in contacts])
+    if count != 1:
+        failures.append("%s: the contact graph has %d components" % (folder, count))
+    for c in contacts:
+        angle = c["ContactAngle"]
+        if angle == angle and not 0.0 <= angle <= 90.0:
+            failures.append("%s: contact angle %r out of [0, 90]" % (folder, angle))
+    print("%-40s %2d parts %3d contacts %d warnings" % (os.path.relpath(folder, os.path.dirname(folder) + "/.."),
+                                                       len(parts), len(contacts), len(warnings)))
+
+for f in failures:
+    print("FAIL", f)
+sys.exit(1 if failures else 0)
