@@ -7,6 +7,7 @@ set(mesh2fab_core_sources
   Model.cxx
   ObjParts.cxx
   OrientedBoxFit.cxx
+  Parallel.cxx
   PartAnalysis.cxx
   Primitives.cxx)
 set(mesh2fab_core_headers
@@ -15,6 +16,7 @@ set(mesh2fab_core_headers
   Model.h
   ObjParts.h
   OrientedBoxFit.h
+  Parallel.h
   PartAnalysis.h
   Primitives.h
   Status.h)
@@ -25,7 +27,8 @@ set_target_properties(Mesh2FabCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(Mesh2FabCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mesh2fab/Core>")
-target_link_libraries(Mesh2FabCore PUBLIC Eigen3::Eigen PRIVATE CGAL::CGAL)
+find_package(Threads REQUIRED)
+target_link_libraries(Mesh2FabCore PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL)
 target_compile_options(Mesh2FabCore PRIVATE ${MESH2FAB_WARNING_FLAGS})
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # CGAL's exact predicates need the default rounding behaviour.

@@ -5,7 +5,7 @@
 
 #include <algorithm>
 #include <array>
-#include <set>
+#include <unordered_set>
 #include <cmath>
 #include <numeric>
 
@@ -142,10 +142,30 @@ std::vector<SurfaceSample> sampleSurfaceBySpacing(const Eigen::MatrixX3d& vertic
   return sampleSurface(vertices, faces, count, generator, faceSubset);
 }
 
+namespace
+{
+using TriangleKey = std::array<std::array<double, 3>, 3>;
+struct TriangleKeyHash
+{
+  std::size_t operator()(const TriangleKey& key) const
+  {
+    std::size_t h = 1469598103934665603ull;
+    for (const auto& corner : key)
+    {
+      for (double c : corner)
+      {
+        h = (h ^ std::hash<double>()(c)) * 1099511628211ull;
+      }
+    }
+    return h;
+  }
+};
+} // namespace
+
 Eigen::MatrixX3i uniqueFaces(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces)
 {
-  using Corner = std::array<double, 3>;
-  std::set<std::array<Corner, 3>> seen;
+  std::unordered_set<TriangleKey, TriangleKeyHash> seen;
+  seen.reserve(static_cast<std::size_t>(faces.rows()));
   std::vector<int> keep;
   keep.reserve(static_cast<std::size_t>(faces.rows()));
   for (int f = 0; f < static_cast<int>(faces.rows()); ++f)
@@ -154,7 +174,7 @@ Eigen::MatrixX3i uniqueFaces(const Eigen::MatrixX3d& vertices, const Eigen::Matr
     {
       continue;
     }
-    std::array<Corner, 3> key;
+    TriangleKey key;
     for (int k = 0; k < 3; ++k)
     {
       const auto v = faces(f, k);
@@ -165,6 +185,10 @@ Eigen::MatrixX3i uniqueFaces(const Eigen::MatrixX3d& vertices, const Eigen::Matr
     {
       keep.push_back(f);
     }
+  }
+  if (keep.size() == static_cast<std::size_t>(faces.rows()))
+  {
+    return faces;
   }
   Eigen::MatrixX3i out(static_cast<Eigen::Index>(keep.size()), 3);
   for (std::size_t i = 0; i < keep.size(); ++i)

@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include <iterator>
 #include <limits>
 #include <vector>
 
@@ -61,6 +62,9 @@ MeshIndex::MeshIndex(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& f
     in.tree.insert(in.triangles.cbegin(), in.triangles.cend());
     in.tree.build();
     in.tree.accelerate_distance_queries();
+    // CGAL builds its search structures at the first query: do it now, so that
+    // later queries from several threads only read.
+    in.tree.squared_distance(in.triangles.front().vertex(0));
   }
 }
 
@@ -129,6 +133,53 @@ bool MeshIndex::firstHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& d
     return true;
   }
   distance = std::sqrt(CGAL::squared_distance(*p, toPoint(start))) + minDistance;
+  return true;
+}
+
+bool MeshIndex::nearestHitAlongLine(const Eigen::Vector3d& origin,
+  const Eigen::Vector3d& direction, int skipFace, double minDistance, double& distance) const
+{
+  if (!this->valid())
+  {
+    return false;
+  }
+  const auto& in = *this->Internals;
+  const Kernel::Line_3 line(
+    toPoint(origin), Kernel::Vector_3(direction.x(), direction.y(), direction.z()));
+  std::vector<TriangleIterator> candidates;
+  in.tree.all_intersected_primitives(line, std::back_inserter(candidates));
+  const auto begin = in.triangles.cbegin();
+  double best = std::numeric_limits<double>::infinity();
+  for (const TriangleIterator& t : candidates)
+  {
+    if (in.faceOf[static_cast<std::size_t>(t - begin)] == skipFace)
+    {
+      continue;
+    }
+    // Moller-Trumbore: the line parameter of the hit (any sign).
+    const Eigen::Vector3d a(t->vertex(0).x(), t->vertex(0).y(), t->vertex(0).z());
+    const Eigen::Vector3d e1 =
+      Eigen::Vector3d(t->vertex(1).x(), t->vertex(1).y(), t->vertex(1).z()) - a;
+    const Eigen::Vector3d e2 =
+      Eigen::Vector3d(t->vertex(2).x(), t->vertex(2).y(), t->vertex(2).z()) - a;
+    const Eigen::Vector3d p = direction.cross(e2);
+    const double det = e1.dot(p);
+    if (std::abs(det) < 1e-300)
+    {
+      continue; // the line lies in the triangle's plane
+    }
+    const Eigen::Vector3d q = (origin - a).cross(e1);
+    const double along = std::abs(e2.dot(q) / det);
+    if (along >= minDistance && along < best)
+    {
+      best = along;
+    }
+  }
+  if (!std::isfinite(best))
+  {
+    return false;
+  }
+  distance = best;
   return true;
 }
 

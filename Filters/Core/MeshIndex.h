@@ -36,6 +36,13 @@ public:
   bool firstHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, int skipFace,
     double minDistance, double& distance) const;
 
+  // Distance to the nearest hit on the mesh along the line through `origin`
+  // with unit `direction`, on either side, ignoring triangle `skipFace` and hits
+  // closer than minDistance. One traversal for both directions: cheaper than
+  // two firstHit calls. Returns false when the line hits nothing else.
+  bool nearestHitAlongLine(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
+    int skipFace, double minDistance, double& distance) const;
+
 private:
   struct Impl;
   std::unique_ptr<Impl> Internals;

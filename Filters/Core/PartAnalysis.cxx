@@ -2,6 +2,7 @@
 
 #include "Geometry.h"
 #include "MeshIndex.h"
+#include "Parallel.h"
 
 #include <Eigen/Geometry>
 
@@ -9,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <sstream>
@@ -91,15 +93,7 @@ double voteThickness(const Part& part, const PartCache& cache, double scale,
       continue;
     }
     double best = std::numeric_limits<double>::infinity();
-    double d = 0.0;
-    if (cache.index.firstHit(s.position, -n, s.face, minDistance, d))
-    {
-      best = d;
-    }
-    if (cache.index.firstHit(s.position, n, s.face, minDistance, d))
-    {
-      best = std::min(best, d);
-    }
+    cache.index.nearestHitAlongLine(s.position, n, s.face, minDistance, best);
     if (std::isfinite(best))
     {
       distances.push_back(best);
@@ -166,11 +160,12 @@ Eigen::Vector3d directionAtContact(const Part& part, const PartCache& cache,
 }
 
 // The contact between parts i and j, if their minimum distance is under d_c.
-bool detectContact(const Model& model, const std::vector<PartCache>& caches, int i, int j,
+bool detectContact(const Model& model, const std::vector<std::unique_ptr<PartCache>>& caches,
+  int i, int j,
   double contactDistance, const PartAnalysisOptions& options, Contact& contact)
 {
-  const auto& ci = caches[static_cast<std::size_t>(i)];
-  const auto& cj = caches[static_cast<std::size_t>(j)];
+  const auto& ci = *caches[static_cast<std::size_t>(i)];
+  const auto& cj = *caches[static_cast<std::size_t>(j)];
   const AlignedBox region =
     ci.bounds.inflated(contactDistance).intersection(cj.bounds.inflated(contactDistance));
   if (region.empty())
@@ -292,19 +287,26 @@ std::vector<Eigen::Matrix3d> boxAlignments(
   return maps;
 }
 
+// RMS distance of the mapped samples to a mesh; stops early (returning +inf)
+// once the RMS over all `count` samples must exceed `limit`.
 double rmsDistance(const std::vector<SurfaceSample>& samples, const Eigen::Matrix3d& map,
   const Eigen::Vector3d& fromCenter, const Eigen::Vector3d& toCenter, const MeshIndex& to,
-  std::size_t count)
+  std::size_t count, double limit)
 {
   count = std::min(count, samples.size());
   if (count == 0)
   {
     return std::numeric_limits<double>::infinity();
   }
+  const double budget = limit * limit * static_cast<double>(count);
   double sum = 0.0;
   for (std::size_t s = 0; s < count; ++s)
   {
     sum += to.squaredDistance(toCenter + map * (samples[s].position - fromCenter));
+    if (sum > budget)
+    {
+      return std::numeric_limits<double>::infinity();
+    }
   }
   return std::sqrt(sum / static_cast<double>(count));
 }
@@ -319,20 +321,15 @@ bool congruent(const Part& a, const PartCache& ca, const Part& b, const PartCach
   for (const auto& map : maps)
   {
     // A few samples first: most wrong alignments fail at once.
-    if (rmsDistance(ca.repetitionSamples, map, a.box.center, b.box.center, cb.index, quick) >
-      2.0 * tolerance)
+    if (!std::isfinite(rmsDistance(ca.repetitionSamples, map, a.box.center, b.box.center,
+          cb.index, quick, 2.0 * tolerance)))
     {
       continue;
     }
-    const double forward = rmsDistance(ca.repetitionSamples, map, a.box.center, b.box.center,
-      cb.index, ca.repetitionSamples.size());
-    if (forward > tolerance)
-    {
-      continue;
-    }
-    const double backward = rmsDistance(cb.repetitionSamples, map.transpose(), b.box.center,
-      a.box.center, ca.index, cb.repetitionSamples.size());
-    if (backward <= tolerance)
+    if (std::isfinite(rmsDistance(ca.repetitionSamples, map, a.box.center, b.box.center, cb.index,
+          ca.repetitionSamples.size(), tolerance)) &&
+      std::isfinite(rmsDistance(cb.repetitionSamples, map.transpose(), b.box.center, a.box.center,
+        ca.index, cb.repetitionSamples.size(), tolerance)))
     {
       return true;
     }
@@ -423,20 +420,19 @@ Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& 
   {
     Model& model;
     std::vector<Eigen::MatrixX3i> original;
+    std::vector<char> swapped;
     ~FacesGuard()
     {
       for (std::size_t i = 0; i < original.size(); ++i)
       {
-        model.parts[i].faces = std::move(original[i]);
+        if (swapped[i])
+        {
+          model.parts[i].faces = std::move(original[i]);
+        }
       }
     }
-  } guard{ model, {} };
-  for (auto& part : model.parts)
-  {
-    Eigen::MatrixX3i unique = uniqueFaces(part.vertices, part.faces);
-    guard.original.push_back(std::move(part.faces));
-    part.faces = std::move(unique);
-  }
+  } guard{ model, std::vector<Eigen::MatrixX3i>(model.parts.size()),
+    std::vector<char>(model.parts.size(), 0) };
   model.scale = computeModelScale(model, options.box);
   if (!(model.scale > 0.0) || !std::isfinite(model.scale))
   {
@@ -449,62 +445,89 @@ Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& 
   }
 
   // Parts: OBB, area, area ratio, thickness, shape class.
-  std::vector<PartCache> caches;
-  caches.reserve(static_cast<std::size_t>(n));
-  const ProgressRange partRange = range.sub(0.0, 0.45);
+  std::vector<std::unique_ptr<PartCache>> caches(static_cast<std::size_t>(n));
+  std::vector<int> hits(static_cast<std::size_t>(n), 0);
+  const bool partsDone = parallelFor(
+    n,
+    [&](int i) {
+      Part& part = model.parts[static_cast<std::size_t>(i)];
+      Eigen::MatrixX3i unique = uniqueFaces(part.vertices, part.faces);
+      guard.original[static_cast<std::size_t>(i)] = std::move(part.faces);
+      part.faces = std::move(unique);
+      guard.swapped[static_cast<std::size_t>(i)] = 1;
+      caches[static_cast<std::size_t>(i)] = std::make_unique<PartCache>(part);
+      PartCache& cache = *caches[static_cast<std::size_t>(i)];
+      if (!cache.index.valid())
+      {
+        return;
+      }
+      part.box = fitOrientedBox(part.vertices, options.box);
+      part.area = surfaceArea(part.vertices, part.faces);
+      const double boxArea = part.box.area();
+      part.areaRatio = boxArea > 0.0 ? part.area / boxArea : 0.0;
+      auto generator = seededGenerator(options.seed, static_cast<std::uint64_t>(i), 1);
+      part.thickness = voteThickness(
+        part, cache, model.scale, options, generator, hits[static_cast<std::size_t>(i)]);
+      part.shapeClass = classifyShape(part, options);
+      auto repetitionGenerator = seededGenerator(options.seed, static_cast<std::uint64_t>(i), 2);
+      cache.repetitionSamples = sampleSurface(part.vertices, part.faces,
+        static_cast<std::size_t>(std::max(1, options.repetitionSamples)), repetitionGenerator);
+    },
+    range.sub(0.0, 0.45), options.threads);
+  if (!partsDone)
+  {
+    return Status::aborted();
+  }
   for (int i = 0; i < n; ++i)
   {
-    Part& part = model.parts[static_cast<std::size_t>(i)];
-    caches.emplace_back(part);
-    PartCache& cache = caches.back();
-    if (!cache.index.valid())
+    if (!caches[static_cast<std::size_t>(i)]->index.valid())
     {
       return Status::error(partLabel(model, i) + " has only degenerate (zero-area) triangles");
     }
-    part.box = fitOrientedBox(part.vertices, options.box);
-    part.area = surfaceArea(part.vertices, part.faces);
-    const double boxArea = part.box.area();
-    part.areaRatio = boxArea > 0.0 ? part.area / boxArea : 0.0;
-    auto generator = seededGenerator(options.seed, static_cast<std::uint64_t>(i), 1);
-    int hits = 0;
-    part.thickness = voteThickness(part, cache, model.scale, options, generator, hits);
-    if (hits == 0)
+    if (hits[static_cast<std::size_t>(i)] == 0)
     {
       warnings.push_back(partLabel(model, i) +
         " is an open flat sheet: no ray from its surface hits it again, so its thickness is 0");
     }
-    part.shapeClass = classifyShape(part, options);
-    auto repetitionGenerator = seededGenerator(options.seed, static_cast<std::uint64_t>(i), 2);
-    cache.repetitionSamples = sampleSurface(part.vertices, part.faces,
-      static_cast<std::size_t>(std::max(1, options.repetitionSamples)), repetitionGenerator);
-    if (!partRange.report(static_cast<double>(i + 1) / n))
-    {
-      return Status::aborted();
-    }
   }
 
-  // Contact graph G_c (section 4.1) and contact angles (section 4.2).
+  // Contact graph G_c (section 4.1) and contact angles (section 4.2). Only
+  // pairs whose bounding boxes come within d_c are examined.
   model.contacts.clear();
   const double contactDistance = options.contactDistanceFraction * model.scale;
   if (options.computeContacts && n > 1)
   {
-    const ProgressRange contactRange = range.sub(0.45, 0.85);
-    const double pairs = 0.5 * n * (n - 1);
-    double done = 0.0;
+    std::vector<std::array<int, 2>> candidates;
     for (int i = 0; i < n; ++i)
     {
       for (int j = i + 1; j < n; ++j)
       {
-        Contact contact;
-        if (detectContact(model, caches, i, j, contactDistance, options, contact))
+        if (caches[static_cast<std::size_t>(i)]->bounds.inflated(contactDistance).intersects(
+              caches[static_cast<std::size_t>(j)]->bounds))
         {
-          model.contacts.push_back(contact);
+          candidates.push_back({ { i, j } });
         }
-        done += 1.0;
       }
-      if (!contactRange.report(done / pairs))
+    }
+    std::vector<Contact> found(candidates.size());
+    std::vector<char> inContact(candidates.size(), 0);
+    const bool contactsDone = parallelFor(
+      static_cast<int>(candidates.size()),
+      [&](int c) {
+        const auto& pair = candidates[static_cast<std::size_t>(c)];
+        inContact[static_cast<std::size_t>(c)] = detectContact(model, caches, pair[0], pair[1],
+          contactDistance, options, found[static_cast<std::size_t>(c)]);
+      },
+      range.sub(0.45, 0.85), options.threads);
+    if (!contactsDone)
+    {
+      return Status::aborted();
+    }
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+    {
+      if (inContact[c])
       {
-        return Status::aborted();
+        model.contacts.push_back(found[c]);
       }
     }
     for (auto& contact : model.contacts)
@@ -514,9 +537,9 @@ Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& 
       auto generator = seededGenerator(
         options.seed, static_cast<std::uint64_t>(a), static_cast<std::uint64_t>(b) + 7);
       const Eigen::Vector3d da = directionAtContact(model.parts[static_cast<std::size_t>(a)],
-        caches[static_cast<std::size_t>(a)], contact.point, model.scale, options, generator);
+        *caches[static_cast<std::size_t>(a)], contact.point, model.scale, options, generator);
       const Eigen::Vector3d db = directionAtContact(model.parts[static_cast<std::size_t>(b)],
-        caches[static_cast<std::size_t>(b)], contact.point, model.scale, options, generator);
+        *caches[static_cast<std::size_t>(b)], contact.point, model.scale, options, generator);
       contact.angle = lineAngleDegrees(da, db);
     }
     std::vector<int> degree(static_cast<std::size_t>(n), 0);
@@ -538,53 +561,56 @@ Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& 
     return Status::aborted();
   }
 
-  // Repetition graph G_r: each part is compared with one representative of each
-  // class of congruent parts found so far; members of a class are all joined.
+  // Repetition graph G_r: each part is matched (in parallel) with the first
+  // earlier part of equal OBB extents that is congruent to it; congruence
+  // classes follow, and the members of a class are all joined.
   model.repetitions.clear();
   if (options.computeRepetitions && n > 1)
   {
-    const ProgressRange repetitionRange = range.sub(0.85, 1.0);
     const double tolerance = options.repetitionToleranceFraction * model.scale;
-    std::vector<std::vector<int>> classes;
+    std::vector<int> match(static_cast<std::size_t>(n), -1);
+    const bool repetitionsDone = parallelFor(
+      n,
+      [&](int i) {
+        const Part& part = model.parts[static_cast<std::size_t>(i)];
+        for (int j = 0; j < i; ++j)
+        {
+          const Part& earlier = model.parts[static_cast<std::size_t>(j)];
+          const double extentTolerance = options.repetitionExtentTolerance *
+            std::max(part.box.extent[0], earlier.box.extent[0]);
+          if ((part.box.extent - earlier.box.extent).cwiseAbs().maxCoeff() > extentTolerance)
+          {
+            continue;
+          }
+          if (congruent(earlier, *caches[static_cast<std::size_t>(j)], part,
+                *caches[static_cast<std::size_t>(i)], tolerance, options))
+          {
+            match[static_cast<std::size_t>(i)] = j;
+            return;
+          }
+        }
+      },
+      range.sub(0.85, 1.0), options.threads);
+    if (!repetitionsDone)
+    {
+      return Status::aborted();
+    }
+    std::vector<int> classOf(static_cast<std::size_t>(n));
+    std::map<int, std::vector<int>> members;
     for (int i = 0; i < n; ++i)
     {
-      const Part& part = model.parts[static_cast<std::size_t>(i)];
-      bool placed = false;
-      for (auto& members : classes)
-      {
-        const int r = members.front();
-        const Part& representative = model.parts[static_cast<std::size_t>(r)];
-        const double extentTolerance = options.repetitionExtentTolerance *
-          std::max(part.box.extent[0], representative.box.extent[0]);
-        if ((part.box.extent - representative.box.extent).cwiseAbs().maxCoeff() >
-          extentTolerance)
-        {
-          continue;
-        }
-        if (congruent(representative, caches[static_cast<std::size_t>(r)], part,
-              caches[static_cast<std::size_t>(i)], tolerance, options))
-        {
-          members.push_back(i);
-          placed = true;
-          break;
-        }
-      }
-      if (!placed)
-      {
-        classes.push_back({ i });
-      }
-      if (!repetitionRange.report(static_cast<double>(i + 1) / n))
-      {
-        return Status::aborted();
-      }
+      const int m = match[static_cast<std::size_t>(i)];
+      classOf[static_cast<std::size_t>(i)] = m < 0 ? i : classOf[static_cast<std::size_t>(m)];
+      members[classOf[static_cast<std::size_t>(i)]].push_back(i);
     }
-    for (const auto& members : classes)
+    for (const auto& entry : members)
     {
-      for (std::size_t a = 0; a < members.size(); ++a)
+      const auto& group = entry.second;
+      for (std::size_t a = 0; a < group.size(); ++a)
       {
-        for (std::size_t b = a + 1; b < members.size(); ++b)
+        for (std::size_t b = a + 1; b < group.size(); ++b)
         {
-          model.repetitions.push_back({ { members[a], members[b] } });
+          model.repetitions.push_back({ { group[a], group[b] } });
         }
       }
     }

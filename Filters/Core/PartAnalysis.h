@@ -32,7 +32,7 @@ struct PartAnalysisOptions
   // d_c (section 4.1): parts closer than this are in contact, as a fraction of ModelScale.
   double contactDistanceFraction = 0.01;
   // Spacing of the dense samples near a possible contact, as a fraction of d_c.
-  double contactSampleSpacing = 0.25;
+  double contactSampleSpacing = 0.5;
   // At most this many dense samples per part and candidate contact.
   int maxContactSamples = 100000;
 
@@ -42,7 +42,7 @@ struct PartAnalysisOptions
   // OBB extents must agree within this fraction of the larger part's longest extent.
   double repetitionExtentTolerance = 0.02;
   // Surface samples used for the RMS distance.
-  int repetitionSamples = 300;
+  int repetitionSamples = 200;
   // Mirror images (left and right arms) count as repetitions.
   bool mirroredRepetitions = true;
 
@@ -61,6 +61,10 @@ struct PartAnalysisOptions
   // A part whose smallest OBB side is below this fraction of its middle one is
   // planar (a board or panel); parts that fit no class are "other".
   double planarFlatness = 0.35;
+
+  // Threads for the per-part and per-pair work (0: one per core). The result
+  // does not depend on it.
+  int threads = 0;
 
   bool computeContacts = true;
   bool computeRepetitions = true;

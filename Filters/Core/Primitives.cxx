@@ -1,6 +1,8 @@
 #include "Primitives.h"
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <vector>
 
 namespace mesh2fab
@@ -124,6 +126,48 @@ TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Affine3d& transf
     out.faces.col(1).swap(out.faces.col(2));
   }
   return out;
+}
+
+TriangleMesh subdivided(const TriangleMesh& mesh, int levels)
+{
+  TriangleMesh current = mesh;
+  for (int level = 0; level < levels; ++level)
+  {
+    std::vector<Eigen::Vector3d> v;
+    v.reserve(static_cast<std::size_t>(current.vertices.rows() + 3 * current.faces.rows() / 2));
+    for (Eigen::Index i = 0; i < current.vertices.rows(); ++i)
+    {
+      v.push_back(current.vertices.row(i).transpose());
+    }
+    std::map<std::pair<int, int>, int> midpoints;
+    auto midpoint = [&](int a, int b) {
+      const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+      auto it = midpoints.find(key);
+      if (it == midpoints.end())
+      {
+        it = midpoints.emplace(key, static_cast<int>(v.size())).first;
+        v.push_back(0.5 * (v[static_cast<std::size_t>(a)] + v[static_cast<std::size_t>(b)]));
+      }
+      return it->second;
+    };
+    std::vector<Eigen::Vector3i> f;
+    f.reserve(static_cast<std::size_t>(4 * current.faces.rows()));
+    for (Eigen::Index t = 0; t < current.faces.rows(); ++t)
+    {
+      const int a = current.faces(t, 0);
+      const int b = current.faces(t, 1);
+      const int c = current.faces(t, 2);
+      const int ab = midpoint(a, b);
+      const int bc = midpoint(b, c);
+      const int ca = midpoint(c, a);
+      f.emplace_back(a, ab, ca);
+      f.emplace_back(ab, b, bc);
+      f.emplace_back(ca, bc, c);
+      f.emplace_back(ab, bc, ca);
+    }
+    current = toMesh(v, f);
+  }
+  return current;
 }
 
 TriangleMesh merged(const TriangleMesh& a, const TriangleMesh& b)

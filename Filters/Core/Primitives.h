@@ -28,6 +28,10 @@ TriangleMesh makeTube(double outerRadius, double innerRadius, double length, int
 // transform mirrors, so that the result stays outward-oriented.
 TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Affine3d& transform);
 
+// Each triangle split into four at its edge midpoints, `levels` times (shared
+// edges split once, so a closed mesh stays closed). The shape does not change.
+TriangleMesh subdivided(const TriangleMesh& mesh, int levels);
+
 // Both meshes in one (no welding).
 TriangleMesh merged(const TriangleMesh& a, const TriangleMesh& b);
 

@@ -1,0 +1,10 @@
+# Benchmarks print figures; they are built with the project and run by hand
+# (a quick smoke run is a test, with no timing asserted).
+add_library(Mesh2FabBenchmarkModels STATIC BenchmarkModels.cxx BenchmarkModels.h)
+target_include_directories(Mesh2FabBenchmarkModels PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(Mesh2FabBenchmarkModels PUBLIC Mesh2Fab::Core)
+
+add_executable(BenchmarkPartAnalysis BenchmarkPartAnalysis.cxx)
+target_link_libraries(BenchmarkPartAnalysis PRIVATE Mesh2FabBenchmarkModels)
+target_compile_options(BenchmarkPartAnalysis PRIVATE ${MESH2FAB_WARNING_FLAGS})
+add_test(NAME Mesh2Fab.Benchmark.PartAnalysisRuns COMMAND BenchmarkPartAnalysis --quick)
