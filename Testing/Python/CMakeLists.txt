@@ -20,3 +20,7 @@ if (MESH2FAB_PVPYTHON)
   set_tests_properties(Mesh2Fab.Python.PvpythonImport Mesh2Fab.Python.Plugin PROPERTIES
     ENVIRONMENT "${mesh2fab_python_env}" LABELS "render")
 endif ()
+
+add_test(NAME Mesh2Fab.Python.ReadmeExamples
+  COMMAND ${system_python} "${CMAKE_CURRENT_SOURCE_DIR}/test_readme.py" "${CMAKE_SOURCE_DIR}")
+set_tests_properties(Mesh2Fab.Python.ReadmeExamples PROPERTIES ENVIRONMENT "${mesh2fab_python_env}")
