@@ -2,7 +2,9 @@
 # angle stage). A static, position-independent library linked into the VTK
 # module, the command line and the unit tests.
 set(mesh2fab_core_sources
+  Furniture.cxx
   Geometry.cxx
+  Joints.cxx
   MeshIndex.cxx
   Model.cxx
   ObjParts.cxx
@@ -11,7 +13,9 @@ set(mesh2fab_core_sources
   PartAnalysis.cxx
   Primitives.cxx)
 set(mesh2fab_core_headers
+  Furniture.h
   Geometry.h
+  Joints.h
   MeshIndex.h
   Model.h
   ObjParts.h

@@ -114,6 +114,188 @@ TriangleMesh makeTube(double outerRadius, double innerRadius, double length, int
   return toMesh(v, f);
 }
 
+std::vector<Eigen::Vector3d> filletPolyline(const std::vector<Eigen::Vector3d>& points,
+  double bendRadius, int arcSegments, bool closed)
+{
+  const std::size_t n = points.size();
+  if (n < 3 || bendRadius <= 0.0)
+  {
+    return points;
+  }
+  std::vector<Eigen::Vector3d> out;
+  auto corner = [&](const Eigen::Vector3d& prev, const Eigen::Vector3d& p,
+                  const Eigen::Vector3d& next, bool halfPrev, bool halfNext) {
+    const Eigen::Vector3d a = (prev - p);
+    const Eigen::Vector3d b = (next - p);
+    const double la = a.norm();
+    const double lb = b.norm();
+    const Eigen::Vector3d ua = a / la;
+    const Eigen::Vector3d ub = b / lb;
+    const double cosTurn = std::max(-1.0, std::min(1.0, ua.dot(ub)));
+    const double opening = std::acos(cosTurn); // angle between the two legs
+    if (opening > M_PI - 1e-6 || opening < 1e-6)
+    {
+      out.push_back(p); // straight (or folded back): no arc
+      return;
+    }
+    // Tangent length for radius r: r / tan(opening / 2), limited by the legs.
+    const double maxTangent = std::min(halfPrev ? 0.5 * la : la, halfNext ? 0.5 * lb : lb);
+    double radius = bendRadius;
+    double tangent = radius / std::tan(0.5 * opening);
+    if (tangent > maxTangent)
+    {
+      tangent = maxTangent;
+      radius = tangent * std::tan(0.5 * opening);
+    }
+    const Eigen::Vector3d start = p + tangent * ua;
+    const Eigen::Vector3d end = p + tangent * ub;
+    const Eigen::Vector3d bisector = (ua + ub).normalized();
+    const Eigen::Vector3d center = p + bisector * (radius / std::sin(0.5 * opening));
+    const Eigen::Vector3d u = (start - center).normalized();
+    Eigen::Vector3d w = (end - center);
+    w = (w - w.dot(u) * u).normalized();
+    const double sweep = M_PI - opening;
+    for (int k = 0; k <= arcSegments; ++k)
+    {
+      const double t = sweep * k / arcSegments;
+      out.push_back(center + radius * (std::cos(t) * u + std::sin(t) * w));
+    }
+  };
+  if (!closed)
+  {
+    out.push_back(points.front());
+    for (std::size_t i = 1; i + 1 < n; ++i)
+    {
+      corner(points[i - 1], points[i], points[i + 1], i > 1, i + 2 < n);
+    }
+    out.push_back(points.back());
+    return out;
+  }
+  out.push_back(0.5 * (points[0] + points[1]));
+  for (std::size_t i = 1; i <= n; ++i)
+  {
+    corner(points[i - 1], points[i % n], points[(i + 1) % n], true, true);
+  }
+  return out;
+}
+
+TriangleMesh sweptTube(const std::vector<Eigen::Vector3d>& line, double outerRadius,
+  double innerRadius, int segments, bool closed)
+{
+  // Drop repeated points: they have no tangent.
+  std::vector<Eigen::Vector3d> c;
+  for (const auto& p : line)
+  {
+    if (c.empty() || (p - c.back()).norm() > 1e-12)
+    {
+      c.push_back(p);
+    }
+  }
+  if (closed && c.size() > 1 && (c.front() - c.back()).norm() <= 1e-12)
+  {
+    c.pop_back();
+  }
+  const std::size_t n = c.size();
+  if (n < 2)
+  {
+    return TriangleMesh();
+  }
+  // Tangents: averaged directions of the adjacent segments.
+  std::vector<Eigen::Vector3d> tangent(n);
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    Eigen::Vector3d t = Eigen::Vector3d::Zero();
+    if (i + 1 < n || closed)
+    {
+      t += (c[(i + 1) % n] - c[i]).normalized();
+    }
+    if (i > 0 || closed)
+    {
+      t += (c[i] - c[(i + n - 1) % n]).normalized();
+    }
+    tangent[i] = t.normalized();
+  }
+  // Parallel transport of a normal.
+  std::vector<Eigen::Vector3d> normal(n);
+  Eigen::Vector3d seed = tangent[0].unitOrthogonal();
+  normal[0] = seed;
+  for (std::size_t i = 1; i < n; ++i)
+  {
+    const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(tangent[i - 1], tangent[i]);
+    normal[i] = (turn * normal[i - 1]);
+    normal[i] = (normal[i] - normal[i].dot(tangent[i]) * tangent[i]).normalized();
+  }
+  double twist = 0.0;
+  if (closed)
+  {
+    // Spread the holonomy of the loop over its rings so that the last ring meets the first.
+    const Eigen::Quaterniond turn = Eigen::Quaterniond::FromTwoVectors(tangent[n - 1], tangent[0]);
+    Eigen::Vector3d back = turn * normal[n - 1];
+    back = (back - back.dot(tangent[0]) * tangent[0]).normalized();
+    twist = std::atan2(normal[0].cross(back).dot(tangent[0]), normal[0].dot(back));
+  }
+  std::vector<Eigen::Vector3d> v;
+  std::vector<Eigen::Vector3i> f;
+  auto ring = [&](double radius, std::size_t i) {
+    const double correction = closed ? -twist * static_cast<double>(i) / n : 0.0;
+    const Eigen::Vector3d nn =
+      Eigen::AngleAxisd(correction, tangent[i]) * normal[i];
+    const Eigen::Vector3d bb = tangent[i].cross(nn);
+    for (int s = 0; s < segments; ++s)
+    {
+      const double a = 2.0 * M_PI * s / segments;
+      v.push_back(c[i] + radius * (std::cos(a) * nn + std::sin(a) * bb));
+    }
+  };
+  const bool hollow = innerRadius > 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    ring(outerRadius, i);
+  }
+  const int innerStart = static_cast<int>(v.size());
+  if (hollow)
+  {
+    for (std::size_t i = 0; i < n; ++i)
+    {
+      ring(innerRadius, i);
+    }
+  }
+  const int rings = static_cast<int>(n);
+  const int spans = closed ? rings : rings - 1;
+  for (int i = 0; i < spans; ++i)
+  {
+    const int j = (i + 1) % rings;
+    addWall(f, i * segments, j * segments, segments, true);
+    if (hollow)
+    {
+      addWall(f, innerStart + i * segments, innerStart + j * segments, segments, false);
+    }
+  }
+  if (!closed)
+  {
+    const int last = (rings - 1) * segments;
+    if (hollow)
+    {
+      addWall(f, innerStart, 0, segments, true);
+      addWall(f, last, innerStart + last, segments, true);
+    }
+    else
+    {
+      const int startCenter = static_cast<int>(v.size());
+      v.push_back(c.front());
+      const int endCenter = static_cast<int>(v.size());
+      v.push_back(c.back());
+      for (int s = 0; s < segments; ++s)
+      {
+        const int t = (s + 1) % segments;
+        f.emplace_back(startCenter, t, s);
+        f.emplace_back(endCenter, last + s, last + t);
+      }
+    }
+  }
+  return toMesh(v, f);
+}
+
 TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Affine3d& transform)
 {
   TriangleMesh out = mesh;

@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 add_executable(Mesh2FabCoreTests
+  TestFurniture.cxx
   TestOrientedBox.cxx
   TestPartAnalysis.cxx
   TestShapes.cxx

@@ -1,0 +1,843 @@
+#include "Furniture.h"
+
+#include "Joints.h"
+#include "Primitives.h"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <random>
+
+namespace mesh2fab
+{
+
+const char* categoryName(FurnitureCategory category)
+{
+  switch (category)
+  {
+    case FurnitureCategory::Chair:
+      return "chair";
+    case FurnitureCategory::Table:
+      return "table";
+    case FurnitureCategory::Bed:
+      return "bed";
+    case FurnitureCategory::Cabinet:
+      return "cabinet";
+  }
+  return "chair";
+}
+
+const char* styleName(FurnitureStyle style)
+{
+  switch (style)
+  {
+    case FurnitureStyle::Wood:
+      return "wood";
+    case FurnitureStyle::Metal:
+      return "metal";
+    case FurnitureStyle::Mixed:
+      return "mixed";
+  }
+  return "wood";
+}
+
+bool parseCategory(const std::string& text, FurnitureCategory& category)
+{
+  for (int c = 0; c <= static_cast<int>(FurnitureCategory::Cabinet); ++c)
+  {
+    if (text == categoryName(static_cast<FurnitureCategory>(c)))
+    {
+      category = static_cast<FurnitureCategory>(c);
+      return true;
+    }
+  }
+  return false;
+}
+
+bool parseStyle(const std::string& text, FurnitureStyle& style)
+{
+  for (int s = 0; s <= static_cast<int>(FurnitureStyle::Mixed); ++s)
+  {
+    if (text == styleName(static_cast<FurnitureStyle>(s)))
+    {
+      style = static_cast<FurnitureStyle>(s);
+      return true;
+    }
+  }
+  return false;
+}
+
+namespace
+{
+
+using Vec = Eigen::Vector3d;
+constexpr double degree = M_PI / 180.0;
+
+// Builds the parts and the tagged contacts of one model.
+class Builder
+{
+public:
+  Builder(Model& model, const FurnitureOptions& options)
+    : model(model)
+    , options(options)
+  {
+    std::seed_seq sequence{ static_cast<std::uint32_t>(options.seed),
+      static_cast<std::uint32_t>(options.seed >> 32), static_cast<std::uint32_t>(options.category),
+      static_cast<std::uint32_t>(options.style) };
+    random.seed(sequence);
+  }
+
+  double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(random); }
+  int integer(int a, int b) { return std::uniform_int_distribution<int>(a, b)(random); }
+  bool chance(double p) { return uniform(0.0, 1.0) < p; }
+  template <class T>
+  T pick(std::initializer_list<T> values)
+  {
+    return *(values.begin() + integer(0, static_cast<int>(values.size()) - 1));
+  }
+
+  // An axis-aligned board, leg, rail or panel from corner lo to corner hi.
+  int box(const std::string& name, Material material, const Vec& lo, const Vec& hi)
+  {
+    const Vec size = hi - lo;
+    return this->add(name, material,
+      transformed(makeBox(size), Eigen::Affine3d(Eigen::Translation3d(0.5 * (lo + hi)))));
+  }
+
+  // A box of the given size, its local axes the columns of `rotation`.
+  int orientedBox(const std::string& name, Material material, const Vec& center, const Vec& size,
+    const Eigen::Matrix3d& rotation)
+  {
+    Eigen::Affine3d pose = Eigen::Affine3d::Identity();
+    pose.linear() = rotation;
+    pose.translation() = center;
+    return this->add(name, material, transformed(makeBox(size), pose));
+  }
+
+  // A straight round tube (wall > 0) or rod (wall = 0) between two points.
+  int rod(const std::string& name, Material material, const Vec& from, const Vec& to,
+    double radius, double wall)
+  {
+    return this->add(name, material,
+      sweptTube({ from, to }, radius, wall > 0.0 ? radius - wall : 0.0, options.tubeSegments));
+  }
+
+  // A tube bent along a polyline, corners rounded to `bendRadius`.
+  int bent(const std::string& name, Material material, const std::vector<Vec>& corners,
+    double radius, double wall, double bendRadius, bool closed = false)
+  {
+    const auto line = filletPolyline(corners, bendRadius, 6, closed);
+    return this->add(name, material,
+      sweptTube(line, radius, wall > 0.0 ? radius - wall : 0.0, options.tubeSegments, closed));
+  }
+
+  void join(int a, int b, JointKind joint)
+  {
+    Contact contact;
+    contact.parts = { { std::min(a, b), std::max(a, b) } };
+    contact.jointType = jointTag(joint);
+    model.contacts.push_back(contact);
+  }
+
+  Model& model;
+  const FurnitureOptions& options;
+  std::mt19937_64 random;
+
+private:
+  int add(const std::string& name, Material material, const TriangleMesh& mesh)
+  {
+    Part part;
+    part.name = name;
+    part.material = material;
+    part.materialConfidence = 1.0;
+    part.vertices = mesh.vertices;
+    part.faces = mesh.faces;
+    model.parts.push_back(std::move(part));
+    return static_cast<int>(model.parts.size()) - 1;
+  }
+};
+
+constexpr Material wood = Material::Wood;
+constexpr Material metal = Material::Metal;
+
+// Rotation whose columns are the local x, y, z axes: x along `x`, z along `z`
+// (made orthogonal to x).
+Eigen::Matrix3d frame(const Vec& x, const Vec& z)
+{
+  Eigen::Matrix3d r;
+  r.col(0) = x.normalized();
+  r.col(2) = (z - z.dot(r.col(0)) * r.col(0)).normalized();
+  r.col(1) = r.col(2).cross(r.col(0));
+  return r;
+}
+
+// ---------------------------------------------------------------- chairs
+
+// Four legs (the rear ones rising into the back posts), four aprons, a seat
+// board, stretchers, and a slatted or ladder back.
+void woodChair(Builder& b)
+{
+  const double W = b.uniform(0.40, 0.48), D = b.uniform(0.38, 0.45), H = b.uniform(0.42, 0.48);
+  const double L = b.uniform(0.040, 0.050), seatT = b.uniform(0.018, 0.028);
+  const double apronH = b.uniform(0.06, 0.09), apronT = b.uniform(0.018, 0.022);
+  const double backH = b.uniform(0.35, 0.50);
+  const double x0 = 0.5 * W, y0 = 0.5 * D, zTop = H - seatT, zApron = zTop - apronH;
+  const int fl = b.box("front_leg_left", wood, { -x0, -y0, 0 }, { -x0 + L, -y0 + L, zTop });
+  const int fr = b.box("front_leg_right", wood, { x0 - L, -y0, 0 }, { x0, -y0 + L, zTop });
+  const int rl = b.box("back_leg_left", wood, { -x0, y0 - L, 0 }, { -x0 + L, y0, H + backH });
+  const int rr = b.box("back_leg_right", wood, { x0 - L, y0 - L, 0 }, { x0, y0, H + backH });
+  const int af =
+    b.box("front_apron", wood, { -x0 + L, -y0, zApron }, { x0 - L, -y0 + apronT, zTop });
+  const int ab =
+    b.box("back_apron", wood, { -x0 + L, y0 - L, zApron }, { x0 - L, y0 - L + apronT, zTop });
+  const int al =
+    b.box("left_apron", wood, { -x0, -y0 + L, zApron }, { -x0 + apronT, y0 - L, zTop });
+  const int ar =
+    b.box("right_apron", wood, { x0 - apronT, -y0 + L, zApron }, { x0, y0 - L, zTop });
+  const JointKind legJoint = b.chance(0.8) ? JointKind::MortiseAndTenon : JointKind::Dowel;
+  for (auto [leg, apron] : { std::pair{ fl, af }, { fr, af }, { rl, ab }, { rr, ab }, { fl, al },
+         { rl, al }, { fr, ar }, { rr, ar } })
+  {
+    b.join(leg, apron, legJoint);
+  }
+  const int seat = b.box("seat", wood, { -x0, -y0, zTop }, { x0, y0 - L, H });
+  for (int apron : { af, ab, al, ar })
+  {
+    b.join(seat, apron, JointKind::Screw);
+  }
+  b.join(seat, fl, JointKind::Dowel);
+  b.join(seat, fr, JointKind::Dowel);
+  b.join(seat, rl, JointKind::Screw);
+  b.join(seat, rr, JointKind::Screw);
+
+  if (b.chance(0.65))
+  {
+    const double zS = b.uniform(0.12, 0.20), s = b.uniform(0.018, 0.025);
+    const int sl = b.box("left_stretcher", wood, { -x0 + 0.5 * (L - s), -y0 + L, zS },
+      { -x0 + 0.5 * (L + s), y0 - L, zS + s });
+    const int sr = b.box("right_stretcher", wood, { x0 - 0.5 * (L + s), -y0 + L, zS },
+      { x0 - 0.5 * (L - s), y0 - L, zS + s });
+    b.join(sl, fl, JointKind::MortiseAndTenon);
+    b.join(sl, rl, JointKind::MortiseAndTenon);
+    b.join(sr, fr, JointKind::MortiseAndTenon);
+    b.join(sr, rr, JointKind::MortiseAndTenon);
+    if (b.chance(0.5))
+    {
+      // H stretcher: a cross rail between the side stretchers.
+      const int cross = b.box("cross_stretcher", wood, { -x0 + 0.5 * (L + s), -0.5 * s, zS },
+        { x0 - 0.5 * (L + s), 0.5 * s, zS + s });
+      b.join(cross, sl, JointKind::MortiseAndTenon);
+      b.join(cross, sr, JointKind::MortiseAndTenon);
+    }
+    else
+    {
+      // Box stretchers: front and back ones higher than the side ones.
+      const double z2 = zS + s + b.uniform(0.03, 0.06);
+      const int sf = b.box("front_stretcher", wood, { -x0 + L, -y0 + 0.5 * (L - s), z2 },
+        { x0 - L, -y0 + 0.5 * (L + s), z2 + s });
+      const int sb = b.box("back_stretcher", wood, { -x0 + L, y0 - 0.5 * (L + s), z2 },
+        { x0 - L, y0 - 0.5 * (L - s), z2 + s });
+      b.join(sf, fl, JointKind::MortiseAndTenon);
+      b.join(sf, fr, JointKind::MortiseAndTenon);
+      b.join(sb, rl, JointKind::MortiseAndTenon);
+      b.join(sb, rr, JointKind::MortiseAndTenon);
+    }
+  }
+
+  // The back, between the rear posts.
+  const double railT = apronT;
+  const double yRail0 = y0 - 0.5 * (L + railT), yRail1 = y0 - 0.5 * (L - railT);
+  const double zTopRail = H + backH - b.uniform(0.0, 0.03);
+  const double topRailH = b.uniform(0.05, 0.09);
+  const int topRail = b.box("top_rail", wood, { -x0 + L, yRail0, zTopRail - topRailH },
+    { x0 - L, yRail1, zTopRail });
+  b.join(topRail, rl, JointKind::MortiseAndTenon);
+  b.join(topRail, rr, JointKind::MortiseAndTenon);
+  const double zLow = H + b.uniform(0.06, 0.12);
+  const double innerWidth = W - 2.0 * L;
+  if (b.chance(0.6))
+  {
+    const double lowH = b.uniform(0.03, 0.06);
+    const int lowRail =
+      b.box("lower_back_rail", wood, { -x0 + L, yRail0, zLow }, { x0 - L, yRail1, zLow + lowH });
+    b.join(lowRail, rl, JointKind::MortiseAndTenon);
+    b.join(lowRail, rr, JointKind::MortiseAndTenon);
+    const double slatW = b.uniform(0.035, 0.06), slatT = b.uniform(0.012, 0.018);
+    int n = b.integer(3, 5);
+    while (n > 1 && (innerWidth - n * slatW) / (n + 1) < 0.03)
+    {
+      --n;
+    }
+    const double gap = (innerWidth - n * slatW) / (n + 1);
+    const JointKind slatJoint = b.chance(0.6) ? JointKind::MortiseAndTenon : JointKind::Dowel;
+    for (int i = 0; i < n; ++i)
+    {
+      const double x = -0.5 * innerWidth + gap * (i + 1) + slatW * i;
+      const int slat = b.box("back_slat_" + std::to_string(i), wood,
+        { x, y0 - 0.5 * (L + slatT), zLow + lowH }, { x + slatW, y0 - 0.5 * (L - slatT), zTopRail - topRailH });
+      b.join(slat, lowRail, slatJoint);
+      b.join(slat, topRail, slatJoint);
+    }
+  }
+  else
+  {
+    // Ladder back: horizontal rails below the top rail.
+    const int n = b.integer(1, 3);
+    const double span = (zTopRail - topRailH) - zLow;
+    const double railH = std::min(b.uniform(0.04, 0.07), span / (2.0 * n));
+    const double pitch = span / n;
+    for (int i = 0; i < n; ++i)
+    {
+      const double z = zLow + i * pitch;
+      const int rail = b.box(
+        "ladder_rail_" + std::to_string(i), wood, { -x0 + L, yRail0, z }, { x0 - L, yRail1, z + railH });
+      b.join(rail, rl, JointKind::MortiseAndTenon);
+      b.join(rail, rr, JointKind::MortiseAndTenon);
+    }
+  }
+}
+
+// Splayed tube legs welded under a tube seat frame, a seat and a back on an
+// inverted-U tube. Metal: sheet seat and back, riveted; mixed: wooden seat and
+// back boards, screwed.
+void tubeChair(Builder& b, bool mixed)
+{
+  const double W = b.uniform(0.40, 0.47), D = b.uniform(0.38, 0.44), H = b.uniform(0.43, 0.47);
+  const double r = b.uniform(0.009, 0.0125), wall = b.uniform(0.0012, 0.002);
+  const double boardT = mixed ? b.uniform(0.015, 0.022) : b.uniform(0.0012, 0.002);
+  const double backH = b.uniform(0.35, 0.45);
+  const double splay = b.uniform(3.0, 10.0) * degree, tilt = b.uniform(5.0, 15.0) * degree;
+  const Material panel = mixed ? wood : metal;
+  const double zf = H - boardT - r;
+  const double x0 = 0.5 * W, y0 = 0.5 * D;
+  const int frameTube = b.bent("seat_frame", metal,
+    { { -x0, -y0, zf }, { x0, -y0, zf }, { x0, y0, zf }, { -x0, y0, zf } }, r, wall, 4.0 * r, true);
+  const double inset = 0.06;
+  int legIndex = 0;
+  for (double sx : { -1.0, 1.0 })
+  {
+    for (double sy : { -1.0, 1.0 })
+    {
+      const Vec top(sx * x0, sy * (y0 - inset), zf - 0.95 * r);
+      const double reach = top.z() * std::tan(splay);
+      const Vec foot(top.x() + sx * reach, top.y() + sy * reach, 0.0);
+      const int leg = b.rod("leg_" + std::to_string(legIndex++), metal, foot, top, r, wall);
+      b.join(leg, frameTube, JointKind::Weld);
+    }
+  }
+  const JointKind fastener = mixed ? JointKind::Screw : JointKind::Rivet;
+  // The seat ends before the back uprights rise from the rear of the frame.
+  const int seat = b.box(
+    "seat", panel, { -x0 - r, -y0 - r, zf + r }, { x0 + r, y0 - r - 0.035, zf + r + boardT });
+  b.join(seat, frameTube, fastener);
+
+  const double xb = x0 - 0.04;
+  const Vec up(0.0, std::sin(tilt), std::cos(tilt));
+  const Vec base(0.0, y0, zf + 0.5 * r);
+  const double length = backH / std::cos(tilt);
+  const Vec topLeft = Vec(-xb, 0, 0) + base + length * up, topRight = Vec(xb, 0, 0) + base + length * up;
+  const double bend = 0.05;
+  const int backTube = b.bent("back_frame", metal,
+    { Vec(-xb, y0, zf + 0.5 * r), topLeft, topRight, Vec(xb, y0, zf + 0.5 * r) }, r, wall, bend);
+  b.join(backTube, frameTube, JointKind::Weld);
+  // The back panel against the front of the uprights, clear of the seat and the top bend.
+  const Vec front(0.0, -std::cos(tilt), std::sin(tilt));
+  const double z0 = 0.12, z1 = length - bend - 0.04;
+  const Vec center = base + 0.5 * (z0 + z1) * up + (r + 0.5 * boardT) * front;
+  const int back = b.orientedBox("back", panel, center, { 2.0 * xb + 2.0 * r, boardT, z1 - z0 },
+    frame(Vec::UnitX(), up));
+  b.join(back, backTube, fastener);
+}
+
+// One tube bent into both sides and the rear floor bar, a seat and a back.
+void cantileverChair(Builder& b, bool mixed)
+{
+  const double W = b.uniform(0.42, 0.48), D = b.uniform(0.40, 0.46), H = b.uniform(0.43, 0.47);
+  const double r = b.uniform(0.010, 0.0125), wall = b.uniform(0.0015, 0.002);
+  const double boardT = mixed ? b.uniform(0.012, 0.018) : b.uniform(0.0015, 0.002);
+  const double backH = b.uniform(0.35, 0.45), tilt = b.uniform(8.0, 18.0) * degree;
+  const double bend = b.uniform(2.5, 3.5) * 2.0 * r;
+  const Material panel = mixed ? wood : metal;
+  const double x0 = 0.5 * W, y0 = 0.5 * D;
+  const double zFront = H - boardT - r - 0.02, zRear = H - boardT - r;
+  const double yRear = y0 - 0.02;
+  const Vec backTop(0.0, yRear + backH * std::tan(tilt), zRear + backH);
+  auto side = [&](double x) {
+    return std::vector<Vec>{ { x, backTop.y(), backTop.z() }, { x, yRear, zRear },
+      { x, -y0 + 0.02, zFront }, { x, -y0 - 0.03, r }, { x, y0 + 0.05, r } };
+  };
+  std::vector<Vec> path = side(-x0);
+  std::vector<Vec> right = side(x0);
+  path.insert(path.end(), right.rbegin(), right.rend());
+  const int tube = b.bent("frame", metal, path, r, wall, bend);
+  const JointKind fastener = mixed ? JointKind::Screw : JointKind::Rivet;
+
+  // The seat on the straight part of the seat runs.
+  const Vec seatFront(0.0, -y0 + 0.02, zFront), seatRear(0.0, yRear, zRear);
+  const Vec along = (seatRear - seatFront).normalized();
+  const Vec seatNormal = Vec::UnitX().cross(along).normalized();
+  const double seatLength = (seatRear - seatFront).norm();
+  const double s0 = bend + 0.01, s1 = seatLength - bend - 0.03;
+  const Vec seatCenter = seatFront + 0.5 * (s0 + s1) * along + (r + 0.5 * boardT) * seatNormal;
+  const int seat = b.orientedBox("seat", panel, seatCenter,
+    { W + 2.0 * r, s1 - s0, boardT }, frame(Vec::UnitX(), seatNormal));
+  b.join(seat, tube, fastener);
+  // A cross tube under the seat, welded between the seat runs, the seat screwed to it.
+  const Vec mid = seatFront + 0.5 * (s0 + s1) * along;
+  const int cross =
+    b.rod("seat_cross_tube", metal, { -x0 + 0.5 * r, mid.y(), mid.z() }, { x0 - 0.5 * r, mid.y(), mid.z() }, r, wall);
+  b.join(cross, tube, JointKind::Weld);
+  b.join(cross, seat, fastener);
+  // The back on the straight part of the uprights.
+  const Vec up = (backTop - seatRear).normalized();
+  const Vec front = Vec::UnitX().cross(up).normalized(); // towards -y
+  const double backLength = (backTop - seatRear).norm();
+  const double b0 = bend + 0.05, b1 = backLength - 0.02;
+  const Vec backCenter = seatRear + 0.5 * (b0 + b1) * up + (r + 0.5 * boardT) * front;
+  const int back = b.orientedBox(
+    "back", panel, backCenter, { W + 2.0 * r, boardT, b1 - b0 }, frame(Vec::UnitX(), up));
+  b.join(back, tube, fastener);
+}
+
+// ---------------------------------------------------------------- tables
+
+void woodTable(Builder& b)
+{
+  const double W = b.uniform(0.8, 1.8), D = b.uniform(0.6, 0.9), H = b.uniform(0.72, 0.76);
+  const double topT = b.uniform(0.02, 0.04), overhang = b.uniform(0.03, 0.10);
+  const int top = b.box("top", wood, { -0.5 * W, -0.5 * D, H - topT }, { 0.5 * W, 0.5 * D, H });
+  const double zTop = H - topT;
+  if (b.chance(0.65))
+  {
+    // Legs and aprons.
+    const double L = b.uniform(0.05, 0.07), apronH = b.uniform(0.08, 0.12);
+    const double apronT = b.uniform(0.02, 0.025);
+    const double x0 = 0.5 * W - overhang, y0 = 0.5 * D - overhang, zA = zTop - apronH;
+    int legs[4];
+    int k = 0;
+    for (double sx : { -1.0, 1.0 })
+    {
+      for (double sy : { -1.0, 1.0 })
+      {
+        const Vec lo(sx < 0 ? -x0 : x0 - L, sy < 0 ? -y0 : y0 - L, 0.0);
+        legs[k] = b.box("leg_" + std::to_string(k), wood, lo, lo + Vec(L, L, zTop));
+        b.join(legs[k], top, JointKind::None);
+        ++k;
+      }
+    }
+    const int front = b.box("front_apron", wood, { -x0 + L, -y0, zA }, { x0 - L, -y0 + apronT, zTop });
+    const int back = b.box("back_apron", wood, { -x0 + L, y0 - apronT, zA }, { x0 - L, y0, zTop });
+    const int left = b.box("left_apron", wood, { -x0, -y0 + L, zA }, { -x0 + apronT, y0 - L, zTop });
+    const int right = b.box("right_apron", wood, { x0 - apronT, -y0 + L, zA }, { x0, y0 - L, zTop });
+    for (auto [leg, apron] : { std::pair{ 0, front }, { 2, front }, { 1, back }, { 3, back },
+           { 0, left }, { 1, left }, { 2, right }, { 3, right } })
+    {
+      b.join(legs[leg], apron, JointKind::MortiseAndTenon);
+    }
+    for (int apron : { front, back, left, right })
+    {
+      b.join(apron, top, JointKind::Screw);
+    }
+    if (b.chance(0.35))
+    {
+      const double zS = b.uniform(0.10, 0.18), s = b.uniform(0.025, 0.035);
+      const int sl = b.box("left_stretcher", wood, { -x0 + 0.5 * (L - s), -y0 + L, zS },
+        { -x0 + 0.5 * (L + s), y0 - L, zS + s });
+      const int sr = b.box("right_stretcher", wood, { x0 - 0.5 * (L + s), -y0 + L, zS },
+        { x0 - 0.5 * (L - s), y0 - L, zS + s });
+      const int cross = b.box("cross_stretcher", wood, { -x0 + 0.5 * (L + s), -0.5 * s, zS },
+        { x0 - 0.5 * (L + s), 0.5 * s, zS + s });
+      b.join(sl, legs[0], JointKind::MortiseAndTenon);
+      b.join(sl, legs[1], JointKind::MortiseAndTenon);
+      b.join(sr, legs[2], JointKind::MortiseAndTenon);
+      b.join(sr, legs[3], JointKind::MortiseAndTenon);
+      b.join(cross, sl, JointKind::MortiseAndTenon);
+      b.join(cross, sr, JointKind::MortiseAndTenon);
+    }
+    return;
+  }
+  // Trestle: two end frames (foot, post, bearer) and a stretcher.
+  const double L = b.uniform(0.05, 0.07), postW = b.uniform(0.07, 0.11);
+  const double footH = b.uniform(0.05, 0.08), bearerH = b.uniform(0.04, 0.06);
+  const double zS = b.uniform(0.25, 0.40), stretchH = b.uniform(0.06, 0.10);
+  const double stretchT = b.uniform(0.025, 0.035);
+  int posts[2];
+  for (int e = 0; e < 2; ++e)
+  {
+    const double xe = (e == 0 ? -1.0 : 1.0) * (0.5 * W - overhang - 0.5 * L - 0.05);
+    const std::string end = e == 0 ? "left" : "right";
+    const int foot = b.box(end + "_foot", wood, { xe - 0.5 * L, -0.5 * D + 0.05, 0.0 },
+      { xe + 0.5 * L, 0.5 * D - 0.05, footH });
+    posts[e] = b.box(end + "_post", wood, { xe - 0.5 * L, -0.5 * postW, footH },
+      { xe + 0.5 * L, 0.5 * postW, zTop - bearerH });
+    const int bearer = b.box(end + "_bearer", wood, { xe - 0.5 * L, -0.5 * D + 0.08, zTop - bearerH },
+      { xe + 0.5 * L, 0.5 * D - 0.08, zTop });
+    b.join(foot, posts[e], JointKind::MortiseAndTenon);
+    b.join(bearer, posts[e], JointKind::MortiseAndTenon);
+    b.join(bearer, top, JointKind::Screw);
+  }
+  const double xi = 0.5 * W - overhang - L - 0.05;
+  const int stretcher = b.box("stretcher", wood, { -xi, -0.5 * stretchT, zS },
+    { xi, 0.5 * stretchT, zS + stretchH });
+  b.join(stretcher, posts[0], JointKind::MortiseAndTenon);
+  b.join(stretcher, posts[1], JointKind::MortiseAndTenon);
+}
+
+// Tube legs under a welded tube frame, or hairpin rod legs; a metal plate or
+// (mixed) a wooden top.
+void metalTable(Builder& b, bool mixed)
+{
+  const double W = b.uniform(0.8, 1.6), D = b.uniform(0.6, 0.9), H = b.uniform(0.72, 0.76);
+  const double topT = mixed ? b.uniform(0.02, 0.035) : b.uniform(0.004, 0.008);
+  const Material panel = mixed ? wood : metal;
+  const int top = b.box("top", panel, { -0.5 * W, -0.5 * D, H - topT }, { 0.5 * W, 0.5 * D, H });
+  const double zTop = H - topT;
+  const double overhang = b.uniform(0.04, 0.10);
+  const double x0 = 0.5 * W - overhang, y0 = 0.5 * D - overhang;
+  if (b.chance(0.5))
+  {
+    const double r = b.uniform(0.0125, 0.02), wall = b.uniform(0.0015, 0.002);
+    const double zf = zTop - r;
+    const int frameTube = b.bent("frame", metal,
+      { { -x0, -y0, zf }, { x0, -y0, zf }, { x0, y0, zf }, { -x0, y0, zf } }, r, wall, 3.0 * r, true);
+    b.join(frameTube, top, mixed ? JointKind::Screw : JointKind::Weld);
+    int k = 0;
+    for (double sx : { -1.0, 1.0 })
+    {
+      for (double sy : { -1.0, 1.0 })
+      {
+        const Vec head(sx * (x0 - 0.08), sy * y0, zf - 0.95 * r);
+        const int leg = b.rod("leg_" + std::to_string(k++), metal, { head.x(), head.y(), 0.0 }, head, r, wall);
+        b.join(leg, frameTube, JointKind::Weld);
+      }
+    }
+    return;
+  }
+  // Hairpin legs: each a rod bent into a V whose prongs meet the top.
+  const double r = b.uniform(0.005, 0.006);
+  int k = 0;
+  for (double sx : { -1.0, 1.0 })
+  {
+    for (double sy : { -1.0, 1.0 })
+    {
+      const Vec a(sx * x0, sy * (y0 - 0.12), zTop + 0.5 * r);
+      const Vec c(sx * x0, sy * y0, zTop + 0.5 * r);
+      const Vec foot(sx * (x0 + 0.03), sy * (y0 - 0.04), r);
+      const int leg = b.bent("hairpin_leg_" + std::to_string(k++), metal, { a, foot, c }, r, 0.0, 0.025);
+      b.join(leg, top, mixed ? JointKind::Screw : JointKind::Weld);
+    }
+  }
+}
+
+// ---------------------------------------------------------------- beds
+
+void woodBed(Builder& b)
+{
+  const double L = b.uniform(1.95, 2.15), W = b.uniform(0.95, 1.7);
+  const double P = b.uniform(0.07, 0.09), headH = b.uniform(0.9, 1.2), footH = b.uniform(0.45, 0.75);
+  const double railT = b.uniform(0.025, 0.035), railH = b.uniform(0.12, 0.18);
+  const double zr = b.uniform(0.30, 0.40), zb = zr - railH;
+  const double x0 = 0.5 * W, y0 = 0.5 * L;
+  const int footLeft = b.box("foot_post_left", wood, { -x0, -y0, 0 }, { -x0 + P, -y0 + P, footH });
+  const int footRight = b.box("foot_post_right", wood, { x0 - P, -y0, 0 }, { x0, -y0 + P, footH });
+  const int headLeft = b.box("head_post_left", wood, { -x0, y0 - P, 0 }, { -x0 + P, y0, headH });
+  const int headRight = b.box("head_post_right", wood, { x0 - P, y0 - P, 0 }, { x0, y0, headH });
+  const int sideLeft = b.box("side_rail_left", wood, { -x0, -y0 + P, zb }, { -x0 + railT, y0 - P, zr });
+  const int sideRight = b.box("side_rail_right", wood, { x0 - railT, -y0 + P, zb }, { x0, y0 - P, zr });
+  const int endFoot = b.box("foot_rail", wood, { -x0 + P, -y0, zb }, { x0 - P, -y0 + railT, zr });
+  const int endHead = b.box("head_rail", wood, { -x0 + P, y0 - railT, zb }, { x0 - P, y0, zr });
+  b.join(sideLeft, footLeft, JointKind::Bolt);
+  b.join(sideLeft, headLeft, JointKind::Bolt);
+  b.join(sideRight, footRight, JointKind::Bolt);
+  b.join(sideRight, headRight, JointKind::Bolt);
+  b.join(endFoot, footLeft, JointKind::MortiseAndTenon);
+  b.join(endFoot, footRight, JointKind::MortiseAndTenon);
+  b.join(endHead, headLeft, JointKind::MortiseAndTenon);
+  b.join(endHead, headRight, JointKind::MortiseAndTenon);
+  // Head and foot boards on the end rails, between the posts.
+  const int headBoard =
+    b.box("head_board", wood, { -x0 + P, y0 - railT, zr }, { x0 - P, y0, headH - b.uniform(0.04, 0.1) });
+  const int footBoard =
+    b.box("foot_board", wood, { -x0 + P, -y0, zr }, { x0 - P, -y0 + railT, footH - b.uniform(0.03, 0.08) });
+  const JointKind boardJoint = b.chance(0.5) ? JointKind::MortiseAndTenon : JointKind::Dowel;
+  for (auto [board, post] : { std::pair{ headBoard, headLeft }, { headBoard, headRight },
+         { footBoard, footLeft }, { footBoard, footRight } })
+  {
+    b.join(board, post, boardJoint);
+  }
+  b.join(headBoard, endHead, JointKind::Dowel);
+  b.join(footBoard, endFoot, JointKind::Dowel);
+  // Ledgers on the side rails carry the slats.
+  const double ledgerW = b.uniform(0.02, 0.03), ledgerH = b.uniform(0.03, 0.045);
+  const double yl = y0 - P - 0.05;
+  const int ledgerLeft = b.box("ledger_left", wood, { -x0 + railT, -yl, zb },
+    { -x0 + railT + ledgerW, yl, zb + ledgerH });
+  const int ledgerRight = b.box("ledger_right", wood, { x0 - railT - ledgerW, -yl, zb },
+    { x0 - railT, yl, zb + ledgerH });
+  b.join(ledgerLeft, sideLeft, JointKind::Screw);
+  b.join(ledgerRight, sideRight, JointKind::Screw);
+  const double slatW = b.uniform(0.06, 0.08), slatT = b.uniform(0.015, 0.02), gap = b.uniform(0.05, 0.07);
+  const double span = 2.0 * (yl - 0.02);
+  const int n = static_cast<int>(std::floor((span + gap) / (slatW + gap)));
+  const double start = -0.5 * (n * slatW + (n - 1) * gap);
+  const double z = zb + ledgerH;
+  for (int i = 0; i < n; ++i)
+  {
+    const double y = start + i * (slatW + gap);
+    const int slat = b.box("slat_" + std::to_string(i), wood, { -x0 + railT, y, z },
+      { x0 - railT, y + slatW, z + slatT });
+    b.join(slat, ledgerLeft, JointKind::Screw);
+    b.join(slat, ledgerRight, JointKind::Screw);
+    b.join(slat, sideLeft, JointKind::None);
+    b.join(slat, sideRight, JointKind::None);
+  }
+}
+
+// Head and foot frames of bent tube with bars, bolted tube side rails, and
+// slats of flat bar (metal) or wood (mixed).
+void metalBed(Builder& b, bool mixed)
+{
+  const double L = b.uniform(1.95, 2.10), W = b.uniform(0.95, 1.6);
+  const double r = b.uniform(0.0125, 0.02), wall = b.uniform(0.0015, 0.002);
+  const double headH = b.uniform(0.9, 1.15), footH = b.uniform(0.6, 0.8);
+  const double zr = b.uniform(0.30, 0.38);
+  const double x0 = 0.5 * W, y0 = 0.5 * L;
+  const double bend = 0.08;
+  int ends[2];
+  for (int e = 0; e < 2; ++e)
+  {
+    const double y = e == 0 ? y0 : -y0;
+    const double h = e == 0 ? headH : footH;
+    const std::string name = e == 0 ? "head" : "foot";
+    ends[e] = b.bent(name + "_frame", metal, { { -x0, y, 0.0 }, { -x0, y, h }, { x0, y, h }, { x0, y, 0.0 } },
+      r, wall, bend);
+    // The cross tube clear of the side rails below and of the bends above.
+    const double zc = std::max(zr + 0.08, std::min(zr + b.uniform(0.10, 0.25), h - bend - 0.05));
+    const int cross = b.rod(name + "_cross_tube", metal, { -x0 + 0.5 * r, y, zc }, { x0 - 0.5 * r, y, zc }, r, wall);
+    b.join(cross, ends[e], JointKind::Weld);
+    const double barR = b.uniform(0.006, 0.008);
+    const int bars = b.integer(3, 7);
+    const double inner = W - 2.0 * (bend + 0.08);
+    for (int i = 0; i < bars; ++i)
+    {
+      const double x = -0.5 * inner + inner * i / std::max(1, bars - 1);
+      const int bar = b.rod(name + "_bar_" + std::to_string(i), metal, { x, y, zc + 0.5 * r },
+        { x, y, h - 0.5 * r }, barR, 0.0);
+      b.join(bar, cross, JointKind::Weld);
+      b.join(bar, ends[e], JointKind::Weld);
+    }
+  }
+  int sides[2];
+  for (int s = 0; s < 2; ++s)
+  {
+    const double x = s == 0 ? -x0 : x0;
+    sides[s] = b.rod(s == 0 ? "side_rail_left" : "side_rail_right", metal, { x, -y0 + 0.5 * r, zr },
+      { x, y0 - 0.5 * r, zr }, r, wall);
+    b.join(sides[s], ends[0], JointKind::Bolt);
+    b.join(sides[s], ends[1], JointKind::Bolt);
+  }
+  const Material slatMaterial = mixed ? wood : metal;
+  const double slatW = mixed ? b.uniform(0.06, 0.08) : b.uniform(0.03, 0.05);
+  const double slatT = mixed ? b.uniform(0.015, 0.02) : b.uniform(0.004, 0.006);
+  const double gap = b.uniform(0.06, 0.09);
+  const double span = 2.0 * (y0 - 0.12);
+  const int n = static_cast<int>(std::floor((span + gap) / (slatW + gap)));
+  const double start = -0.5 * (n * slatW + (n - 1) * gap);
+  for (int i = 0; i < n; ++i)
+  {
+    const double y = start + i * (slatW + gap);
+    const int slat = b.box("slat_" + std::to_string(i), slatMaterial, { -x0 - r, y, zr + r },
+      { x0 + r, y + slatW, zr + r + slatT });
+    const JointKind joint = mixed ? JointKind::Screw : JointKind::Rivet;
+    b.join(slat, sides[0], joint);
+    b.join(slat, sides[1], joint);
+  }
+}
+
+// ---------------------------------------------------------------- cabinets
+
+// A carcass (sides, top, bottom, back), shelves, doors, and a plinth (wood,
+// metal) or metal legs (mixed). Metal cabinets are sheet lockers.
+void cabinet(Builder& b, FurnitureStyle style)
+{
+  const bool sheet = style == FurnitureStyle::Metal;
+  const Material panel = sheet ? metal : wood;
+  const double W = b.uniform(0.4, 1.2), D = b.uniform(0.3, 0.6), H = b.uniform(0.7, 2.0);
+  const double t = sheet ? b.uniform(0.0008, 0.0015) : b.uniform(0.016, 0.019);
+  const double backT = sheet ? t : b.uniform(0.003, 0.006);
+  const double p = b.uniform(0.06, 0.10);
+  const bool legs = style == FurnitureStyle::Mixed;
+  const double zSide = legs ? p : 0.0;
+  const double x0 = 0.5 * W, y0 = 0.5 * D;
+  const JointKind corner = sheet ? b.pick({ JointKind::Rivet, JointKind::Weld })
+                                 : b.pick({ JointKind::Dowel, JointKind::CamLock, JointKind::Dovetail });
+  const JointKind fixing = sheet ? JointKind::Rivet : JointKind::Screw;
+  const int left = b.box("left_side", panel, { -x0, -y0, zSide }, { -x0 + t, y0, H });
+  const int right = b.box("right_side", panel, { x0 - t, -y0, zSide }, { x0, y0, H });
+  const int top = b.box("top", panel, { -x0 + t, -y0, H - t }, { x0 - t, y0, H });
+  const int bottom = b.box("bottom", panel, { -x0 + t, -y0, p }, { x0 - t, y0, p + t });
+  const int back = b.box("back", panel, { -x0, y0, zSide }, { x0, y0 + backT, H });
+  for (int side : { left, right })
+  {
+    b.join(top, side, corner);
+    b.join(bottom, side, corner);
+    b.join(back, side, fixing);
+  }
+  b.join(back, top, fixing);
+  b.join(back, bottom, fixing);
+  if (legs)
+  {
+    const double r = b.uniform(0.012, 0.016), wall = b.uniform(0.0015, 0.002);
+    int k = 0;
+    for (double sx : { -1.0, 1.0 })
+    {
+      for (double sy : { -1.0, 1.0 })
+      {
+        const Vec head(sx * (x0 - 0.07), sy * (y0 - 0.07), p);
+        const int leg = b.rod("leg_" + std::to_string(k++), metal, { head.x(), head.y(), 0.0 }, head, r, wall);
+        b.join(leg, bottom, JointKind::Bolt);
+      }
+    }
+  }
+  else
+  {
+    const double setback = b.uniform(0.03, 0.05);
+    const int plinth = b.box("plinth", panel, { -x0 + t, -y0 + setback, 0.0 },
+      { x0 - t, -y0 + setback + std::max(t, 0.016), p });
+    b.join(plinth, bottom, sheet ? JointKind::Weld : JointKind::Dowel);
+    b.join(plinth, left, sheet ? JointKind::Weld : JointKind::Dowel);
+    b.join(plinth, right, sheet ? JointKind::Weld : JointKind::Dowel);
+  }
+  const double shelfSetback = b.uniform(0.035, 0.05);
+  const double inner = H - t - (p + t);
+  const int shelves = std::max(0, static_cast<int>(std::floor(inner / b.uniform(0.28, 0.40))) - 1);
+  for (int s = 0; s < shelves; ++s)
+  {
+    const double z = p + t + inner * (s + 1) / (shelves + 1) - 0.5 * t;
+    const int shelf = b.box("shelf_" + std::to_string(s), panel, { -x0 + t, -y0 + shelfSetback, z },
+      { x0 - t, y0, z + t });
+    b.join(shelf, left, sheet ? JointKind::Bolt : JointKind::Dowel);
+    b.join(shelf, right, sheet ? JointKind::Bolt : JointKind::Dowel);
+    b.join(shelf, back, sheet ? JointKind::Rivet : JointKind::None);
+  }
+  if (b.chance(0.8))
+  {
+    const double doorT = sheet ? t : b.uniform(0.016, 0.019);
+    const int count = W > 0.6 ? 2 : 1;
+    const double gap = 0.003;
+    int previous = -1;
+    for (int d = 0; d < count; ++d)
+    {
+      const double xa = count == 1 ? -x0 : (d == 0 ? -x0 : 0.5 * gap);
+      const double xb = count == 1 ? x0 : (d == 0 ? -0.5 * gap : x0);
+      const int door = b.box(count == 1 ? "door" : (d == 0 ? "left_door" : "right_door"), panel,
+        { xa, -y0 - doorT, p }, { xb, -y0, H });
+      b.join(door, d == 0 ? left : right, JointKind::Hinge);
+      if (count == 1)
+      {
+        b.join(door, right, JointKind::None);
+      }
+      b.join(door, top, JointKind::None);
+      b.join(door, bottom, JointKind::None);
+      if (previous >= 0)
+      {
+        b.join(door, previous, JointKind::None);
+      }
+      previous = door;
+    }
+  }
+}
+
+} // namespace
+
+Status generateFurniture(const FurnitureOptions& options, Model& model)
+{
+  if (options.tubeSegments < 6 || options.tubeSegments > 256)
+  {
+    return Status::error("tubeSegments must be between 6 and 256");
+  }
+  model = Model();
+  model.category = categoryName(options.category);
+  Builder b(model, options);
+  const bool mixed = options.style == FurnitureStyle::Mixed;
+  switch (options.category)
+  {
+    case FurnitureCategory::Chair:
+      if (options.style == FurnitureStyle::Wood)
+      {
+        woodChair(b);
+      }
+      else if (b.chance(0.5))
+      {
+        tubeChair(b, mixed);
+      }
+      else
+      {
+        cantileverChair(b, mixed);
+      }
+      break;
+    case FurnitureCategory::Table:
+      if (options.style == FurnitureStyle::Wood)
+      {
+        woodTable(b);
+      }
+      else
+      {
+        metalTable(b, mixed);
+      }
+      break;
+    case FurnitureCategory::Bed:
+      if (options.style == FurnitureStyle::Wood)
+      {
+        woodBed(b);
+      }
+      else
+      {
+        metalBed(b, mixed);
+      }
+      break;
+    case FurnitureCategory::Cabinet:
+      cabinet(b, options.style);
+      break;
+  }
+  std::sort(model.contacts.begin(), model.contacts.end(),
+    [](const Contact& a, const Contact& c) { return a.parts < c.parts; });
+  return Status::success();
+}
+
+std::vector<FurnitureRecipe> defaultDatabaseRecipe(std::uint64_t seed, int scale)
+{
+  // Counts of the paper (section 5); styles split as wooden, metal, mixed.
+  struct Share
+  {
+    FurnitureCategory category;
+    int wood, metal, mixed;
+  };
+  const Share shares[] = {
+    { FurnitureCategory::Chair, 35, 28, 20 },
+    { FurnitureCategory::Table, 14, 9, 9 },
+    { FurnitureCategory::Bed, 8, 6, 5 },
+    { FurnitureCategory::Cabinet, 9, 5, 4 },
+  };
+  std::vector<FurnitureRecipe> recipe;
+  std::uint64_t next = seed;
+  for (int copy = 0; copy < std::max(1, scale); ++copy)
+  {
+    for (const Share& share : shares)
+    {
+      for (auto [style, count] : { std::pair{ FurnitureStyle::Wood, share.wood },
+             { FurnitureStyle::Metal, share.metal }, { FurnitureStyle::Mixed, share.mixed } })
+      {
+        for (int i = 0; i < count; ++i)
+        {
+          recipe.push_back({ share.category, style, next++ });
+        }
+      }
+    }
+  }
+  return recipe;
+}
+
+} // namespace mesh2fab
