@@ -2,6 +2,7 @@
 # model (vtkMesh2FabModel), map properties to options, report progress and
 # errors. No algorithm lives here.
 set(classes
+  vtkMesh2FabFurnitureSource
   vtkMesh2FabPartAnalysis
   vtkMesh2FabPartReader)
 

@@ -9,7 +9,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
-#include <map>
 
 vtkStandardNewMacro(vtkMesh2FabPartAnalysis);
 
@@ -34,17 +33,6 @@ int vtkMesh2FabPartAnalysis::RequestData(vtkInformation* vtkNotUsed(request),
     vtkErrorMacro(<< "Cannot analyse the input: " << error << ".");
     return 0;
   }
-  // Joint tags the input had (a tagged database model) stay with their contact.
-  std::map<std::array<int, 2>, std::string> tags;
-  for (const auto& contact : read.model.contacts)
-  {
-    if (!contact.jointType.empty())
-    {
-      tags[{ { std::min(contact.parts[0], contact.parts[1]),
-        std::max(contact.parts[0], contact.parts[1]) } }] = contact.jointType;
-    }
-  }
-
   mesh2fab::PartAnalysisOptions options;
   options.contactDistanceFraction = this->ContactDistance;
   options.thicknessSamples = this->ThicknessSamples;
@@ -73,14 +61,6 @@ int vtkMesh2FabPartAnalysis::RequestData(vtkInformation* vtkNotUsed(request),
   for (const auto& w : warnings)
   {
     vtkWarningMacro(<< w << ".");
-  }
-  for (auto& contact : read.model.contacts)
-  {
-    const auto it = tags.find(contact.parts);
-    if (it != tags.end())
-    {
-      contact.jointType = it->second;
-    }
   }
   output->ShallowCopy(read.triangles);
   mesh2fab::WriteModelArrays(read.model, read.cellPart, output);

@@ -11,7 +11,9 @@ set(mesh2fab_core_sources
   OrientedBoxFit.cxx
   Parallel.cxx
   PartAnalysis.cxx
-  Primitives.cxx)
+  Primitives.cxx
+  Similarity.cxx
+  Training.cxx)
 set(mesh2fab_core_headers
   Furniture.h
   Geometry.h
@@ -23,6 +25,8 @@ set(mesh2fab_core_headers
   Parallel.h
   PartAnalysis.h
   Primitives.h
+  Similarity.h
+  Training.h
   Status.h)
 
 add_library(Mesh2FabCore STATIC ${mesh2fab_core_sources} ${mesh2fab_core_headers})

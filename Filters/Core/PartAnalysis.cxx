@@ -492,7 +492,17 @@ Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& 
   }
 
   // Contact graph G_c (section 4.1) and contact angles (section 4.2). Only
-  // pairs whose bounding boxes come within d_c are examined.
+  // pairs whose bounding boxes come within d_c are examined. Joint tags the
+  // model had (a tagged database model) stay with their pair.
+  std::map<std::array<int, 2>, std::string> jointTags;
+  for (const auto& contact : model.contacts)
+  {
+    if (!contact.jointType.empty())
+    {
+      jointTags[{ { std::min(contact.parts[0], contact.parts[1]),
+        std::max(contact.parts[0], contact.parts[1]) } }] = contact.jointType;
+    }
+  }
   model.contacts.clear();
   const double contactDistance = options.contactDistanceFraction * model.scale;
   if (options.computeContacts && n > 1)
@@ -527,6 +537,11 @@ Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& 
     {
       if (inContact[c])
       {
+        const auto tag = jointTags.find(found[c].parts);
+        if (tag != jointTags.end())
+        {
+          found[c].jointType = tag->second;
+        }
         model.contacts.push_back(found[c]);
       }
     }

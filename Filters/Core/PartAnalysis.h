@@ -79,6 +79,8 @@ Status validateModel(const Model& model);
 
 // Runs the whole analysis and fills every analysis field of `model`
 // (parts' boxes, areas, thickness, classes; contacts; repetitions; scale).
+// Contacts are found anew; a joint tag of an earlier contact between the same
+// two parts is kept on the new one.
 // Warnings (open flat sheets, isolated parts, one part only) go to `warnings`.
 Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& warnings,
   const ProgressCallback& progress = ProgressCallback());

@@ -4,6 +4,7 @@ add_executable(Mesh2FabCoreTests
   TestOrientedBox.cxx
   TestPartAnalysis.cxx
   TestShapes.cxx
+  TestTraining.cxx
   TestShapes.h)
 target_link_libraries(Mesh2FabCoreTests PRIVATE Mesh2Fab::Core GTest::gtest GTest::gtest_main)
 target_compile_options(Mesh2FabCoreTests PRIVATE ${MESH2FAB_WARNING_FLAGS})

@@ -1,0 +1,211 @@
+// Training of a database: k-means, histograms, pair tables, and the cache.
+#include "Furniture.h"
+#include "PartAnalysis.h"
+#include "Training.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+
+namespace mesh2fab
+{
+namespace
+{
+
+std::vector<Model> smallDatabase(int perKind = 2)
+{
+  std::vector<Model> models;
+  std::uint64_t seed = 100;
+  for (auto category : { FurnitureCategory::Chair, FurnitureCategory::Table })
+  {
+    for (auto style : { FurnitureStyle::Wood, FurnitureStyle::Metal })
+    {
+      for (int i = 0; i < perKind; ++i)
+      {
+        FurnitureOptions options;
+        options.category = category;
+        options.style = style;
+        options.seed = seed++;
+        Model model;
+        EXPECT_TRUE(generateFurniture(options, model).ok());
+        Warnings warnings;
+        EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+        models.push_back(std::move(model));
+      }
+    }
+  }
+  return models;
+}
+
+TEST(KMeans, SeparatedClustersAreFound)
+{
+  std::mt19937 random(4);
+  std::normal_distribution<double> noise(0.0, 0.01);
+  const Eigen::Vector2d truth[3] = { { 0, 0 }, { 1, 0 }, { 0, 1 } };
+  Eigen::MatrixXd points(300, 2);
+  for (int i = 0; i < 300; ++i)
+  {
+    points.row(i) = (truth[i % 3] + Eigen::Vector2d(noise(random), noise(random))).transpose();
+  }
+  Eigen::MatrixXd centers;
+  const auto label = kmeans(points, 3, 100, 7, centers);
+  for (int i = 3; i < 300; ++i)
+  {
+    EXPECT_EQ(label[static_cast<std::size_t>(i)], label[static_cast<std::size_t>(i % 3)]);
+  }
+  for (const auto& t : truth)
+  {
+    double best = 1e9;
+    for (int c = 0; c < 3; ++c)
+    {
+      best = std::min(best, (centers.row(c).transpose() - t).norm());
+    }
+    EXPECT_LT(best, 0.01);
+  }
+}
+
+TEST(Training, HistogramsCandidatesAndPairTables)
+{
+  const std::vector<Model> models = smallDatabase();
+  TrainingOptions options;
+  options.clusters = 12;
+  TrainedDatabase trained;
+  Warnings warnings;
+  ASSERT_TRUE(trainDatabase(models, options, trained, warnings).ok());
+  EXPECT_TRUE(warnings.empty());
+  EXPECT_EQ(trained.numberOfModels, 8);
+  EXPECT_EQ(trained.candidates.size(), 12u);
+  for (int c : trained.candidates)
+  {
+    EXPECT_TRUE(trained.parts[static_cast<std::size_t>(c)].representative);
+  }
+  // Wood meets wood at right angles: the last bin (85-90 degrees) is the peak.
+  ASSERT_EQ(trained.angleHistograms[0].size(), 18u);
+  EXPECT_DOUBLE_EQ(trained.angleHistograms[0].back(), 1.0);
+  EXPECT_DOUBLE_EQ(trained.feasibility(Material::Wood, 89.0), 1.0);
+  EXPECT_LT(trained.feasibility(Material::Wood, 47.0), 0.2);
+  // Joint clusters: every tagged contact is in the cluster of its type.
+  std::size_t tagged = 0;
+  for (const auto& [type, members] : trained.jointClusters)
+  {
+    for (int c : members)
+    {
+      EXPECT_EQ(trained.contacts[static_cast<std::size_t>(c)].jointType, type);
+    }
+    tagged += members.size();
+  }
+  EXPECT_EQ(tagged, trained.contacts.size());
+  // The tables against the sum of equ:reform_contact written out.
+  for (int mi = 0; mi < 2; ++mi)
+  {
+    for (int mj = 0; mj < 2; ++mj)
+    {
+      const Material Mi = mi ? Material::Metal : Material::Wood;
+      const Material Mj = mj ? Material::Metal : Material::Wood;
+      for (int a : { 0, 5 })
+      {
+        for (int bb : { 3, 11 })
+        {
+          const auto& pa = trained.parts[static_cast<std::size_t>(trained.candidates[static_cast<std::size_t>(a)])];
+          const auto& pb = trained.parts[static_cast<std::size_t>(trained.candidates[static_cast<std::size_t>(bb)])];
+          double sum = 0.0;
+          for (const auto& contact : trained.contacts)
+          {
+            for (int order = 0; order < 2; ++order)
+            {
+              const auto& u = trained.parts[static_cast<std::size_t>(contact.parts[static_cast<std::size_t>(order)])];
+              const auto& v = trained.parts[static_cast<std::size_t>(contact.parts[static_cast<std::size_t>(1 - order)])];
+              if (u.material == Mi && v.material == Mj)
+              {
+                sum += rhoObb(pa.features, u.features, options.similarity) *
+                  rhoObb(pb.features, v.features, options.similarity);
+              }
+            }
+          }
+          EXPECT_NEAR(trained.pairTables[mi][mj](a, bb), sum, 1e-9 * std::max(1.0, sum));
+        }
+      }
+    }
+  }
+}
+
+TEST(Training, BadDatabases)
+{
+  TrainedDatabase trained;
+  Warnings warnings;
+  EXPECT_FALSE(trainDatabase({}, TrainingOptions(), trained, warnings).ok());
+  std::vector<Model> models = smallDatabase(1);
+  models[0].analysed = false;
+  EXPECT_FALSE(trainDatabase(models, TrainingOptions(), trained, warnings).ok());
+  models = smallDatabase(1);
+  for (auto& model : models)
+  {
+    for (auto& part : model.parts)
+    {
+      part.material = Material::Unknown;
+    }
+  }
+  EXPECT_FALSE(trainDatabase(models, TrainingOptions(), trained, warnings).ok());
+  // One material only: trained, with a warning.
+  models = smallDatabase(1);
+  std::vector<Model> woodOnly;
+  for (auto& model : models)
+  {
+    if (std::all_of(model.parts.begin(), model.parts.end(),
+          [](const Part& p) { return p.material == Material::Wood; }))
+    {
+      woodOnly.push_back(model);
+    }
+  }
+  warnings.clear();
+  EXPECT_TRUE(trainDatabase(woodOnly, TrainingOptions(), trained, warnings).ok());
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("metal"), std::string::npos);
+}
+
+TEST(Training, CacheTrainsOncePerContent)
+{
+  char pattern[] = "/tmp/mesh2fab-cache-XXXXXX";
+  const std::string folder = std::string(mkdtemp(pattern)) + "/nested";
+  clearTrainingCache();
+  std::vector<Model> models = smallDatabase(1);
+  TrainingOptions options;
+  options.clusters = 6;
+  std::shared_ptr<const TrainedDatabase> first, second, third, fourth;
+  bool trainedNow = false;
+  Warnings warnings;
+  ASSERT_TRUE(cachedTraining(models, options, folder, first, trainedNow, warnings).ok());
+  EXPECT_TRUE(trainedNow);
+  ASSERT_TRUE(cachedTraining(models, options, folder, second, trainedNow, warnings).ok());
+  EXPECT_FALSE(trainedNow);
+  EXPECT_EQ(first.get(), second.get());
+  // A new session: the disk cache answers, with the same content.
+  clearTrainingCache();
+  ASSERT_TRUE(cachedTraining(models, options, folder, third, trainedNow, warnings).ok());
+  EXPECT_FALSE(trainedNow);
+  EXPECT_EQ(third->key, first->key);
+  EXPECT_EQ(third->candidates, first->candidates);
+  EXPECT_EQ(third->parts.size(), first->parts.size());
+  EXPECT_TRUE(third->pairTables[1][0].isApprox(first->pairTables[1][0]));
+  // A changed database trains again.
+  models[0].parts[0].material =
+    models[0].parts[0].material == Material::Wood ? Material::Metal : Material::Wood;
+  ASSERT_TRUE(cachedTraining(models, options, folder, fourth, trainedNow, warnings).ok());
+  EXPECT_TRUE(trainedNow);
+  EXPECT_NE(fourth->key, first->key);
+  EXPECT_TRUE(warnings.empty());
+  // A damaged cache file is refused.
+  const std::string file = folder + "/trained-" + first->key + ".bin";
+  std::ifstream in(file, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ofstream(file, std::ios::binary) << bytes.substr(0, bytes.size() / 2);
+  TrainedDatabase damaged;
+  EXPECT_FALSE(loadTrainedDatabase(file, damaged).ok());
+  clearTrainingCache();
+}
+
+} // namespace
+} // namespace mesh2fab

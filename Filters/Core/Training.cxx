@@ -1,0 +1,720 @@
+#include "Training.h"
+
+#include <Eigen/SparseCore>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <mutex>
+#include <random>
+#include <sstream>
+#include <sys/stat.h>
+
+namespace mesh2fab
+{
+
+double TrainedDatabase::feasibility(Material material, double angle) const
+{
+  if (std::isnan(angle) || (material != Material::Wood && material != Material::Metal))
+  {
+    return 1.0;
+  }
+  const auto& histogram = this->angleHistograms[material == Material::Wood ? 0 : 1];
+  if (histogram.empty())
+  {
+    return 1.0;
+  }
+  const int bins = static_cast<int>(histogram.size());
+  const int bin = std::max(0, std::min(bins - 1, static_cast<int>(angle / this->angleBinWidth)));
+  return histogram[static_cast<std::size_t>(bin)];
+}
+
+namespace
+{
+
+// FNV-1a over bytes.
+struct Hasher
+{
+  std::uint64_t value = 1469598103934665603ull;
+  void bytes(const void* data, std::size_t size)
+  {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i)
+    {
+      value = (value ^ p[i]) * 1099511628211ull;
+    }
+  }
+  template <class T>
+  void pod(const T& v)
+  {
+    bytes(&v, sizeof v);
+  }
+  void text(const std::string& s)
+  {
+    pod(s.size());
+    bytes(s.data(), s.size());
+  }
+};
+
+} // namespace
+
+std::string databaseKey(const std::vector<Model>& models, const TrainingOptions& options)
+{
+  Hasher h;
+  h.pod(std::uint32_t(1)); // format of the trained data
+  h.pod(options.clusters);
+  h.pod(options.kmeansIterations);
+  h.pod(options.seed);
+  h.pod(options.angleBinWidth);
+  h.pod(options.similarity);
+  h.pod(models.size());
+  for (const auto& model : models)
+  {
+    h.text(model.category);
+    h.pod(model.scale);
+    h.pod(model.parts.size());
+    for (const auto& part : model.parts)
+    {
+      h.pod(static_cast<int>(part.material));
+      h.pod(part.vertices.rows());
+      h.bytes(part.vertices.data(), sizeof(double) * static_cast<std::size_t>(part.vertices.size()));
+      h.bytes(part.faces.data(), sizeof(int) * static_cast<std::size_t>(part.faces.size()));
+      h.pod(part.box.extent);
+      h.pod(part.areaRatio);
+      h.pod(part.thickness);
+    }
+    h.pod(model.contacts.size());
+    for (const auto& contact : model.contacts)
+    {
+      h.pod(contact.parts);
+      h.pod(contact.angle);
+      h.text(contact.jointType);
+    }
+    h.pod(model.repetitions.size());
+    for (const auto& r : model.repetitions)
+    {
+      h.pod(r);
+    }
+  }
+  std::ostringstream out;
+  out << std::hex << h.value;
+  return out.str();
+}
+
+std::vector<int> kmeans(const Eigen::MatrixXd& points, int k, int iterations, std::uint64_t seed,
+  Eigen::MatrixXd& centers)
+{
+  const Eigen::Index n = points.rows();
+  std::vector<int> label(static_cast<std::size_t>(n), 0);
+  if (n == 0 || k <= 0)
+  {
+    centers.resize(0, points.cols());
+    return label;
+  }
+  k = static_cast<int>(std::min<Eigen::Index>(k, n));
+  std::mt19937_64 random(seed);
+  // k-means++: each new centre drawn with probability ~ squared distance to the chosen ones.
+  centers.resize(k, points.cols());
+  centers.row(0) = points.row(std::uniform_int_distribution<Eigen::Index>(0, n - 1)(random));
+  Eigen::VectorXd nearest = (points.rowwise() - centers.row(0)).rowwise().squaredNorm();
+  for (int c = 1; c < k; ++c)
+  {
+    const double total = nearest.sum();
+    Eigen::Index chosen = 0;
+    if (total > 0.0)
+    {
+      double pick = std::uniform_real_distribution<double>(0.0, total)(random);
+      for (chosen = 0; chosen < n - 1 && pick > nearest[chosen]; ++chosen)
+      {
+        pick -= nearest[chosen];
+      }
+    }
+    else
+    {
+      chosen = c % n;
+    }
+    centers.row(c) = points.row(chosen);
+    nearest = nearest.cwiseMin((points.rowwise() - centers.row(c)).rowwise().squaredNorm());
+  }
+  for (int iteration = 0; iteration < std::max(1, iterations); ++iteration)
+  {
+    bool changed = false;
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      Eigen::Index best = 0;
+      (centers.rowwise() - points.row(i)).rowwise().squaredNorm().minCoeff(&best);
+      if (label[static_cast<std::size_t>(i)] != static_cast<int>(best))
+      {
+        label[static_cast<std::size_t>(i)] = static_cast<int>(best);
+        changed = true;
+      }
+    }
+    Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(k, points.cols());
+    Eigen::VectorXd counts = Eigen::VectorXd::Zero(k);
+    for (Eigen::Index i = 0; i < n; ++i)
+    {
+      sums.row(label[static_cast<std::size_t>(i)]) += points.row(i);
+      counts[label[static_cast<std::size_t>(i)]] += 1.0;
+    }
+    for (int c = 0; c < k; ++c)
+    {
+      if (counts[c] > 0.0)
+      {
+        centers.row(c) = sums.row(c) / counts[c];
+      }
+    }
+    if (!changed && iteration > 0)
+    {
+      break;
+    }
+  }
+  return label;
+}
+
+Status trainDatabase(const std::vector<Model>& models, const TrainingOptions& options,
+  TrainedDatabase& trained, Warnings& warnings)
+{
+  trained = TrainedDatabase();
+  if (models.empty())
+  {
+    return Status::error("the database has no models");
+  }
+  trained.numberOfModels = static_cast<int>(models.size());
+  trained.angleBinWidth = options.angleBinWidth;
+  std::vector<int> firstPart(models.size(), 0);
+  for (std::size_t m = 0; m < models.size(); ++m)
+  {
+    const Model& model = models[m];
+    if (!model.analysed || !(model.scale > 0.0))
+    {
+      return Status::error("database model " + std::to_string(m) + " is not analysed");
+    }
+    trained.categories.push_back(model.category);
+    firstPart[m] = static_cast<int>(trained.parts.size());
+    std::vector<char> repeated(model.parts.size(), 0);
+    for (const auto& r : model.repetitions)
+    {
+      repeated[static_cast<std::size_t>(std::max(r[0], r[1]))] = 1;
+    }
+    for (std::size_t p = 0; p < model.parts.size(); ++p)
+    {
+      const Part& part = model.parts[p];
+      DatabasePart entry;
+      entry.model = static_cast<int>(m);
+      entry.part = static_cast<int>(p);
+      entry.material = part.material;
+      entry.shapeClass = part.shapeClass;
+      entry.features = partFeatures(part, model.scale);
+      entry.box = part.box;
+      entry.barycenter = surfaceBarycenter(part);
+      entry.representative = !repeated[p];
+      trained.parts.push_back(entry);
+    }
+    for (const auto& contact : model.contacts)
+    {
+      DatabaseContact entry;
+      entry.parts = { { firstPart[m] + contact.parts[0], firstPart[m] + contact.parts[1] } };
+      const auto& a = trained.parts[static_cast<std::size_t>(entry.parts[0])];
+      const auto& b = trained.parts[static_cast<std::size_t>(entry.parts[1])];
+      entry.distance = (a.barycenter - b.barycenter).norm() / model.scale;
+      entry.angle = contact.angle;
+      entry.axisAngles = axisAngles(a.box, b.box);
+      entry.jointType = contact.jointType;
+      trained.contacts.push_back(entry);
+    }
+  }
+  const bool anyMaterial = std::any_of(trained.parts.begin(), trained.parts.end(),
+    [](const DatabasePart& p) { return p.material != Material::Unknown; });
+  if (!anyMaterial)
+  {
+    return Status::error("no part of the database has a material tag");
+  }
+  for (Material m : { Material::Wood, Material::Metal })
+  {
+    const bool present = std::any_of(trained.parts.begin(), trained.parts.end(),
+      [m](const DatabasePart& p) { return p.material == m; });
+    if (!present)
+    {
+      warnings.push_back(std::string("the database has no ") + materialName(m) + " part");
+    }
+  }
+
+  // Candidates: k-means over the representatives with a known material.
+  std::vector<int> pool;
+  for (std::size_t i = 0; i < trained.parts.size(); ++i)
+  {
+    if (trained.parts[i].representative && trained.parts[i].material != Material::Unknown)
+    {
+      pool.push_back(static_cast<int>(i));
+    }
+  }
+  Eigen::MatrixXd features(static_cast<Eigen::Index>(pool.size()), 5);
+  for (std::size_t i = 0; i < pool.size(); ++i)
+  {
+    features.row(static_cast<Eigen::Index>(i)) =
+      trained.parts[static_cast<std::size_t>(pool[i])].features.vector().transpose();
+  }
+  Eigen::MatrixXd centers;
+  const std::vector<int> label =
+    kmeans(features, options.clusters, options.kmeansIterations, options.seed, centers);
+  for (Eigen::Index c = 0; c < centers.rows(); ++c)
+  {
+    double best = std::numeric_limits<double>::infinity();
+    int chosen = -1;
+    for (std::size_t i = 0; i < pool.size(); ++i)
+    {
+      if (label[i] != static_cast<int>(c))
+      {
+        continue;
+      }
+      const double d = (features.row(static_cast<Eigen::Index>(i)) - centers.row(c)).squaredNorm();
+      if (d < best)
+      {
+        best = d;
+        chosen = pool[i];
+      }
+    }
+    if (chosen >= 0)
+    {
+      trained.candidates.push_back(chosen);
+    }
+  }
+  std::sort(trained.candidates.begin(), trained.candidates.end());
+  trained.candidates.erase(
+    std::unique(trained.candidates.begin(), trained.candidates.end()), trained.candidates.end());
+
+  // Contact-angle histograms (fig:angle_hist).
+  const int bins = std::max(1, static_cast<int>(std::ceil(90.0 / options.angleBinWidth)));
+  for (auto& histogram : trained.angleHistograms)
+  {
+    histogram.assign(static_cast<std::size_t>(bins), 0.0);
+  }
+  for (const auto& contact : trained.contacts)
+  {
+    const Material a = trained.parts[static_cast<std::size_t>(contact.parts[0])].material;
+    const Material b = trained.parts[static_cast<std::size_t>(contact.parts[1])].material;
+    if (a != b || a == Material::Unknown || std::isnan(contact.angle))
+    {
+      continue;
+    }
+    const int bin = std::max(0, std::min(bins - 1, static_cast<int>(contact.angle / options.angleBinWidth)));
+    trained.angleHistograms[a == Material::Wood ? 0 : 1][static_cast<std::size_t>(bin)] += 1.0;
+  }
+  for (auto& histogram : trained.angleHistograms)
+  {
+    const double peak = *std::max_element(histogram.begin(), histogram.end());
+    if (peak > 0.0)
+    {
+      for (double& v : histogram)
+      {
+        v /= peak;
+      }
+    }
+  }
+
+  // equ:reform_contact tables: psi(a, b) = sum over database contacts (u, v),
+  // both orders, of [M_u = Mi][M_v = Mj] rho(a, u) rho(b, v) = R W R^T.
+  const Eigen::Index k = static_cast<Eigen::Index>(trained.candidates.size());
+  const Eigen::Index parts = static_cast<Eigen::Index>(trained.parts.size());
+  Eigen::MatrixXd rho(k, parts), rhoCompact(k, parts);
+  for (Eigen::Index a = 0; a < k; ++a)
+  {
+    const auto& candidate = trained.parts[static_cast<std::size_t>(trained.candidates[static_cast<std::size_t>(a)])];
+    for (Eigen::Index u = 0; u < parts; ++u)
+    {
+      const auto& other = trained.parts[static_cast<std::size_t>(u)];
+      rho(a, u) = rhoObb(candidate.features, other.features, options.similarity);
+      rhoCompact(a, u) = rho(a, u) * rhoArea(candidate.features, other.features, options.similarity);
+    }
+  }
+  for (int mi = 0; mi < 2; ++mi)
+  {
+    for (int mj = 0; mj < 2; ++mj)
+    {
+      const Material Mi = mi == 0 ? Material::Wood : Material::Metal;
+      const Material Mj = mj == 0 ? Material::Wood : Material::Metal;
+      std::vector<Eigen::Triplet<double>> entries;
+      for (const auto& contact : trained.contacts)
+      {
+        for (int order = 0; order < 2; ++order)
+        {
+          const int u = contact.parts[static_cast<std::size_t>(order)];
+          const int v = contact.parts[static_cast<std::size_t>(1 - order)];
+          if (trained.parts[static_cast<std::size_t>(u)].material == Mi &&
+            trained.parts[static_cast<std::size_t>(v)].material == Mj)
+          {
+            entries.emplace_back(u, v, 1.0);
+          }
+        }
+      }
+      Eigen::SparseMatrix<double> w(parts, parts);
+      w.setFromTriplets(entries.begin(), entries.end());
+      trained.pairTables[mi][mj] = rho * (w * rho.transpose());
+      trained.compactPairTables[mi][mj] = rhoCompact * (w * rhoCompact.transpose());
+    }
+  }
+
+  for (std::size_t c = 0; c < trained.contacts.size(); ++c)
+  {
+    if (!trained.contacts[c].jointType.empty())
+    {
+      trained.jointClusters[trained.contacts[c].jointType].push_back(static_cast<int>(c));
+    }
+  }
+  trained.key = databaseKey(models, options);
+  return Status::success();
+}
+
+namespace
+{
+constexpr char magic[8] = { 'M', '2', 'F', 'T', 'R', 'N', '0', '1' };
+
+struct Writer
+{
+  std::ofstream& out;
+  template <class T>
+  void pod(const T& v)
+  {
+    out.write(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void text(const std::string& s)
+  {
+    pod(static_cast<std::uint64_t>(s.size()));
+    out.write(s.data(), static_cast<std::streamsize>(s.size()));
+  }
+  void matrix(const Eigen::MatrixXd& m)
+  {
+    pod(static_cast<std::int64_t>(m.rows()));
+    pod(static_cast<std::int64_t>(m.cols()));
+    out.write(reinterpret_cast<const char*>(m.data()), static_cast<std::streamsize>(sizeof(double) * m.size()));
+  }
+};
+
+struct Reader
+{
+  std::ifstream& in;
+  bool ok = true;
+  template <class T>
+  void pod(T& v)
+  {
+    ok = ok && static_cast<bool>(in.read(reinterpret_cast<char*>(&v), sizeof v));
+  }
+  void text(std::string& s)
+  {
+    std::uint64_t n = 0;
+    pod(n);
+    if (!ok || n > (1u << 20))
+    {
+      ok = false;
+      return;
+    }
+    s.resize(n);
+    ok = ok && static_cast<bool>(in.read(&s[0], static_cast<std::streamsize>(n)));
+  }
+  void matrix(Eigen::MatrixXd& m)
+  {
+    std::int64_t rows = 0, cols = 0;
+    pod(rows);
+    pod(cols);
+    if (!ok || rows < 0 || cols < 0 || rows * cols > (1 << 26))
+    {
+      ok = false;
+      return;
+    }
+    m.resize(rows, cols);
+    ok = ok && static_cast<bool>(in.read(reinterpret_cast<char*>(m.data()), static_cast<std::streamsize>(sizeof(double) * m.size())));
+  }
+};
+} // namespace
+
+Status saveTrainedDatabase(const TrainedDatabase& t, const std::string& fileName)
+{
+  const std::string temporary = fileName + ".part";
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    if (!out)
+    {
+      return Status::error("cannot write '" + temporary + "'");
+    }
+    Writer w{ out };
+    out.write(magic, sizeof magic);
+    w.text(t.key);
+    w.pod(t.numberOfModels);
+    w.pod(static_cast<std::uint64_t>(t.categories.size()));
+    for (const auto& c : t.categories)
+    {
+      w.text(c);
+    }
+    w.pod(static_cast<std::uint64_t>(t.parts.size()));
+    for (const auto& p : t.parts)
+    {
+      w.pod(p.model);
+      w.pod(p.part);
+      w.pod(p.material);
+      w.pod(p.shapeClass);
+      w.pod(p.features.extent);
+      w.pod(p.features.areaRatio);
+      w.pod(p.features.thickness);
+      w.pod(p.box);
+      w.pod(p.barycenter);
+      w.pod(p.representative);
+    }
+    w.pod(static_cast<std::uint64_t>(t.contacts.size()));
+    for (const auto& c : t.contacts)
+    {
+      w.pod(c.parts);
+      w.pod(c.distance);
+      w.pod(c.angle);
+      w.pod(c.axisAngles);
+      w.text(c.jointType);
+    }
+    w.pod(static_cast<std::uint64_t>(t.candidates.size()));
+    for (int c : t.candidates)
+    {
+      w.pod(c);
+    }
+    w.pod(t.angleBinWidth);
+    for (const auto& h : t.angleHistograms)
+    {
+      w.pod(static_cast<std::uint64_t>(h.size()));
+      for (double v : h)
+      {
+        w.pod(v);
+      }
+    }
+    for (int i = 0; i < 2; ++i)
+    {
+      for (int j = 0; j < 2; ++j)
+      {
+        w.matrix(t.pairTables[i][j]);
+        w.matrix(t.compactPairTables[i][j]);
+      }
+    }
+    if (!out)
+    {
+      return Status::error("cannot write '" + temporary + "'");
+    }
+  }
+  if (std::rename(temporary.c_str(), fileName.c_str()) != 0)
+  {
+    std::remove(temporary.c_str());
+    return Status::error("cannot move the cache file to '" + fileName + "'");
+  }
+  return Status::success();
+}
+
+Status loadTrainedDatabase(const std::string& fileName, TrainedDatabase& t)
+{
+  std::ifstream in(fileName, std::ios::binary);
+  if (!in)
+  {
+    return Status::error("cannot open '" + fileName + "'");
+  }
+  char header[sizeof magic];
+  if (!in.read(header, sizeof header) || std::memcmp(header, magic, sizeof magic) != 0)
+  {
+    return Status::error("'" + fileName + "' is not a trained database");
+  }
+  t = TrainedDatabase();
+  Reader r{ in };
+  r.text(t.key);
+  r.pod(t.numberOfModels);
+  std::uint64_t n = 0;
+  r.pod(n);
+  for (std::uint64_t i = 0; r.ok && i < n && i < (1u << 24); ++i)
+  {
+    std::string c;
+    r.text(c);
+    t.categories.push_back(c);
+  }
+  r.pod(n);
+  for (std::uint64_t i = 0; r.ok && i < n && i < (1u << 26); ++i)
+  {
+    DatabasePart p;
+    r.pod(p.model);
+    r.pod(p.part);
+    r.pod(p.material);
+    r.pod(p.shapeClass);
+    r.pod(p.features.extent);
+    r.pod(p.features.areaRatio);
+    r.pod(p.features.thickness);
+    r.pod(p.box);
+    r.pod(p.barycenter);
+    r.pod(p.representative);
+    t.parts.push_back(p);
+  }
+  r.pod(n);
+  for (std::uint64_t i = 0; r.ok && i < n && i < (1u << 26); ++i)
+  {
+    DatabaseContact c;
+    r.pod(c.parts);
+    r.pod(c.distance);
+    r.pod(c.angle);
+    r.pod(c.axisAngles);
+    r.text(c.jointType);
+    t.contacts.push_back(c);
+  }
+  r.pod(n);
+  for (std::uint64_t i = 0; r.ok && i < n && i < (1u << 20); ++i)
+  {
+    int c = 0;
+    r.pod(c);
+    t.candidates.push_back(c);
+  }
+  r.pod(t.angleBinWidth);
+  for (auto& h : t.angleHistograms)
+  {
+    r.pod(n);
+    for (std::uint64_t i = 0; r.ok && i < n && i < 4096; ++i)
+    {
+      double v = 0.0;
+      r.pod(v);
+      h.push_back(v);
+    }
+  }
+  for (int i = 0; i < 2; ++i)
+  {
+    for (int j = 0; j < 2; ++j)
+    {
+      r.matrix(t.pairTables[i][j]);
+      r.matrix(t.compactPairTables[i][j]);
+    }
+  }
+  const int partCount = static_cast<int>(t.parts.size());
+  for (const auto& c : t.contacts)
+  {
+    r.ok = r.ok && c.parts[0] >= 0 && c.parts[0] < partCount && c.parts[1] >= 0 && c.parts[1] < partCount;
+  }
+  for (int c : t.candidates)
+  {
+    r.ok = r.ok && c >= 0 && c < partCount;
+  }
+  if (!r.ok)
+  {
+    t = TrainedDatabase();
+    return Status::error("'" + fileName + "' is truncated or damaged");
+  }
+  for (std::size_t c = 0; c < t.contacts.size(); ++c)
+  {
+    if (!t.contacts[c].jointType.empty())
+    {
+      t.jointClusters[t.contacts[c].jointType].push_back(static_cast<int>(c));
+    }
+  }
+  return Status::success();
+}
+
+std::string defaultCacheDirectory()
+{
+  if (const char* dir = std::getenv("MESH2FAB_CACHE_DIR"))
+  {
+    return dir;
+  }
+  if (const char* xdg = std::getenv("XDG_CACHE_HOME"))
+  {
+    if (*xdg)
+    {
+      return std::string(xdg) + "/mesh2fab";
+    }
+  }
+  if (const char* home = std::getenv("HOME"))
+  {
+    if (*home)
+    {
+      return std::string(home) + "/.cache/mesh2fab";
+    }
+  }
+  return std::string();
+}
+
+namespace
+{
+std::mutex cacheMutex;
+std::map<std::string, std::shared_ptr<const TrainedDatabase>>& memoryCache()
+{
+  static std::map<std::string, std::shared_ptr<const TrainedDatabase>> cache;
+  return cache;
+}
+
+// mkdir -p; false when the folder cannot be made.
+bool makeDirectories(const std::string& path)
+{
+  std::string partial;
+  std::stringstream parts(path);
+  std::string piece;
+  if (!path.empty() && path[0] == '/')
+  {
+    partial = "/";
+  }
+  while (std::getline(parts, piece, '/'))
+  {
+    if (piece.empty())
+    {
+      continue;
+    }
+    partial += piece + "/";
+    struct stat info;
+    if (stat(partial.c_str(), &info) != 0 && mkdir(partial.c_str(), 0755) != 0)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+} // namespace
+
+Status cachedTraining(const std::vector<Model>& models, const TrainingOptions& options,
+  const std::string& cacheDirectory, std::shared_ptr<const TrainedDatabase>& trained,
+  bool& trainedNow, Warnings& warnings)
+{
+  trainedNow = false;
+  const std::string key = databaseKey(models, options);
+  {
+    std::lock_guard<std::mutex> lock(cacheMutex);
+    const auto it = memoryCache().find(key);
+    if (it != memoryCache().end())
+    {
+      trained = it->second;
+      return Status::success();
+    }
+  }
+  const std::string file = cacheDirectory.empty() ? std::string() : cacheDirectory + "/trained-" + key + ".bin";
+  auto fresh = std::make_shared<TrainedDatabase>();
+  bool loaded = false;
+  if (!file.empty())
+  {
+    loaded = loadTrainedDatabase(file, *fresh).ok() && fresh->key == key;
+  }
+  if (!loaded)
+  {
+    const Status status = trainDatabase(models, options, *fresh, warnings);
+    if (!status)
+    {
+      return status;
+    }
+    trainedNow = true;
+    if (!file.empty())
+    {
+      if (!makeDirectories(cacheDirectory) || !saveTrainedDatabase(*fresh, file).ok())
+      {
+        warnings.push_back("cannot write the training cache in '" + cacheDirectory +
+          "': the database will be trained again in the next session");
+      }
+    }
+  }
+  std::lock_guard<std::mutex> lock(cacheMutex);
+  memoryCache()[key] = fresh;
+  trained = fresh;
+  return Status::success();
+}
+
+void clearTrainingCache()
+{
+  std::lock_guard<std::mutex> lock(cacheMutex);
+  memoryCache().clear();
+}
+
+} // namespace mesh2fab
