@@ -32,6 +32,7 @@ endif ()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 if (BUILD_TESTING)
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -2,6 +2,7 @@
 # model (vtkMesh2FabModel), map properties to options, report progress and
 # errors. No algorithm lives here.
 set(classes
+  vtkMesh2FabDatabaseReader
   vtkMesh2FabFurnitureSource
   vtkMesh2FabPartAnalysis
   vtkMesh2FabPartReader)
@@ -9,7 +10,13 @@ set(classes
 vtk_module_add_module(Mesh2Fab::Filters
   CLASSES ${classes}
   HEADERS vtkMesh2FabArrayNames.h
-  SOURCES vtkMesh2FabModel.cxx
-  PRIVATE_HEADERS vtkMesh2FabModel.h)
+  SOURCES vtkMesh2FabModel.cxx vtkMesh2FabDatabase.cxx
+  PRIVATE_HEADERS vtkMesh2FabModel.h vtkMesh2FabDatabase.h)
 vtk_module_link(Mesh2Fab::Filters PRIVATE Mesh2Fab::Core)
 vtk_module_compile_options(Mesh2Fab::Filters PRIVATE ${MESH2FAB_WARNING_FLAGS})
+
+# Where the build generates the default database (Apps/mesh2fab), so that the
+# filters find it in the build tree too.
+set(MESH2FAB_BUILD_DATABASE "${CMAKE_BINARY_DIR}/share/mesh2fab/database.vtpc" CACHE INTERNAL "")
+vtk_module_definitions(Mesh2Fab::Filters PRIVATE "MESH2FAB_BUILD_DATABASE=\"${MESH2FAB_BUILD_DATABASE}\"")
+vtk_module_link(Mesh2Fab::Filters PRIVATE ${CMAKE_DL_LIBS})

@@ -13,9 +13,24 @@ vtk_module_autoinit(TARGETS Mesh2FabPicture MODULES VTK::RenderingOpenGL2 VTK::I
 target_compile_options(Mesh2FabPicture PRIVATE ${MESH2FAB_WARNING_FLAGS})
 
 add_executable(mesh2fab main.cxx)
-target_link_libraries(mesh2fab PRIVATE Mesh2FabPicture Mesh2Fab::Filters
+target_link_libraries(mesh2fab PRIVATE Mesh2FabPicture Mesh2Fab::Filters Mesh2Fab::Core
   VTK::IOXML VTK::CommonSystem CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_options(mesh2fab PRIVATE ${MESH2FAB_WARNING_FLAGS})
 set_target_properties(mesh2fab PROPERTIES
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS mesh2fab RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
+
+# The default database, generated at build time from the furniture source (not
+# committed), installed beside the plugin, and found by the filters.
+add_custom_command(
+  OUTPUT "${MESH2FAB_BUILD_DATABASE}"
+  COMMAND mesh2fab database build --default --overwrite --out "${MESH2FAB_BUILD_DATABASE}"
+  DEPENDS mesh2fab
+  COMMENT "Generating the default Mesh2Fab database"
+  VERBATIM)
+add_custom_target(mesh2fab_default_database ALL DEPENDS "${MESH2FAB_BUILD_DATABASE}")
+install(FILES "${MESH2FAB_BUILD_DATABASE}" DESTINATION "${CMAKE_INSTALL_DATADIR}/mesh2fab")
+get_filename_component(mesh2fab_database_pieces "${MESH2FAB_BUILD_DATABASE}" NAME_WE)
+get_filename_component(mesh2fab_database_folder "${MESH2FAB_BUILD_DATABASE}" DIRECTORY)
+install(DIRECTORY "${mesh2fab_database_folder}/${mesh2fab_database_pieces}"
+  DESTINATION "${CMAKE_INSTALL_DATADIR}/mesh2fab")

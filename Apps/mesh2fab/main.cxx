@@ -1,11 +1,17 @@
 // mesh2fab: the command line of Mesh2Fab.
 //
 //   mesh2fab analyze INPUT [--out DIR] [--overwrite] [--up x|y|z|auto]
+//   mesh2fab generate --category C --style S --seed N [--out DIR]
+//   mesh2fab database build --out FILE.vtpc [--default] [--scale N] [MODEL_FOLDER...]
+//   mesh2fab database info [FILE.vtpc]
 //
 // Exit codes: 0 success, 1 internal failure, 2 bad usage or bad input.
 #include "Picture.h"
 
 #include "vtkMesh2FabArrayNames.h"
+#include "vtkMesh2FabDatabase.h"
+#include "vtkMesh2FabFurnitureSource.h"
+#include "vtkMesh2FabModel.h"
 #include "vtkMesh2FabPartAnalysis.h"
 #include "vtkMesh2FabPartReader.h"
 
@@ -14,9 +20,16 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
+#include "vtkPartitionedDataSetCollection.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
 #include "vtkXMLPolyDataWriter.h"
+
+#include "Furniture.h"
+#include "Joints.h"
+#include "PartAnalysis.h"
+#include "TagFile.h"
+#include "Training.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -29,6 +42,8 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <iterator>
+#include <map>
 #include <sstream>
 #include <string>
 #include <unistd.h>
@@ -205,7 +220,8 @@ void writeContactsCsv(vtkPolyData* model, const std::string& file)
   vtkDataArray* angle = fd->GetArray(mesh2fab::arrays::ContactAngle);
   vtkDataArray* distance = fd->GetArray(mesh2fab::arrays::ContactDistance);
   auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray(mesh2fab::arrays::PartName));
-  out << "contact,part_a,part_b,name_a,name_b,x,y,z,distance,angle_degrees\n";
+  auto* joints = vtkStringArray::SafeDownCast(fd->GetAbstractArray(mesh2fab::arrays::JointType));
+  out << "contact,part_a,part_b,name_a,name_b,x,y,z,distance,angle_degrees,joint_type\n";
   const vtkIdType e = pair ? pair->GetNumberOfTuples() : 0;
   for (vtkIdType c = 0; c < e; ++c)
   {
@@ -215,9 +231,9 @@ void writeContactsCsv(vtkPolyData* model, const std::string& file)
     out << c << "," << a << "," << b << "," << csvQuote(names->GetValue(a)) << ","
         << csvQuote(names->GetValue(b)) << "," << point->GetComponent(c, 0) << ","
         << point->GetComponent(c, 1) << "," << point->GetComponent(c, 2) << ","
-        << distance->GetComponent(c, 0) << "," << (std::isnan(value) ? std::string("N/A")
-                                                                     : std::to_string(value))
-        << "\n";
+        << distance->GetComponent(c, 0) << ","
+        << (std::isnan(value) ? std::string("N/A") : std::to_string(value)) << ","
+        << (joints && c < joints->GetNumberOfValues() ? joints->GetValue(c) : std::string()) << "\n";
   }
 }
 
@@ -229,6 +245,43 @@ struct CommonOptions
   std::string up = "auto";
   bool picture = true;
 };
+
+// Writes model.vtp, graph.vtp, parts.csv, contacts.csv, model.png and report.json.
+int writeModelOutputs(vtkPolyData* model, vtkPolyData* graph, const CommonOptions& options,
+  const mesh2fab::PictureOptions& picture, nlohmann::json& report)
+{
+  const std::string base = options.out + "/";
+  if (!writeVtp(model, base + "model.vtp") || !writeVtp(graph, base + "graph.vtp"))
+  {
+    std::cerr << "mesh2fab: cannot write the model to '" << options.out << "'\n";
+    return ExitInternal;
+  }
+  writePartsCsv(model, base + "parts.csv");
+  writeContactsCsv(model, base + "contacts.csv");
+  vtkFieldData* fd = model->GetFieldData();
+  report["parts"] = fd->GetAbstractArray(mesh2fab::arrays::PartName)->GetNumberOfTuples();
+  report["contacts"] = fd->GetArray(mesh2fab::arrays::ContactPair)->GetNumberOfTuples();
+  report["repetitions"] = fd->GetArray(mesh2fab::arrays::RepetitionPair)->GetNumberOfTuples();
+  report["model_scale"] = fd->GetArray(mesh2fab::arrays::ModelScale)->GetComponent(0, 0);
+  std::vector<std::string> written = { "model.vtp", "graph.vtp", "parts.csv", "contacts.csv" };
+  if (options.picture)
+  {
+    std::string error;
+    if (mesh2fab::WritePicture(model, graph, picture, base + "model.png", error))
+    {
+      written.push_back("model.png");
+    }
+    else
+    {
+      std::cerr << "mesh2fab: no picture: " << error << "\n";
+      report["warnings"].push_back("no picture: " + error);
+    }
+  }
+  written.push_back("report.json");
+  report["outputs"] = written;
+  std::ofstream(base + "report.json") << std::setw(2) << report << "\n";
+  return ExitSuccess;
+}
 
 int runAnalyze(const CommonOptions& options)
 {
@@ -293,50 +346,299 @@ int runAnalyze(const CommonOptions& options)
 
   vtkPolyData* model = analysis->GetOutput();
   vtkPolyData* graph = vtkPolyData::SafeDownCast(analysis->GetOutputDataObject(1));
-  const std::string base = options.out + "/";
-  if (!writeVtp(model, base + "model.vtp") || !writeVtp(graph, base + "graph.vtp"))
-  {
-    std::cerr << "mesh2fab: cannot write the model to '" << options.out << "'\n";
-    return ExitInternal;
-  }
-  writePartsCsv(model, base + "parts.csv");
-  writeContactsCsv(model, base + "contacts.csv");
-  vtkFieldData* fd = model->GetFieldData();
-  report["parts"] = fd->GetAbstractArray(mesh2fab::arrays::PartName)->GetNumberOfTuples();
-  report["contacts"] = fd->GetArray(mesh2fab::arrays::ContactPair)->GetNumberOfTuples();
-  report["repetitions"] = fd->GetArray(mesh2fab::arrays::RepetitionPair)->GetNumberOfTuples();
-  report["model_scale"] = fd->GetArray(mesh2fab::arrays::ModelScale)->GetComponent(0, 0);
   report["parameters"] = { { "contact_distance", analysis->GetContactDistance() },
     { "thickness_samples", analysis->GetThicknessSamples() },
     { "thickness_bin_width", analysis->GetThicknessBinWidth() },
     { "repetition_tolerance", analysis->GetRepetitionTolerance() },
     { "seed", analysis->GetSeed() } };
+  mesh2fab::PictureOptions picture;
+  picture.upAxis = upAxisFor(options.up, options.input);
+  const int code = writeModelOutputs(model, graph, options, picture, report);
+  if (code == ExitSuccess)
+  {
+    std::cout << "mesh2fab: analysed " << report["parts"] << " parts, " << report["contacts"]
+              << " contacts, " << report["repetitions"] << " repetitions; wrote "
+              << report["outputs"].size() << " files to " << options.out << "\n";
+  }
+  return code;
+}
 
-  std::vector<std::string> written = { "model.vtp", "graph.vtp", "parts.csv", "contacts.csv" };
-  if (options.picture)
+} // namespace
+
+namespace
+{
+
+struct GenerateOptions
+{
+  std::string category = "chair";
+  std::string style = "wood";
+  int seed = 1;
+};
+
+int runGenerate(const CommonOptions& options, const GenerateOptions& generate)
+{
+  mesh2fab::FurnitureCategory category;
+  mesh2fab::FurnitureStyle style;
+  if (!mesh2fab::parseCategory(generate.category, category) ||
+    !mesh2fab::parseStyle(generate.style, style))
   {
-    mesh2fab::PictureOptions picture;
-    picture.upAxis = upAxisFor(options.up, options.input);
-    if (mesh2fab::WritePicture(model, graph, picture, base + "model.png", error))
+    std::cerr << "mesh2fab: unknown category or style\n";
+    return ExitBadInput;
+  }
+  std::string error;
+  if (!prepareOutput(options.out, options.overwrite, error))
+  {
+    std::cerr << "mesh2fab: " << error << "\n";
+    return ExitBadInput;
+  }
+  Listener listener;
+  vtkNew<vtkMesh2FabFurnitureSource> source;
+  source->SetCategory(static_cast<int>(category));
+  source->SetStyle(static_cast<int>(style));
+  source->SetSeed(generate.seed);
+  listener.watch(source);
+  listener.stage = "generating";
+  source->Update();
+  listener.endStage();
+  if (!listener.errors.empty())
+  {
+    std::cerr << "mesh2fab: " << listener.errors.front() << "\n";
+    return ExitInternal;
+  }
+  nlohmann::json report;
+  report["command"] = "generate";
+  report["category"] = generate.category;
+  report["style"] = generate.style;
+  report["seed"] = generate.seed;
+  report["warnings"] = listener.warnings;
+  mesh2fab::PictureOptions picture;
+  picture.colorBy = mesh2fab::ColorBy::Material;
+  picture.upAxis = 2;
+  const int code = writeModelOutputs(source->GetOutput(),
+    vtkPolyData::SafeDownCast(source->GetOutputDataObject(1)), options, picture, report);
+  if (code == ExitSuccess)
+  {
+    std::cout << "mesh2fab: generated a " << generate.style << " " << generate.category << " of "
+              << report["parts"] << " parts and " << report["contacts"] << " tagged contacts in "
+              << options.out << "\n";
+  }
+  return code;
+}
+
+struct DatabaseOptions
+{
+  std::string out;
+  std::string file;
+  bool includeDefault = false;
+  int scale = 1;
+  int seed = 2014;
+  bool overwrite = false;
+  std::vector<std::string> folders;
+};
+
+// A user's tagged model: a folder of part files with a mesh2fab-tags.json sidecar.
+bool readTaggedFolder(const std::string& folder, mesh2fab::Model& model, std::string& error)
+{
+  const std::string tagPath = folder + "/" + mesh2fab::tagFileName;
+  std::ifstream tagFile(tagPath);
+  if (!tagFile)
+  {
+    error = "'" + folder + "' has no " + mesh2fab::tagFileName + " tag file";
+    return false;
+  }
+  const std::string text((std::istreambuf_iterator<char>(tagFile)), std::istreambuf_iterator<char>());
+  Listener listener;
+  vtkNew<vtkMesh2FabPartReader> reader;
+  reader->SetFileName(folder.c_str());
+  listener.watch(reader);
+  reader->Update();
+  if (!listener.errors.empty())
+  {
+    error = listener.errors.front();
+    return false;
+  }
+  mesh2fab::PolyDataModel read;
+  if (!mesh2fab::ReadModel(reader->GetOutput(), read, error))
+  {
+    return false;
+  }
+  mesh2fab::Warnings warnings;
+  mesh2fab::Status status = mesh2fab::analyzeModel(read.model, mesh2fab::PartAnalysisOptions(), warnings);
+  if (!status)
+  {
+    error = "'" + folder + "': " + status.message();
+    return false;
+  }
+  status = mesh2fab::applyTags(text, tagPath, read.model);
+  if (!status)
+  {
+    error = status.message();
+    return false;
+  }
+  model = std::move(read.model);
+  return true;
+}
+
+int runDatabaseBuild(const DatabaseOptions& options)
+{
+  if (!options.includeDefault && options.folders.empty())
+  {
+    std::cerr << "mesh2fab: nothing to put in the database: give --default and/or model folders\n";
+    return ExitBadInput;
+  }
+  if (vtksys::SystemTools::FileExists(options.out) && !options.overwrite)
+  {
+    std::cerr << "mesh2fab: '" << options.out << "' exists; pass --overwrite to replace it\n";
+    return ExitBadInput;
+  }
+  std::vector<mesh2fab::Model> models;
+  std::vector<std::string> names;
+  const bool terminal = isatty(STDERR_FILENO) != 0;
+  if (options.includeDefault)
+  {
+    const auto recipe = mesh2fab::defaultDatabaseRecipe(static_cast<std::uint64_t>(options.seed), options.scale);
+    for (std::size_t i = 0; i < recipe.size(); ++i)
     {
-      written.push_back("model.png");
+      mesh2fab::FurnitureOptions furniture;
+      furniture.category = recipe[i].category;
+      furniture.style = recipe[i].style;
+      furniture.seed = recipe[i].seed;
+      mesh2fab::Model model;
+      mesh2fab::Status status = mesh2fab::generateFurniture(furniture, model);
+      mesh2fab::Warnings warnings;
+      if (status)
+      {
+        status = mesh2fab::analyzeModel(model, mesh2fab::PartAnalysisOptions(), warnings);
+      }
+      if (!status)
+      {
+        std::cerr << "mesh2fab: generating model " << i << ": " << status.message() << "\n";
+        return ExitInternal;
+      }
+      names.push_back(std::string(mesh2fab::categoryName(recipe[i].category)) + "_" +
+        mesh2fab::styleName(recipe[i].style) + "_" + std::to_string(recipe[i].seed));
+      models.push_back(std::move(model));
+      if (terminal)
+      {
+        std::cerr << "\rgenerating " << i + 1 << "/" << recipe.size() << std::flush;
+      }
     }
-    else
+    if (terminal)
     {
-      std::cerr << "mesh2fab: no picture: " << error << "\n";
-      report["warnings"].push_back("no picture: " + error);
+      std::cerr << "\n";
     }
   }
-  written.push_back("report.json");
-  report["outputs"] = written;
-  std::ofstream(base + "report.json") << std::setw(2) << report << "\n";
-  std::cout << "mesh2fab: analysed " << report["parts"] << " parts, " << report["contacts"]
-            << " contacts, " << report["repetitions"] << " repetitions; wrote";
-  for (const auto& w : written)
+  for (const auto& folder : options.folders)
   {
-    std::cout << " " << w;
+    mesh2fab::Model model;
+    std::string error;
+    if (!readTaggedFolder(folder, model, error))
+    {
+      std::cerr << "mesh2fab: " << error << "\n";
+      return ExitBadInput;
+    }
+    names.push_back(vtksys::SystemTools::GetFilenameName(
+      vtksys::SystemTools::CollapseFullPath(folder)));
+    models.push_back(std::move(model));
   }
-  std::cout << " to " << options.out << "\n";
+  const std::string folder = vtksys::SystemTools::GetFilenamePath(options.out);
+  if (!folder.empty())
+  {
+    vtksys::SystemTools::MakeDirectory(folder);
+  }
+  std::string error;
+  if (!mesh2fab::WriteDatabaseFile(mesh2fab::DatabaseFromModels(models, names), options.out, error))
+  {
+    std::cerr << "mesh2fab: " << error << "\n";
+    return ExitBadInput;
+  }
+  std::size_t parts = 0;
+  for (const auto& m : models)
+  {
+    parts += m.parts.size();
+  }
+  std::cout << "mesh2fab: wrote " << models.size() << " models (" << parts << " parts) to "
+            << options.out << "\n";
+  return ExitSuccess;
+}
+
+int runDatabaseInfo(const DatabaseOptions& options)
+{
+  using Clock = std::chrono::steady_clock;
+  const std::string path = options.file.empty() ? mesh2fab::DefaultDatabasePath() : options.file;
+  vtkSmartPointer<vtkPartitionedDataSetCollection> database;
+  std::string error;
+  auto start = Clock::now();
+  if (!mesh2fab::ReadDatabaseFile(path, database, error))
+  {
+    std::cerr << "mesh2fab: " << error << "\n";
+    return ExitBadInput;
+  }
+  std::vector<mesh2fab::Model> models;
+  mesh2fab::Warnings warnings;
+  if (!mesh2fab::ModelsFromDatabase(database, models, error, warnings))
+  {
+    std::cerr << "mesh2fab: '" << path << "': " << error << "\n";
+    return ExitBadInput;
+  }
+  const double readSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+  std::map<std::string, int> categories;
+  std::map<std::string, int> joints;
+  std::size_t parts = 0, wood = 0, metal = 0, contacts = 0;
+  for (const auto& m : models)
+  {
+    ++categories[m.category.empty() ? "(none)" : m.category];
+    parts += m.parts.size();
+    for (const auto& p : m.parts)
+    {
+      wood += p.material == mesh2fab::Material::Wood;
+      metal += p.material == mesh2fab::Material::Metal;
+    }
+    contacts += m.contacts.size();
+    for (const auto& c : m.contacts)
+    {
+      ++joints[c.jointType.empty() ? "(untagged)" : c.jointType];
+    }
+  }
+  std::cout << "database " << path << "\n" << models.size() << " models, " << parts << " parts ("
+            << wood << " wood, " << metal << " metal), " << contacts << " contacts\n";
+  for (const auto& [name, count] : categories)
+  {
+    std::cout << "  " << name << ": " << count << "\n";
+  }
+  std::cout << "joints:\n";
+  for (const auto& [name, count] : joints)
+  {
+    std::cout << "  " << name << ": " << count << "\n";
+  }
+  start = Clock::now();
+  std::shared_ptr<const mesh2fab::TrainedDatabase> trained;
+  bool trainedNow = false;
+  const mesh2fab::Status status = mesh2fab::cachedTraining(models, mesh2fab::TrainingOptions(),
+    mesh2fab::defaultCacheDirectory(), trained, trainedNow, warnings);
+  if (!status)
+  {
+    std::cerr << "mesh2fab: training failed: " << status.message() << "\n";
+    return ExitBadInput;
+  }
+  const double trainSeconds = std::chrono::duration<double>(Clock::now() - start).count();
+  for (const auto& w : warnings)
+  {
+    std::cerr << "mesh2fab: warning: " << w << "\n";
+  }
+  std::cout << "read in " << readSeconds << " s; " << (trainedNow ? "trained" : "training from cache")
+            << " in " << trainSeconds << " s: " << trained->candidates.size() << " candidates, key "
+            << trained->key << "\n";
+  for (int h = 0; h < 2; ++h)
+  {
+    std::cout << (h == 0 ? "wood-wood" : "metal-metal") << " contact angles (feasibility per "
+              << trained->angleBinWidth << " degrees):";
+    for (double v : trained->angleHistograms[static_cast<std::size_t>(h)])
+    {
+      std::cout << " " << std::setprecision(2) << v;
+    }
+    std::cout << "\n";
+  }
   return ExitSuccess;
 }
 
@@ -362,6 +664,42 @@ int main(int argc, char* argv[])
     ->capture_default_str();
   analyze->add_flag("!--no-picture", options.picture, "do not render model.png");
 
+  GenerateOptions generate;
+  CLI::App* generateCommand = app.add_subcommand("generate",
+    "Build one tagged piece of procedural furniture (the models of the example database) and "
+    "write it as analyze does, coloured by material");
+  generateCommand->add_option("--category", generate.category, "chair, table, bed or cabinet")
+    ->check(CLI::IsMember({ "chair", "table", "bed", "cabinet" }))
+    ->capture_default_str();
+  generateCommand->add_option("--style", generate.style, "wood, metal or mixed")
+    ->check(CLI::IsMember({ "wood", "metal", "mixed" }))
+    ->capture_default_str();
+  generateCommand->add_option("--seed", generate.seed, "chooses the design and its dimensions")
+    ->capture_default_str();
+  generateCommand->add_option("--out,-o", options.out, "output folder (created; must be empty)")
+    ->capture_default_str();
+  generateCommand->add_flag("--overwrite", options.overwrite, "replace files in a non-empty output folder");
+  generateCommand->add_flag("!--no-picture", options.picture, "do not render model.png");
+
+  DatabaseOptions database;
+  CLI::App* databaseCommand = app.add_subcommand("database", "Build or describe a tagged database");
+  databaseCommand->require_subcommand(1);
+  CLI::App* build = databaseCommand->add_subcommand("build",
+    "Write a .vtpc database of the generated default mix and/or of tagged model folders "
+    "(each a folder of part files with a mesh2fab-tags.json sidecar)");
+  build->add_option("--out,-o", database.out, "the .vtpc file to write")->required();
+  build->add_flag("--default", database.includeDefault,
+    "include the generated mix of the paper: 83 chairs, 32 tables, 19 beds, 18 cabinets");
+  build->add_option("--scale", database.scale, "multiply the default mix (10, 100 for benchmarks)")
+    ->check(CLI::Range(1, 1000))
+    ->capture_default_str();
+  build->add_option("--seed", database.seed, "first seed of the default mix")->capture_default_str();
+  build->add_flag("--overwrite", database.overwrite, "replace an existing file");
+  build->add_option("folders", database.folders, "tagged model folders to add")->check(CLI::ExistingDirectory);
+  CLI::App* info = databaseCommand->add_subcommand("info",
+    "Describe a database (the default one when no file is named) and train it (cached)");
+  info->add_option("file", database.file, "the .vtpc database");
+
   try
   {
     app.parse(argc, argv);
@@ -376,6 +714,18 @@ int main(int argc, char* argv[])
     if (analyze->parsed())
     {
       return runAnalyze(options);
+    }
+    if (generateCommand->parsed())
+    {
+      return runGenerate(options, generate);
+    }
+    if (build->parsed())
+    {
+      return runDatabaseBuild(database);
+    }
+    if (info->parsed())
+    {
+      return runDatabaseInfo(database);
     }
   }
   catch (const std::exception& e)

@@ -13,6 +13,7 @@ set(mesh2fab_core_sources
   PartAnalysis.cxx
   Primitives.cxx
   Similarity.cxx
+  TagFile.cxx
   Training.cxx)
 set(mesh2fab_core_headers
   Furniture.h
@@ -26,6 +27,7 @@ set(mesh2fab_core_headers
   PartAnalysis.h
   Primitives.h
   Similarity.h
+  TagFile.h
   Training.h
   Status.h)
 
@@ -36,7 +38,7 @@ target_include_directories(Mesh2FabCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mesh2fab/Core>")
 find_package(Threads REQUIRED)
-target_link_libraries(Mesh2FabCore PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL)
+target_link_libraries(Mesh2FabCore PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json)
 target_compile_options(Mesh2FabCore PRIVATE ${MESH2FAB_WARNING_FLAGS})
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # CGAL's exact predicates need the default rounding behaviour.

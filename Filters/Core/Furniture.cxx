@@ -308,7 +308,7 @@ void tubeChair(Builder& b, bool mixed)
   const double r = b.uniform(0.009, 0.0125), wall = b.uniform(0.0012, 0.002);
   const double boardT = mixed ? b.uniform(0.015, 0.022) : b.uniform(0.0012, 0.002);
   const double backH = b.uniform(0.35, 0.45);
-  const double splay = b.uniform(3.0, 10.0) * degree, tilt = b.uniform(5.0, 15.0) * degree;
+  const double splay = b.uniform(6.0, 18.0) * degree, tilt = b.uniform(5.0, 15.0) * degree;
   const Material panel = mixed ? wood : metal;
   const double zf = H - boardT - r;
   const double x0 = 0.5 * W, y0 = 0.5 * D;
@@ -503,14 +503,37 @@ void metalTable(Builder& b, bool mixed)
     const int frameTube = b.bent("frame", metal,
       { { -x0, -y0, zf }, { x0, -y0, zf }, { x0, y0, zf }, { -x0, y0, zf } }, r, wall, 3.0 * r, true);
     b.join(frameTube, top, mixed ? JointKind::Screw : JointKind::Weld);
+    int legs[4];
     int k = 0;
     for (double sx : { -1.0, 1.0 })
     {
       for (double sy : { -1.0, 1.0 })
       {
         const Vec head(sx * (x0 - 0.08), sy * y0, zf - 0.95 * r);
-        const int leg = b.rod("leg_" + std::to_string(k++), metal, { head.x(), head.y(), 0.0 }, head, r, wall);
-        b.join(leg, frameTube, JointKind::Weld);
+        legs[k] = b.rod("leg_" + std::to_string(k), metal, { head.x(), head.y(), 0.0 }, head, r, wall);
+        b.join(legs[k], frameTube, JointKind::Weld);
+        ++k;
+      }
+    }
+    if (b.chance(0.5))
+    {
+      // X braces between the legs of each long side, welded where they cross.
+      const double braceR = b.uniform(0.006, 0.009);
+      const double xl = x0 - 0.08 - 0.5 * r;
+      const double z1 = b.uniform(0.08, 0.15), z2 = zf - r - b.uniform(0.08, 0.15);
+      for (int side = 0; side < 2; ++side)
+      {
+        const double y = side == 0 ? -y0 : y0;
+        const int left = legs[side], right = legs[2 + side];
+        const std::string name = side == 0 ? "front" : "back";
+        const int up = b.rod(name + "_brace_up", metal, { -xl, y, z1 }, { xl, y, z2 }, braceR, 0.0);
+        const int down = b.rod(name + "_brace_down", metal, { -xl, y, z2 }, { xl, y, z1 }, braceR, 0.0);
+        for (int brace : { up, down })
+        {
+          b.join(brace, left, JointKind::Weld);
+          b.join(brace, right, JointKind::Weld);
+        }
+        b.join(up, down, JointKind::Weld);
       }
     }
     return;

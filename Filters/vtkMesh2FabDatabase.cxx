@@ -1,0 +1,217 @@
+#include "vtkMesh2FabDatabase.h"
+
+#include "vtkMesh2FabModel.h"
+
+#include "PartAnalysis.h"
+
+#include "vtkCommand.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataObjectTree.h"
+#include "vtkDataObjectTreeIterator.h"
+#include "vtkExecutive.h"
+#include "vtkInformation.h"
+#include "vtkNew.h"
+#include "vtkPartitionedDataSet.h"
+#include "vtkPartitionedDataSetCollection.h"
+#include "vtkPolyData.h"
+#include "vtkXMLPartitionedDataSetCollectionReader.h"
+#include "vtkXMLPartitionedDataSetCollectionWriter.h"
+
+#include <vtksys/SystemTools.hxx>
+
+#include <dlfcn.h>
+
+#include <cstdlib>
+
+namespace mesh2fab
+{
+
+namespace
+{
+// Collects the messages a VTK object reports.
+class Messages : public vtkCommand
+{
+public:
+  static Messages* New() { return new Messages; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    const std::string text = data ? static_cast<const char*>(data) : "";
+    const auto cut = text.find("): ");
+    this->Text += (this->Text.empty() ? "" : "; ") +
+      (cut == std::string::npos ? text : text.substr(cut + 3));
+    while (!this->Text.empty() && (this->Text.back() == '\n' || this->Text.back() == ' '))
+    {
+      this->Text.pop_back();
+    }
+  }
+  std::string Text;
+};
+
+std::string libraryFolder()
+{
+  Dl_info info;
+  if (dladdr(reinterpret_cast<void*>(&DefaultDatabasePath), &info) && info.dli_fname)
+  {
+    return vtksys::SystemTools::GetFilenamePath(
+      vtksys::SystemTools::CollapseFullPath(info.dli_fname));
+  }
+  return std::string();
+}
+} // namespace
+
+std::string DefaultDatabasePath()
+{
+  if (const char* env = std::getenv("MESH2FAB_DATABASE"))
+  {
+    if (*env)
+    {
+      return env;
+    }
+  }
+  const std::string lib = libraryFolder();
+  if (!lib.empty())
+  {
+    for (const char* relative : { "/../share/mesh2fab/database.vtpc", "/../../share/mesh2fab/database.vtpc" })
+    {
+      const std::string candidate = vtksys::SystemTools::CollapseFullPath(lib + relative);
+      if (vtksys::SystemTools::FileExists(candidate, true))
+      {
+        return candidate;
+      }
+    }
+  }
+#ifdef MESH2FAB_BUILD_DATABASE
+  if (vtksys::SystemTools::FileExists(MESH2FAB_BUILD_DATABASE, true))
+  {
+    return MESH2FAB_BUILD_DATABASE;
+  }
+#endif
+  return std::string();
+}
+
+bool ReadDatabaseFile(const std::string& fileName,
+  vtkSmartPointer<vtkPartitionedDataSetCollection>& database, std::string& error)
+{
+  if (fileName.empty())
+  {
+    error = "no database file was given and no default database was found "
+            "(set MESH2FAB_DATABASE, or build the project to generate it)";
+    return false;
+  }
+  if (!vtksys::SystemTools::FileExists(fileName, true))
+  {
+    error = "the database '" + fileName + "' does not exist";
+    return false;
+  }
+  vtkNew<vtkXMLPartitionedDataSetCollectionReader> reader;
+  vtkNew<Messages> messages;
+  reader->AddObserver(vtkCommand::ErrorEvent, messages);
+  reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, messages);
+  reader->SetFileName(fileName.c_str());
+  reader->Update();
+  auto* output = vtkPartitionedDataSetCollection::SafeDownCast(reader->GetOutputDataObject(0));
+  if (!messages->Text.empty() || !output || output->GetNumberOfPartitionedDataSets() == 0)
+  {
+    error = "the database '" + fileName + "' cannot be read" +
+      (messages->Text.empty() ? std::string(": it holds no model") : ": " + messages->Text);
+    return false;
+  }
+  database = vtkSmartPointer<vtkPartitionedDataSetCollection>::New();
+  database->ShallowCopy(output);
+  return true;
+}
+
+bool WriteDatabaseFile(
+  vtkPartitionedDataSetCollection* database, const std::string& fileName, std::string& error)
+{
+  vtkNew<vtkXMLPartitionedDataSetCollectionWriter> writer;
+  vtkNew<Messages> messages;
+  writer->AddObserver(vtkCommand::ErrorEvent, messages);
+  writer->SetInputData(database);
+  writer->SetFileName(fileName.c_str());
+  if (writer->Write() != 1 || !messages->Text.empty())
+  {
+    error = "cannot write the database '" + fileName + "'" +
+      (messages->Text.empty() ? std::string() : ": " + messages->Text);
+    return false;
+  }
+  return true;
+}
+
+bool ModelsFromDatabase(
+  vtkDataObject* database, std::vector<Model>& models, std::string& error, Warnings& warnings)
+{
+  models.clear();
+  std::vector<vtkPolyData*> leaves;
+  if (auto* poly = vtkPolyData::SafeDownCast(database))
+  {
+    leaves.push_back(poly);
+  }
+  else if (auto* tree = vtkDataObjectTree::SafeDownCast(database))
+  {
+    vtkSmartPointer<vtkDataObjectTreeIterator> it;
+    it.TakeReference(tree->NewTreeIterator());
+    it->VisitOnlyLeavesOn();
+    it->SkipEmptyNodesOn();
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      if (auto* leaf = vtkPolyData::SafeDownCast(it->GetCurrentDataObject()))
+      {
+        leaves.push_back(leaf);
+      }
+    }
+  }
+  else
+  {
+    error = "a database must be a collection of Mesh2Fab models (vtkPolyData)";
+    return false;
+  }
+  if (leaves.empty())
+  {
+    error = "the database holds no model";
+    return false;
+  }
+  for (std::size_t i = 0; i < leaves.size(); ++i)
+  {
+    PolyDataModel read;
+    std::string problem;
+    if (!ReadModel(leaves[i], read, problem))
+    {
+      error = "database model " + std::to_string(i) + ": " + problem;
+      return false;
+    }
+    if (!read.model.analysed)
+    {
+      Warnings ignored;
+      const Status status = analyzeModel(read.model, PartAnalysisOptions(), ignored);
+      if (!status)
+      {
+        error = "database model " + std::to_string(i) + ": " + status.message();
+        return false;
+      }
+      warnings.push_back("database model " + std::to_string(i) + " was not analysed: analysed now");
+    }
+    models.push_back(std::move(read.model));
+  }
+  return true;
+}
+
+vtkSmartPointer<vtkPartitionedDataSetCollection> DatabaseFromModels(
+  const std::vector<Model>& models, const std::vector<std::string>& names)
+{
+  auto database = vtkSmartPointer<vtkPartitionedDataSetCollection>::New();
+  database->SetNumberOfPartitionedDataSets(static_cast<unsigned int>(models.size()));
+  for (std::size_t m = 0; m < models.size(); ++m)
+  {
+    vtkNew<vtkPartitionedDataSet> partitioned;
+    partitioned->SetPartition(0, ToPolyData(models[m]));
+    database->SetPartitionedDataSet(static_cast<unsigned int>(m), partitioned);
+    if (m < names.size())
+    {
+      database->GetMetaData(static_cast<unsigned int>(m))->Set(vtkCompositeDataSet::NAME(), names[m].c_str());
+    }
+  }
+  return database;
+}
+
+} // namespace mesh2fab
