@@ -22,6 +22,8 @@
 #include <dlfcn.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 
 namespace mesh2fab
 {
@@ -102,6 +104,36 @@ bool ReadDatabaseFile(const std::string& fileName,
   {
     error = "the database '" + fileName + "' does not exist";
     return false;
+  }
+  // Check the index file before VTK parses it, so that a damaged database gets
+  // one clear message: a complete XML file of the right type whose pieces exist.
+  {
+    std::ifstream in(fileName);
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (text.find("<VTKFile") == std::string::npos ||
+      text.find("type=\"vtkPartitionedDataSetCollection\"") == std::string::npos)
+    {
+      error = "'" + fileName + "' is not a database (.vtpc) file";
+      return false;
+    }
+    if (text.find("</VTKFile>") == std::string::npos)
+    {
+      error = "the database '" + fileName + "' is truncated";
+      return false;
+    }
+    const std::string folder = vtksys::SystemTools::GetFilenamePath(fileName);
+    for (std::size_t at = text.find("file=\""); at != std::string::npos; at = text.find("file=\"", at + 1))
+    {
+      const std::size_t begin = at + 6;
+      const std::size_t end = text.find('"', begin);
+      const std::string piece = text.substr(begin, end - begin);
+      const std::string path = vtksys::SystemTools::FileIsFullPath(piece) ? piece : folder + "/" + piece;
+      if (!vtksys::SystemTools::FileExists(path, true))
+      {
+        error = "the database '" + fileName + "' lacks its piece '" + piece + "'";
+        return false;
+      }
+    }
   }
   vtkNew<vtkXMLPartitionedDataSetCollectionReader> reader;
   vtkNew<Messages> messages;

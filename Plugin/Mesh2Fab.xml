@@ -39,6 +39,65 @@
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>
     </SourceProxy>
+
+    <SourceProxy name="Mesh2FabFurnitureSource" class="vtkMesh2FabFurnitureSource" label="Mesh2Fab Furniture">
+      <Documentation long_help="Procedural tagged furniture: the models of the example database." short_help="Generate tagged furniture.">
+        Builds a chair, table, bed or cabinet, wooden, metal or mixed (a metal frame
+        with wooden boards), the way such furniture is built: wooden legs, aprons,
+        rails, slats and panels at right angles; metal tubes, bent frames, rods and
+        sheet at free angles. The output is an analysed model tagged with
+        PartMaterial, PartName, ModelCategory and a JointType on every contact;
+        output 1 holds the contact and repetition graphs.
+      </Documentation>
+      <IntVectorProperty name="Category" command="SetCategory" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Chair"/>
+          <Entry value="1" text="Table"/>
+          <Entry value="2" text="Bed"/>
+          <Entry value="3" text="Cabinet"/>
+        </EnumerationDomain>
+        <Documentation>The kind of furniture.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Style" command="SetStyle" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Wood"/>
+          <Entry value="1" text="Metal"/>
+          <Entry value="2" text="Mixed"/>
+        </EnumerationDomain>
+        <Documentation>Wooden, metal, or a metal frame with wooden boards.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="1">
+        <Documentation>Chooses the design and its dimensions: the same seed gives the same model.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TubeSegments" command="SetTubeSegments" number_of_elements="1" default_values="20">
+        <IntRangeDomain name="range" min="6" max="64"/>
+        <Documentation>Sides around a round tube or rod.</Documentation>
+      </IntVectorProperty>
+      <OutputPort name="Model" index="0"/>
+      <OutputPort name="Graph" index="1"/>
+      <Hints>
+        <ShowInMenu category="Mesh2Fab"/>
+      </Hints>
+    </SourceProxy>
+
+    <SourceProxy name="Mesh2FabDatabaseReader" class="vtkMesh2FabDatabaseReader" label="Mesh2Fab Database">
+      <Documentation long_help="Reads a tagged Mesh2Fab database, the default one when no file is named." short_help="Read a tagged database.">
+        Reads a .vtpc database of tagged models (one partitioned dataset per model),
+        the examples that material suggestion, reform and joint inference learn from.
+        With an empty file name it reads the default database installed with the
+        plugin (or the one named by the MESH2FAB_DATABASE environment variable).
+      </Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" default_values="" animateable="0">
+        <FileListDomain name="files"/>
+        <Hints>
+          <FileChooser extensions="vtpc" file_description="Mesh2Fab database"/>
+        </Hints>
+        <Documentation>The .vtpc database; leave empty for the default database.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ShowInMenu category="Mesh2Fab"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 
   <ProxyGroup name="filters">

@@ -132,15 +132,15 @@ vtkSmartPointer<vtkRenderWindow> RenderModel(
   double direction[3] = { 0, 0, 0 };
   const int a = (up + 1) % 3;
   const int b = (up + 2) % 3;
-  direction[a] = 1.0;
+  direction[a] = options.frontView ? 0.3 : 1.0;
   direction[b] = -1.6;
-  direction[up] = 0.9;
+  direction[up] = options.frontView ? 0.7 : 0.9;
   vtkCamera* camera = renderer->GetActiveCamera();
   camera->SetFocalPoint(0, 0, 0);
   camera->SetPosition(direction);
   camera->SetViewUp(upVector);
   renderer->ResetCamera();
-  camera->Zoom(1.0);
+  camera->Zoom(options.zoom);
 
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
   window->SetOffScreenRendering(1);

@@ -25,6 +25,8 @@ struct PictureOptions
   int width = 800;
   int height = 600;
   bool drawGraph = true; // contact edges red, repetition edges blue
+  double zoom = 1.0;      // camera zoom after fitting the model
+  bool frontView = false; // nearly from the front (for rows of models) instead of three-quarter
 };
 
 // A render window (offscreen) showing the model and, when given, its graph.

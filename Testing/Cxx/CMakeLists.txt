@@ -2,12 +2,12 @@
 # looked at before they were committed (Testing/Data/Baseline).
 add_executable(Mesh2FabRenderTests Mesh2FabRenderTests.cxx)
 target_link_libraries(Mesh2FabRenderTests PRIVATE Mesh2FabPicture Mesh2Fab::Filters
-  VTK::FiltersCore VTK::FiltersSources VTK::RenderingCore VTK::TestingRendering
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonTransforms VTK::RenderingCore VTK::TestingRendering
   VTK::RenderingOpenGL2 VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS Mesh2FabRenderTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 target_compile_options(Mesh2FabRenderTests PRIVATE ${MESH2FAB_WARNING_FLAGS})
 
-foreach (name IN ITEMS FiveBoxTableGraph LackTableGraph)
+foreach (name IN ITEMS FiveBoxTableGraph LackTableGraph GeneratedFurniture)
   add_test(NAME Mesh2Fab.Render.${name}
     COMMAND Mesh2FabRenderTests ${name} "${mesh2fab_data}"
       -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/${name}.png"

@@ -5,6 +5,7 @@
 #include "Picture.h"
 
 #include "vtkMesh2FabArrayNames.h"
+#include "vtkMesh2FabFurnitureSource.h"
 #include "vtkMesh2FabPartAnalysis.h"
 #include "vtkMesh2FabPartReader.h"
 
@@ -16,6 +17,8 @@
 #include "vtkPolyData.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
 
 #include <cstdlib>
 #include <iostream>
@@ -83,6 +86,44 @@ int main(int argc, char* argv[])
     reader->SetFileName((data + "/ikea/table_lack").c_str());
     analysis->SetInputConnection(reader->GetOutputPort());
     options.upAxis = 1;
+  }
+  else if (name == "GeneratedFurniture")
+  {
+    // A wooden chair, a metal cantilever chair, a mixed table and a metal bed
+    // side by side, coloured by material.
+    vtkNew<vtkAppendPolyData> row;
+    const int kinds[4][3] = { { vtkMesh2FabFurnitureSource::CHAIR, vtkMesh2FabFurnitureSource::WOOD, 3 },
+      { vtkMesh2FabFurnitureSource::CHAIR, vtkMesh2FabFurnitureSource::METAL, 2 },
+      { vtkMesh2FabFurnitureSource::TABLE, vtkMesh2FabFurnitureSource::MIXED, 1 },
+      { vtkMesh2FabFurnitureSource::BED, vtkMesh2FabFurnitureSource::METAL, 2 } };
+    const double offsets[4] = { 0.0, 0.7, 1.75, 3.45 };
+    for (int k = 0; k < 4; ++k)
+    {
+      vtkNew<vtkMesh2FabFurnitureSource> source;
+      source->SetCategory(kinds[k][0]);
+      source->SetStyle(kinds[k][1]);
+      source->SetSeed(kinds[k][2]);
+      vtkNew<vtkTransform> move;
+      move->Translate(offsets[k], 0.0, 0.0);
+      vtkNew<vtkTransformPolyDataFilter> place;
+      place->SetInputConnection(source->GetOutputPort());
+      place->SetTransform(move);
+      place->Update();
+      vtkNew<vtkPolyData> copy;
+      copy->DeepCopy(place->GetOutput());
+      row->AddInputData(copy);
+    }
+    row->Update();
+    options.colorBy = mesh2fab::ColorBy::Material;
+    options.drawGraph = false;
+    options.frontView = true;
+    options.zoom = 1.8;
+    options.width = 600;
+    options.height = 300;
+    vtkSmartPointer<vtkRenderWindow> window = mesh2fab::RenderModel(row->GetOutput(), nullptr, options);
+    window->Render();
+    const int result = vtkRegressionTestImage(window);
+    return result == vtkRegressionTester::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;
   }
   else
   {

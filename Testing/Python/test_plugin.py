@@ -39,3 +39,22 @@ reader.UpdatePipeline()
 single = sm.Fetch(reader)
 assert single.GetFieldData().GetAbstractArray("PartName").GetValue(0) == "model.001_model.085"
 print("plugin ok:", len(edges), "contacts")
+
+# The furniture source, every property set, and the default database.
+source = Mesh2FabFurniture()
+source.Category = "Bed"
+source.Style = "Metal"
+source.Seed = 4
+source.TubeSegments = 12
+source.UpdatePipeline()
+bed = sm.Fetch(source)
+assert bed.GetFieldData().GetAbstractArray("ModelCategory").GetValue(0) == "bed"
+joints = bed.GetFieldData().GetAbstractArray("JointType")
+assert joints.GetNumberOfValues() == bed.GetFieldData().GetArray("ContactPair").GetNumberOfTuples() > 10
+database = Mesh2FabDatabase()
+database.FileName = ""
+database.UpdatePipeline()
+info = database.GetDataInformation().DataInformation
+assert info.GetNumberOfDataSets() == 152, info.GetNumberOfDataSets()
+assert info.GetDataSetTypeAsString() == "vtkPartitionedDataSetCollection" or info.GetCompositeDataSetType() > 0
+print("furniture source and database ok")

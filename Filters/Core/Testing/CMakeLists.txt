@@ -4,6 +4,7 @@ add_executable(Mesh2FabCoreTests
   TestOrientedBox.cxx
   TestPartAnalysis.cxx
   TestShapes.cxx
+  TestTagFile.cxx
   TestTraining.cxx
   TestShapes.h)
 target_link_libraries(Mesh2FabCoreTests PRIVATE Mesh2Fab::Core GTest::gtest GTest::gtest_main)
