@@ -70,4 +70,44 @@ env.pop("DISPLAY", None)
 code, text = run("analyze", chair, "--out", os.path.join(work, "headless"), env=env)
 check(code == 0 and "xvfb-run" in text, "headless: %d %s" % (code, text))
 check("model.png" not in os.listdir(os.path.join(work, "headless")), "a picture without display")
+# generate: a tagged model, coloured by material.
+code, text = run("generate", "--category", "bed", "--style", "mixed", "--seed", "2",
+                 "--out", os.path.join(work, "bed"))
+check(code == 0, "generate: %d %s" % (code, text))
+with open(os.path.join(work, "bed", "contacts.csv")) as f:
+    rows = f.read().splitlines()
+check(rows[0].endswith("joint_type") and all(r.split(",")[-1] for r in rows[1:]), "joint types: %s" % rows[:3])
+code, text = run("generate", "--category", "sofa", "--out", os.path.join(work, "sofa"))
+check(code == 2, "unknown category: %d" % code)
+
+# database build from a tagged folder of part files, then info.
+import shutil
+folder = os.path.join(work, "lack")
+shutil.copytree(os.path.join(data, "ikea", "table_lack"), folder)
+tags = {"category": "table",
+        "materials": {"00": "wood", "01": "wood", "02": "metal", "03": "metal", "04": "metal", "05": "metal"},
+        "joints": [{"parts": ["00", "02"], "type": "screw"}, {"parts": ["01", "03"], "type": "bolt"}]}
+with open(os.path.join(folder, "mesh2fab-tags.json"), "w") as f:
+    json.dump(tags, f)
+database = os.path.join(work, "db", "mine.vtpc")
+code, text = run("database", "build", "--out", database, folder)
+check(code == 0 and "1 models (6 parts)" in text, "database build: %d %s" % (code, text))
+code, text = run("database", "build", "--out", database, folder)
+check(code == 2 and "--overwrite" in text, "database overwrite: %d %s" % (code, text))
+env = dict(os.environ)
+env["MESH2FAB_CACHE_DIR"] = os.path.join(work, "cache")
+code, text = run("database", "info", database, env=env)
+check(code == 0 and "1 models, 6 parts (2 wood, 4 metal)" in text and "screw: 1" in text and "bolt: 1" in text,
+      "database info: %d %s" % (code, text))
+check("trained in" in text, "first info trains: %s" % text)
+code, text = run("database", "info", database, env=env)
+check(code == 0 and "training from cache" in text, "second info uses the cache: %s" % text)
+# A contradictory tag file: refused, naming the file and the entry.
+tags["joints"].append({"parts": ["02", "00"], "type": "weld"})
+with open(os.path.join(folder, "mesh2fab-tags.json"), "w") as f:
+    json.dump(tags, f)
+code, text = run("database", "build", "--overwrite", "--out", database, folder)
+check(code == 2 and "mesh2fab-tags.json" in text and "joints[2]" in text, "bad tags: %d %s" % (code, text))
+code, text = run("database", "info", os.path.join(work, "missing.vtpc"))
+check(code == 2 and "does not exist" in text, "missing database: %d %s" % (code, text))
 print("command line ok")

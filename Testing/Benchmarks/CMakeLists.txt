@@ -8,3 +8,7 @@ add_executable(BenchmarkPartAnalysis BenchmarkPartAnalysis.cxx)
 target_link_libraries(BenchmarkPartAnalysis PRIVATE Mesh2FabBenchmarkModels)
 target_compile_options(BenchmarkPartAnalysis PRIVATE ${MESH2FAB_WARNING_FLAGS})
 add_test(NAME Mesh2Fab.Benchmark.PartAnalysisRuns COMMAND BenchmarkPartAnalysis --quick)
+
+add_executable(BenchmarkDatabase BenchmarkDatabase.cxx)
+target_link_libraries(BenchmarkDatabase PRIVATE Mesh2Fab::Core)
+target_compile_options(BenchmarkDatabase PRIVATE ${MESH2FAB_WARNING_FLAGS})
