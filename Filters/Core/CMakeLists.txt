@@ -2,10 +2,12 @@
 # angle stage). A static, position-independent library linked into the VTK
 # module, the command line and the unit tests.
 set(mesh2fab_core_sources
+  BeliefPropagation.cxx
   Furniture.cxx
   Geometry.cxx
   Joints.cxx
   MeshIndex.cxx
+  MaterialSuggestion.cxx
   Model.cxx
   ObjParts.cxx
   OrientedBoxFit.cxx
@@ -16,10 +18,12 @@ set(mesh2fab_core_sources
   TagFile.cxx
   Training.cxx)
 set(mesh2fab_core_headers
+  BeliefPropagation.h
   Furniture.h
   Geometry.h
   Joints.h
   MeshIndex.h
+  MaterialSuggestion.h
   Model.h
   ObjParts.h
   OrientedBoxFit.h

@@ -1,6 +1,8 @@
 find_package(GTest REQUIRED)
 add_executable(Mesh2FabCoreTests
+  TestBeliefPropagation.cxx
   TestFurniture.cxx
+  TestMaterialSuggestion.cxx
   TestOrientedBox.cxx
   TestPartAnalysis.cxx
   TestShapes.cxx
