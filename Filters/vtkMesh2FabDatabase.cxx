@@ -22,6 +22,9 @@
 #include <dlfcn.h>
 
 #include <cstdlib>
+#include <map>
+#include <mutex>
+#include <sstream>
 #include <fstream>
 #include <iterator>
 
@@ -244,6 +247,142 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> DatabaseFromModels(
     }
   }
   return database;
+}
+
+namespace
+{
+std::mutex trainedMutex;
+std::map<std::string, std::shared_ptr<const TrainedDatabase>>& trainedByIdentity()
+{
+  static std::map<std::string, std::shared_ptr<const TrainedDatabase>> cache;
+  return cache;
+}
+} // namespace
+
+bool TrainedDatabaseFor(vtkDataObject* connected, const std::string& cacheDirectory,
+  std::shared_ptr<const TrainedDatabase>& trained, std::string& error, Warnings& warnings)
+{
+  std::string identity;
+  std::string path;
+  if (connected)
+  {
+    std::ostringstream id;
+    id << "object:" << static_cast<const void*>(connected) << ":" << connected->GetMTime();
+    identity = id.str();
+  }
+  else
+  {
+    path = DefaultDatabasePath();
+    if (path.empty())
+    {
+      error = "no database is connected and no default database was found "
+              "(set MESH2FAB_DATABASE, or build the project to generate it)";
+      return false;
+    }
+    std::ostringstream id;
+    id << "file:" << path << ":" << vtksys::SystemTools::FileLength(path) << ":"
+       << vtksys::SystemTools::ModifiedTime(path);
+    identity = id.str();
+  }
+  {
+    std::lock_guard<std::mutex> lock(trainedMutex);
+    const auto it = trainedByIdentity().find(identity);
+    if (it != trainedByIdentity().end())
+    {
+      trained = it->second;
+      return true;
+    }
+  }
+  vtkSmartPointer<vtkPartitionedDataSetCollection> file;
+  vtkDataObject* source = connected;
+  if (!connected)
+  {
+    if (!ReadDatabaseFile(path, file, error))
+    {
+      return false;
+    }
+    source = file;
+  }
+  std::vector<Model> models;
+  if (!ModelsFromDatabase(source, models, error, warnings))
+  {
+    return false;
+  }
+  bool trainedNow = false;
+  const Status status = cachedTraining(models, TrainingOptions(),
+    cacheDirectory.empty() ? defaultCacheDirectory() : cacheDirectory, trained, trainedNow, warnings);
+  if (!status)
+  {
+    error = "the database cannot be trained: " + status.message();
+    return false;
+  }
+  std::lock_guard<std::mutex> lock(trainedMutex);
+  trainedByIdentity()[identity] = trained;
+  return true;
+}
+
+namespace
+{
+std::string trim(const std::string& s)
+{
+  const auto begin = s.find_first_not_of(" \t\r\n");
+  if (begin == std::string::npos)
+  {
+    return std::string();
+  }
+  return s.substr(begin, s.find_last_not_of(" \t\r\n") - begin + 1);
+}
+} // namespace
+
+bool ParsePartMaterials(
+  const std::string& text, const Model& model, std::vector<Material>& materials, std::string& error)
+{
+  materials.assign(model.parts.size(), Material::Unknown);
+  std::stringstream entries(text);
+  std::string entry;
+  while (std::getline(entries, entry, ','))
+  {
+    entry = trim(entry);
+    if (entry.empty())
+    {
+      continue;
+    }
+    const auto equal = entry.find('=');
+    if (equal == std::string::npos)
+    {
+      error = "'" + entry + "' is not part=material";
+      return false;
+    }
+    const std::string name = trim(entry.substr(0, equal));
+    const std::string value = trim(entry.substr(equal + 1));
+    Material material;
+    if (!parseMaterial(value, material) || material == Material::Unknown)
+    {
+      error = "'" + value + "' is not a material: use wood or metal";
+      return false;
+    }
+    int index = -1;
+    for (std::size_t p = 0; p < model.parts.size(); ++p)
+    {
+      if (model.parts[p].name == name)
+      {
+        index = static_cast<int>(p);
+        break;
+      }
+    }
+    if (index < 0 && !name.empty() && name.find_first_not_of("0123456789") == std::string::npos)
+    {
+      const long id = std::strtol(name.c_str(), nullptr, 10);
+      index = (id >= 0 && id < static_cast<long>(model.parts.size())) ? static_cast<int>(id) : -1;
+    }
+    if (index < 0)
+    {
+      error = "there is no part named or numbered '" + name + "'";
+      return false;
+    }
+    materials[static_cast<std::size_t>(index)] = material;
+  }
+  return true;
 }
 
 } // namespace mesh2fab

@@ -15,6 +15,9 @@
 
 #include "Model.h"
 #include "Status.h"
+#include "Training.h"
+
+#include <memory>
 
 #include "vtkSmartPointer.h"
 
@@ -47,6 +50,19 @@ bool ModelsFromDatabase(vtkDataObject* database, std::vector<Model>& models, std
 // A database of the given models, each partition named by `names` (when given).
 vtkSmartPointer<vtkPartitionedDataSetCollection> DatabaseFromModels(
   const std::vector<Model>& models, const std::vector<std::string>& names = {});
+
+// The trained database a data-driven filter uses: the one connected to its
+// database input, or the default database when `connected` is null. Reading
+// and training happen once: results are cached in memory (by the input's
+// identity and modification time, or the default file's path, size and time)
+// and training on disk in `cacheDirectory` (empty: defaultCacheDirectory()).
+bool TrainedDatabaseFor(vtkDataObject* connected, const std::string& cacheDirectory,
+  std::shared_ptr<const TrainedDatabase>& trained, std::string& error, Warnings& warnings);
+
+// Parses "name=material,name=material" (part names or ids; materials wood or
+// metal) into one entry per part (Material::Unknown where not listed).
+bool ParsePartMaterials(const std::string& text, const Model& model, std::vector<Material>& materials,
+  std::string& error);
 
 } // namespace mesh2fab
 

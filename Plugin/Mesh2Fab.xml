@@ -156,5 +156,101 @@
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="Mesh2FabMaterialSuggestion" class="vtkMesh2FabMaterialSuggestion" label="Mesh2Fab Material Suggestion">
+      <Documentation long_help="Stage 2: wood or metal for every part, learnt from a tagged database." short_help="Suggest part materials.">
+        Appendix A of Mesh2Fab: each part gets wood or metal by loopy belief propagation
+        over its shape similarity to the database's parts, the similarity of its contacts
+        to the database's contacts (shape, barycentre distance, contact angle) and a term
+        that gives congruent parts one material. Writes PartMaterial,
+        PartMaterialConfidence and the per-triangle Material array. The default database
+        is used when none is connected.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>An analysed model (the output of Mesh2Fab Part Analysis).</Documentation>
+      </InputProperty>
+      <InputProperty name="Database" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataObject"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>A tagged database (Mesh2Fab Database); the default database when not connected.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Weight alpha of the contact term (equ:mat_all).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Beta" command="SetBeta" number_of_elements="1" default_values="20">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Weight beta of the term that gives congruent parts one material.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SigmaObb" command="SetSigmaObb" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0.001" max="1"/>
+        <Documentation>sigma_b of the OBB similarity, on sides divided by the model's OBB diagonal.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SigmaAreaRatio" command="SetSigmaAreaRatio" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0.001" max="1"/>
+        <Documentation>sigma_r of the area-ratio similarity.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SigmaThickness" command="SetSigmaThickness" number_of_elements="1" default_values="0.02">
+        <DoubleRangeDomain name="range" min="0.0001" max="1"/>
+        <Documentation>sigma_t of the thickness similarity, on thickness divided by the model's OBB diagonal.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SigmaDistance" command="SetSigmaDistance" number_of_elements="1" default_values="0.2">
+        <DoubleRangeDomain name="range" min="0.001" max="2"/>
+        <Documentation>sigma_pr of the similarity of barycentre distances.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SigmaAngle" command="SetSigmaAngle" number_of_elements="1" default_values="10">
+        <DoubleRangeDomain name="range" min="0.1" max="90"/>
+        <Documentation>sigma_ca of the contact-angle similarity, degrees.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseContactTerm" command="SetUseContactTerm" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Use the pairwise contact term; off leaves the per-part term alone.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="UseAngleTerm" command="SetUseAngleTerm" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Use the contact-angle factor inside the contact term.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="FixedMaterials" command="SetFixedMaterials" number_of_elements="1" default_values="">
+        <Documentation>Parts whose material you fix, as part=material pairs separated by commas (part names or ids; wood or metal), e.g. "seat=wood,0=metal". They keep it and act as evidence.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="UseInputMaterials" command="SetUseInputMaterials" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep the known materials of the input (its PartMaterial) as evidence.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="200">
+        <IntRangeDomain name="range" min="1" max="10000"/>
+        <Documentation>Iterations of belief propagation at most.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Damping" command="SetDamping" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="0.95"/>
+        <Documentation>Fraction of the previous message kept at each update.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaxProduct" command="SetMaxProduct" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Max-product belief propagation instead of sum-product.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="">
+        <Documentation>Folder of the training cache; empty for the default (~/.cache/mesh2fab).</Documentation>
+      </StringVectorProperty>
+      <OutputPort name="Model" index="0"/>
+      <OutputPort name="Graph" index="1"/>
+      <Hints>
+        <ShowInMenu category="Mesh2Fab"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -1,6 +1,7 @@
 // mesh2fab: the command line of Mesh2Fab.
 //
 //   mesh2fab analyze INPUT [--out DIR] [--overwrite] [--up x|y|z|auto]
+//   mesh2fab suggest INPUT [--database FILE.vtpc] [--fixed name=material,...] [--out DIR]
 //   mesh2fab generate --category C --style S --seed N [--out DIR]
 //   mesh2fab database build --out FILE.vtpc [--default] [--scale N] [MODEL_FOLDER...]
 //   mesh2fab database info [FILE.vtpc]
@@ -10,7 +11,9 @@
 
 #include "vtkMesh2FabArrayNames.h"
 #include "vtkMesh2FabDatabase.h"
+#include "vtkMesh2FabDatabaseReader.h"
 #include "vtkMesh2FabFurnitureSource.h"
+#include "vtkMesh2FabMaterialSuggestion.h"
 #include "vtkMesh2FabModel.h"
 #include "vtkMesh2FabPartAnalysis.h"
 #include "vtkMesh2FabPartReader.h"
@@ -240,6 +243,8 @@ void writeContactsCsv(vtkPolyData* model, const std::string& file)
 struct CommonOptions
 {
   std::string input;
+  std::string database;
+  std::string fixed;
   std::string out = "mesh2fab-out";
   bool overwrite = false;
   std::string up = "auto";
@@ -283,11 +288,11 @@ int writeModelOutputs(vtkPolyData* model, vtkPolyData* graph, const CommonOption
   return ExitSuccess;
 }
 
-int runAnalyze(const CommonOptions& options)
+int runAnalyze(const CommonOptions& options, bool suggest)
 {
   using Clock = std::chrono::steady_clock;
   nlohmann::json report;
-  report["command"] = "analyze";
+  report["command"] = suggest ? "suggest" : "analyze";
   report["input"] = options.input;
   report["version"] = "0.1.0";
   std::string error;
@@ -346,6 +351,41 @@ int runAnalyze(const CommonOptions& options)
 
   vtkPolyData* model = analysis->GetOutput();
   vtkPolyData* graph = vtkPolyData::SafeDownCast(analysis->GetOutputDataObject(1));
+  vtkNew<vtkMesh2FabMaterialSuggestion> suggestion;
+  vtkNew<vtkMesh2FabDatabaseReader> database;
+  if (suggest)
+  {
+    suggestion->SetInputConnection(analysis->GetOutputPort());
+    if (!options.database.empty())
+    {
+      database->SetFileName(options.database.c_str());
+      suggestion->SetInputConnection(1, database->GetOutputPort());
+      listener.watch(database);
+    }
+    suggestion->SetFixedMaterials(options.fixed.c_str());
+    listener.watch(suggestion);
+    listener.stage = "material suggestion";
+    start = Clock::now();
+    suggestion->Update();
+    listener.endStage();
+    report["stages"]["suggest"]["seconds"] =
+      std::chrono::duration<double>(Clock::now() - start).count();
+    if (!listener.errors.empty())
+    {
+      for (const auto& e : listener.errors)
+      {
+        std::cerr << "mesh2fab: " << e << "\n";
+      }
+      return ExitBadInput;
+    }
+    for (const auto& w : listener.warnings)
+    {
+      report["warnings"].push_back(w);
+    }
+    model = suggestion->GetOutput();
+    graph = vtkPolyData::SafeDownCast(suggestion->GetOutputDataObject(1));
+    report["database"] = options.database.empty() ? mesh2fab::DefaultDatabasePath() : options.database;
+  }
   report["parameters"] = { { "contact_distance", analysis->GetContactDistance() },
     { "thickness_samples", analysis->GetThicknessSamples() },
     { "thickness_bin_width", analysis->GetThicknessBinWidth() },
@@ -353,10 +393,14 @@ int runAnalyze(const CommonOptions& options)
     { "seed", analysis->GetSeed() } };
   mesh2fab::PictureOptions picture;
   picture.upAxis = upAxisFor(options.up, options.input);
+  if (suggest)
+  {
+    picture.colorBy = mesh2fab::ColorBy::Material;
+  }
   const int code = writeModelOutputs(model, graph, options, picture, report);
   if (code == ExitSuccess)
   {
-    std::cout << "mesh2fab: analysed " << report["parts"] << " parts, " << report["contacts"]
+    std::cout << "mesh2fab: " << (suggest ? "suggested materials for " : "analysed ") << report["parts"] << " parts, " << report["contacts"]
               << " contacts, " << report["repetitions"] << " repetitions; wrote "
               << report["outputs"].size() << " files to " << options.out << "\n";
   }
@@ -664,6 +708,21 @@ int main(int argc, char* argv[])
     ->capture_default_str();
   analyze->add_flag("!--no-picture", options.picture, "do not render model.png");
 
+  CLI::App* suggestCommand = app.add_subcommand("suggest",
+    "Stages 1 and 2: part analysis, then a material for every part learnt from a tagged database "
+    "(appendix A); writes what analyze writes, the picture coloured by material");
+  suggestCommand->add_option("input", options.input, "the model (as for analyze)")->required();
+  suggestCommand->add_option("--database", options.database, "a .vtpc database (default: the installed one)");
+  suggestCommand->add_option("--fixed", options.fixed,
+    "parts whose material you fix: name=wood,name=metal (names or part ids)");
+  suggestCommand->add_option("--out,-o", options.out, "output folder (created; must be empty)")
+    ->capture_default_str();
+  suggestCommand->add_flag("--overwrite", options.overwrite, "replace files in a non-empty output folder");
+  suggestCommand->add_option("--up", options.up, "the model's up axis for the picture: x, y, z or auto")
+    ->check(CLI::IsMember({ "x", "y", "z", "auto" }))
+    ->capture_default_str();
+  suggestCommand->add_flag("!--no-picture", options.picture, "do not render model.png");
+
   GenerateOptions generate;
   CLI::App* generateCommand = app.add_subcommand("generate",
     "Build one tagged piece of procedural furniture (the models of the example database) and "
@@ -713,7 +772,11 @@ int main(int argc, char* argv[])
   {
     if (analyze->parsed())
     {
-      return runAnalyze(options);
+      return runAnalyze(options, false);
+    }
+    if (suggestCommand->parsed())
+    {
+      return runAnalyze(options, true);
     }
     if (generateCommand->parsed())
     {

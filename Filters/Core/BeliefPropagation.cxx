@@ -125,9 +125,10 @@ Status runBeliefPropagation(const PairwiseMRF& mrf, const BeliefPropagationOptio
           fresh = mixed;
           normalise(fresh);
         }
-        const Eigen::ArrayXd finiteOld = messages[out].array().max(-700.0);
-        const Eigen::ArrayXd finiteNew = fresh.array().max(-700.0);
-        change = std::max(change, (finiteNew - finiteOld).abs().maxCoeff());
+        // Change measured on the normalised messages as probabilities: the far
+        // tail of a log message (a near-impossible label) may wander without
+        // changing any belief.
+        change = std::max(change, (fresh.array().exp() - messages[out].array().exp()).abs().maxCoeff());
         messages[out] = fresh;
       }
     }

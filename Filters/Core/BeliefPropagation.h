@@ -37,8 +37,9 @@ struct BeliefPropagationOptions
   // Fraction of the previous message kept at each update (0: none), which
   // helps loopy graphs converge.
   double damping = 0.5;
-  // Largest change of a log message below which the messages have converged.
-  double tolerance = 1e-7;
+  // Largest change of a message (as normalised probabilities) below which the
+  // messages have converged.
+  double tolerance = 1e-9;
   // Max-product instead of sum-product.
   bool maxProduct = false;
 };

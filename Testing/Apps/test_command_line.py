@@ -110,4 +110,16 @@ code, text = run("database", "build", "--overwrite", "--out", database, folder)
 check(code == 2 and "mesh2fab-tags.json" in text and "joints[2]" in text, "bad tags: %d %s" % (code, text))
 code, text = run("database", "info", os.path.join(work, "missing.vtpc"))
 check(code == 2 and "does not exist" in text, "missing database: %d %s" % (code, text))
+# suggest: materials for a real model against the default database and a user database.
+code, text = run("suggest", os.path.join(data, "ikea", "table_lack"), "--out", os.path.join(work, "s1"))
+check(code == 0 and "suggested materials for 6 parts" in text, "suggest: %d %s" % (code, text))
+with open(os.path.join(work, "s1", "parts.csv")) as f:
+    rows = [r.split(",") for r in f.read().splitlines()[1:]]
+check(len(rows) == 6 and all(r[2] in ("wood", "metal") for r in rows), "suggested materials: %s" % rows)
+code, text = run("suggest", os.path.join(data, "ikea", "table_lack"), "--fixed", "00=plastic",
+                 "--out", os.path.join(work, "s2"))
+check(code == 2 and "plastic" in text and "wood or metal" in text, "bad fixed material: %d %s" % (code, text))
+code, text = run("suggest", os.path.join(data, "ikea", "table_lack"), "--database",
+                 os.path.join(work, "nothing.vtpc"), "--out", os.path.join(work, "s3"))
+check(code == 2 and "does not exist" in text, "missing database: %d %s" % (code, text))
 print("command line ok")

@@ -57,4 +57,25 @@ database.UpdatePipeline()
 info = database.GetDataInformation().DataInformation
 assert info.GetNumberOfDataSets() == 152, info.GetNumberOfDataSets()
 assert info.GetDataSetTypeAsString() == "vtkPartitionedDataSetCollection" or info.GetCompositeDataSetType() > 0
-print("furniture source and database ok")
+suggestion = Mesh2FabMaterialSuggestion(Input=source, Database=database)
+suggestion.Alpha = 0.1
+suggestion.Beta = 20.0
+suggestion.SigmaObb = 0.1
+suggestion.SigmaAreaRatio = 0.1
+suggestion.SigmaThickness = 0.02
+suggestion.SigmaDistance = 0.2
+suggestion.SigmaAngle = 10.0
+suggestion.UseContactTerm = 1
+suggestion.UseAngleTerm = 1
+suggestion.FixedMaterials = "0=metal"
+suggestion.UseInputMaterials = 0
+suggestion.MaxIterations = 100
+suggestion.Damping = 0.5
+suggestion.MaxProduct = 0
+suggestion.CacheDirectory = ""
+suggestion.UpdatePipeline()
+suggested = sm.Fetch(suggestion)
+materials = suggested.GetFieldData().GetArray("PartMaterial")
+assert materials.GetValue(0) == 2
+assert all(materials.GetValue(i) in (1, 2) for i in range(materials.GetNumberOfTuples()))
+print("furniture source, database and material suggestion ok")

@@ -69,6 +69,16 @@ for folder in folders:
         extent = p["PartOBBExtent"]
         if not (extent[0] >= extent[1] >= extent[2] >= 0):
             failures.append("%s: part %s has unsorted extents %s" % (folder, p["PartName"], extent))
+    # Material suggestion against the default database: every part wood or metal.
+    suggestion = mesh2fab.vtkMesh2FabMaterialSuggestion()
+    suggestion.SetInputConnection(analysis.GetOutputPort())
+    suggestion.AddObserver("ErrorEvent", on_error)
+    suggestion.Update()
+    suggested = mesh2fab.part_table(suggestion.GetOutput())
+    for p in suggested:
+        if p["PartMaterial"] not in ("wood", "metal") or not 0.5 <= p["PartMaterialConfidence"] <= 1.0:
+            failures.append("%s: part %s suggested %s with confidence %r" % (
+                folder, p["PartName"], p["PartMaterial"], p["PartMaterialConfidence"]))
     count = components(len(parts), [c["ContactPair"] for c in contacts])
     if count != 1:
         failures.append("%s: the contact graph has %d components" % (folder, count))
@@ -76,8 +86,9 @@ for folder in folders:
         angle = c["ContactAngle"]
         if angle == angle and not 0.0 <= angle <= 90.0:
             failures.append("%s: contact angle %r out of [0, 90]" % (folder, angle))
-    print("%-40s %2d parts %3d contacts %d warnings" % (os.path.relpath(folder, os.path.dirname(folder) + "/.."),
-                                                       len(parts), len(contacts), len(warnings)))
+    print("%-40s %2d parts %3d contacts %d warnings, suggested %s" % (
+        os.path.relpath(folder, os.path.dirname(folder) + "/.."), len(parts), len(contacts), len(warnings),
+        "".join(p["PartMaterial"][0] for p in suggested)))
 
 for f in failures:
     print("FAIL", f)

@@ -1,6 +1,7 @@
 vtk_add_test_cxx(mesh2fabFiltersCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestMesh2FabDatabase.cxx
+  TestMesh2FabMaterialSuggestion.cxx
   TestMesh2FabPartReader.cxx
   TestMesh2FabPartAnalysis.cxx)
 vtk_test_cxx_executable(mesh2fabFiltersCxxTests tests)
