@@ -12,3 +12,8 @@ add_test(NAME Mesh2Fab.Benchmark.PartAnalysisRuns COMMAND BenchmarkPartAnalysis 
 add_executable(BenchmarkDatabase BenchmarkDatabase.cxx)
 target_link_libraries(BenchmarkDatabase PRIVATE Mesh2Fab::Core)
 target_compile_options(BenchmarkDatabase PRIVATE ${MESH2FAB_WARNING_FLAGS})
+
+add_executable(BenchmarkMaterialSuggestion BenchmarkMaterialSuggestion.cxx)
+target_link_libraries(BenchmarkMaterialSuggestion PRIVATE Mesh2FabBenchmarkModels)
+target_compile_options(BenchmarkMaterialSuggestion PRIVATE ${MESH2FAB_WARNING_FLAGS})
+add_test(NAME Mesh2Fab.Benchmark.MaterialSuggestionRuns COMMAND BenchmarkMaterialSuggestion --quick)
