@@ -22,11 +22,11 @@
 #include <dlfcn.h>
 
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <sstream>
-#include <fstream>
-#include <iterator>
 
 namespace mesh2fab
 {
@@ -42,8 +42,8 @@ public:
   {
     const std::string text = data ? static_cast<const char*>(data) : "";
     const auto cut = text.find("): ");
-    this->Text += (this->Text.empty() ? "" : "; ") +
-      (cut == std::string::npos ? text : text.substr(cut + 3));
+    this->Text +=
+      (this->Text.empty() ? "" : "; ") + (cut == std::string::npos ? text : text.substr(cut + 3));
     while (!this->Text.empty() && (this->Text.back() == '\n' || this->Text.back() == ' '))
     {
       this->Text.pop_back();
@@ -76,7 +76,8 @@ std::string DefaultDatabasePath()
   const std::string lib = libraryFolder();
   if (!lib.empty())
   {
-    for (const char* relative : { "/../share/mesh2fab/database.vtpc", "/../../share/mesh2fab/database.vtpc" })
+    for (const char* relative :
+      { "/../share/mesh2fab/database.vtpc", "/../../share/mesh2fab/database.vtpc" })
     {
       const std::string candidate = vtksys::SystemTools::CollapseFullPath(lib + relative);
       if (vtksys::SystemTools::FileExists(candidate, true))
@@ -95,7 +96,8 @@ std::string DefaultDatabasePath()
 }
 
 bool ReadDatabaseFile(const std::string& fileName,
-  vtkSmartPointer<vtkPartitionedDataSetCollection>& database, std::string& error)
+  vtkSmartPointer<vtkPartitionedDataSetCollection>& database,
+  std::string& error)
 {
   if (fileName.empty())
   {
@@ -125,12 +127,14 @@ bool ReadDatabaseFile(const std::string& fileName,
       return false;
     }
     const std::string folder = vtksys::SystemTools::GetFilenamePath(fileName);
-    for (std::size_t at = text.find("file=\""); at != std::string::npos; at = text.find("file=\"", at + 1))
+    for (std::size_t at = text.find("file=\""); at != std::string::npos;
+         at = text.find("file=\"", at + 1))
     {
       const std::size_t begin = at + 6;
       const std::size_t end = text.find('"', begin);
       const std::string piece = text.substr(begin, end - begin);
-      const std::string path = vtksys::SystemTools::FileIsFullPath(piece) ? piece : folder + "/" + piece;
+      const std::string path =
+        vtksys::SystemTools::FileIsFullPath(piece) ? piece : folder + "/" + piece;
       if (!vtksys::SystemTools::FileExists(path, true))
       {
         error = "the database '" + fileName + "' lacks its piece '" + piece + "'";
@@ -156,8 +160,9 @@ bool ReadDatabaseFile(const std::string& fileName,
   return true;
 }
 
-bool WriteDatabaseFile(
-  vtkPartitionedDataSetCollection* database, const std::string& fileName, std::string& error)
+bool WriteDatabaseFile(vtkPartitionedDataSetCollection* database,
+  const std::string& fileName,
+  std::string& error)
 {
   vtkNew<vtkXMLPartitionedDataSetCollectionWriter> writer;
   vtkNew<Messages> messages;
@@ -173,8 +178,10 @@ bool WriteDatabaseFile(
   return true;
 }
 
-bool ModelsFromDatabase(
-  vtkDataObject* database, std::vector<Model>& models, std::string& error, Warnings& warnings)
+bool ModelsFromDatabase(vtkDataObject* database,
+  std::vector<Model>& models,
+  std::string& error,
+  Warnings& warnings)
 {
   models.clear();
   std::vector<vtkPolyData*> leaves;
@@ -232,7 +239,8 @@ bool ModelsFromDatabase(
 }
 
 vtkSmartPointer<vtkPartitionedDataSetCollection> DatabaseFromModels(
-  const std::vector<Model>& models, const std::vector<std::string>& names)
+  const std::vector<Model>& models,
+  const std::vector<std::string>& names)
 {
   auto database = vtkSmartPointer<vtkPartitionedDataSetCollection>::New();
   database->SetNumberOfPartitionedDataSets(static_cast<unsigned int>(models.size()));
@@ -243,7 +251,8 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> DatabaseFromModels(
     database->SetPartitionedDataSet(static_cast<unsigned int>(m), partitioned);
     if (m < names.size())
     {
-      database->GetMetaData(static_cast<unsigned int>(m))->Set(vtkCompositeDataSet::NAME(), names[m].c_str());
+      database->GetMetaData(static_cast<unsigned int>(m))
+        ->Set(vtkCompositeDataSet::NAME(), names[m].c_str());
     }
   }
   return database;
@@ -259,8 +268,11 @@ std::map<std::string, std::shared_ptr<const TrainedDatabase>>& trainedByIdentity
 }
 } // namespace
 
-bool TrainedDatabaseFor(vtkDataObject* connected, const std::string& cacheDirectory,
-  std::shared_ptr<const TrainedDatabase>& trained, std::string& error, Warnings& warnings)
+bool TrainedDatabaseFor(vtkDataObject* connected,
+  const std::string& cacheDirectory,
+  std::shared_ptr<const TrainedDatabase>& trained,
+  std::string& error,
+  Warnings& warnings)
 {
   std::string identity;
   std::string path;
@@ -309,8 +321,12 @@ bool TrainedDatabaseFor(vtkDataObject* connected, const std::string& cacheDirect
     return false;
   }
   bool trainedNow = false;
-  const Status status = cachedTraining(models, TrainingOptions(),
-    cacheDirectory.empty() ? defaultCacheDirectory() : cacheDirectory, trained, trainedNow, warnings);
+  const Status status = cachedTraining(models,
+    TrainingOptions(),
+    cacheDirectory.empty() ? defaultCacheDirectory() : cacheDirectory,
+    trained,
+    trainedNow,
+    warnings);
   if (!status)
   {
     error = "the database cannot be trained: " + status.message();
@@ -334,8 +350,10 @@ std::string trim(const std::string& s)
 }
 } // namespace
 
-bool ParsePartMaterials(
-  const std::string& text, const Model& model, std::vector<Material>& materials, std::string& error)
+bool ParsePartMaterials(const std::string& text,
+  const Model& model,
+  std::vector<Material>& materials,
+  std::string& error)
 {
   materials.assign(model.parts.size(), Material::Unknown);
   std::stringstream entries(text);

@@ -36,32 +36,42 @@ std::string DefaultDatabasePath();
 
 // Reads a `.vtpc` database; false with a message when it is missing or unreadable.
 bool ReadDatabaseFile(const std::string& fileName,
-  vtkSmartPointer<vtkPartitionedDataSetCollection>& database, std::string& error);
+  vtkSmartPointer<vtkPartitionedDataSetCollection>& database,
+  std::string& error);
 
 // Writes a database; false with a message when it cannot.
-bool WriteDatabaseFile(
-  vtkPartitionedDataSetCollection* database, const std::string& fileName, std::string& error);
+bool WriteDatabaseFile(vtkPartitionedDataSetCollection* database,
+  const std::string& fileName,
+  std::string& error);
 
 // The models of a database (any composite of vtkPolyData models, or one model).
 // Models that are not analysed are analysed here (with a warning).
-bool ModelsFromDatabase(vtkDataObject* database, std::vector<Model>& models, std::string& error,
+bool ModelsFromDatabase(vtkDataObject* database,
+  std::vector<Model>& models,
+  std::string& error,
   Warnings& warnings);
 
 // A database of the given models, each partition named by `names` (when given).
 vtkSmartPointer<vtkPartitionedDataSetCollection> DatabaseFromModels(
-  const std::vector<Model>& models, const std::vector<std::string>& names = {});
+  const std::vector<Model>& models,
+  const std::vector<std::string>& names = {});
 
 // The trained database a data-driven filter uses: the one connected to its
 // database input, or the default database when `connected` is null. Reading
 // and training happen once: results are cached in memory (by the input's
 // identity and modification time, or the default file's path, size and time)
 // and training on disk in `cacheDirectory` (empty: defaultCacheDirectory()).
-bool TrainedDatabaseFor(vtkDataObject* connected, const std::string& cacheDirectory,
-  std::shared_ptr<const TrainedDatabase>& trained, std::string& error, Warnings& warnings);
+bool TrainedDatabaseFor(vtkDataObject* connected,
+  const std::string& cacheDirectory,
+  std::shared_ptr<const TrainedDatabase>& trained,
+  std::string& error,
+  Warnings& warnings);
 
 // Parses "name=material,name=material" (part names or ids; materials wood or
 // metal) into one entry per part (Material::Unknown where not listed).
-bool ParsePartMaterials(const std::string& text, const Model& model, std::vector<Material>& materials,
+bool ParsePartMaterials(const std::string& text,
+  const Model& model,
+  std::vector<Material>& materials,
   std::string& error);
 
 } // namespace mesh2fab

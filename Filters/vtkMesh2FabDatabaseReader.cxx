@@ -28,12 +28,13 @@ std::string vtkMesh2FabDatabaseReader::GetDefaultDatabasePath()
 }
 
 //------------------------------------------------------------------------------
-int vtkMesh2FabDatabaseReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkMesh2FabDatabaseReader::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   auto* output = vtkPartitionedDataSetCollection::GetData(outputVector, 0);
-  const std::string path =
-    (this->FileName && *this->FileName) ? std::string(this->FileName) : mesh2fab::DefaultDatabasePath();
+  const std::string path = (this->FileName && *this->FileName) ? std::string(this->FileName)
+                                                               : mesh2fab::DefaultDatabasePath();
   vtkSmartPointer<vtkPartitionedDataSetCollection> database;
   std::string error;
   if (!mesh2fab::ReadDatabaseFile(path, database, error))

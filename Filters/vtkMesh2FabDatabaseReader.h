@@ -14,7 +14,8 @@
 #include "mesh2fabFiltersModule.h" // For export macro
 #include "vtkPartitionedDataSetCollectionAlgorithm.h"
 
-class MESH2FABFILTERS_EXPORT vtkMesh2FabDatabaseReader : public vtkPartitionedDataSetCollectionAlgorithm
+class MESH2FABFILTERS_EXPORT vtkMesh2FabDatabaseReader
+  : public vtkPartitionedDataSetCollectionAlgorithm
 {
 public:
   static vtkMesh2FabDatabaseReader* New();

@@ -20,8 +20,9 @@ vtkMesh2FabFurnitureSource::vtkMesh2FabFurnitureSource()
 }
 
 //------------------------------------------------------------------------------
-int vtkMesh2FabFurnitureSource::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkMesh2FabFurnitureSource::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* graph = vtkPolyData::GetData(outputVector, 1);
@@ -39,10 +40,14 @@ int vtkMesh2FabFurnitureSource::RequestData(
   }
   this->UpdateProgress(0.2);
   mesh2fab::Warnings warnings;
-  status = mesh2fab::analyzeModel(model, mesh2fab::PartAnalysisOptions(), warnings, [this](double f) {
-    this->UpdateProgress(0.2 + 0.8 * f);
-    return !this->GetAbortExecute();
-  });
+  status = mesh2fab::analyzeModel(model,
+    mesh2fab::PartAnalysisOptions(),
+    warnings,
+    [this](double f)
+    {
+      this->UpdateProgress(0.2 + 0.8 * f);
+      return !this->GetAbortExecute();
+    });
   if (status.wasAborted())
   {
     return 1;

@@ -41,7 +41,8 @@ int vtkMesh2FabMaterialSuggestion::FillInputPortInformation(int port, vtkInforma
 
 //------------------------------------------------------------------------------
 int vtkMesh2FabMaterialSuggestion::RequestData(vtkInformation* vtkNotUsed(request),
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkDataObject* databaseInput = vtkDataObject::GetData(inputVector[1]);
@@ -62,7 +63,8 @@ int vtkMesh2FabMaterialSuggestion::RequestData(vtkInformation* vtkNotUsed(reques
     return 0;
   }
   std::vector<mesh2fab::Material> fixed;
-  if (!mesh2fab::ParsePartMaterials(this->FixedMaterials ? this->FixedMaterials : "", read.model, fixed, error))
+  if (!mesh2fab::ParsePartMaterials(
+        this->FixedMaterials ? this->FixedMaterials : "", read.model, fixed, error))
   {
     vtkErrorMacro(<< "FixedMaterials: " << error << ".");
     return 0;
@@ -103,8 +105,13 @@ int vtkMesh2FabMaterialSuggestion::RequestData(vtkInformation* vtkNotUsed(reques
   options.propagation.maxIterations = this->MaxIterations;
   options.propagation.damping = this->Damping;
   options.propagation.maxProduct = this->MaxProduct;
-  const mesh2fab::Status status = mesh2fab::suggestMaterials(
-    read.model, *trained, fixed, options, warnings, [this](double f) {
+  const mesh2fab::Status status = mesh2fab::suggestMaterials(read.model,
+    *trained,
+    fixed,
+    options,
+    warnings,
+    [this](double f)
+    {
       this->UpdateProgress(0.1 + 0.9 * f);
       return !this->GetAbortExecute();
     });

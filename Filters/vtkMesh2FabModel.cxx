@@ -51,7 +51,10 @@ bool isIntegral(int type)
 }
 
 // A per-part field array, checked: nullptr when absent; error when its shape is wrong.
-vtkDataArray* partArray(vtkFieldData* fd, const char* name, int components, vtkIdType minTuples,
+vtkDataArray* partArray(vtkFieldData* fd,
+  const char* name,
+  int components,
+  vtkIdType minTuples,
   std::string& error)
 {
   vtkAbstractArray* abstract = fd ? fd->GetAbstractArray(name) : nullptr;
@@ -130,7 +133,8 @@ std::vector<vtkIdType> connectivityLabels(vtkPolyData* triangles)
       {
         double p[3];
         triangles->GetPoint(pts[k], p);
-        auto it = canonical.emplace(PointKey{ p[0], p[1], p[2] }, static_cast<int>(canonical.size()));
+        auto it =
+          canonical.emplace(PointKey{ p[0], p[1], p[2] }, static_cast<int>(canonical.size()));
         cls = it.first->second;
         if (static_cast<std::size_t>(cls) >= firstCellOfPoint.size())
         {
@@ -295,7 +299,8 @@ bool ReadModel(vtkPolyData* input, PolyDataModel& result, std::string& error)
   model.parts.resize(static_cast<std::size_t>(numberOfParts));
   result.cellPart.resize(static_cast<std::size_t>(numberOfCells));
   std::vector<std::vector<std::array<int, 3>>> partFaces(static_cast<std::size_t>(numberOfParts));
-  std::vector<std::unordered_map<vtkIdType, int>> localIndex(static_cast<std::size_t>(numberOfParts));
+  std::vector<std::unordered_map<vtkIdType, int>> localIndex(
+    static_cast<std::size_t>(numberOfParts));
   std::vector<std::vector<vtkIdType>> partPoints(static_cast<std::size_t>(numberOfParts));
   vtkCellArray* polys = triangles->GetPolys();
   polys->InitTraversal();
@@ -361,24 +366,29 @@ bool ReadModel(vtkPolyData* input, PolyDataModel& result, std::string& error)
       return false;
     }
   }
-  auto forEachPart = [&](vtkDataArray* array, auto&& assign) {
+  auto forEachPart = [&](vtkDataArray* array, auto&& assign)
+  {
     if (!array)
     {
       return;
     }
     for (int p = 0; p < numberOfParts; ++p)
     {
-      assign(model.parts[static_cast<std::size_t>(p)], array, distinct[static_cast<std::size_t>(p)]);
+      assign(
+        model.parts[static_cast<std::size_t>(p)], array, distinct[static_cast<std::size_t>(p)]);
     }
   };
   error.clear();
   vtkDataArray* material = partArray(fd, arrays::PartMaterial, 1, labelCount, error);
-  forEachPart(material, [](Part& part, vtkDataArray* a, vtkIdType t) {
-    const int value = static_cast<int>(a->GetComponent(t, 0));
-    part.material = (value == 1 || value == 2) ? static_cast<Material>(value) : Material::Unknown;
-  });
+  forEachPart(material,
+    [](Part& part, vtkDataArray* a, vtkIdType t)
+    {
+      const int value = static_cast<int>(a->GetComponent(t, 0));
+      part.material = (value == 1 || value == 2) ? static_cast<Material>(value) : Material::Unknown;
+    });
   forEachPart(partArray(fd, arrays::PartMaterialConfidence, 1, labelCount, error),
-    [](Part& part, vtkDataArray* a, vtkIdType t) { part.materialConfidence = a->GetComponent(t, 0); });
+    [](Part& part, vtkDataArray* a, vtkIdType t)
+    { part.materialConfidence = a->GetComponent(t, 0); });
   vtkDataArray* center = partArray(fd, arrays::PartOBBCenter, 3, labelCount, error);
   vtkDataArray* axes = partArray(fd, arrays::PartOBBAxes, 9, labelCount, error);
   vtkDataArray* extent = partArray(fd, arrays::PartOBBExtent, 3, labelCount, error);
@@ -408,14 +418,18 @@ bool ReadModel(vtkPolyData* input, PolyDataModel& result, std::string& error)
   forEachPart(partArray(fd, arrays::PartThickness, 1, labelCount, error),
     [](Part& part, vtkDataArray* a, vtkIdType t) { part.thickness = a->GetComponent(t, 0); });
   forEachPart(partArray(fd, arrays::PartShapeClass, 1, labelCount, error),
-    [](Part& part, vtkDataArray* a, vtkIdType t) {
+    [](Part& part, vtkDataArray* a, vtkIdType t)
+    {
       const int value = static_cast<int>(a->GetComponent(t, 0));
-      part.shapeClass = (value >= 0 && value <= 3) ? static_cast<ShapeClass>(value) : ShapeClass::Other;
+      part.shapeClass =
+        (value >= 0 && value <= 3) ? static_cast<ShapeClass>(value) : ShapeClass::Other;
     });
   forEachPart(partArray(fd, arrays::PartSourceModel, 1, labelCount, error),
-    [](Part& part, vtkDataArray* a, vtkIdType t) { part.sourceModel = static_cast<int>(a->GetComponent(t, 0)); });
+    [](Part& part, vtkDataArray* a, vtkIdType t)
+    { part.sourceModel = static_cast<int>(a->GetComponent(t, 0)); });
   forEachPart(partArray(fd, arrays::PartSourcePart, 1, labelCount, error),
-    [](Part& part, vtkDataArray* a, vtkIdType t) { part.sourcePart = static_cast<int>(a->GetComponent(t, 0)); });
+    [](Part& part, vtkDataArray* a, vtkIdType t)
+    { part.sourcePart = static_cast<int>(a->GetComponent(t, 0)); });
   if (!error.empty())
   {
     return false;
@@ -423,7 +437,8 @@ bool ReadModel(vtkPolyData* input, PolyDataModel& result, std::string& error)
 
   // Contacts and repetitions, where present; edges to parts that are not in the
   // input (removed by an upstream filter) are dropped.
-  auto mapPart = [&](double label) -> int {
+  auto mapPart = [&](double label) -> int
+  {
     const auto it = partOfLabel.find(static_cast<vtkIdType>(label));
     return it == partOfLabel.end() ? -1 : it->second;
   };
@@ -435,10 +450,12 @@ bool ReadModel(vtkPolyData* input, PolyDataModel& result, std::string& error)
       return false;
     }
     const vtkIdType e = pairs->GetNumberOfTuples();
-    auto contactArray = [&](const char* name, int components) -> vtkDataArray* {
+    auto contactArray = [&](const char* name, int components) -> vtkDataArray*
+    {
       vtkDataArray* a = fd->GetArray(name);
-      return (a && a->GetNumberOfComponents() == components && a->GetNumberOfTuples() == e) ? a
-                                                                                           : nullptr;
+      return (a && a->GetNumberOfComponents() == components && a->GetNumberOfTuples() == e)
+        ? a
+        : nullptr;
     };
     vtkDataArray* point = contactArray(arrays::ContactPoint, 3);
     vtkDataArray* distance = contactArray(arrays::ContactDistance, 1);
@@ -451,7 +468,8 @@ bool ReadModel(vtkPolyData* input, PolyDataModel& result, std::string& error)
     for (vtkIdType c = 0; c < e; ++c)
     {
       Contact contact;
-      contact.parts = { { mapPart(pairs->GetComponent(c, 0)), mapPart(pairs->GetComponent(c, 1)) } };
+      contact.parts = { { mapPart(pairs->GetComponent(c, 0)),
+        mapPart(pairs->GetComponent(c, 1)) } };
       if (contact.parts[0] < 0 || contact.parts[1] < 0 || contact.parts[0] == contact.parts[1])
       {
         continue;
@@ -559,14 +577,14 @@ void WriteModelArrays(const Model& model, const std::vector<int>& cellPart, vtkP
   fd->AddArray(confidence);
   if (model.analysed)
   {
-    for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{ center, axes, extent, area,
-           ratio, thickness, shape })
+    for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{
+           center, axes, extent, area, ratio, thickness, shape })
     {
       fd->AddArray(a);
     }
   }
-  const bool replaced = std::any_of(model.parts.begin(), model.parts.end(),
-    [](const Part& part) { return part.sourceModel >= 0; });
+  const bool replaced = std::any_of(
+    model.parts.begin(), model.parts.end(), [](const Part& part) { return part.sourceModel >= 0; });
   if (replaced)
   {
     fd->AddArray(sourceModel);
@@ -612,14 +630,17 @@ void WriteModelArrays(const Model& model, const std::vector<int>& cellPart, vtkP
     fd->RemoveArray(arrays::JointType);
   }
   // Arrays of later stages describe contacts as they were: they go with them.
-  for (const char* stale : { arrays::ContactAngleFeasibility, arrays::JointTenonPart,
-         arrays::JointMortisePart, arrays::JointConfidence, arrays::JointAmbiguous })
+  for (const char* stale : { arrays::ContactAngleFeasibility,
+         arrays::JointTenonPart,
+         arrays::JointMortisePart,
+         arrays::JointConfidence,
+         arrays::JointAmbiguous })
   {
     fd->RemoveArray(stale);
   }
 
-  auto repetition =
-    makeArray<vtkIdTypeArray>(arrays::RepetitionPair, 2, static_cast<vtkIdType>(model.repetitions.size()));
+  auto repetition = makeArray<vtkIdTypeArray>(
+    arrays::RepetitionPair, 2, static_cast<vtkIdType>(model.repetitions.size()));
   for (std::size_t r = 0; r < model.repetitions.size(); ++r)
   {
     repetition->SetComponent(static_cast<vtkIdType>(r), 0, model.repetitions[r][0]);
@@ -661,8 +682,9 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const Model& model)
     }
     for (Eigen::Index f = 0; f < part.faces.rows(); ++f)
     {
-      const vtkIdType ids[3] = { offset + part.faces(f, 0), offset + part.faces(f, 1),
-        offset + part.faces(f, 2) };
+      const vtkIdType ids[3] = {
+        offset + part.faces(f, 0), offset + part.faces(f, 1), offset + part.faces(f, 2)
+      };
       polys->InsertNextCell(3, ids);
       cellPart.push_back(static_cast<int>(p));
     }
@@ -700,7 +722,8 @@ vtkSmartPointer<vtkPolyData> ToGraph(const Model& model)
     const vtkIdType ids[3] = { contact.parts[0], c, contact.parts[1] };
     lines->InsertNextCell(3, ids);
     kind->InsertNextValue(0);
-    const double p[2] = { static_cast<double>(contact.parts[0]), static_cast<double>(contact.parts[1]) };
+    const double p[2] = { static_cast<double>(contact.parts[0]),
+      static_cast<double>(contact.parts[1]) };
     pair->InsertNextTuple(p);
     angle->InsertNextValue(contact.angle);
     distance->InsertNextValue(contact.distance);

@@ -9,7 +9,6 @@
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
-
 vtkStandardNewMacro(vtkMesh2FabPartAnalysis);
 
 //------------------------------------------------------------------------------
@@ -20,7 +19,8 @@ vtkMesh2FabPartAnalysis::vtkMesh2FabPartAnalysis()
 
 //------------------------------------------------------------------------------
 int vtkMesh2FabPartAnalysis::RequestData(vtkInformation* vtkNotUsed(request),
-  vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -44,8 +44,11 @@ int vtkMesh2FabPartAnalysis::RequestData(vtkInformation* vtkNotUsed(request),
   options.seed = static_cast<std::uint64_t>(this->Seed);
 
   mesh2fab::Warnings warnings;
-  const mesh2fab::Status status =
-    mesh2fab::analyzeModel(read.model, options, warnings, [this](double f) {
+  const mesh2fab::Status status = mesh2fab::analyzeModel(read.model,
+    options,
+    warnings,
+    [this](double f)
+    {
       this->UpdateProgress(f);
       return !this->GetAbortExecute();
     });

@@ -54,7 +54,8 @@ public:
   ///@}
 
   ///@{
-  /** RMS distance below which aligned parts are congruent, as a fraction of ModelScale (default 0.005). */
+  /** RMS distance below which aligned parts are congruent, as a fraction of ModelScale (default
+   * 0.005). */
   vtkSetClampMacro(RepetitionTolerance, double, 0.0, 1.0);
   vtkGetMacro(RepetitionTolerance, double);
   ///@}
@@ -73,7 +74,8 @@ public:
   ///@}
 
   ///@{
-  /** Radius of the neighbourhood whose samples give a curved part's direction at a contact, as a fraction of ModelScale (default 0.05). */
+  /** Radius of the neighbourhood whose samples give a curved part's direction at a contact, as a
+   * fraction of ModelScale (default 0.05). */
   vtkSetClampMacro(AngleNeighborhood, double, 1e-6, 1.0);
   vtkGetMacro(AngleNeighborhood, double);
   ///@}

@@ -142,8 +142,9 @@ int vtkMesh2FabPartReader::CanReadFile(const char* name)
 }
 
 //------------------------------------------------------------------------------
-int vtkMesh2FabPartReader::RequestData(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+int vtkMesh2FabPartReader::RequestData(vtkInformation*,
+  vtkInformationVector**,
+  vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   if (!this->FileName || !*this->FileName)
@@ -162,7 +163,8 @@ int vtkMesh2FabPartReader::RequestData(
   mesh2fab::Warnings warnings;
   std::string error;
   // One file read as one part named `name`; false on failure (error set).
-  auto readOnePart = [&](const std::string& file, const std::string& name) -> bool {
+  auto readOnePart = [&](const std::string& file, const std::string& name) -> bool
+  {
     if (lowerExtension(file) == ".obj")
     {
       std::vector<mesh2fab::Part> groups;
@@ -249,8 +251,7 @@ int vtkMesh2FabPartReader::RequestData(
       model = std::move(read.model);
       for (std::size_t p = 0; p < model.parts.size(); ++p)
       {
-        model.parts[p].name =
-          model.parts.size() == 1 ? base : base + "_" + std::to_string(p);
+        model.parts[p].name = model.parts.size() == 1 ? base : base + "_" + std::to_string(p);
       }
     }
   }
@@ -284,8 +285,9 @@ int vtkMesh2FabPartReader::RequestData(
   }
   else
   {
-    vtkErrorMacro(<< "'" << path
-                  << "' is not a file Mesh2Fab reads (.obj, .ply, .stl, .vtp, or a folder of them).");
+    vtkErrorMacro(
+      << "'" << path
+      << "' is not a file Mesh2Fab reads (.obj, .ply, .stl, .vtp, or a folder of them).");
     return 0;
   }
   for (const auto& w : warnings)

@@ -6,6 +6,7 @@
 #include "vtkCamera.h"
 #include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkGeometryFilter.h"
 #include "vtkLookupTable.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
@@ -18,7 +19,6 @@
 #include "vtkRenderer.h"
 #include "vtkThreshold.h"
 #include "vtkTubeFilter.h"
-#include "vtkGeometryFilter.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <cmath>
@@ -30,7 +30,9 @@ namespace mesh2fab
 namespace
 {
 // Tubes along the graph edges of one kind (0 contact, 1 repetition).
-vtkSmartPointer<vtkActor> graphActor(vtkPolyData* graph, int kind, double radius,
+vtkSmartPointer<vtkActor> graphActor(vtkPolyData* graph,
+  int kind,
+  double radius,
   const double color[3])
 {
   vtkNew<vtkThreshold> select;
@@ -62,8 +64,9 @@ bool CanRender()
   return display && *display;
 }
 
-vtkSmartPointer<vtkRenderWindow> RenderModel(
-  vtkPolyData* model, vtkPolyData* graph, const PictureOptions& options)
+vtkSmartPointer<vtkRenderWindow> RenderModel(vtkPolyData* model,
+  vtkPolyData* graph,
+  const PictureOptions& options)
 {
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
@@ -150,8 +153,11 @@ vtkSmartPointer<vtkRenderWindow> RenderModel(
   return window;
 }
 
-bool WritePicture(vtkPolyData* model, vtkPolyData* graph, const PictureOptions& options,
-  const std::string& fileName, std::string& error)
+bool WritePicture(vtkPolyData* model,
+  vtkPolyData* graph,
+  const PictureOptions& options,
+  const std::string& fileName,
+  std::string& error)
 {
   if (!CanRender())
   {

@@ -24,20 +24,24 @@ struct PictureOptions
   int upAxis = 2; // 0 x, 1 y, 2 z: the model's up direction, for the camera
   int width = 800;
   int height = 600;
-  bool drawGraph = true; // contact edges red, repetition edges blue
+  bool drawGraph = true;  // contact edges red, repetition edges blue
   double zoom = 1.0;      // camera zoom after fitting the model
   bool frontView = false; // nearly from the front (for rows of models) instead of three-quarter
 };
 
 // A render window (offscreen) showing the model and, when given, its graph.
-vtkSmartPointer<vtkRenderWindow> RenderModel(
-  vtkPolyData* model, vtkPolyData* graph, const PictureOptions& options);
+vtkSmartPointer<vtkRenderWindow> RenderModel(vtkPolyData* model,
+  vtkPolyData* graph,
+  const PictureOptions& options);
 
 // Whether an X display is available to render in (VTK needs one here).
 bool CanRender();
 
 // Renders and writes a PNG; returns false with a message when it cannot.
-bool WritePicture(vtkPolyData* model, vtkPolyData* graph, const PictureOptions& options,
-  const std::string& fileName, std::string& error);
+bool WritePicture(vtkPolyData* model,
+  vtkPolyData* graph,
+  const PictureOptions& options,
+  const std::string& fileName,
+  std::string& error);
 
 } // namespace mesh2fab

@@ -236,7 +236,8 @@ void writeContactsCsv(vtkPolyData* model, const std::string& file)
         << point->GetComponent(c, 1) << "," << point->GetComponent(c, 2) << ","
         << distance->GetComponent(c, 0) << ","
         << (std::isnan(value) ? std::string("N/A") : std::to_string(value)) << ","
-        << (joints && c < joints->GetNumberOfValues() ? joints->GetValue(c) : std::string()) << "\n";
+        << (joints && c < joints->GetNumberOfValues() ? joints->GetValue(c) : std::string())
+        << "\n";
   }
 }
 
@@ -252,8 +253,11 @@ struct CommonOptions
 };
 
 // Writes model.vtp, graph.vtp, parts.csv, contacts.csv, model.png and report.json.
-int writeModelOutputs(vtkPolyData* model, vtkPolyData* graph, const CommonOptions& options,
-  const mesh2fab::PictureOptions& picture, nlohmann::json& report)
+int writeModelOutputs(vtkPolyData* model,
+  vtkPolyData* graph,
+  const CommonOptions& options,
+  const mesh2fab::PictureOptions& picture,
+  nlohmann::json& report)
 {
   const std::string base = options.out + "/";
   if (!writeVtp(model, base + "model.vtp") || !writeVtp(graph, base + "graph.vtp"))
@@ -315,8 +319,7 @@ int runAnalyze(const CommonOptions& options, bool suggest)
   auto start = Clock::now();
   reader->Update();
   listener.endStage();
-  report["stages"]["read"]["seconds"] =
-    std::chrono::duration<double>(Clock::now() - start).count();
+  report["stages"]["read"]["seconds"] = std::chrono::duration<double>(Clock::now() - start).count();
   if (!listener.errors.empty())
   {
     for (const auto& e : listener.errors)
@@ -384,7 +387,8 @@ int runAnalyze(const CommonOptions& options, bool suggest)
     }
     model = suggestion->GetOutput();
     graph = vtkPolyData::SafeDownCast(suggestion->GetOutputDataObject(1));
-    report["database"] = options.database.empty() ? mesh2fab::DefaultDatabasePath() : options.database;
+    report["database"] =
+      options.database.empty() ? mesh2fab::DefaultDatabasePath() : options.database;
   }
   report["parameters"] = { { "contact_distance", analysis->GetContactDistance() },
     { "thickness_samples", analysis->GetThicknessSamples() },
@@ -400,9 +404,10 @@ int runAnalyze(const CommonOptions& options, bool suggest)
   const int code = writeModelOutputs(model, graph, options, picture, report);
   if (code == ExitSuccess)
   {
-    std::cout << "mesh2fab: " << (suggest ? "suggested materials for " : "analysed ") << report["parts"] << " parts, " << report["contacts"]
-              << " contacts, " << report["repetitions"] << " repetitions; wrote "
-              << report["outputs"].size() << " files to " << options.out << "\n";
+    std::cout << "mesh2fab: " << (suggest ? "suggested materials for " : "analysed ")
+              << report["parts"] << " parts, " << report["contacts"] << " contacts, "
+              << report["repetitions"] << " repetitions; wrote " << report["outputs"].size()
+              << " files to " << options.out << "\n";
   }
   return code;
 }
@@ -459,7 +464,10 @@ int runGenerate(const CommonOptions& options, const GenerateOptions& generate)
   picture.colorBy = mesh2fab::ColorBy::Material;
   picture.upAxis = 2;
   const int code = writeModelOutputs(source->GetOutput(),
-    vtkPolyData::SafeDownCast(source->GetOutputDataObject(1)), options, picture, report);
+    vtkPolyData::SafeDownCast(source->GetOutputDataObject(1)),
+    options,
+    picture,
+    report);
   if (code == ExitSuccess)
   {
     std::cout << "mesh2fab: generated a " << generate.style << " " << generate.category << " of "
@@ -490,7 +498,8 @@ bool readTaggedFolder(const std::string& folder, mesh2fab::Model& model, std::st
     error = "'" + folder + "' has no " + mesh2fab::tagFileName + " tag file";
     return false;
   }
-  const std::string text((std::istreambuf_iterator<char>(tagFile)), std::istreambuf_iterator<char>());
+  const std::string text(
+    (std::istreambuf_iterator<char>(tagFile)), std::istreambuf_iterator<char>());
   Listener listener;
   vtkNew<vtkMesh2FabPartReader> reader;
   reader->SetFileName(folder.c_str());
@@ -507,7 +516,8 @@ bool readTaggedFolder(const std::string& folder, mesh2fab::Model& model, std::st
     return false;
   }
   mesh2fab::Warnings warnings;
-  mesh2fab::Status status = mesh2fab::analyzeModel(read.model, mesh2fab::PartAnalysisOptions(), warnings);
+  mesh2fab::Status status =
+    mesh2fab::analyzeModel(read.model, mesh2fab::PartAnalysisOptions(), warnings);
   if (!status)
   {
     error = "'" + folder + "': " + status.message();
@@ -540,7 +550,8 @@ int runDatabaseBuild(const DatabaseOptions& options)
   const bool terminal = isatty(STDERR_FILENO) != 0;
   if (options.includeDefault)
   {
-    const auto recipe = mesh2fab::defaultDatabaseRecipe(static_cast<std::uint64_t>(options.seed), options.scale);
+    const auto recipe =
+      mesh2fab::defaultDatabaseRecipe(static_cast<std::uint64_t>(options.seed), options.scale);
     for (std::size_t i = 0; i < recipe.size(); ++i)
     {
       mesh2fab::FurnitureOptions furniture;
@@ -581,8 +592,8 @@ int runDatabaseBuild(const DatabaseOptions& options)
       std::cerr << "mesh2fab: " << error << "\n";
       return ExitBadInput;
     }
-    names.push_back(vtksys::SystemTools::GetFilenameName(
-      vtksys::SystemTools::CollapseFullPath(folder)));
+    names.push_back(
+      vtksys::SystemTools::GetFilenameName(vtksys::SystemTools::CollapseFullPath(folder)));
     models.push_back(std::move(model));
   }
   const std::string folder = vtksys::SystemTools::GetFilenamePath(options.out);
@@ -644,8 +655,9 @@ int runDatabaseInfo(const DatabaseOptions& options)
       ++joints[c.jointType.empty() ? "(untagged)" : c.jointType];
     }
   }
-  std::cout << "database " << path << "\n" << models.size() << " models, " << parts << " parts ("
-            << wood << " wood, " << metal << " metal), " << contacts << " contacts\n";
+  std::cout << "database " << path << "\n"
+            << models.size() << " models, " << parts << " parts (" << wood << " wood, " << metal
+            << " metal), " << contacts << " contacts\n";
   for (const auto& [name, count] : categories)
   {
     std::cout << "  " << name << ": " << count << "\n";
@@ -658,8 +670,12 @@ int runDatabaseInfo(const DatabaseOptions& options)
   start = Clock::now();
   std::shared_ptr<const mesh2fab::TrainedDatabase> trained;
   bool trainedNow = false;
-  const mesh2fab::Status status = mesh2fab::cachedTraining(models, mesh2fab::TrainingOptions(),
-    mesh2fab::defaultCacheDirectory(), trained, trainedNow, warnings);
+  const mesh2fab::Status status = mesh2fab::cachedTraining(models,
+    mesh2fab::TrainingOptions(),
+    mesh2fab::defaultCacheDirectory(),
+    trained,
+    trainedNow,
+    warnings);
   if (!status)
   {
     std::cerr << "mesh2fab: training failed: " << status.message() << "\n";
@@ -670,9 +686,9 @@ int runDatabaseInfo(const DatabaseOptions& options)
   {
     std::cerr << "mesh2fab: warning: " << w << "\n";
   }
-  std::cout << "read in " << readSeconds << " s; " << (trainedNow ? "trained" : "training from cache")
-            << " in " << trainSeconds << " s: " << trained->candidates.size() << " candidates, key "
-            << trained->key << "\n";
+  std::cout << "read in " << readSeconds << " s; "
+            << (trainedNow ? "trained" : "training from cache") << " in " << trainSeconds
+            << " s: " << trained->candidates.size() << " candidates, key " << trained->key << "\n";
   for (int h = 0; h < 2; ++h)
   {
     std::cout << (h == 0 ? "wood-wood" : "metal-metal") << " contact angles (feasibility per "
@@ -697,8 +713,10 @@ int main(int argc, char* argv[])
   CLI::App* analyze = app.add_subcommand("analyze",
     "Stage 1 alone: part boxes, thickness, contact and repetition graphs; writes model.vtp, "
     "graph.vtp, parts.csv, contacts.csv, model.png and report.json");
-  analyze->add_option("input", options.input,
-           "an OBJ file (o/g groups are parts), a folder of per-part mesh files, or a PLY/STL/VTP mesh")
+  analyze
+    ->add_option("input",
+      options.input,
+      "an OBJ file (o/g groups are parts), a folder of per-part mesh files, or a PLY/STL/VTP mesh")
     ->required();
   analyze->add_option("--out,-o", options.out, "output folder (created; must be empty)")
     ->capture_default_str();
@@ -712,13 +730,17 @@ int main(int argc, char* argv[])
     "Stages 1 and 2: part analysis, then a material for every part learnt from a tagged database "
     "(appendix A); writes what analyze writes, the picture coloured by material");
   suggestCommand->add_option("input", options.input, "the model (as for analyze)")->required();
-  suggestCommand->add_option("--database", options.database, "a .vtpc database (default: the installed one)");
-  suggestCommand->add_option("--fixed", options.fixed,
+  suggestCommand->add_option(
+    "--database", options.database, "a .vtpc database (default: the installed one)");
+  suggestCommand->add_option("--fixed",
+    options.fixed,
     "parts whose material you fix: name=wood,name=metal (names or part ids)");
   suggestCommand->add_option("--out,-o", options.out, "output folder (created; must be empty)")
     ->capture_default_str();
-  suggestCommand->add_flag("--overwrite", options.overwrite, "replace files in a non-empty output folder");
-  suggestCommand->add_option("--up", options.up, "the model's up axis for the picture: x, y, z or auto")
+  suggestCommand->add_flag(
+    "--overwrite", options.overwrite, "replace files in a non-empty output folder");
+  suggestCommand
+    ->add_option("--up", options.up, "the model's up axis for the picture: x, y, z or auto")
     ->check(CLI::IsMember({ "x", "y", "z", "auto" }))
     ->capture_default_str();
   suggestCommand->add_flag("!--no-picture", options.picture, "do not render model.png");
@@ -737,7 +759,8 @@ int main(int argc, char* argv[])
     ->capture_default_str();
   generateCommand->add_option("--out,-o", options.out, "output folder (created; must be empty)")
     ->capture_default_str();
-  generateCommand->add_flag("--overwrite", options.overwrite, "replace files in a non-empty output folder");
+  generateCommand->add_flag(
+    "--overwrite", options.overwrite, "replace files in a non-empty output folder");
   generateCommand->add_flag("!--no-picture", options.picture, "do not render model.png");
 
   DatabaseOptions database;
@@ -747,16 +770,19 @@ int main(int argc, char* argv[])
     "Write a .vtpc database of the generated default mix and/or of tagged model folders "
     "(each a folder of part files with a mesh2fab-tags.json sidecar)");
   build->add_option("--out,-o", database.out, "the .vtpc file to write")->required();
-  build->add_flag("--default", database.includeDefault,
+  build->add_flag("--default",
+    database.includeDefault,
     "include the generated mix of the paper: 83 chairs, 32 tables, 19 beds, 18 cabinets");
   build->add_option("--scale", database.scale, "multiply the default mix (10, 100 for benchmarks)")
     ->check(CLI::Range(1, 1000))
     ->capture_default_str();
-  build->add_option("--seed", database.seed, "first seed of the default mix")->capture_default_str();
+  build->add_option("--seed", database.seed, "first seed of the default mix")
+    ->capture_default_str();
   build->add_flag("--overwrite", database.overwrite, "replace an existing file");
-  build->add_option("folders", database.folders, "tagged model folders to add")->check(CLI::ExistingDirectory);
-  CLI::App* info = databaseCommand->add_subcommand("info",
-    "Describe a database (the default one when no file is named) and train it (cached)");
+  build->add_option("folders", database.folders, "tagged model folders to add")
+    ->check(CLI::ExistingDirectory);
+  CLI::App* info = databaseCommand->add_subcommand(
+    "info", "Describe a database (the default one when no file is named) and train it (cached)");
   info->add_option("file", database.file, "the .vtpc database");
 
   try

@@ -38,8 +38,10 @@ void normalise(Eigen::VectorXd& v)
 }
 } // namespace
 
-Status runBeliefPropagation(const PairwiseMRF& mrf, const BeliefPropagationOptions& options,
-  BeliefPropagationResult& result, const ProgressCallback& progress)
+Status runBeliefPropagation(const PairwiseMRF& mrf,
+  const BeliefPropagationOptions& options,
+  BeliefPropagationResult& result,
+  const ProgressCallback& progress)
 {
   result = BeliefPropagationResult();
   const int n = static_cast<int>(mrf.unary.size());
@@ -84,7 +86,8 @@ Status runBeliefPropagation(const PairwiseMRF& mrf, const BeliefPropagationOptio
     messages[2 * e + 1] = Eigen::VectorXd::Zero(mrf.unary[static_cast<std::size_t>(edge.a)].size());
   }
   // Sum of the unary and every incoming message at a variable.
-  auto gather = [&](int v) {
+  auto gather = [&](int v)
+  {
     Eigen::VectorXd total = mrf.unary[static_cast<std::size_t>(v)];
     for (std::size_t m : incoming[static_cast<std::size_t>(v)])
     {
@@ -111,24 +114,26 @@ Status runBeliefPropagation(const PairwiseMRF& mrf, const BeliefPropagationOptio
         Eigen::VectorXd fresh(targetLabels);
         for (Eigen::Index t = 0; t < targetLabels; ++t)
         {
-          const Eigen::VectorXd terms =
-            cavity + (direction == 0 ? Eigen::VectorXd(psi.col(t)) : Eigen::VectorXd(psi.row(t).transpose()));
+          const Eigen::VectorXd terms = cavity +
+            (direction == 0 ? Eigen::VectorXd(psi.col(t))
+                            : Eigen::VectorXd(psi.row(t).transpose()));
           fresh[t] = options.maxProduct ? terms.maxCoeff() : logSumExp(terms);
         }
         normalise(fresh);
         if (options.damping > 0.0)
         {
           // Damping in the probability domain, then back to logs.
-          const Eigen::VectorXd mixed =
-            ((1.0 - options.damping) * fresh.array().exp() + options.damping * messages[out].array().exp())
-              .log();
+          const Eigen::VectorXd mixed = ((1.0 - options.damping) * fresh.array().exp() +
+            options.damping * messages[out].array().exp())
+                                          .log();
           fresh = mixed;
           normalise(fresh);
         }
         // Change measured on the normalised messages as probabilities: the far
         // tail of a log message (a near-impossible label) may wander without
         // changing any belief.
-        change = std::max(change, (fresh.array().exp() - messages[out].array().exp()).abs().maxCoeff());
+        change =
+          std::max(change, (fresh.array().exp() - messages[out].array().exp()).abs().maxCoeff());
         messages[out] = fresh;
       }
     }

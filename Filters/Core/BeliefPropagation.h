@@ -56,8 +56,10 @@ struct BeliefPropagationResult
 
 // Runs loopy belief propagation. Fails on malformed graphs (edge endpoints out
 // of range, potentials of the wrong size, a variable without labels, NaN).
-Status runBeliefPropagation(const PairwiseMRF& mrf, const BeliefPropagationOptions& options,
-  BeliefPropagationResult& result, const ProgressCallback& progress = ProgressCallback());
+Status runBeliefPropagation(const PairwiseMRF& mrf,
+  const BeliefPropagationOptions& options,
+  BeliefPropagationResult& result,
+  const ProgressCallback& progress = ProgressCallback());
 
 // log(sum(exp(v))), robust to -inf entries (returns -inf when all are).
 double logSumExp(const Eigen::VectorXd& v);

@@ -84,12 +84,16 @@ public:
     , options(options)
   {
     std::seed_seq sequence{ static_cast<std::uint32_t>(options.seed),
-      static_cast<std::uint32_t>(options.seed >> 32), static_cast<std::uint32_t>(options.category),
+      static_cast<std::uint32_t>(options.seed >> 32),
+      static_cast<std::uint32_t>(options.category),
       static_cast<std::uint32_t>(options.style) };
     random.seed(sequence);
   }
 
-  double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(random); }
+  double uniform(double a, double b)
+  {
+    return std::uniform_real_distribution<double>(a, b)(random);
+  }
   int integer(int a, int b) { return std::uniform_int_distribution<int>(a, b)(random); }
   bool chance(double p) { return uniform(0.0, 1.0) < p; }
   template <class T>
@@ -102,12 +106,16 @@ public:
   int box(const std::string& name, Material material, const Vec& lo, const Vec& hi)
   {
     const Vec size = hi - lo;
-    return this->add(name, material,
+    return this->add(name,
+      material,
       transformed(makeBox(size), Eigen::Affine3d(Eigen::Translation3d(0.5 * (lo + hi)))));
   }
 
   // A box of the given size, its local axes the columns of `rotation`.
-  int orientedBox(const std::string& name, Material material, const Vec& center, const Vec& size,
+  int orientedBox(const std::string& name,
+    Material material,
+    const Vec& center,
+    const Vec& size,
     const Eigen::Matrix3d& rotation)
   {
     Eigen::Affine3d pose = Eigen::Affine3d::Identity();
@@ -117,19 +125,30 @@ public:
   }
 
   // A straight round tube (wall > 0) or rod (wall = 0) between two points.
-  int rod(const std::string& name, Material material, const Vec& from, const Vec& to,
-    double radius, double wall)
+  int rod(const std::string& name,
+    Material material,
+    const Vec& from,
+    const Vec& to,
+    double radius,
+    double wall)
   {
-    return this->add(name, material,
+    return this->add(name,
+      material,
       sweptTube({ from, to }, radius, wall > 0.0 ? radius - wall : 0.0, options.tubeSegments));
   }
 
   // A tube bent along a polyline, corners rounded to `bendRadius`.
-  int bent(const std::string& name, Material material, const std::vector<Vec>& corners,
-    double radius, double wall, double bendRadius, bool closed = false)
+  int bent(const std::string& name,
+    Material material,
+    const std::vector<Vec>& corners,
+    double radius,
+    double wall,
+    double bendRadius,
+    bool closed = false)
   {
     const auto line = filletPolyline(corners, bendRadius, 6, closed);
-    return this->add(name, material,
+    return this->add(name,
+      material,
       sweptTube(line, radius, wall > 0.0 ? radius - wall : 0.0, options.tubeSegments, closed));
   }
 
@@ -194,11 +213,16 @@ void woodChair(Builder& b)
     b.box("back_apron", wood, { -x0 + L, y0 - L, zApron }, { x0 - L, y0 - L + apronT, zTop });
   const int al =
     b.box("left_apron", wood, { -x0, -y0 + L, zApron }, { -x0 + apronT, y0 - L, zTop });
-  const int ar =
-    b.box("right_apron", wood, { x0 - apronT, -y0 + L, zApron }, { x0, y0 - L, zTop });
+  const int ar = b.box("right_apron", wood, { x0 - apronT, -y0 + L, zApron }, { x0, y0 - L, zTop });
   const JointKind legJoint = b.chance(0.8) ? JointKind::MortiseAndTenon : JointKind::Dowel;
-  for (auto [leg, apron] : { std::pair{ fl, af }, { fr, af }, { rl, ab }, { rr, ab }, { fl, al },
-         { rl, al }, { fr, ar }, { rr, ar } })
+  for (auto [leg, apron] : { std::pair{ fl, af },
+         { fr, af },
+         { rl, ab },
+         { rr, ab },
+         { fl, al },
+         { rl, al },
+         { fr, ar },
+         { rr, ar } })
   {
     b.join(leg, apron, legJoint);
   }
@@ -215,9 +239,13 @@ void woodChair(Builder& b)
   if (b.chance(0.65))
   {
     const double zS = b.uniform(0.12, 0.20), s = b.uniform(0.018, 0.025);
-    const int sl = b.box("left_stretcher", wood, { -x0 + 0.5 * (L - s), -y0 + L, zS },
+    const int sl = b.box("left_stretcher",
+      wood,
+      { -x0 + 0.5 * (L - s), -y0 + L, zS },
       { -x0 + 0.5 * (L + s), y0 - L, zS + s });
-    const int sr = b.box("right_stretcher", wood, { x0 - 0.5 * (L + s), -y0 + L, zS },
+    const int sr = b.box("right_stretcher",
+      wood,
+      { x0 - 0.5 * (L + s), -y0 + L, zS },
       { x0 - 0.5 * (L - s), y0 - L, zS + s });
     b.join(sl, fl, JointKind::MortiseAndTenon);
     b.join(sl, rl, JointKind::MortiseAndTenon);
@@ -226,7 +254,9 @@ void woodChair(Builder& b)
     if (b.chance(0.5))
     {
       // H stretcher: a cross rail between the side stretchers.
-      const int cross = b.box("cross_stretcher", wood, { -x0 + 0.5 * (L + s), -0.5 * s, zS },
+      const int cross = b.box("cross_stretcher",
+        wood,
+        { -x0 + 0.5 * (L + s), -0.5 * s, zS },
         { x0 - 0.5 * (L + s), 0.5 * s, zS + s });
       b.join(cross, sl, JointKind::MortiseAndTenon);
       b.join(cross, sr, JointKind::MortiseAndTenon);
@@ -235,9 +265,13 @@ void woodChair(Builder& b)
     {
       // Box stretchers: front and back ones higher than the side ones.
       const double z2 = zS + s + b.uniform(0.03, 0.06);
-      const int sf = b.box("front_stretcher", wood, { -x0 + L, -y0 + 0.5 * (L - s), z2 },
+      const int sf = b.box("front_stretcher",
+        wood,
+        { -x0 + L, -y0 + 0.5 * (L - s), z2 },
         { x0 - L, -y0 + 0.5 * (L + s), z2 + s });
-      const int sb = b.box("back_stretcher", wood, { -x0 + L, y0 - 0.5 * (L + s), z2 },
+      const int sb = b.box("back_stretcher",
+        wood,
+        { -x0 + L, y0 - 0.5 * (L + s), z2 },
         { x0 - L, y0 - 0.5 * (L - s), z2 + s });
       b.join(sf, fl, JointKind::MortiseAndTenon);
       b.join(sf, fr, JointKind::MortiseAndTenon);
@@ -251,8 +285,8 @@ void woodChair(Builder& b)
   const double yRail0 = y0 - 0.5 * (L + railT), yRail1 = y0 - 0.5 * (L - railT);
   const double zTopRail = H + backH - b.uniform(0.0, 0.03);
   const double topRailH = b.uniform(0.05, 0.09);
-  const int topRail = b.box("top_rail", wood, { -x0 + L, yRail0, zTopRail - topRailH },
-    { x0 - L, yRail1, zTopRail });
+  const int topRail =
+    b.box("top_rail", wood, { -x0 + L, yRail0, zTopRail - topRailH }, { x0 - L, yRail1, zTopRail });
   b.join(topRail, rl, JointKind::MortiseAndTenon);
   b.join(topRail, rr, JointKind::MortiseAndTenon);
   const double zLow = H + b.uniform(0.06, 0.12);
@@ -275,8 +309,10 @@ void woodChair(Builder& b)
     for (int i = 0; i < n; ++i)
     {
       const double x = -0.5 * innerWidth + gap * (i + 1) + slatW * i;
-      const int slat = b.box("back_slat_" + std::to_string(i), wood,
-        { x, y0 - 0.5 * (L + slatT), zLow + lowH }, { x + slatW, y0 - 0.5 * (L - slatT), zTopRail - topRailH });
+      const int slat = b.box("back_slat_" + std::to_string(i),
+        wood,
+        { x, y0 - 0.5 * (L + slatT), zLow + lowH },
+        { x + slatW, y0 - 0.5 * (L - slatT), zTopRail - topRailH });
       b.join(slat, lowRail, slatJoint);
       b.join(slat, topRail, slatJoint);
     }
@@ -291,8 +327,10 @@ void woodChair(Builder& b)
     for (int i = 0; i < n; ++i)
     {
       const double z = zLow + i * pitch;
-      const int rail = b.box(
-        "ladder_rail_" + std::to_string(i), wood, { -x0 + L, yRail0, z }, { x0 - L, yRail1, z + railH });
+      const int rail = b.box("ladder_rail_" + std::to_string(i),
+        wood,
+        { -x0 + L, yRail0, z },
+        { x0 - L, yRail1, z + railH });
       b.join(rail, rl, JointKind::MortiseAndTenon);
       b.join(rail, rr, JointKind::MortiseAndTenon);
     }
@@ -312,8 +350,13 @@ void tubeChair(Builder& b, bool mixed)
   const Material panel = mixed ? wood : metal;
   const double zf = H - boardT - r;
   const double x0 = 0.5 * W, y0 = 0.5 * D;
-  const int frameTube = b.bent("seat_frame", metal,
-    { { -x0, -y0, zf }, { x0, -y0, zf }, { x0, y0, zf }, { -x0, y0, zf } }, r, wall, 4.0 * r, true);
+  const int frameTube = b.bent("seat_frame",
+    metal,
+    { { -x0, -y0, zf }, { x0, -y0, zf }, { x0, y0, zf }, { -x0, y0, zf } },
+    r,
+    wall,
+    4.0 * r,
+    true);
   const double inset = 0.06;
   int legIndex = 0;
   for (double sx : { -1.0, 1.0 })
@@ -329,25 +372,30 @@ void tubeChair(Builder& b, bool mixed)
   }
   const JointKind fastener = mixed ? JointKind::Screw : JointKind::Rivet;
   // The seat ends before the back uprights rise from the rear of the frame.
-  const int seat = b.box(
-    "seat", panel, { -x0 - r, -y0 - r, zf + r }, { x0 + r, y0 - r - 0.035, zf + r + boardT });
+  const int seat =
+    b.box("seat", panel, { -x0 - r, -y0 - r, zf + r }, { x0 + r, y0 - r - 0.035, zf + r + boardT });
   b.join(seat, frameTube, fastener);
 
   const double xb = x0 - 0.04;
   const Vec up(0.0, std::sin(tilt), std::cos(tilt));
   const Vec base(0.0, y0, zf + 0.5 * r);
   const double length = backH / std::cos(tilt);
-  const Vec topLeft = Vec(-xb, 0, 0) + base + length * up, topRight = Vec(xb, 0, 0) + base + length * up;
+  const Vec topLeft = Vec(-xb, 0, 0) + base + length * up,
+            topRight = Vec(xb, 0, 0) + base + length * up;
   const double bend = 0.05;
-  const int backTube = b.bent("back_frame", metal,
-    { Vec(-xb, y0, zf + 0.5 * r), topLeft, topRight, Vec(xb, y0, zf + 0.5 * r) }, r, wall, bend);
+  const int backTube = b.bent("back_frame",
+    metal,
+    { Vec(-xb, y0, zf + 0.5 * r), topLeft, topRight, Vec(xb, y0, zf + 0.5 * r) },
+    r,
+    wall,
+    bend);
   b.join(backTube, frameTube, JointKind::Weld);
   // The back panel against the front of the uprights, clear of the seat and the top bend.
   const Vec front(0.0, -std::cos(tilt), std::sin(tilt));
   const double z0 = 0.12, z1 = length - bend - 0.04;
   const Vec center = base + 0.5 * (z0 + z1) * up + (r + 0.5 * boardT) * front;
-  const int back = b.orientedBox("back", panel, center, { 2.0 * xb + 2.0 * r, boardT, z1 - z0 },
-    frame(Vec::UnitX(), up));
+  const int back = b.orientedBox(
+    "back", panel, center, { 2.0 * xb + 2.0 * r, boardT, z1 - z0 }, frame(Vec::UnitX(), up));
   b.join(back, backTube, fastener);
 }
 
@@ -364,9 +412,13 @@ void cantileverChair(Builder& b, bool mixed)
   const double zFront = H - boardT - r - 0.02, zRear = H - boardT - r;
   const double yRear = y0 - 0.02;
   const Vec backTop(0.0, yRear + backH * std::tan(tilt), zRear + backH);
-  auto side = [&](double x) {
-    return std::vector<Vec>{ { x, backTop.y(), backTop.z() }, { x, yRear, zRear },
-      { x, -y0 + 0.02, zFront }, { x, -y0 - 0.03, r }, { x, y0 + 0.05, r } };
+  auto side = [&](double x)
+  {
+    return std::vector<Vec>{ { x, backTop.y(), backTop.z() },
+      { x, yRear, zRear },
+      { x, -y0 + 0.02, zFront },
+      { x, -y0 - 0.03, r },
+      { x, y0 + 0.05, r } };
   };
   std::vector<Vec> path = side(-x0);
   std::vector<Vec> right = side(x0);
@@ -381,13 +433,17 @@ void cantileverChair(Builder& b, bool mixed)
   const double seatLength = (seatRear - seatFront).norm();
   const double s0 = bend + 0.01, s1 = seatLength - bend - 0.03;
   const Vec seatCenter = seatFront + 0.5 * (s0 + s1) * along + (r + 0.5 * boardT) * seatNormal;
-  const int seat = b.orientedBox("seat", panel, seatCenter,
-    { W + 2.0 * r, s1 - s0, boardT }, frame(Vec::UnitX(), seatNormal));
+  const int seat = b.orientedBox(
+    "seat", panel, seatCenter, { W + 2.0 * r, s1 - s0, boardT }, frame(Vec::UnitX(), seatNormal));
   b.join(seat, tube, fastener);
   // A cross tube under the seat, welded between the seat runs, the seat screwed to it.
   const Vec mid = seatFront + 0.5 * (s0 + s1) * along;
-  const int cross =
-    b.rod("seat_cross_tube", metal, { -x0 + 0.5 * r, mid.y(), mid.z() }, { x0 - 0.5 * r, mid.y(), mid.z() }, r, wall);
+  const int cross = b.rod("seat_cross_tube",
+    metal,
+    { -x0 + 0.5 * r, mid.y(), mid.z() },
+    { x0 - 0.5 * r, mid.y(), mid.z() },
+    r,
+    wall);
   b.join(cross, tube, JointKind::Weld);
   b.join(cross, seat, fastener);
   // The back on the straight part of the uprights.
@@ -427,12 +483,21 @@ void woodTable(Builder& b)
         ++k;
       }
     }
-    const int front = b.box("front_apron", wood, { -x0 + L, -y0, zA }, { x0 - L, -y0 + apronT, zTop });
+    const int front =
+      b.box("front_apron", wood, { -x0 + L, -y0, zA }, { x0 - L, -y0 + apronT, zTop });
     const int back = b.box("back_apron", wood, { -x0 + L, y0 - apronT, zA }, { x0 - L, y0, zTop });
-    const int left = b.box("left_apron", wood, { -x0, -y0 + L, zA }, { -x0 + apronT, y0 - L, zTop });
-    const int right = b.box("right_apron", wood, { x0 - apronT, -y0 + L, zA }, { x0, y0 - L, zTop });
-    for (auto [leg, apron] : { std::pair{ 0, front }, { 2, front }, { 1, back }, { 3, back },
-           { 0, left }, { 1, left }, { 2, right }, { 3, right } })
+    const int left =
+      b.box("left_apron", wood, { -x0, -y0 + L, zA }, { -x0 + apronT, y0 - L, zTop });
+    const int right =
+      b.box("right_apron", wood, { x0 - apronT, -y0 + L, zA }, { x0, y0 - L, zTop });
+    for (auto [leg, apron] : { std::pair{ 0, front },
+           { 2, front },
+           { 1, back },
+           { 3, back },
+           { 0, left },
+           { 1, left },
+           { 2, right },
+           { 3, right } })
     {
       b.join(legs[leg], apron, JointKind::MortiseAndTenon);
     }
@@ -443,11 +508,17 @@ void woodTable(Builder& b)
     if (b.chance(0.35))
     {
       const double zS = b.uniform(0.10, 0.18), s = b.uniform(0.025, 0.035);
-      const int sl = b.box("left_stretcher", wood, { -x0 + 0.5 * (L - s), -y0 + L, zS },
+      const int sl = b.box("left_stretcher",
+        wood,
+        { -x0 + 0.5 * (L - s), -y0 + L, zS },
         { -x0 + 0.5 * (L + s), y0 - L, zS + s });
-      const int sr = b.box("right_stretcher", wood, { x0 - 0.5 * (L + s), -y0 + L, zS },
+      const int sr = b.box("right_stretcher",
+        wood,
+        { x0 - 0.5 * (L + s), -y0 + L, zS },
         { x0 - 0.5 * (L - s), y0 - L, zS + s });
-      const int cross = b.box("cross_stretcher", wood, { -x0 + 0.5 * (L + s), -0.5 * s, zS },
+      const int cross = b.box("cross_stretcher",
+        wood,
+        { -x0 + 0.5 * (L + s), -0.5 * s, zS },
         { x0 - 0.5 * (L + s), 0.5 * s, zS + s });
       b.join(sl, legs[0], JointKind::MortiseAndTenon);
       b.join(sl, legs[1], JointKind::MortiseAndTenon);
@@ -468,19 +539,25 @@ void woodTable(Builder& b)
   {
     const double xe = (e == 0 ? -1.0 : 1.0) * (0.5 * W - overhang - 0.5 * L - 0.05);
     const std::string end = e == 0 ? "left" : "right";
-    const int foot = b.box(end + "_foot", wood, { xe - 0.5 * L, -0.5 * D + 0.05, 0.0 },
+    const int foot = b.box(end + "_foot",
+      wood,
+      { xe - 0.5 * L, -0.5 * D + 0.05, 0.0 },
       { xe + 0.5 * L, 0.5 * D - 0.05, footH });
-    posts[e] = b.box(end + "_post", wood, { xe - 0.5 * L, -0.5 * postW, footH },
+    posts[e] = b.box(end + "_post",
+      wood,
+      { xe - 0.5 * L, -0.5 * postW, footH },
       { xe + 0.5 * L, 0.5 * postW, zTop - bearerH });
-    const int bearer = b.box(end + "_bearer", wood, { xe - 0.5 * L, -0.5 * D + 0.08, zTop - bearerH },
+    const int bearer = b.box(end + "_bearer",
+      wood,
+      { xe - 0.5 * L, -0.5 * D + 0.08, zTop - bearerH },
       { xe + 0.5 * L, 0.5 * D - 0.08, zTop });
     b.join(foot, posts[e], JointKind::MortiseAndTenon);
     b.join(bearer, posts[e], JointKind::MortiseAndTenon);
     b.join(bearer, top, JointKind::Screw);
   }
   const double xi = 0.5 * W - overhang - L - 0.05;
-  const int stretcher = b.box("stretcher", wood, { -xi, -0.5 * stretchT, zS },
-    { xi, 0.5 * stretchT, zS + stretchH });
+  const int stretcher =
+    b.box("stretcher", wood, { -xi, -0.5 * stretchT, zS }, { xi, 0.5 * stretchT, zS + stretchH });
   b.join(stretcher, posts[0], JointKind::MortiseAndTenon);
   b.join(stretcher, posts[1], JointKind::MortiseAndTenon);
 }
@@ -500,8 +577,13 @@ void metalTable(Builder& b, bool mixed)
   {
     const double r = b.uniform(0.0125, 0.02), wall = b.uniform(0.0015, 0.002);
     const double zf = zTop - r;
-    const int frameTube = b.bent("frame", metal,
-      { { -x0, -y0, zf }, { x0, -y0, zf }, { x0, y0, zf }, { -x0, y0, zf } }, r, wall, 3.0 * r, true);
+    const int frameTube = b.bent("frame",
+      metal,
+      { { -x0, -y0, zf }, { x0, -y0, zf }, { x0, y0, zf }, { -x0, y0, zf } },
+      r,
+      wall,
+      3.0 * r,
+      true);
     b.join(frameTube, top, mixed ? JointKind::Screw : JointKind::Weld);
     int legs[4];
     int k = 0;
@@ -510,7 +592,8 @@ void metalTable(Builder& b, bool mixed)
       for (double sy : { -1.0, 1.0 })
       {
         const Vec head(sx * (x0 - 0.08), sy * y0, zf - 0.95 * r);
-        legs[k] = b.rod("leg_" + std::to_string(k), metal, { head.x(), head.y(), 0.0 }, head, r, wall);
+        legs[k] =
+          b.rod("leg_" + std::to_string(k), metal, { head.x(), head.y(), 0.0 }, head, r, wall);
         b.join(legs[k], frameTube, JointKind::Weld);
         ++k;
       }
@@ -527,7 +610,8 @@ void metalTable(Builder& b, bool mixed)
         const int left = legs[side], right = legs[2 + side];
         const std::string name = side == 0 ? "front" : "back";
         const int up = b.rod(name + "_brace_up", metal, { -xl, y, z1 }, { xl, y, z2 }, braceR, 0.0);
-        const int down = b.rod(name + "_brace_down", metal, { -xl, y, z2 }, { xl, y, z1 }, braceR, 0.0);
+        const int down =
+          b.rod(name + "_brace_down", metal, { -xl, y, z2 }, { xl, y, z1 }, braceR, 0.0);
         for (int brace : { up, down })
         {
           b.join(brace, left, JointKind::Weld);
@@ -548,7 +632,8 @@ void metalTable(Builder& b, bool mixed)
       const Vec a(sx * x0, sy * (y0 - 0.12), zTop + 0.5 * r);
       const Vec c(sx * x0, sy * y0, zTop + 0.5 * r);
       const Vec foot(sx * (x0 + 0.03), sy * (y0 - 0.04), r);
-      const int leg = b.bent("hairpin_leg_" + std::to_string(k++), metal, { a, foot, c }, r, 0.0, 0.025);
+      const int leg =
+        b.bent("hairpin_leg_" + std::to_string(k++), metal, { a, foot, c }, r, 0.0, 0.025);
       b.join(leg, top, mixed ? JointKind::Screw : JointKind::Weld);
     }
   }
@@ -559,7 +644,8 @@ void metalTable(Builder& b, bool mixed)
 void woodBed(Builder& b)
 {
   const double L = b.uniform(1.95, 2.15), W = b.uniform(0.95, 1.7);
-  const double P = b.uniform(0.07, 0.09), headH = b.uniform(0.9, 1.2), footH = b.uniform(0.45, 0.75);
+  const double P = b.uniform(0.07, 0.09), headH = b.uniform(0.9, 1.2),
+               footH = b.uniform(0.45, 0.75);
   const double railT = b.uniform(0.025, 0.035), railH = b.uniform(0.12, 0.18);
   const double zr = b.uniform(0.30, 0.40), zb = zr - railH;
   const double x0 = 0.5 * W, y0 = 0.5 * L;
@@ -567,8 +653,10 @@ void woodBed(Builder& b)
   const int footRight = b.box("foot_post_right", wood, { x0 - P, -y0, 0 }, { x0, -y0 + P, footH });
   const int headLeft = b.box("head_post_left", wood, { -x0, y0 - P, 0 }, { -x0 + P, y0, headH });
   const int headRight = b.box("head_post_right", wood, { x0 - P, y0 - P, 0 }, { x0, y0, headH });
-  const int sideLeft = b.box("side_rail_left", wood, { -x0, -y0 + P, zb }, { -x0 + railT, y0 - P, zr });
-  const int sideRight = b.box("side_rail_right", wood, { x0 - railT, -y0 + P, zb }, { x0, y0 - P, zr });
+  const int sideLeft =
+    b.box("side_rail_left", wood, { -x0, -y0 + P, zb }, { -x0 + railT, y0 - P, zr });
+  const int sideRight =
+    b.box("side_rail_right", wood, { x0 - railT, -y0 + P, zb }, { x0, y0 - P, zr });
   const int endFoot = b.box("foot_rail", wood, { -x0 + P, -y0, zb }, { x0 - P, -y0 + railT, zr });
   const int endHead = b.box("head_rail", wood, { -x0 + P, y0 - railT, zb }, { x0 - P, y0, zr });
   b.join(sideLeft, footLeft, JointKind::Bolt);
@@ -580,13 +668,17 @@ void woodBed(Builder& b)
   b.join(endHead, headLeft, JointKind::MortiseAndTenon);
   b.join(endHead, headRight, JointKind::MortiseAndTenon);
   // Head and foot boards on the end rails, between the posts.
-  const int headBoard =
-    b.box("head_board", wood, { -x0 + P, y0 - railT, zr }, { x0 - P, y0, headH - b.uniform(0.04, 0.1) });
-  const int footBoard =
-    b.box("foot_board", wood, { -x0 + P, -y0, zr }, { x0 - P, -y0 + railT, footH - b.uniform(0.03, 0.08) });
+  const int headBoard = b.box(
+    "head_board", wood, { -x0 + P, y0 - railT, zr }, { x0 - P, y0, headH - b.uniform(0.04, 0.1) });
+  const int footBoard = b.box("foot_board",
+    wood,
+    { -x0 + P, -y0, zr },
+    { x0 - P, -y0 + railT, footH - b.uniform(0.03, 0.08) });
   const JointKind boardJoint = b.chance(0.5) ? JointKind::MortiseAndTenon : JointKind::Dowel;
-  for (auto [board, post] : { std::pair{ headBoard, headLeft }, { headBoard, headRight },
-         { footBoard, footLeft }, { footBoard, footRight } })
+  for (auto [board, post] : { std::pair{ headBoard, headLeft },
+         { headBoard, headRight },
+         { footBoard, footLeft },
+         { footBoard, footRight } })
   {
     b.join(board, post, boardJoint);
   }
@@ -595,13 +687,14 @@ void woodBed(Builder& b)
   // Ledgers on the side rails carry the slats.
   const double ledgerW = b.uniform(0.02, 0.03), ledgerH = b.uniform(0.03, 0.045);
   const double yl = y0 - P - 0.05;
-  const int ledgerLeft = b.box("ledger_left", wood, { -x0 + railT, -yl, zb },
-    { -x0 + railT + ledgerW, yl, zb + ledgerH });
-  const int ledgerRight = b.box("ledger_right", wood, { x0 - railT - ledgerW, -yl, zb },
-    { x0 - railT, yl, zb + ledgerH });
+  const int ledgerLeft = b.box(
+    "ledger_left", wood, { -x0 + railT, -yl, zb }, { -x0 + railT + ledgerW, yl, zb + ledgerH });
+  const int ledgerRight = b.box(
+    "ledger_right", wood, { x0 - railT - ledgerW, -yl, zb }, { x0 - railT, yl, zb + ledgerH });
   b.join(ledgerLeft, sideLeft, JointKind::Screw);
   b.join(ledgerRight, sideRight, JointKind::Screw);
-  const double slatW = b.uniform(0.06, 0.08), slatT = b.uniform(0.015, 0.02), gap = b.uniform(0.05, 0.07);
+  const double slatW = b.uniform(0.06, 0.08), slatT = b.uniform(0.015, 0.02),
+               gap = b.uniform(0.05, 0.07);
   const double span = 2.0 * (yl - 0.02);
   const int n = static_cast<int>(std::floor((span + gap) / (slatW + gap)));
   const double start = -0.5 * (n * slatW + (n - 1) * gap);
@@ -609,7 +702,9 @@ void woodBed(Builder& b)
   for (int i = 0; i < n; ++i)
   {
     const double y = start + i * (slatW + gap);
-    const int slat = b.box("slat_" + std::to_string(i), wood, { -x0 + railT, y, z },
+    const int slat = b.box("slat_" + std::to_string(i),
+      wood,
+      { -x0 + railT, y, z },
       { x0 - railT, y + slatW, z + slatT });
     b.join(slat, ledgerLeft, JointKind::Screw);
     b.join(slat, ledgerRight, JointKind::Screw);
@@ -634,11 +729,16 @@ void metalBed(Builder& b, bool mixed)
     const double y = e == 0 ? y0 : -y0;
     const double h = e == 0 ? headH : footH;
     const std::string name = e == 0 ? "head" : "foot";
-    ends[e] = b.bent(name + "_frame", metal, { { -x0, y, 0.0 }, { -x0, y, h }, { x0, y, h }, { x0, y, 0.0 } },
-      r, wall, bend);
+    ends[e] = b.bent(name + "_frame",
+      metal,
+      { { -x0, y, 0.0 }, { -x0, y, h }, { x0, y, h }, { x0, y, 0.0 } },
+      r,
+      wall,
+      bend);
     // The cross tube clear of the side rails below and of the bends above.
     const double zc = std::max(zr + 0.08, std::min(zr + b.uniform(0.10, 0.25), h - bend - 0.05));
-    const int cross = b.rod(name + "_cross_tube", metal, { -x0 + 0.5 * r, y, zc }, { x0 - 0.5 * r, y, zc }, r, wall);
+    const int cross = b.rod(
+      name + "_cross_tube", metal, { -x0 + 0.5 * r, y, zc }, { x0 - 0.5 * r, y, zc }, r, wall);
     b.join(cross, ends[e], JointKind::Weld);
     const double barR = b.uniform(0.006, 0.008);
     const int bars = b.integer(3, 7);
@@ -646,8 +746,12 @@ void metalBed(Builder& b, bool mixed)
     for (int i = 0; i < bars; ++i)
     {
       const double x = -0.5 * inner + inner * i / std::max(1, bars - 1);
-      const int bar = b.rod(name + "_bar_" + std::to_string(i), metal, { x, y, zc + 0.5 * r },
-        { x, y, h - 0.5 * r }, barR, 0.0);
+      const int bar = b.rod(name + "_bar_" + std::to_string(i),
+        metal,
+        { x, y, zc + 0.5 * r },
+        { x, y, h - 0.5 * r },
+        barR,
+        0.0);
       b.join(bar, cross, JointKind::Weld);
       b.join(bar, ends[e], JointKind::Weld);
     }
@@ -656,8 +760,12 @@ void metalBed(Builder& b, bool mixed)
   for (int s = 0; s < 2; ++s)
   {
     const double x = s == 0 ? -x0 : x0;
-    sides[s] = b.rod(s == 0 ? "side_rail_left" : "side_rail_right", metal, { x, -y0 + 0.5 * r, zr },
-      { x, y0 - 0.5 * r, zr }, r, wall);
+    sides[s] = b.rod(s == 0 ? "side_rail_left" : "side_rail_right",
+      metal,
+      { x, -y0 + 0.5 * r, zr },
+      { x, y0 - 0.5 * r, zr },
+      r,
+      wall);
     b.join(sides[s], ends[0], JointKind::Bolt);
     b.join(sides[s], ends[1], JointKind::Bolt);
   }
@@ -671,7 +779,9 @@ void metalBed(Builder& b, bool mixed)
   for (int i = 0; i < n; ++i)
   {
     const double y = start + i * (slatW + gap);
-    const int slat = b.box("slat_" + std::to_string(i), slatMaterial, { -x0 - r, y, zr + r },
+    const int slat = b.box("slat_" + std::to_string(i),
+      slatMaterial,
+      { -x0 - r, y, zr + r },
       { x0 + r, y + slatW, zr + r + slatT });
     const JointKind joint = mixed ? JointKind::Screw : JointKind::Rivet;
     b.join(slat, sides[0], joint);
@@ -694,8 +804,9 @@ void cabinet(Builder& b, FurnitureStyle style)
   const bool legs = style == FurnitureStyle::Mixed;
   const double zSide = legs ? p : 0.0;
   const double x0 = 0.5 * W, y0 = 0.5 * D;
-  const JointKind corner = sheet ? b.pick({ JointKind::Rivet, JointKind::Weld })
-                                 : b.pick({ JointKind::Dowel, JointKind::CamLock, JointKind::Dovetail });
+  const JointKind corner = sheet
+    ? b.pick({ JointKind::Rivet, JointKind::Weld })
+    : b.pick({ JointKind::Dowel, JointKind::CamLock, JointKind::Dovetail });
   const JointKind fixing = sheet ? JointKind::Rivet : JointKind::Screw;
   const int left = b.box("left_side", panel, { -x0, -y0, zSide }, { -x0 + t, y0, H });
   const int right = b.box("right_side", panel, { x0 - t, -y0, zSide }, { x0, y0, H });
@@ -719,7 +830,8 @@ void cabinet(Builder& b, FurnitureStyle style)
       for (double sy : { -1.0, 1.0 })
       {
         const Vec head(sx * (x0 - 0.07), sy * (y0 - 0.07), p);
-        const int leg = b.rod("leg_" + std::to_string(k++), metal, { head.x(), head.y(), 0.0 }, head, r, wall);
+        const int leg =
+          b.rod("leg_" + std::to_string(k++), metal, { head.x(), head.y(), 0.0 }, head, r, wall);
         b.join(leg, bottom, JointKind::Bolt);
       }
     }
@@ -727,7 +839,9 @@ void cabinet(Builder& b, FurnitureStyle style)
   else
   {
     const double setback = b.uniform(0.03, 0.05);
-    const int plinth = b.box("plinth", panel, { -x0 + t, -y0 + setback, 0.0 },
+    const int plinth = b.box("plinth",
+      panel,
+      { -x0 + t, -y0 + setback, 0.0 },
       { x0 - t, -y0 + setback + std::max(t, 0.016), p });
     b.join(plinth, bottom, sheet ? JointKind::Weld : JointKind::Dowel);
     b.join(plinth, left, sheet ? JointKind::Weld : JointKind::Dowel);
@@ -739,7 +853,9 @@ void cabinet(Builder& b, FurnitureStyle style)
   for (int s = 0; s < shelves; ++s)
   {
     const double z = p + t + inner * (s + 1) / (shelves + 1) - 0.5 * t;
-    const int shelf = b.box("shelf_" + std::to_string(s), panel, { -x0 + t, -y0 + shelfSetback, z },
+    const int shelf = b.box("shelf_" + std::to_string(s),
+      panel,
+      { -x0 + t, -y0 + shelfSetback, z },
       { x0 - t, y0, z + t });
     b.join(shelf, left, sheet ? JointKind::Bolt : JointKind::Dowel);
     b.join(shelf, right, sheet ? JointKind::Bolt : JointKind::Dowel);
@@ -755,8 +871,10 @@ void cabinet(Builder& b, FurnitureStyle style)
     {
       const double xa = count == 1 ? -x0 : (d == 0 ? -x0 : 0.5 * gap);
       const double xb = count == 1 ? x0 : (d == 0 ? -0.5 * gap : x0);
-      const int door = b.box(count == 1 ? "door" : (d == 0 ? "left_door" : "right_door"), panel,
-        { xa, -y0 - doorT, p }, { xb, -y0, H });
+      const int door = b.box(count == 1 ? "door" : (d == 0 ? "left_door" : "right_door"),
+        panel,
+        { xa, -y0 - doorT, p },
+        { xb, -y0, H });
       b.join(door, d == 0 ? left : right, JointKind::Hinge);
       if (count == 1)
       {
@@ -825,7 +943,8 @@ Status generateFurniture(const FurnitureOptions& options, Model& model)
       cabinet(b, options.style);
       break;
   }
-  std::sort(model.contacts.begin(), model.contacts.end(),
+  std::sort(model.contacts.begin(),
+    model.contacts.end(),
     [](const Contact& a, const Contact& c) { return a.parts < c.parts; });
   return Status::success();
 }
@@ -851,7 +970,8 @@ std::vector<FurnitureRecipe> defaultDatabaseRecipe(std::uint64_t seed, int scale
     for (const Share& share : shares)
     {
       for (auto [style, count] : { std::pair{ FurnitureStyle::Wood, share.wood },
-             { FurnitureStyle::Metal, share.metal }, { FurnitureStyle::Mixed, share.mixed } })
+             { FurnitureStyle::Metal, share.metal },
+             { FurnitureStyle::Mixed, share.mixed } })
       {
         for (int i = 0; i < count; ++i)
         {

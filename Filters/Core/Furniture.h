@@ -34,9 +34,9 @@ enum class FurnitureCategory : int
 
 enum class FurnitureStyle : int
 {
-  Wood = 0,  // all wooden parts
-  Metal,     // all metal parts
-  Mixed,     // a metal frame with wooden seats, tops, boards or slats
+  Wood = 0, // all wooden parts
+  Metal,    // all metal parts
+  Mixed,    // a metal frame with wooden seats, tops, boards or slats
 };
 
 // "chair", "table", "bed", "cabinet"; "wood", "metal", "mixed".

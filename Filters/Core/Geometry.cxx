@@ -5,9 +5,9 @@
 
 #include <algorithm>
 #include <array>
-#include <unordered_set>
 #include <cmath>
 #include <numeric>
+#include <unordered_set>
 
 namespace mesh2fab
 {
@@ -34,8 +34,9 @@ AlignedBox triangleBox(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i&
 
 namespace
 {
-Eigen::Vector3d triangleCross(
-  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, int face)
+Eigen::Vector3d triangleCross(const Eigen::MatrixX3d& vertices,
+  const Eigen::MatrixX3i& faces,
+  int face)
 {
   const Eigen::Vector3d a = vertices.row(faces(face, 0)).transpose();
   const Eigen::Vector3d b = vertices.row(faces(face, 1)).transpose();
@@ -59,8 +60,9 @@ double surfaceArea(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& fac
   return area;
 }
 
-Eigen::Vector3d triangleNormal(
-  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, int face)
+Eigen::Vector3d triangleNormal(const Eigen::MatrixX3d& vertices,
+  const Eigen::MatrixX3i& faces,
+  int face)
 {
   const Eigen::Vector3d n = triangleCross(vertices, faces, face);
   const double length = n.norm();
@@ -68,7 +70,9 @@ Eigen::Vector3d triangleNormal(
 }
 
 std::vector<SurfaceSample> sampleSurface(const Eigen::MatrixX3d& vertices,
-  const Eigen::MatrixX3i& faces, std::size_t count, std::mt19937_64& generator,
+  const Eigen::MatrixX3i& faces,
+  std::size_t count,
+  std::mt19937_64& generator,
   const std::vector<int>& faceSubset)
 {
   std::vector<int> candidates = faceSubset;
@@ -117,7 +121,10 @@ std::vector<SurfaceSample> sampleSurface(const Eigen::MatrixX3d& vertices,
 }
 
 std::vector<SurfaceSample> sampleSurfaceBySpacing(const Eigen::MatrixX3d& vertices,
-  const Eigen::MatrixX3i& faces, double spacing, std::size_t maxCount, std::mt19937_64& generator,
+  const Eigen::MatrixX3i& faces,
+  double spacing,
+  std::size_t maxCount,
+  std::mt19937_64& generator,
   const std::vector<int>& faceSubset)
 {
   double area = 0.0;
@@ -137,8 +144,8 @@ std::vector<SurfaceSample> sampleSurfaceBySpacing(const Eigen::MatrixX3d& vertic
     return {};
   }
   const double wanted = std::ceil(area / (spacing * spacing));
-  const std::size_t count = static_cast<std::size_t>(
-    std::min(static_cast<double>(maxCount), std::max(1.0, wanted)));
+  const std::size_t count =
+    static_cast<std::size_t>(std::min(static_cast<double>(maxCount), std::max(1.0, wanted)));
   return sampleSurface(vertices, faces, count, generator, faceSubset);
 }
 

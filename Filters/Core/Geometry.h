@@ -58,8 +58,9 @@ double triangleArea(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& fa
 // Total surface area.
 double surfaceArea(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces);
 // Unit normal of triangle `face` (by its vertex order); zero for a degenerate triangle.
-Eigen::Vector3d triangleNormal(
-  const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, int face);
+Eigen::Vector3d triangleNormal(const Eigen::MatrixX3d& vertices,
+  const Eigen::MatrixX3i& faces,
+  int face);
 
 // A point on a surface, with the triangle it lies on.
 struct SurfaceSample
@@ -71,13 +72,18 @@ struct SurfaceSample
 // Draws `count` points uniformly by area over the triangles listed in `faceSubset`
 // (all triangles when empty). Deterministic for a given generator state.
 std::vector<SurfaceSample> sampleSurface(const Eigen::MatrixX3d& vertices,
-  const Eigen::MatrixX3i& faces, std::size_t count, std::mt19937_64& generator,
+  const Eigen::MatrixX3i& faces,
+  std::size_t count,
+  std::mt19937_64& generator,
   const std::vector<int>& faceSubset = {});
 
 // Draws points at about one per spacing^2 of area over the triangles in `faceSubset`,
 // at most maxCount of them (the density is lowered to respect it).
 std::vector<SurfaceSample> sampleSurfaceBySpacing(const Eigen::MatrixX3d& vertices,
-  const Eigen::MatrixX3i& faces, double spacing, std::size_t maxCount, std::mt19937_64& generator,
+  const Eigen::MatrixX3i& faces,
+  double spacing,
+  std::size_t maxCount,
+  std::mt19937_64& generator,
   const std::vector<int>& faceSubset = {});
 
 // The faces without duplicates: a triangle whose three vertex positions (in any

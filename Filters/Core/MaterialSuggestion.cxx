@@ -66,8 +66,11 @@ struct LogSum
 };
 } // namespace
 
-Status suggestMaterials(Model& model, const TrainedDatabase& database,
-  const std::vector<Material>& fixed, const MaterialSuggestionOptions& options, Warnings& warnings,
+Status suggestMaterials(Model& model,
+  const TrainedDatabase& database,
+  const std::vector<Material>& fixed,
+  const MaterialSuggestionOptions& options,
+  Warnings& warnings,
   const ProgressCallback& progress)
 {
   if (!model.analysed || !(model.scale > 0.0))
@@ -109,8 +112,10 @@ Status suggestMaterials(Model& model, const TrainedDatabase& database,
   std::vector<Eigen::Vector3d> barycenters(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i)
   {
-    features[static_cast<std::size_t>(i)] = partFeatures(model.parts[static_cast<std::size_t>(i)], model.scale);
-    barycenters[static_cast<std::size_t>(i)] = surfaceBarycenter(model.parts[static_cast<std::size_t>(i)]);
+    features[static_cast<std::size_t>(i)] =
+      partFeatures(model.parts[static_cast<std::size_t>(i)], model.scale);
+    barycenters[static_cast<std::size_t>(i)] =
+      surfaceBarycenter(model.parts[static_cast<std::size_t>(i)]);
   }
   // log rho_shp between every query part and every database part.
   const std::size_t K = database.parts.size();
@@ -158,7 +163,10 @@ Status suggestMaterials(Model& model, const TrainedDatabase& database,
     for (const auto& contact : model.contacts)
     {
       const int i = contact.parts[0], j = contact.parts[1];
-      const double dij = (barycenters[static_cast<std::size_t>(i)] - barycenters[static_cast<std::size_t>(j)]).norm() / model.scale;
+      const double dij =
+        (barycenters[static_cast<std::size_t>(i)] - barycenters[static_cast<std::size_t>(j)])
+          .norm() /
+        model.scale;
       LogSum psi[2][2];
       for (const auto& example : database.contacts)
       {
@@ -206,8 +214,9 @@ Status suggestMaterials(Model& model, const TrainedDatabase& database,
       const Material fb = fixed.empty() ? Material::Unknown : fixed[static_cast<std::size_t>(r[1])];
       if (fa != Material::Unknown && fb != Material::Unknown && fa != fb)
       {
-        warnings.push_back("congruent parts '" + model.parts[static_cast<std::size_t>(r[0])].name + "' and '" +
-          model.parts[static_cast<std::size_t>(r[1])].name + "' are fixed to different materials");
+        warnings.push_back("congruent parts '" + model.parts[static_cast<std::size_t>(r[0])].name +
+          "' and '" + model.parts[static_cast<std::size_t>(r[1])].name +
+          "' are fixed to different materials");
         continue;
       }
       PairwiseMRF::Edge edge;
@@ -235,7 +244,8 @@ Status suggestMaterials(Model& model, const TrainedDatabase& database,
   {
     Part& part = model.parts[static_cast<std::size_t>(i)];
     part.material = materialOf(result.labels[static_cast<std::size_t>(i)]);
-    part.materialConfidence = result.beliefs[static_cast<std::size_t>(i)][result.labels[static_cast<std::size_t>(i)]];
+    part.materialConfidence =
+      result.beliefs[static_cast<std::size_t>(i)][result.labels[static_cast<std::size_t>(i)]];
   }
   return Status::success();
 }

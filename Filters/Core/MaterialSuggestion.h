@@ -42,8 +42,11 @@ struct MaterialSuggestionOptions
 // normalised belief). Warns when congruent parts are fixed to different
 // materials (their repetition edge is dropped) or when the database lacks a
 // material.
-Status suggestMaterials(Model& model, const TrainedDatabase& database,
-  const std::vector<Material>& fixed, const MaterialSuggestionOptions& options, Warnings& warnings,
+Status suggestMaterials(Model& model,
+  const TrainedDatabase& database,
+  const std::vector<Material>& fixed,
+  const MaterialSuggestionOptions& options,
+  Warnings& warnings,
   const ProgressCallback& progress = ProgressCallback());
 
 } // namespace mesh2fab

@@ -97,8 +97,11 @@ bool MeshIndex::closestPoint(const Eigen::Vector3d& p, Eigen::Vector3d& closest)
   return true;
 }
 
-bool MeshIndex::firstHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-  int skipFace, double minDistance, double& distance) const
+bool MeshIndex::firstHit(const Eigen::Vector3d& origin,
+  const Eigen::Vector3d& direction,
+  int skipFace,
+  double minDistance,
+  double& distance) const
 {
   if (!this->valid())
   {
@@ -108,9 +111,8 @@ bool MeshIndex::firstHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& d
   const Eigen::Vector3d start = origin + minDistance * direction;
   const Ray ray(toPoint(start), Kernel::Vector_3(direction.x(), direction.y(), direction.z()));
   const auto begin = in.triangles.cbegin();
-  auto skip = [&](TriangleIterator id) {
-    return in.faceOf[static_cast<std::size_t>(id - begin)] == skipFace;
-  };
+  auto skip = [&](TriangleIterator id)
+  { return in.faceOf[static_cast<std::size_t>(id - begin)] == skipFace; };
   const auto hit = in.tree.first_intersection(ray, skip);
   if (!hit)
   {
@@ -137,7 +139,10 @@ bool MeshIndex::firstHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& d
 }
 
 bool MeshIndex::nearestHitAlongLine(const Eigen::Vector3d& origin,
-  const Eigen::Vector3d& direction, int skipFace, double minDistance, double& distance) const
+  const Eigen::Vector3d& direction,
+  int skipFace,
+  double minDistance,
+  double& distance) const
 {
   if (!this->valid())
   {

@@ -33,15 +33,21 @@ public:
   // Distance along the ray (origin, unit direction) to its first hit on the mesh,
   // ignoring triangle `skipFace` (the one the ray starts on, -1 for none) and
   // hits closer than minDistance. Returns false when nothing is hit.
-  bool firstHit(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, int skipFace,
-    double minDistance, double& distance) const;
+  bool firstHit(const Eigen::Vector3d& origin,
+    const Eigen::Vector3d& direction,
+    int skipFace,
+    double minDistance,
+    double& distance) const;
 
   // Distance to the nearest hit on the mesh along the line through `origin`
   // with unit `direction`, on either side, ignoring triangle `skipFace` and hits
   // closer than minDistance. One traversal for both directions: cheaper than
   // two firstHit calls. Returns false when the line hits nothing else.
-  bool nearestHitAlongLine(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction,
-    int skipFace, double minDistance, double& distance) const;
+  bool nearestHitAlongLine(const Eigen::Vector3d& origin,
+    const Eigen::Vector3d& direction,
+    int skipFace,
+    double minDistance,
+    double& distance) const;
 
 private:
   struct Impl;

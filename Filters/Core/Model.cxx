@@ -23,7 +23,9 @@ const char* materialName(Material material)
 bool parseMaterial(const std::string& text, Material& material)
 {
   std::string lower(text);
-  std::transform(lower.begin(), lower.end(), lower.begin(),
+  std::transform(lower.begin(),
+    lower.end(),
+    lower.begin(),
     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (lower == "wood")
   {

@@ -68,9 +68,9 @@ struct Part
 
   // Filled by part analysis (section 4.1).
   OrientedBox box;
-  double area = 0.0;       // A_P
-  double areaRatio = 0.0;  // A_P / A_obb
-  double thickness = 0.0;  // voted d*, model units; 0 when no ray hit the part
+  double area = 0.0;      // A_P
+  double areaRatio = 0.0; // A_P / A_obb
+  double thickness = 0.0; // voted d*, model units; 0 when no ray hit the part
   ShapeClass shapeClass = ShapeClass::Other;
 
   // Filled by reform: which database model and part replaced this part (-1: none).

@@ -50,15 +50,18 @@ std::string trimmed(const std::string& s)
 }
 } // namespace
 
-Status parseObjParts(std::istream& input, const std::string& defaultName,
-  std::vector<Part>& parts, Warnings& warnings)
+Status parseObjParts(std::istream& input,
+  const std::string& defaultName,
+  std::vector<Part>& parts,
+  Warnings& warnings)
 {
   std::vector<Eigen::Vector3d> vertices;
   std::vector<Group> groups;
   std::map<std::string, std::size_t> groupByName;
   std::size_t current = 0;
   bool haveCurrent = false;
-  auto openGroup = [&](const std::string& name) {
+  auto openGroup = [&](const std::string& name)
+  {
     auto it = groupByName.find(name);
     if (it == groupByName.end())
     {
@@ -89,7 +92,8 @@ Status parseObjParts(std::istream& input, const std::string& defaultName,
         std::string token;
         if (!(words >> token))
         {
-          return Status::error("line " + std::to_string(lineNumber) + ": a vertex needs 3 coordinates");
+          return Status::error(
+            "line " + std::to_string(lineNumber) + ": a vertex needs 3 coordinates");
         }
         char* end = nullptr;
         c = std::strtod(token.c_str(), &end);
@@ -151,7 +155,8 @@ Status parseObjParts(std::istream& input, const std::string& defaultName,
   }
   if (skippedFaces > 0)
   {
-    warnings.push_back(std::to_string(skippedFaces) + " faces with fewer than 3 vertices were skipped");
+    warnings.push_back(
+      std::to_string(skippedFaces) + " faces with fewer than 3 vertices were skipped");
   }
   parts.clear();
   for (const auto& group : groups)

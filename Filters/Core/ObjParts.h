@@ -17,8 +17,10 @@ namespace mesh2fab
 
 // Parses OBJ text into parts (names and meshes only; vertices are the ones each
 // part uses, renumbered). `defaultName` names faces outside any group.
-Status parseObjParts(std::istream& input, const std::string& defaultName,
-  std::vector<Part>& parts, Warnings& warnings);
+Status parseObjParts(std::istream& input,
+  const std::string& defaultName,
+  std::vector<Part>& parts,
+  Warnings& warnings);
 
 // Reads an OBJ file into parts; fails with a message naming the file and line.
 Status readObjParts(const std::string& fileName, std::vector<Part>& parts, Warnings& warnings);

@@ -59,12 +59,11 @@ OrientedBox refineAroundAxis(const Eigen::MatrixX3d& points, const Eigen::Matrix
   {
     return enclose(points, axes);
   }
-  Eigen::Vector2d side(
-    rectangle[1].x() - rectangle[0].x(), rectangle[1].y() - rectangle[0].y());
+  Eigen::Vector2d side(rectangle[1].x() - rectangle[0].x(), rectangle[1].y() - rectangle[0].y());
   if (!(side.norm() > 0.0))
   {
-    side = Eigen::Vector2d(
-      rectangle[2].x() - rectangle[1].x(), rectangle[2].y() - rectangle[1].y());
+    side =
+      Eigen::Vector2d(rectangle[2].x() - rectangle[1].x(), rectangle[2].y() - rectangle[1].y());
   }
   if (!(side.norm() > 0.0))
   {
@@ -82,8 +81,8 @@ OrientedBox refineAroundAxis(const Eigen::MatrixX3d& points, const Eigen::Matrix
 OrientedBox canonicalBox(const OrientedBox& box)
 {
   std::array<int, 3> order{ { 0, 1, 2 } };
-  std::sort(order.begin(), order.end(),
-    [&](int a, int b) { return box.extent[a] > box.extent[b]; });
+  std::sort(
+    order.begin(), order.end(), [&](int a, int b) { return box.extent[a] > box.extent[b]; });
   OrientedBox out;
   out.center = box.center;
   for (int k = 0; k < 3; ++k)
@@ -128,7 +127,8 @@ OrientedBox fitOrientedBox(const Eigen::MatrixX3d& points, const OrientedBoxOpti
     return best;
   }
   // Smaller volume wins; among (near) equal volumes, as for flat parts, smaller area.
-  auto smaller = [](const OrientedBox& a, const OrientedBox& b) {
+  auto smaller = [](const OrientedBox& a, const OrientedBox& b)
+  {
     const double eps = 1e-12;
     return a.volume() < b.volume() * (1.0 - eps) ||
       (a.volume() <= b.volume() * (1.0 + eps) && a.area() < b.area() * (1.0 - eps));

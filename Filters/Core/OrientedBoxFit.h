@@ -25,8 +25,8 @@ OrientedBox principalAxesBox(const Eigen::MatrixX3d& points);
 // enclosing the points projected on their plane. The volume never grows, so the
 // result is never larger than the PCA box. Axes are ordered by extent, largest
 // first, and form a right-handed frame. Points: #P by 3.
-OrientedBox fitOrientedBox(
-  const Eigen::MatrixX3d& points, const OrientedBoxOptions& options = OrientedBoxOptions());
+OrientedBox fitOrientedBox(const Eigen::MatrixX3d& points,
+  const OrientedBoxOptions& options = OrientedBoxOptions());
 
 // The box with axes re-ordered by descending extent and made right-handed.
 OrientedBox canonicalBox(const OrientedBox& box);

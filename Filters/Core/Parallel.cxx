@@ -10,7 +10,9 @@
 namespace mesh2fab
 {
 
-bool parallelFor(int count, const std::function<void(int)>& body, const ProgressRange& progress,
+bool parallelFor(int count,
+  const std::function<void(int)>& body,
+  const ProgressRange& progress,
   int threads)
 {
   if (count <= 0)
@@ -27,7 +29,8 @@ bool parallelFor(int count, const std::function<void(int)>& body, const Progress
   std::atomic<bool> stop{ false };
   std::exception_ptr failure;
   std::mutex failureMutex;
-  auto work = [&]() {
+  auto work = [&]()
+  {
     for (int i = next++; i < count && !stop; i = next++)
     {
       try

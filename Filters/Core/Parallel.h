@@ -13,7 +13,9 @@ namespace mesh2fab
 // item i. Only the calling thread reports progress (done / count) and asks
 // whether to abort, so callbacks need not be thread-safe. Returns false when
 // aborted; an exception thrown by body is rethrown here.
-bool parallelFor(int count, const std::function<void(int)>& body, const ProgressRange& progress,
+bool parallelFor(int count,
+  const std::function<void(int)>& body,
+  const ProgressRange& progress,
   int threads = 0);
 
 } // namespace mesh2fab

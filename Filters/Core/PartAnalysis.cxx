@@ -36,8 +36,10 @@ std::string partLabel(const Model& model, int i)
 // results do not depend on the order in which parts or pairs are visited.
 std::mt19937_64 seededGenerator(std::uint64_t seed, std::uint64_t a, std::uint64_t b = 0)
 {
-  std::seed_seq sequence{ static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32),
-    static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b) };
+  std::seed_seq sequence{ static_cast<std::uint32_t>(seed),
+    static_cast<std::uint32_t>(seed >> 32),
+    static_cast<std::uint32_t>(a),
+    static_cast<std::uint32_t>(b) };
   return std::mt19937_64(sequence);
 }
 
@@ -77,11 +79,17 @@ struct PartCache
 // Voted thickness d* of section 4.1. Rays leave each sample along the inward and
 // the outward normal and the nearer hit counts, so that the vote does not depend
 // on the orientation of the triangles (real meshes are often inconsistent).
-double voteThickness(const Part& part, const PartCache& cache, double scale,
-  const PartAnalysisOptions& options, std::mt19937_64& generator, int& hits)
+double voteThickness(const Part& part,
+  const PartCache& cache,
+  double scale,
+  const PartAnalysisOptions& options,
+  std::mt19937_64& generator,
+  int& hits)
 {
-  const auto samples = sampleSurface(part.vertices, part.faces,
-    static_cast<std::size_t>(std::max(0, options.thicknessSamples)), generator);
+  const auto samples = sampleSurface(part.vertices,
+    part.faces,
+    static_cast<std::size_t>(std::max(0, options.thicknessSamples)),
+    generator);
   const double minDistance = 1e-7 * scale;
   std::vector<double> distances;
   distances.reserve(samples.size());
@@ -125,8 +133,11 @@ double voteThickness(const Part& part, const PartCache& cache, double scale,
 
 // Direction of part i at a contact point for the contact angle (section 4.2);
 // zero when the part is neither linear nor curvilinear.
-Eigen::Vector3d directionAtContact(const Part& part, const PartCache& cache,
-  const Eigen::Vector3d& point, double scale, const PartAnalysisOptions& options,
+Eigen::Vector3d directionAtContact(const Part& part,
+  const PartCache& cache,
+  const Eigen::Vector3d& point,
+  double scale,
+  const PartAnalysisOptions& options,
   std::mt19937_64& generator)
 {
   if (part.shapeClass == ShapeClass::Linear)
@@ -160,9 +171,13 @@ Eigen::Vector3d directionAtContact(const Part& part, const PartCache& cache,
 }
 
 // The contact between parts i and j, if their minimum distance is under d_c.
-bool detectContact(const Model& model, const std::vector<std::unique_ptr<PartCache>>& caches,
-  int i, int j,
-  double contactDistance, const PartAnalysisOptions& options, Contact& contact)
+bool detectContact(const Model& model,
+  const std::vector<std::unique_ptr<PartCache>>& caches,
+  int i,
+  int j,
+  double contactDistance,
+  const PartAnalysisOptions& options,
+  Contact& contact)
 {
   const auto& ci = *caches[static_cast<std::size_t>(i)];
   const auto& cj = *caches[static_cast<std::size_t>(j)];
@@ -180,7 +195,8 @@ bool detectContact(const Model& model, const std::vector<std::unique_ptr<PartCac
   Eigen::Vector3d vertexSum = Eigen::Vector3d::Zero();
   std::size_t vertexCount = 0;
 
-  auto gather = [&](int a, const PartCache& from, const PartCache& to, std::uint64_t key) {
+  auto gather = [&](int a, const PartCache& from, const PartCache& to, std::uint64_t key)
+  {
     const Part& part = model.parts[static_cast<std::size_t>(a)];
     const auto faces = from.facesIn(region);
     if (faces.empty())
@@ -188,8 +204,12 @@ bool detectContact(const Model& model, const std::vector<std::unique_ptr<PartCac
       return;
     }
     auto generator = seededGenerator(options.seed, key, static_cast<std::uint64_t>(a));
-    const auto samples = sampleSurfaceBySpacing(part.vertices, part.faces, spacing,
-      static_cast<std::size_t>(std::max(1, options.maxContactSamples)), generator, faces);
+    const auto samples = sampleSurfaceBySpacing(part.vertices,
+      part.faces,
+      spacing,
+      static_cast<std::size_t>(std::max(1, options.maxContactSamples)),
+      generator,
+      faces);
     for (const auto& s : samples)
     {
       if (!region.contains(s.position))
@@ -249,8 +269,10 @@ bool detectContact(const Model& model, const std::vector<std::unique_ptr<PartCac
 // The rigid maps (rotation about the centres, possibly a reflection) that take
 // part a's OBB onto part b's, over the axis sign and equal-extent permutation
 // ambiguities.
-std::vector<Eigen::Matrix3d> boxAlignments(
-  const OrientedBox& a, const OrientedBox& b, double tolerance, bool mirrored)
+std::vector<Eigen::Matrix3d> boxAlignments(const OrientedBox& a,
+  const OrientedBox& b,
+  double tolerance,
+  bool mirrored)
 {
   std::vector<std::array<int, 3>> permutations;
   std::array<int, 3> p{ { 0, 1, 2 } };
@@ -289,9 +311,13 @@ std::vector<Eigen::Matrix3d> boxAlignments(
 
 // RMS distance of the mapped samples to a mesh; stops early (returning +inf)
 // once the RMS over all `count` samples must exceed `limit`.
-double rmsDistance(const std::vector<SurfaceSample>& samples, const Eigen::Matrix3d& map,
-  const Eigen::Vector3d& fromCenter, const Eigen::Vector3d& toCenter, const MeshIndex& to,
-  std::size_t count, double limit)
+double rmsDistance(const std::vector<SurfaceSample>& samples,
+  const Eigen::Matrix3d& map,
+  const Eigen::Vector3d& fromCenter,
+  const Eigen::Vector3d& toCenter,
+  const MeshIndex& to,
+  std::size_t count,
+  double limit)
 {
   count = std::min(count, samples.size());
   if (count == 0)
@@ -311,8 +337,12 @@ double rmsDistance(const std::vector<SurfaceSample>& samples, const Eigen::Matri
   return std::sqrt(sum / static_cast<double>(count));
 }
 
-bool congruent(const Part& a, const PartCache& ca, const Part& b, const PartCache& cb,
-  double tolerance, const PartAnalysisOptions& options)
+bool congruent(const Part& a,
+  const PartCache& ca,
+  const Part& b,
+  const PartCache& cb,
+  double tolerance,
+  const PartAnalysisOptions& options)
 {
   const double extentTolerance =
     options.repetitionExtentTolerance * std::max(a.box.extent[0], b.box.extent[0]);
@@ -321,15 +351,25 @@ bool congruent(const Part& a, const PartCache& ca, const Part& b, const PartCach
   for (const auto& map : maps)
   {
     // A few samples first: most wrong alignments fail at once.
-    if (!std::isfinite(rmsDistance(ca.repetitionSamples, map, a.box.center, b.box.center,
-          cb.index, quick, 2.0 * tolerance)))
+    if (!std::isfinite(rmsDistance(
+          ca.repetitionSamples, map, a.box.center, b.box.center, cb.index, quick, 2.0 * tolerance)))
     {
       continue;
     }
-    if (std::isfinite(rmsDistance(ca.repetitionSamples, map, a.box.center, b.box.center, cb.index,
-          ca.repetitionSamples.size(), tolerance)) &&
-      std::isfinite(rmsDistance(cb.repetitionSamples, map.transpose(), b.box.center, a.box.center,
-        ca.index, cb.repetitionSamples.size(), tolerance)))
+    if (std::isfinite(rmsDistance(ca.repetitionSamples,
+          map,
+          a.box.center,
+          b.box.center,
+          cb.index,
+          ca.repetitionSamples.size(),
+          tolerance)) &&
+      std::isfinite(rmsDistance(cb.repetitionSamples,
+        map.transpose(),
+        b.box.center,
+        a.box.center,
+        ca.index,
+        cb.repetitionSamples.size(),
+        tolerance)))
     {
       return true;
     }
@@ -358,7 +398,8 @@ Status validateModel(const Model& model)
     }
     if (part.faces.minCoeff() < 0 || part.faces.maxCoeff() >= part.vertices.rows())
     {
-      return Status::error(partLabel(model, i) + " has a triangle with a vertex index out of range");
+      return Status::error(
+        partLabel(model, i) + " has a triangle with a vertex index out of range");
     }
   }
   return Status::success();
@@ -405,7 +446,9 @@ ShapeClass classifyShape(const Part& part, const PartAnalysisOptions& options)
   return ShapeClass::Other;
 }
 
-Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& warnings,
+Status analyzeModel(Model& model,
+  const PartAnalysisOptions& options,
+  Warnings& warnings,
   const ProgressCallback& progress)
 {
   Status valid = validateModel(model);
@@ -431,7 +474,8 @@ Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& 
         }
       }
     }
-  } guard{ model, std::vector<Eigen::MatrixX3i>(model.parts.size()),
+  } guard{ model,
+    std::vector<Eigen::MatrixX3i>(model.parts.size()),
     std::vector<char>(model.parts.size(), 0) };
   model.scale = computeModelScale(model, options.box);
   if (!(model.scale > 0.0) || !std::isfinite(model.scale))
@@ -449,7 +493,8 @@ Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& 
   std::vector<int> hits(static_cast<std::size_t>(n), 0);
   const bool partsDone = parallelFor(
     n,
-    [&](int i) {
+    [&](int i)
+    {
       Part& part = model.parts[static_cast<std::size_t>(i)];
       Eigen::MatrixX3i unique = uniqueFaces(part.vertices, part.faces);
       guard.original[static_cast<std::size_t>(i)] = std::move(part.faces);
@@ -470,10 +515,13 @@ Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& 
         part, cache, model.scale, options, generator, hits[static_cast<std::size_t>(i)]);
       part.shapeClass = classifyShape(part, options);
       auto repetitionGenerator = seededGenerator(options.seed, static_cast<std::uint64_t>(i), 2);
-      cache.repetitionSamples = sampleSurface(part.vertices, part.faces,
-        static_cast<std::size_t>(std::max(1, options.repetitionSamples)), repetitionGenerator);
+      cache.repetitionSamples = sampleSurface(part.vertices,
+        part.faces,
+        static_cast<std::size_t>(std::max(1, options.repetitionSamples)),
+        repetitionGenerator);
     },
-    range.sub(0.0, 0.45), options.threads);
+    range.sub(0.0, 0.45),
+    options.threads);
   if (!partsDone)
   {
     return Status::aborted();
@@ -512,8 +560,9 @@ Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& 
     {
       for (int j = i + 1; j < n; ++j)
       {
-        if (caches[static_cast<std::size_t>(i)]->bounds.inflated(contactDistance).intersects(
-              caches[static_cast<std::size_t>(j)]->bounds))
+        if (caches[static_cast<std::size_t>(i)]
+              ->bounds.inflated(contactDistance)
+              .intersects(caches[static_cast<std::size_t>(j)]->bounds))
         {
           candidates.push_back({ { i, j } });
         }
@@ -523,12 +572,19 @@ Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& 
     std::vector<char> inContact(candidates.size(), 0);
     const bool contactsDone = parallelFor(
       static_cast<int>(candidates.size()),
-      [&](int c) {
+      [&](int c)
+      {
         const auto& pair = candidates[static_cast<std::size_t>(c)];
-        inContact[static_cast<std::size_t>(c)] = detectContact(model, caches, pair[0], pair[1],
-          contactDistance, options, found[static_cast<std::size_t>(c)]);
+        inContact[static_cast<std::size_t>(c)] = detectContact(model,
+          caches,
+          pair[0],
+          pair[1],
+          contactDistance,
+          options,
+          found[static_cast<std::size_t>(c)]);
       },
-      range.sub(0.45, 0.85), options.threads);
+      range.sub(0.45, 0.85),
+      options.threads);
     if (!contactsDone)
     {
       return Status::aborted();
@@ -552,9 +608,17 @@ Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& 
       auto generator = seededGenerator(
         options.seed, static_cast<std::uint64_t>(a), static_cast<std::uint64_t>(b) + 7);
       const Eigen::Vector3d da = directionAtContact(model.parts[static_cast<std::size_t>(a)],
-        *caches[static_cast<std::size_t>(a)], contact.point, model.scale, options, generator);
+        *caches[static_cast<std::size_t>(a)],
+        contact.point,
+        model.scale,
+        options,
+        generator);
       const Eigen::Vector3d db = directionAtContact(model.parts[static_cast<std::size_t>(b)],
-        *caches[static_cast<std::size_t>(b)], contact.point, model.scale, options, generator);
+        *caches[static_cast<std::size_t>(b)],
+        contact.point,
+        model.scale,
+        options,
+        generator);
       contact.angle = lineAngleDegrees(da, db);
     }
     std::vector<int> degree(static_cast<std::size_t>(n), 0);
@@ -586,26 +650,32 @@ Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& 
     std::vector<int> match(static_cast<std::size_t>(n), -1);
     const bool repetitionsDone = parallelFor(
       n,
-      [&](int i) {
+      [&](int i)
+      {
         const Part& part = model.parts[static_cast<std::size_t>(i)];
         for (int j = 0; j < i; ++j)
         {
           const Part& earlier = model.parts[static_cast<std::size_t>(j)];
-          const double extentTolerance = options.repetitionExtentTolerance *
-            std::max(part.box.extent[0], earlier.box.extent[0]);
+          const double extentTolerance =
+            options.repetitionExtentTolerance * std::max(part.box.extent[0], earlier.box.extent[0]);
           if ((part.box.extent - earlier.box.extent).cwiseAbs().maxCoeff() > extentTolerance)
           {
             continue;
           }
-          if (congruent(earlier, *caches[static_cast<std::size_t>(j)], part,
-                *caches[static_cast<std::size_t>(i)], tolerance, options))
+          if (congruent(earlier,
+                *caches[static_cast<std::size_t>(j)],
+                part,
+                *caches[static_cast<std::size_t>(i)],
+                tolerance,
+                options))
           {
             match[static_cast<std::size_t>(i)] = j;
             return;
           }
         }
       },
-      range.sub(0.85, 1.0), options.threads);
+      range.sub(0.85, 1.0),
+      options.threads);
     if (!repetitionsDone)
     {
       return Status::aborted();

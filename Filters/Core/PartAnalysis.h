@@ -82,7 +82,9 @@ Status validateModel(const Model& model);
 // Contacts are found anew; a joint tag of an earlier contact between the same
 // two parts is kept on the new one.
 // Warnings (open flat sheets, isolated parts, one part only) go to `warnings`.
-Status analyzeModel(Model& model, const PartAnalysisOptions& options, Warnings& warnings,
+Status analyzeModel(Model& model,
+  const PartAnalysisOptions& options,
+  Warnings& warnings,
   const ProgressCallback& progress = ProgressCallback());
 
 // OBB diagonal of all the model's vertices.

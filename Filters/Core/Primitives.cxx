@@ -102,10 +102,10 @@ TriangleMesh makeTube(double outerRadius, double innerRadius, double length, int
 {
   std::vector<Eigen::Vector3d> v;
   std::vector<Eigen::Vector3i> f;
-  addRing(v, outerRadius, 0.0, segments);      // 0
-  addRing(v, outerRadius, length, segments);   // segments
-  addRing(v, innerRadius, 0.0, segments);      // 2 segments
-  addRing(v, innerRadius, length, segments);   // 3 segments
+  addRing(v, outerRadius, 0.0, segments);    // 0
+  addRing(v, outerRadius, length, segments); // segments
+  addRing(v, innerRadius, 0.0, segments);    // 2 segments
+  addRing(v, innerRadius, length, segments); // 3 segments
   addWall(f, 0, segments, segments, true);
   addWall(f, 2 * segments, 3 * segments, segments, false);
   // End caps: the bottom faces -z, the top +z.
@@ -115,7 +115,9 @@ TriangleMesh makeTube(double outerRadius, double innerRadius, double length, int
 }
 
 std::vector<Eigen::Vector3d> filletPolyline(const std::vector<Eigen::Vector3d>& points,
-  double bendRadius, int arcSegments, bool closed)
+  double bendRadius,
+  int arcSegments,
+  bool closed)
 {
   const std::size_t n = points.size();
   if (n < 3 || bendRadius <= 0.0)
@@ -123,8 +125,12 @@ std::vector<Eigen::Vector3d> filletPolyline(const std::vector<Eigen::Vector3d>& 
     return points;
   }
   std::vector<Eigen::Vector3d> out;
-  auto corner = [&](const Eigen::Vector3d& prev, const Eigen::Vector3d& p,
-                  const Eigen::Vector3d& next, bool halfPrev, bool halfNext) {
+  auto corner = [&](const Eigen::Vector3d& prev,
+                  const Eigen::Vector3d& p,
+                  const Eigen::Vector3d& next,
+                  bool halfPrev,
+                  bool halfNext)
+  {
     const Eigen::Vector3d a = (prev - p);
     const Eigen::Vector3d b = (next - p);
     const double la = a.norm();
@@ -179,8 +185,11 @@ std::vector<Eigen::Vector3d> filletPolyline(const std::vector<Eigen::Vector3d>& 
   return out;
 }
 
-TriangleMesh sweptTube(const std::vector<Eigen::Vector3d>& line, double outerRadius,
-  double innerRadius, int segments, bool closed)
+TriangleMesh sweptTube(const std::vector<Eigen::Vector3d>& line,
+  double outerRadius,
+  double innerRadius,
+  int segments,
+  bool closed)
 {
   // Drop repeated points: they have no tangent.
   std::vector<Eigen::Vector3d> c;
@@ -236,10 +245,10 @@ TriangleMesh sweptTube(const std::vector<Eigen::Vector3d>& line, double outerRad
   }
   std::vector<Eigen::Vector3d> v;
   std::vector<Eigen::Vector3i> f;
-  auto ring = [&](double radius, std::size_t i) {
+  auto ring = [&](double radius, std::size_t i)
+  {
     const double correction = closed ? -twist * static_cast<double>(i) / n : 0.0;
-    const Eigen::Vector3d nn =
-      Eigen::AngleAxisd(correction, tangent[i]) * normal[i];
+    const Eigen::Vector3d nn = Eigen::AngleAxisd(correction, tangent[i]) * normal[i];
     const Eigen::Vector3d bb = tangent[i].cross(nn);
     for (int s = 0; s < segments; ++s)
     {
@@ -301,7 +310,8 @@ TriangleMesh transformed(const TriangleMesh& mesh, const Eigen::Affine3d& transf
   TriangleMesh out = mesh;
   for (Eigen::Index i = 0; i < out.vertices.rows(); ++i)
   {
-    out.vertices.row(i) = (transform * Eigen::Vector3d(mesh.vertices.row(i).transpose())).transpose();
+    out.vertices.row(i) =
+      (transform * Eigen::Vector3d(mesh.vertices.row(i).transpose())).transpose();
   }
   if (transform.linear().determinant() < 0.0)
   {
@@ -322,7 +332,8 @@ TriangleMesh subdivided(const TriangleMesh& mesh, int levels)
       v.push_back(current.vertices.row(i).transpose());
     }
     std::map<std::pair<int, int>, int> midpoints;
-    auto midpoint = [&](int a, int b) {
+    auto midpoint = [&](int a, int b)
+    {
       const auto key = std::make_pair(std::min(a, b), std::max(a, b));
       auto it = midpoints.find(key);
       if (it == midpoints.end())

@@ -32,15 +32,20 @@ TriangleMesh makeTube(double outerRadius, double innerRadius, double length, int
 // polyline is a loop and its first point is a corner too (the result then
 // starts and ends at the middle of its first segment).
 std::vector<Eigen::Vector3d> filletPolyline(const std::vector<Eigen::Vector3d>& points,
-  double bendRadius, int arcSegments, bool closed = false);
+  double bendRadius,
+  int arcSegments,
+  bool closed = false);
 
 // A tube swept along a centre line: a closed solid with an outer wall of
 // `outerRadius`, and, when innerRadius > 0, an inner wall (a hollow tube with
 // annular end caps; solid rod otherwise). Frames are carried along the line by
 // parallel transport, so the tube does not twist. A closed loop (closed = true)
 // has no end caps. `segments` sides around.
-TriangleMesh sweptTube(const std::vector<Eigen::Vector3d>& centerLine, double outerRadius,
-  double innerRadius, int segments = 24, bool closed = false);
+TriangleMesh sweptTube(const std::vector<Eigen::Vector3d>& centerLine,
+  double outerRadius,
+  double innerRadius,
+  int segments = 24,
+  bool closed = false);
 
 // The mesh moved by a rigid (or any affine) transform; faces are flipped when the
 // transform mirrors, so that the result stays outward-oriented.

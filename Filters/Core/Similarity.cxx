@@ -67,7 +67,8 @@ double rhoAngle(double a, double b, const SimilarityOptions& options)
   return gaussian(a - b, options.sigmaAngle);
 }
 
-double rhoAxisAngles(const Eigen::Matrix<double, 9, 1>& a, const Eigen::Matrix<double, 9, 1>& b,
+double rhoAxisAngles(const Eigen::Matrix<double, 9, 1>& a,
+  const Eigen::Matrix<double, 9, 1>& b,
   const SimilarityOptions& options)
 {
   return std::exp(-(a - b).squaredNorm() / (options.sigmaAxisAngles * options.sigmaAxisAngles));
@@ -94,9 +95,10 @@ Eigen::Vector3d surfaceBarycenter(const Part& part)
   for (int f = 0; f < static_cast<int>(part.faces.rows()); ++f)
   {
     const double a = triangleArea(part.vertices, part.faces, f);
-    const Eigen::Vector3d c = (part.vertices.row(part.faces(f, 0)) + part.vertices.row(part.faces(f, 1)) +
-                                part.vertices.row(part.faces(f, 2)))
-                                .transpose() /
+    const Eigen::Vector3d c =
+      (part.vertices.row(part.faces(f, 0)) + part.vertices.row(part.faces(f, 1)) +
+        part.vertices.row(part.faces(f, 2)))
+        .transpose() /
       3.0;
     sum += a * c;
     area += a;

@@ -51,7 +51,8 @@ double rhoDistance(double a, double b, const SimilarityOptions& options);
 // rho_ca: 1 when both angles are N/A (NaN), 0 when one is, else exp(-(a - b)^2 / sigma_ca^2).
 double rhoAngle(double a, double b, const SimilarityOptions& options);
 // rho_oa on the 9-D vectors of angles between the principal directions of two OBBs.
-double rhoAxisAngles(const Eigen::Matrix<double, 9, 1>& a, const Eigen::Matrix<double, 9, 1>& b,
+double rhoAxisAngles(const Eigen::Matrix<double, 9, 1>& a,
+  const Eigen::Matrix<double, 9, 1>& b,
   const SimilarityOptions& options);
 
 // The 9-D vector a_ij of section 4.5: angles in degrees, in [0, 90], between

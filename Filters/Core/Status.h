@@ -57,7 +57,8 @@ public:
   // The sub-range [a, b] (fractions of this range).
   ProgressRange sub(double a, double b) const
   {
-    return ProgressRange(this->Callback, this->Begin + (this->End - this->Begin) * a,
+    return ProgressRange(this->Callback,
+      this->Begin + (this->End - this->Begin) * a,
       this->Begin + (this->End - this->Begin) * b);
   }
 

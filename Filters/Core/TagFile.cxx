@@ -54,7 +54,8 @@ Status applyTags(const std::string& jsonText, const std::string& fileName, Model
     if (!value.is_string() || !parseMaterial(value.get<std::string>(), material) ||
       material == Material::Unknown)
     {
-      return fail("materials: part '" + name + "' needs \"wood\" or \"metal\", not " + value.dump());
+      return fail(
+        "materials: part '" + name + "' needs \"wood\" or \"metal\", not " + value.dump());
     }
     model.parts[static_cast<std::size_t>(it->second)].material = material;
     model.parts[static_cast<std::size_t>(it->second)].materialConfidence = 1.0;
@@ -86,8 +87,8 @@ Status applyTags(const std::string& jsonText, const std::string& fileName, Model
   {
     const std::string where = "joints[" + std::to_string(index++) + "]";
     if (!joint.is_object() || !joint.contains("parts") || !joint["parts"].is_array() ||
-      joint["parts"].size() != 2 || !joint["parts"][0].is_string() || !joint["parts"][1].is_string() ||
-      !joint.contains("type") || !joint["type"].is_string())
+      joint["parts"].size() != 2 || !joint["parts"][0].is_string() ||
+      !joint["parts"][1].is_string() || !joint.contains("type") || !joint["type"].is_string())
     {
       return fail(where + ": needs \"parts\": [two part names] and \"type\": a joint type");
     }

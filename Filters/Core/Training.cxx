@@ -80,7 +80,8 @@ std::string databaseKey(const std::vector<Model>& models, const TrainingOptions&
     {
       h.pod(static_cast<int>(part.material));
       h.pod(part.vertices.rows());
-      h.bytes(part.vertices.data(), sizeof(double) * static_cast<std::size_t>(part.vertices.size()));
+      h.bytes(
+        part.vertices.data(), sizeof(double) * static_cast<std::size_t>(part.vertices.size()));
       h.bytes(part.faces.data(), sizeof(int) * static_cast<std::size_t>(part.faces.size()));
       h.pod(part.box.extent);
       h.pod(part.areaRatio);
@@ -104,7 +105,10 @@ std::string databaseKey(const std::vector<Model>& models, const TrainingOptions&
   return out.str();
 }
 
-std::vector<int> kmeans(const Eigen::MatrixXd& points, int k, int iterations, std::uint64_t seed,
+std::vector<int> kmeans(const Eigen::MatrixXd& points,
+  int k,
+  int iterations,
+  std::uint64_t seed,
   Eigen::MatrixXd& centers)
 {
   const Eigen::Index n = points.rows();
@@ -174,8 +178,10 @@ std::vector<int> kmeans(const Eigen::MatrixXd& points, int k, int iterations, st
   return label;
 }
 
-Status trainDatabase(const std::vector<Model>& models, const TrainingOptions& options,
-  TrainedDatabase& trained, Warnings& warnings)
+Status trainDatabase(const std::vector<Model>& models,
+  const TrainingOptions& options,
+  TrainedDatabase& trained,
+  Warnings& warnings)
 {
   trained = TrainedDatabase();
   if (models.empty())
@@ -226,7 +232,8 @@ Status trainDatabase(const std::vector<Model>& models, const TrainingOptions& op
       trained.contacts.push_back(entry);
     }
   }
-  const bool anyMaterial = std::any_of(trained.parts.begin(), trained.parts.end(),
+  const bool anyMaterial = std::any_of(trained.parts.begin(),
+    trained.parts.end(),
     [](const DatabasePart& p) { return p.material != Material::Unknown; });
   if (!anyMaterial)
   {
@@ -234,7 +241,8 @@ Status trainDatabase(const std::vector<Model>& models, const TrainingOptions& op
   }
   for (Material m : { Material::Wood, Material::Metal })
   {
-    const bool present = std::any_of(trained.parts.begin(), trained.parts.end(),
+    const bool present = std::any_of(trained.parts.begin(),
+      trained.parts.end(),
       [m](const DatabasePart& p) { return p.material == m; });
     if (!present)
     {
@@ -300,7 +308,8 @@ Status trainDatabase(const std::vector<Model>& models, const TrainingOptions& op
     {
       continue;
     }
-    const int bin = std::max(0, std::min(bins - 1, static_cast<int>(contact.angle / options.angleBinWidth)));
+    const int bin =
+      std::max(0, std::min(bins - 1, static_cast<int>(contact.angle / options.angleBinWidth)));
     trained.angleHistograms[a == Material::Wood ? 0 : 1][static_cast<std::size_t>(bin)] += 1.0;
   }
   for (auto& histogram : trained.angleHistograms)
@@ -322,12 +331,14 @@ Status trainDatabase(const std::vector<Model>& models, const TrainingOptions& op
   Eigen::MatrixXd rho(k, parts), rhoCompact(k, parts);
   for (Eigen::Index a = 0; a < k; ++a)
   {
-    const auto& candidate = trained.parts[static_cast<std::size_t>(trained.candidates[static_cast<std::size_t>(a)])];
+    const auto& candidate =
+      trained.parts[static_cast<std::size_t>(trained.candidates[static_cast<std::size_t>(a)])];
     for (Eigen::Index u = 0; u < parts; ++u)
     {
       const auto& other = trained.parts[static_cast<std::size_t>(u)];
       rho(a, u) = rhoObb(candidate.features, other.features, options.similarity);
-      rhoCompact(a, u) = rho(a, u) * rhoArea(candidate.features, other.features, options.similarity);
+      rhoCompact(a, u) =
+        rho(a, u) * rhoArea(candidate.features, other.features, options.similarity);
     }
   }
   for (int mi = 0; mi < 2; ++mi)
@@ -389,7 +400,8 @@ struct Writer
   {
     pod(static_cast<std::int64_t>(m.rows()));
     pod(static_cast<std::int64_t>(m.cols()));
-    out.write(reinterpret_cast<const char*>(m.data()), static_cast<std::streamsize>(sizeof(double) * m.size()));
+    out.write(reinterpret_cast<const char*>(m.data()),
+      static_cast<std::streamsize>(sizeof(double) * m.size()));
   }
 };
 
@@ -425,7 +437,9 @@ struct Reader
       return;
     }
     m.resize(rows, cols);
-    ok = ok && static_cast<bool>(in.read(reinterpret_cast<char*>(m.data()), static_cast<std::streamsize>(sizeof(double) * m.size())));
+    ok = ok &&
+      static_cast<bool>(in.read(reinterpret_cast<char*>(m.data()),
+        static_cast<std::streamsize>(sizeof(double) * m.size())));
   }
 };
 } // namespace
@@ -586,7 +600,8 @@ Status loadTrainedDatabase(const std::string& fileName, TrainedDatabase& t)
   const int partCount = static_cast<int>(t.parts.size());
   for (const auto& c : t.contacts)
   {
-    r.ok = r.ok && c.parts[0] >= 0 && c.parts[0] < partCount && c.parts[1] >= 0 && c.parts[1] < partCount;
+    r.ok = r.ok && c.parts[0] >= 0 && c.parts[0] < partCount && c.parts[1] >= 0 &&
+      c.parts[1] < partCount;
   }
   for (int c : t.candidates)
   {
@@ -666,9 +681,12 @@ bool makeDirectories(const std::string& path)
 }
 } // namespace
 
-Status cachedTraining(const std::vector<Model>& models, const TrainingOptions& options,
-  const std::string& cacheDirectory, std::shared_ptr<const TrainedDatabase>& trained,
-  bool& trainedNow, Warnings& warnings)
+Status cachedTraining(const std::vector<Model>& models,
+  const TrainingOptions& options,
+  const std::string& cacheDirectory,
+  std::shared_ptr<const TrainedDatabase>& trained,
+  bool& trainedNow,
+  Warnings& warnings)
 {
   trainedNow = false;
   const std::string key = databaseKey(models, options);
@@ -681,7 +699,8 @@ Status cachedTraining(const std::vector<Model>& models, const TrainingOptions& o
       return Status::success();
     }
   }
-  const std::string file = cacheDirectory.empty() ? std::string() : cacheDirectory + "/trained-" + key + ".bin";
+  const std::string file =
+    cacheDirectory.empty() ? std::string() : cacheDirectory + "/trained-" + key + ".bin";
   auto fresh = std::make_shared<TrainedDatabase>();
   bool loaded = false;
   if (!file.empty())

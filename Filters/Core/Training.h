@@ -46,9 +46,9 @@ struct DatabasePart
   Material material = Material::Unknown;
   ShapeClass shapeClass = ShapeClass::Other;
   PartFeatures features;
-  OrientedBox box;              // in the model's units
+  OrientedBox box; // in the model's units
   Eigen::Vector3d barycenter = Eigen::Vector3d::Zero();
-  bool representative = true;   // first of its repetition class in its model
+  bool representative = true; // first of its repetition class in its model
 };
 
 struct DatabaseContact
@@ -57,7 +57,7 @@ struct DatabaseContact
   double distance = 0.0;                  // barycentre distance / ModelScale
   double angle = notApplicable;           // contact angle, degrees
   Eigen::Matrix<double, 9, 1> axisAngles = Eigen::Matrix<double, 9, 1>::Zero();
-  std::string jointType;                  // empty when untagged
+  std::string jointType; // empty when untagged
 };
 
 struct TrainedDatabase
@@ -89,8 +89,10 @@ std::string databaseKey(const std::vector<Model>& models, const TrainingOptions&
 
 // Trains from analysed models. Fails when there is no model, no part with a
 // known material, or a model is not analysed.
-Status trainDatabase(const std::vector<Model>& models, const TrainingOptions& options,
-  TrainedDatabase& trained, Warnings& warnings);
+Status trainDatabase(const std::vector<Model>& models,
+  const TrainingOptions& options,
+  TrainedDatabase& trained,
+  Warnings& warnings);
 
 // Binary form of a trained database, for the disk cache.
 Status saveTrainedDatabase(const TrainedDatabase& trained, const std::string& fileName);
@@ -103,16 +105,22 @@ std::string defaultCacheDirectory();
 // The trained database for `models`: from the memory cache, else from the disk
 // cache in `cacheDirectory` (empty: no disk cache), else trained now and
 // stored in both. `trainedNow` tells which happened.
-Status cachedTraining(const std::vector<Model>& models, const TrainingOptions& options,
-  const std::string& cacheDirectory, std::shared_ptr<const TrainedDatabase>& trained,
-  bool& trainedNow, Warnings& warnings);
+Status cachedTraining(const std::vector<Model>& models,
+  const TrainingOptions& options,
+  const std::string& cacheDirectory,
+  std::shared_ptr<const TrainedDatabase>& trained,
+  bool& trainedNow,
+  Warnings& warnings);
 
 // Empties the memory cache (tests, and long sessions that load many databases).
 void clearTrainingCache();
 
 // Lloyd's k-means with k-means++ seeding; returns the centre index of each
 // point (#points by D rows). Deterministic for a seed.
-std::vector<int> kmeans(const Eigen::MatrixXd& points, int k, int iterations, std::uint64_t seed,
+std::vector<int> kmeans(const Eigen::MatrixXd& points,
+  int k,
+  int iterations,
+  std::uint64_t seed,
   Eigen::MatrixXd& centers);
 
 } // namespace mesh2fab

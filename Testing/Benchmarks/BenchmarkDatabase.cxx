@@ -29,8 +29,15 @@ double since(std::chrono::steady_clock::time_point start)
 int main(int argc, char* argv[])
 {
   const int largest = argc > 1 ? std::atoi(argv[1]) : 10;
-  std::printf("%6s %7s %8s %9s %12s %10s %12s %10s\n", "scale", "models", "parts", "contacts",
-    "generate s", "train s", "s per model", "peak MB");
+  std::printf("%6s %7s %8s %9s %12s %10s %12s %10s\n",
+    "scale",
+    "models",
+    "parts",
+    "contacts",
+    "generate s",
+    "train s",
+    "s per model",
+    "peak MB");
   for (int scale : { 1, 10, 100 })
   {
     if (scale > largest)
@@ -53,7 +60,8 @@ int main(int argc, char* argv[])
       if (!mesh2fab::generateFurniture(options, model) ||
         !mesh2fab::analyzeModel(model, mesh2fab::PartAnalysisOptions(), warnings))
       {
-        std::fprintf(stderr, "generation failed at seed %llu\n", static_cast<unsigned long long>(entry.seed));
+        std::fprintf(
+          stderr, "generation failed at seed %llu\n", static_cast<unsigned long long>(entry.seed));
         return EXIT_FAILURE;
       }
       parts += model.parts.size();
@@ -70,8 +78,15 @@ int main(int argc, char* argv[])
       return EXIT_FAILURE;
     }
     const double train = since(start);
-    std::printf("%6d %7zu %8zu %9zu %12.2f %10.3f %12.4f %10.0f\n", scale, models.size(), parts,
-      contacts, generate, train, generate / models.size(), peakMegabytes());
+    std::printf("%6d %7zu %8zu %9zu %12.2f %10.3f %12.4f %10.0f\n",
+      scale,
+      models.size(),
+      parts,
+      contacts,
+      generate,
+      train,
+      generate / models.size(),
+      peakMegabytes());
     std::fflush(stdout);
   }
   return EXIT_SUCCESS;

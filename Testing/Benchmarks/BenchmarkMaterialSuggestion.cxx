@@ -38,8 +38,11 @@ struct Score
 };
 
 // Accuracy per part on the test models, in total and per category.
-Score evaluate(const std::vector<Model>& models, const std::vector<int>& train, const std::vector<int>& test,
-  const MaterialSuggestionOptions& options, std::map<std::string, Score>& perCategory)
+Score evaluate(const std::vector<Model>& models,
+  const std::vector<int>& train,
+  const std::vector<int>& test,
+  const MaterialSuggestionOptions& options,
+  std::map<std::string, Score>& perCategory)
 {
   std::vector<Model> examples;
   for (int i : train)
@@ -65,7 +68,8 @@ Score evaluate(const std::vector<Model>& models, const std::vector<int>& train, 
     }
     for (std::size_t p = 0; p < query.parts.size(); ++p)
     {
-      const bool right = query.parts[p].material == models[static_cast<std::size_t>(i)].parts[p].material;
+      const bool right =
+        query.parts[p].material == models[static_cast<std::size_t>(i)].parts[p].material;
       score.right += right;
       ++score.total;
       perCategory[query.category].right += right;
@@ -109,7 +113,9 @@ int main(int argc, char* argv[])
   const int best = quick ? 1 : 4;
   std::printf("Material suggestion, cross-validation on %zu generated models (%d splits per ratio, "
               "mean of the best %d, accuracy per part)\n",
-    models.size(), splits, best);
+    models.size(),
+    splits,
+    best);
   std::printf("%-20s", "variant \\ ratio");
   const double ratios[] = { 0.2, 0.4, 0.6, 0.8 };
   for (double r : ratios)
@@ -134,7 +140,8 @@ int main(int argc, char* argv[])
         const std::vector<int> train(order.begin(), order.begin() + static_cast<long>(cut));
         const std::vector<int> test(order.begin() + static_cast<long>(cut), order.end());
         std::map<std::string, Score> perCategory;
-        accuracies.push_back(evaluate(models, train, test, variant.options, perCategory).accuracy());
+        accuracies.push_back(
+          evaluate(models, train, test, variant.options, perCategory).accuracy());
         if (ratio == 0.8)
         {
           for (const auto& [name, score] : perCategory)
@@ -145,7 +152,8 @@ int main(int argc, char* argv[])
         }
       }
       std::sort(accuracies.rbegin(), accuracies.rend());
-      const double mean = std::accumulate(accuracies.begin(), accuracies.begin() + best, 0.0) / best;
+      const double mean =
+        std::accumulate(accuracies.begin(), accuracies.begin() + best, 0.0) / best;
       std::printf("%8.3f", mean);
       std::fflush(stdout);
     }
@@ -179,10 +187,14 @@ int main(int argc, char* argv[])
     Model query = chair;
     const auto start = std::chrono::steady_clock::now();
     suggestMaterials(query, trained, {}, MaterialSuggestionOptions(), warnings);
-    fastest = std::min(fastest, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    fastest = std::min(
+      fastest, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   std::printf("\n27-part model (%zu contacts) against %zu database parts and %zu contacts: %.4f s "
               "(paper: 4.6 s; goal: under 0.02 s)\n",
-    chair.contacts.size(), trained.parts.size(), trained.contacts.size(), fastest);
+    chair.contacts.size(),
+    trained.parts.size(),
+    trained.contacts.size(),
+    fastest);
   return 0;
 }

@@ -29,17 +29,21 @@ Model makeArmchair(int segments, int levels)
   const int boxLevels =
     levels + std::max(0, static_cast<int>(std::lround(std::log(segments / 3.0) / std::log(4.0))));
   Model model;
-  auto box = [&](const std::string& name, const Eigen::Vector3d& size, const Eigen::Vector3d& c) {
+  auto box = [&](const std::string& name, const Eigen::Vector3d& size, const Eigen::Vector3d& c)
+  {
     model.parts.push_back(toPart(name,
       transformed(subdivided(makeBox(size), boxLevels), Eigen::Affine3d(Eigen::Translation3d(c)))));
   };
-  auto rod = [&](const std::string& name, const Eigen::Vector3d& from, const Eigen::Vector3d& to,
-               double radius) {
+  auto rod = [&](const std::string& name,
+               const Eigen::Vector3d& from,
+               const Eigen::Vector3d& to,
+               double radius)
+  {
     const Eigen::Vector3d axis = to - from;
     Eigen::Affine3d pose = Eigen::Affine3d::Identity();
     pose.translation() = from;
-    pose.linear() =
-      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized()).toRotationMatrix();
+    pose.linear() = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis.normalized())
+                      .toRotationMatrix();
     model.parts.push_back(toPart(
       name, transformed(subdivided(makeCylinder(radius, axis.norm(), segments), levels), pose)));
   };

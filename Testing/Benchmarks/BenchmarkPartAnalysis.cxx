@@ -22,7 +22,12 @@ int main(int argc, char* argv[])
   };
   const Size sizes[] = { { 96, 0, 5 }, { 256, 1, 3 }, { 144, 3, 1 } };
   std::printf("Part analysis of a 27-part armchair (paper defaults: 1000 thickness samples)\n");
-  std::printf("%10s %6s %9s %9s %11s %8s\n", "triangles", "parts", "contacts", "repeats", "seconds",
+  std::printf("%10s %6s %9s %9s %11s %8s\n",
+    "triangles",
+    "parts",
+    "contacts",
+    "repeats",
+    "seconds",
     "growth");
   double previousTime = 0.0;
   double previousTriangles = 0.0;
@@ -54,11 +59,18 @@ int main(int argc, char* argv[])
     char growth[32] = "";
     if (previousTime > 0.0)
     {
-      std::snprintf(growth, sizeof growth, "%.2f",
+      std::snprintf(growth,
+        sizeof growth,
+        "%.2f",
         std::log(best / previousTime) / std::log(triangles / previousTriangles));
     }
-    std::printf("%10.0f %6d %9zu %9zu %11.4f %8s\n", triangles, model.numberOfParts(),
-      model.contacts.size(), model.repetitions.size(), best, growth);
+    std::printf("%10.0f %6d %9zu %9zu %11.4f %8s\n",
+      triangles,
+      model.numberOfParts(),
+      model.contacts.size(),
+      model.repetitions.size(),
+      best,
+      growth);
     previousTime = best;
     previousTriangles = triangles;
   }

@@ -92,10 +92,12 @@ int main(int argc, char* argv[])
     // A wooden chair, a metal cantilever chair, a mixed table and a metal bed
     // side by side, coloured by material.
     vtkNew<vtkAppendPolyData> row;
-    const int kinds[4][3] = { { vtkMesh2FabFurnitureSource::CHAIR, vtkMesh2FabFurnitureSource::WOOD, 3 },
+    const int kinds[4][3] = {
+      { vtkMesh2FabFurnitureSource::CHAIR, vtkMesh2FabFurnitureSource::WOOD, 3 },
       { vtkMesh2FabFurnitureSource::CHAIR, vtkMesh2FabFurnitureSource::METAL, 2 },
       { vtkMesh2FabFurnitureSource::TABLE, vtkMesh2FabFurnitureSource::MIXED, 1 },
-      { vtkMesh2FabFurnitureSource::BED, vtkMesh2FabFurnitureSource::METAL, 2 } };
+      { vtkMesh2FabFurnitureSource::BED, vtkMesh2FabFurnitureSource::METAL, 2 }
+    };
     const double offsets[4] = { 0.0, 0.7, 1.75, 3.45 };
     for (int k = 0; k < 4; ++k)
     {
@@ -120,7 +122,8 @@ int main(int argc, char* argv[])
     options.zoom = 1.8;
     options.width = 600;
     options.height = 300;
-    vtkSmartPointer<vtkRenderWindow> window = mesh2fab::RenderModel(row->GetOutput(), nullptr, options);
+    vtkSmartPointer<vtkRenderWindow> window =
+      mesh2fab::RenderModel(row->GetOutput(), nullptr, options);
     window->Render();
     const int result = vtkRegressionTestImage(window);
     return result == vtkRegressionTester::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -11,8 +11,11 @@ namespace mesh2fab
 namespace
 {
 
-PairwiseMRF randomMRF(int variables, int labels, const std::vector<std::pair<int, int>>& edges,
-  unsigned seed, double strength)
+PairwiseMRF randomMRF(int variables,
+  int labels,
+  const std::vector<std::pair<int, int>>& edges,
+  unsigned seed,
+  double strength)
 {
   std::mt19937 random(seed);
   std::normal_distribution<double> normal(0.0, strength);
@@ -45,7 +48,9 @@ PairwiseMRF randomMRF(int variables, int labels, const std::vector<std::pair<int
 }
 
 // Exact marginals and MAP labelling by enumerating every labelling.
-void bruteForce(const PairwiseMRF& mrf, std::vector<Eigen::VectorXd>& marginals, std::vector<int>& map)
+void bruteForce(const PairwiseMRF& mrf,
+  std::vector<Eigen::VectorXd>& marginals,
+  std::vector<int>& map)
 {
   const int n = static_cast<int>(mrf.unary.size());
   const int labels = static_cast<int>(mrf.unary[0].size());
@@ -107,7 +112,10 @@ TEST(BeliefPropagation, ExactOnTrees)
     EXPECT_TRUE(result.converged);
     for (int v = 0; v < 6; ++v)
     {
-      EXPECT_LT((result.beliefs[static_cast<std::size_t>(v)] - exact[static_cast<std::size_t>(v)]).cwiseAbs().maxCoeff(), 1e-6)
+      EXPECT_LT((result.beliefs[static_cast<std::size_t>(v)] - exact[static_cast<std::size_t>(v)])
+                  .cwiseAbs()
+                  .maxCoeff(),
+        1e-6)
         << "seed " << seed << " variable " << v;
     }
     options.maxProduct = true;
@@ -118,7 +126,9 @@ TEST(BeliefPropagation, ExactOnTrees)
 
 TEST(BeliefPropagation, CloseOnSmallLoopyGraphs)
 {
-  const std::vector<std::pair<int, int>> loopy{ { 0, 1 }, { 1, 2 }, { 2, 3 }, { 3, 0 }, { 0, 2 }, { 3, 4 } };
+  const std::vector<std::pair<int, int>> loopy{
+    { 0, 1 }, { 1, 2 }, { 2, 3 }, { 3, 0 }, { 0, 2 }, { 3, 4 }
+  };
   double worst = 0.0;
   for (unsigned seed = 1; seed <= 20; ++seed)
   {
@@ -130,7 +140,10 @@ TEST(BeliefPropagation, CloseOnSmallLoopyGraphs)
     ASSERT_TRUE(runBeliefPropagation(mrf, BeliefPropagationOptions(), result).ok());
     for (int v = 0; v < 5; ++v)
     {
-      worst = std::max(worst, (result.beliefs[static_cast<std::size_t>(v)] - exact[static_cast<std::size_t>(v)]).cwiseAbs().maxCoeff());
+      worst = std::max(worst,
+        (result.beliefs[static_cast<std::size_t>(v)] - exact[static_cast<std::size_t>(v)])
+          .cwiseAbs()
+          .maxCoeff());
     }
   }
   EXPECT_LT(worst, 0.05);

@@ -48,7 +48,8 @@ std::string describe(const Model& model, const std::set<std::array<int, 2>>& pai
   return out.str();
 }
 
-class FurnitureKinds : public ::testing::TestWithParam<std::tuple<FurnitureCategory, FurnitureStyle>>
+class FurnitureKinds
+  : public ::testing::TestWithParam<std::tuple<FurnitureCategory, FurnitureStyle>>
 {
 };
 
@@ -101,10 +102,13 @@ TEST_P(FurnitureKinds, PartsAreClosedAndContactsAreRecovered)
       found.insert(contact.parts);
     }
     std::set<std::array<int, 2>> missing, extra;
-    std::set_difference(tagged.begin(), tagged.end(), found.begin(), found.end(),
+    std::set_difference(tagged.begin(),
+      tagged.end(),
+      found.begin(),
+      found.end(),
       std::inserter(missing, missing.end()));
-    std::set_difference(found.begin(), found.end(), tagged.begin(), tagged.end(),
-      std::inserter(extra, extra.end()));
+    std::set_difference(
+      found.begin(), found.end(), tagged.begin(), tagged.end(), std::inserter(extra, extra.end()));
     EXPECT_TRUE(missing.empty()) << label << " tagged but not found:" << describe(model, missing);
     EXPECT_TRUE(extra.empty()) << label << " found but not tagged:" << describe(model, extra);
     for (const auto& part : model.parts)
@@ -114,9 +118,12 @@ TEST_P(FurnitureKinds, PartsAreClosedAndContactsAreRecovered)
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllKinds, FurnitureKinds,
-  ::testing::Combine(::testing::Values(FurnitureCategory::Chair, FurnitureCategory::Table,
-                       FurnitureCategory::Bed, FurnitureCategory::Cabinet),
+INSTANTIATE_TEST_SUITE_P(AllKinds,
+  FurnitureKinds,
+  ::testing::Combine(::testing::Values(FurnitureCategory::Chair,
+                       FurnitureCategory::Table,
+                       FurnitureCategory::Bed,
+                       FurnitureCategory::Cabinet),
     ::testing::Values(FurnitureStyle::Wood, FurnitureStyle::Metal, FurnitureStyle::Mixed)));
 
 TEST(Furniture, DefaultRecipeHasThePapersMix)

@@ -18,7 +18,9 @@ std::vector<Model> generated(std::uint64_t firstSeed, int perKind)
 {
   std::vector<Model> models;
   std::uint64_t seed = firstSeed;
-  for (auto category : { FurnitureCategory::Chair, FurnitureCategory::Table, FurnitureCategory::Bed,
+  for (auto category : { FurnitureCategory::Chair,
+         FurnitureCategory::Table,
+         FurnitureCategory::Bed,
          FurnitureCategory::Cabinet })
   {
     for (auto style : { FurnitureStyle::Wood, FurnitureStyle::Metal, FurnitureStyle::Mixed })
@@ -42,7 +44,8 @@ std::vector<Model> generated(std::uint64_t firstSeed, int perKind)
 
 const TrainedDatabase& database()
 {
-  static TrainedDatabase trained = [] {
+  static TrainedDatabase trained = []
+  {
     TrainedDatabase t;
     Warnings warnings;
     EXPECT_TRUE(trainDatabase(generated(1000, 4), TrainingOptions(), t, warnings).ok());
@@ -63,7 +66,8 @@ TEST(MaterialSuggestion, RecoversTaggedMaterialsOfUnseenModels)
       part.material = Material::Unknown;
     }
     Warnings warnings;
-    ASSERT_TRUE(suggestMaterials(model, database(), {}, MaterialSuggestionOptions(), warnings).ok());
+    ASSERT_TRUE(
+      suggestMaterials(model, database(), {}, MaterialSuggestionOptions(), warnings).ok());
     for (std::size_t p = 0; p < model.parts.size(); ++p)
     {
       right += model.parts[p].material == original.parts[p].material;
@@ -71,7 +75,8 @@ TEST(MaterialSuggestion, RecoversTaggedMaterialsOfUnseenModels)
       {
         std::cout << "wrong: " << original.category << " " << original.parts[p].name << " "
                   << materialName(original.parts[p].material) << " conf "
-                  << model.parts[p].materialConfidence << " thick " << original.parts[p].thickness << "\n";
+                  << model.parts[p].materialConfidence << " thick " << original.parts[p].thickness
+                  << "\n";
       }
       ++total;
       EXPECT_GE(model.parts[p].materialConfidence, 0.5);
@@ -98,13 +103,15 @@ TEST(MaterialSuggestion, FixedPartsKeepTheirMaterialAndActAsEvidence)
   std::vector<Material> fixed(model.parts.size(), Material::Unknown);
   fixed[0] = Material::Wood;
   Warnings warnings;
-  ASSERT_TRUE(suggestMaterials(model, database(), fixed, MaterialSuggestionOptions(), warnings).ok());
+  ASSERT_TRUE(
+    suggestMaterials(model, database(), fixed, MaterialSuggestionOptions(), warnings).ok());
   EXPECT_EQ(model.parts[0].material, Material::Wood);
   for (const auto& r : model.repetitions)
   {
     if (r[0] == 0 || r[1] == 0)
     {
-      EXPECT_EQ(model.parts[static_cast<std::size_t>(r[0] == 0 ? r[1] : r[0])].material, Material::Wood);
+      EXPECT_EQ(
+        model.parts[static_cast<std::size_t>(r[0] == 0 ? r[1] : r[0])].material, Material::Wood);
     }
   }
   // Congruent parts fixed to different materials: a warning, both kept.
@@ -114,7 +121,8 @@ TEST(MaterialSuggestion, FixedPartsKeepTheirMaterialAndActAsEvidence)
   contradiction[0] = Material::Wood;
   contradiction[1] = Material::Metal;
   warnings.clear();
-  ASSERT_TRUE(suggestMaterials(table, database(), contradiction, MaterialSuggestionOptions(), warnings).ok());
+  ASSERT_TRUE(
+    suggestMaterials(table, database(), contradiction, MaterialSuggestionOptions(), warnings).ok());
   EXPECT_EQ(table.parts[0].material, Material::Wood);
   EXPECT_EQ(table.parts[1].material, Material::Metal);
   EXPECT_FALSE(warnings.empty());
@@ -127,14 +135,18 @@ TEST(MaterialSuggestion, BadInput)
   EXPECT_FALSE(suggestMaterials(raw, database(), {}, MaterialSuggestionOptions(), warnings).ok());
   Model table = testing::makeFiveBoxTable();
   ASSERT_TRUE(analyzeModel(table, PartAnalysisOptions(), warnings).ok());
-  EXPECT_FALSE(suggestMaterials(table, TrainedDatabase(), {}, MaterialSuggestionOptions(), warnings).ok());
   EXPECT_FALSE(
-    suggestMaterials(table, database(), { Material::Wood }, MaterialSuggestionOptions(), warnings).ok());
+    suggestMaterials(table, TrainedDatabase(), {}, MaterialSuggestionOptions(), warnings).ok());
+  EXPECT_FALSE(
+    suggestMaterials(table, database(), { Material::Wood }, MaterialSuggestionOptions(), warnings)
+      .ok());
   // A database with one material only: a warning, and that material everywhere.
   std::vector<Model> wood;
   for (auto& m : generated(9000, 1))
   {
-    if (std::all_of(m.parts.begin(), m.parts.end(), [](const Part& p) { return p.material == Material::Wood; }))
+    if (std::all_of(m.parts.begin(),
+          m.parts.end(),
+          [](const Part& p) { return p.material == Material::Wood; }))
     {
       wood.push_back(m);
     }

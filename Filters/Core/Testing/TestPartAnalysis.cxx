@@ -82,8 +82,9 @@ TEST(PartAnalysis, FiveBoxTableContactsAndRepetitions)
     // The top is a board: angles with it are N/A.
     EXPECT_TRUE(std::isnan(contact.angle));
   }
-  const std::vector<std::array<int, 2>> expected{ { { 0, 1 } }, { { 0, 2 } }, { { 0, 3 } },
-    { { 1, 2 } }, { { 1, 3 } }, { { 2, 3 } } };
+  const std::vector<std::array<int, 2>> expected{
+    { { 0, 1 } }, { { 0, 2 } }, { { 0, 3 } }, { { 1, 2 } }, { { 1, 3 } }, { { 2, 3 } }
+  };
   EXPECT_EQ(model.repetitions, expected);
   EXPECT_EQ(model.parts[4].shapeClass, ShapeClass::Planar);
   EXPECT_EQ(model.parts[0].shapeClass, ShapeClass::Linear);
@@ -149,9 +150,8 @@ TEST(PartAnalysis, AbortStopsTheAnalysis)
   Model model = testing::makeFiveBoxTable();
   Warnings warnings;
   int calls = 0;
-  const Status s = analyzeModel(model, PartAnalysisOptions(), warnings, [&](double) {
-    return ++calls < 3;
-  });
+  const Status s =
+    analyzeModel(model, PartAnalysisOptions(), warnings, [&](double) { return ++calls < 3; });
   EXPECT_TRUE(s.wasAborted());
 }
 

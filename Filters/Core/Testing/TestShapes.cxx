@@ -37,14 +37,15 @@ Model makeFiveBoxTable()
     for (int sy : { -1, 1 })
     {
       const Eigen::Vector3d center(sx * (0.5 * topSize.x() - inset - 0.5 * legSide),
-        sy * (0.5 * topSize.y() - inset - 0.5 * legSide), 0.5 * height);
+        sy * (0.5 * topSize.y() - inset - 0.5 * legSide),
+        0.5 * height);
       const TriangleMesh leg = transformed(makeBox(Eigen::Vector3d(legSide, legSide, height)),
         Eigen::Affine3d(Eigen::Translation3d(center)));
       model.parts.push_back(makePart("leg" + std::to_string(index++), leg));
     }
   }
-  const TriangleMesh top = transformed(makeBox(topSize),
-    Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, height + 0.5 * topSize.z())));
+  const TriangleMesh top = transformed(
+    makeBox(topSize), Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, height + 0.5 * topSize.z())));
   model.parts.push_back(makePart("top", top));
   return model;
 }

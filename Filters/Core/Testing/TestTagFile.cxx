@@ -19,7 +19,8 @@ Model analysedTable()
   return model;
 }
 
-const char* allMaterials = R"("materials": {"leg0": "wood", "leg1": "wood", "leg2": "wood", "leg3": "metal", "top": "wood"})";
+const char* allMaterials =
+  R"("materials": {"leg0": "wood", "leg1": "wood", "leg2": "wood", "leg3": "metal", "top": "wood"})";
 
 TEST(TagFile, TagsAreApplied)
 {
@@ -63,9 +64,12 @@ TEST(TagFile, ErrorsNameTheFileAndTheEntry)
     { R"({"materials": {"chair": "wood"}})", "no part named 'chair'" },
     { R"({"materials": {"leg0": "plastic", "leg1": "wood"}})", "part 'leg0' needs" },
     { "{" + m + R"(, "joints": [{"parts": ["leg0", "leg1"], "type": "dowel"}]})", "do not touch" },
-    { "{" + m + R"(, "joints": [{"parts": ["leg0", "top"], "type": "glue"}]})", "'glue' is not a joint type" },
-    { "{" + m + R"(, "joints": [{"parts": ["leg0", "top"], "type": "weld"}]})", "cannot join wood to wood" },
-    { "{" + m + R"(, "joints": [{"parts": ["leg0", "top"], "type": "dowel"}, {"parts": ["top", "leg0"], "type": "screw"}]})",
+    { "{" + m + R"(, "joints": [{"parts": ["leg0", "top"], "type": "glue"}]})",
+      "'glue' is not a joint type" },
+    { "{" + m + R"(, "joints": [{"parts": ["leg0", "top"], "type": "weld"}]})",
+      "cannot join wood to wood" },
+    { "{" + m +
+        R"(, "joints": [{"parts": ["leg0", "top"], "type": "dowel"}, {"parts": ["top", "leg0"], "type": "screw"}]})",
       "joints[1]: parts 'top' and 'leg0' are already joined by 'dowel'" },
     { "{" + m + R"(, "joints": [{"parts": ["leg0"], "type": "dowel"}]})", "joints[0]: needs" },
   };

@@ -109,15 +109,22 @@ TEST(Training, HistogramsCandidatesAndPairTables)
       {
         for (int bb : { 3, 11 })
         {
-          const auto& pa = trained.parts[static_cast<std::size_t>(trained.candidates[static_cast<std::size_t>(a)])];
-          const auto& pb = trained.parts[static_cast<std::size_t>(trained.candidates[static_cast<std::size_t>(bb)])];
+          const auto& pa =
+            trained
+              .parts[static_cast<std::size_t>(trained.candidates[static_cast<std::size_t>(a)])];
+          const auto& pb =
+            trained
+              .parts[static_cast<std::size_t>(trained.candidates[static_cast<std::size_t>(bb)])];
           double sum = 0.0;
           for (const auto& contact : trained.contacts)
           {
             for (int order = 0; order < 2; ++order)
             {
-              const auto& u = trained.parts[static_cast<std::size_t>(contact.parts[static_cast<std::size_t>(order)])];
-              const auto& v = trained.parts[static_cast<std::size_t>(contact.parts[static_cast<std::size_t>(1 - order)])];
+              const auto& u =
+                trained
+                  .parts[static_cast<std::size_t>(contact.parts[static_cast<std::size_t>(order)])];
+              const auto& v = trained.parts[static_cast<std::size_t>(
+                contact.parts[static_cast<std::size_t>(1 - order)])];
               if (u.material == Mi && v.material == Mj)
               {
                 sum += rhoObb(pa.features, u.features, options.similarity) *
@@ -154,7 +161,8 @@ TEST(Training, BadDatabases)
   std::vector<Model> woodOnly;
   for (auto& model : models)
   {
-    if (std::all_of(model.parts.begin(), model.parts.end(),
+    if (std::all_of(model.parts.begin(),
+          model.parts.end(),
           [](const Part& p) { return p.material == Material::Wood; }))
     {
       woodOnly.push_back(model);

@@ -7,10 +7,10 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkAppendPolyData.h"
-#include "vtkExecutive.h"
 #include "vtkCellData.h"
 #include "vtkCommand.h"
 #include "vtkCubeSource.h"
+#include "vtkExecutive.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
@@ -60,8 +60,8 @@ private:
 };
 
 // An axis-aligned box (quads) from (x0, y0, z0) to (x1, y1, z1), all cells tagged `part`.
-inline vtkSmartPointer<vtkPolyData> Box(
-  double x0, double y0, double z0, double x1, double y1, double z1, vtkIdType part)
+inline vtkSmartPointer<vtkPolyData>
+Box(double x0, double y0, double z0, double x1, double y1, double z1, vtkIdType part)
 {
   vtkNew<vtkCubeSource> cube;
   cube->SetBounds(x0, x1, y0, y1, z0, z1);
@@ -101,7 +101,7 @@ inline vtkSmartPointer<vtkPolyData> FiveBoxTable()
   {                                                                                                \
     if (!(condition))                                                                              \
     {                                                                                              \
-      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #condition "\n";             \
+      std::cerr << __FILE__ << ":" << __LINE__ << ": check failed: " #condition "\n";              \
       return EXIT_FAILURE;                                                                         \
     }                                                                                              \
   } while (false)

@@ -104,8 +104,10 @@ int TestMesh2FabDatabase(int, char*[])
   writer->SetInputData(lines);
   writer->SetFileName((folder + "/empty_model.vtpc").c_str());
   writer->Write();
-  for (const std::string bad : { folder + "/missing.vtpc", folder + "/garbage.vtpc",
-         folder + "/truncated.vtpc", folder + "/empty_model.vtpc" })
+  for (const std::string bad : { folder + "/missing.vtpc",
+         folder + "/garbage.vtpc",
+         folder + "/truncated.vtpc",
+         folder + "/empty_model.vtpc" })
   {
     vtkNew<vtkMesh2FabDatabaseReader> badReader;
     vtkNew<MessageObserver> badMessages;
@@ -114,7 +116,8 @@ int TestMesh2FabDatabase(int, char*[])
     badReader->Update();
     if (badMessages->Errors.size() != 1)
     {
-      std::cerr << "expected one error for " << bad << ", got " << badMessages->Errors.size() << "\n";
+      std::cerr << "expected one error for " << bad << ", got " << badMessages->Errors.size()
+                << "\n";
       return EXIT_FAILURE;
     }
   }

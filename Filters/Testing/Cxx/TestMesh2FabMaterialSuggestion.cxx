@@ -43,9 +43,10 @@ int TestMesh2FabMaterialSuggestion(int, char*[])
 {
   namespace a = mesh2fab::arrays;
   // A wooden chair, a metal chair and a mixed table, seeds outside the default database.
-  for (auto [category, style] : { std::pair{ vtkMesh2FabFurnitureSource::CHAIR, vtkMesh2FabFurnitureSource::WOOD },
-         { vtkMesh2FabFurnitureSource::CHAIR, vtkMesh2FabFurnitureSource::METAL },
-         { vtkMesh2FabFurnitureSource::TABLE, vtkMesh2FabFurnitureSource::MIXED } })
+  for (auto [category, style] :
+    { std::pair{ vtkMesh2FabFurnitureSource::CHAIR, vtkMesh2FabFurnitureSource::WOOD },
+      { vtkMesh2FabFurnitureSource::CHAIR, vtkMesh2FabFurnitureSource::METAL },
+      { vtkMesh2FabFurnitureSource::TABLE, vtkMesh2FabFurnitureSource::MIXED } })
   {
     vtkNew<vtkMesh2FabFurnitureSource> source;
     source->SetCategory(category);
@@ -60,7 +61,8 @@ int TestMesh2FabMaterialSuggestion(int, char*[])
     const double agreement = Agreement(source->GetOutput(), suggestion->GetOutput());
     std::cout << "agreement " << agreement << "\n";
     M2F_CHECK(agreement >= 0.9);
-    vtkDataArray* confidence = suggestion->GetOutput()->GetFieldData()->GetArray(a::PartMaterialConfidence);
+    vtkDataArray* confidence =
+      suggestion->GetOutput()->GetFieldData()->GetArray(a::PartMaterialConfidence);
     M2F_CHECK(confidence && confidence->GetRange()[0] >= 0.5 && confidence->GetRange()[1] <= 1.0);
     // The per-triangle Material follows PartMaterial.
     vtkDataArray* cellMaterial = suggestion->GetOutput()->GetCellData()->GetArray(a::Material);
@@ -117,7 +119,8 @@ int TestMesh2FabMaterialSuggestion(int, char*[])
   woodMessages->Watch(woodSuggestion);
   woodSuggestion->Update();
   M2F_CHECK(woodMessages->Errors.empty() && !woodMessages->Warnings.empty());
-  M2F_CHECK(woodSuggestion->GetOutput()->GetFieldData()->GetArray(a::PartMaterial)->GetRange()[1] == 1);
+  M2F_CHECK(
+    woodSuggestion->GetOutput()->GetFieldData()->GetArray(a::PartMaterial)->GetRange()[1] == 1);
 
   // Bad input: a model without analysis, unknown materials and parts, an empty database.
   vtkNew<vtkMesh2FabMaterialSuggestion> bad;

@@ -48,7 +48,7 @@ int TestMesh2FabPartAnalysis(int, char*[])
   M2F_CHECK(messages->Warnings.empty());
   vtkPolyData* model = analysis->GetOutput();
   vtkFieldData* fd = model->GetFieldData();
-  M2F_CHECK(model->GetNumberOfCells() == 2 * inputCells); // quads triangulated
+  M2F_CHECK(model->GetNumberOfCells() == 2 * inputCells);     // quads triangulated
   M2F_CHECK(table->GetFieldData()->GetNumberOfArrays() == 0); // the input is untouched
 
   // Per part: the legs are 0.7 x 0.05 x 0.05 and linear, the top a 0.03 board.
@@ -144,7 +144,10 @@ int TestMesh2FabPartAnalysis(int, char*[])
   vtkNew<vtkMesh2FabPartAnalysis> connectivity;
   connectivity->SetInputData(unlabelled);
   connectivity->Update();
-  M2F_CHECK(connectivity->GetOutput()->GetFieldData()->GetArray(a::ContactPair)->GetNumberOfTuples() == 4);
-  M2F_CHECK(connectivity->GetOutput()->GetFieldData()->GetArray(a::PartOBBExtent)->GetNumberOfTuples() == 5);
+  M2F_CHECK(
+    connectivity->GetOutput()->GetFieldData()->GetArray(a::ContactPair)->GetNumberOfTuples() == 4);
+  M2F_CHECK(
+    connectivity->GetOutput()->GetFieldData()->GetArray(a::PartOBBExtent)->GetNumberOfTuples() ==
+    5);
   return EXIT_SUCCESS;
 }

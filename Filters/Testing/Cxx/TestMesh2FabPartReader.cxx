@@ -22,8 +22,8 @@ using mesh2fab_test::MessageObserver;
 std::vector<std::string> PartNames(vtkPolyData* model)
 {
   std::vector<std::string> names;
-  auto* array =
-    vtkStringArray::SafeDownCast(model->GetFieldData()->GetAbstractArray(mesh2fab::arrays::PartName));
+  auto* array = vtkStringArray::SafeDownCast(
+    model->GetFieldData()->GetAbstractArray(mesh2fab::arrays::PartName));
   for (vtkIdType i = 0; array && i < array->GetNumberOfValues(); ++i)
   {
     names.push_back(array->GetValue(i));
@@ -139,8 +139,11 @@ int TestMesh2FabPartReader(int, char*[])
   std::ofstream(folder + "/bad_number.obj") << "v 0 zero 0\n";
   std::ofstream(folder + "/empty.obj") << "# nothing\n";
   vtksys::SystemTools::MakeDirectory(folder + "/no_parts");
-  for (const std::string bad : { folder + "/missing.obj", folder + "/bad_index.obj",
-         folder + "/bad_number.obj", folder + "/empty.obj", folder + "/no_parts",
+  for (const std::string bad : { folder + "/missing.obj",
+         folder + "/bad_index.obj",
+         folder + "/bad_number.obj",
+         folder + "/empty.obj",
+         folder + "/no_parts",
          parts + "/notes.txt" })
   {
     vtkNew<vtkMesh2FabPartReader> reader;
