@@ -128,9 +128,7 @@ int vtkMesh2FabMaterialSuggestion::RequestData(vtkInformation* vtkNotUsed(reques
   {
     vtkWarningMacro(<< w << ".");
   }
-  output->ShallowCopy(read.triangles);
-  mesh2fab::WriteModelArrays(read.model, read.cellPart, output);
-  graph->ShallowCopy(mesh2fab::ToGraph(read.model));
+  mesh2fab::WriteStageOutputs(read, output, graph);
   return 1;
 }
 

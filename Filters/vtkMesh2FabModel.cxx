@@ -752,4 +752,11 @@ vtkSmartPointer<vtkPolyData> ToGraph(const Model& model)
   return graph;
 }
 
+void WriteStageOutputs(const PolyDataModel& result, vtkPolyData* output, vtkPolyData* graph)
+{
+  output->ShallowCopy(result.triangles);
+  WriteModelArrays(result.model, result.cellPart, output);
+  graph->ShallowCopy(ToGraph(result.model));
+}
+
 } // namespace mesh2fab

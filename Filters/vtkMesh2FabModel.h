@@ -55,6 +55,10 @@ vtkSmartPointer<vtkPolyData> ToPolyData(const Model& model);
 // arrays as cell data.
 vtkSmartPointer<vtkPolyData> ToGraph(const Model& model);
 
+// Writes a stage's outputs: the input's triangles with the model's arrays on
+// port 0, and the graphs on port 1.
+void WriteStageOutputs(const PolyDataModel& result, vtkPolyData* output, vtkPolyData* graph);
+
 } // namespace mesh2fab
 
 #endif

@@ -65,9 +65,7 @@ int vtkMesh2FabPartAnalysis::RequestData(vtkInformation* vtkNotUsed(request),
   {
     vtkWarningMacro(<< w << ".");
   }
-  output->ShallowCopy(read.triangles);
-  mesh2fab::WriteModelArrays(read.model, read.cellPart, output);
-  graph->ShallowCopy(mesh2fab::ToGraph(read.model));
+  mesh2fab::WriteStageOutputs(read, output, graph);
   return 1;
 }
 

@@ -21,7 +21,6 @@ namespace
 using Kernel = CGAL::Simple_cartesian<double>;
 using Point = Kernel::Point_3;
 using Triangle = Kernel::Triangle_3;
-using Ray = Kernel::Ray_3;
 using TriangleIterator = std::vector<Triangle>::const_iterator;
 using Primitive = CGAL::AABB_triangle_primitive<Kernel, TriangleIterator>;
 using Traits = CGAL::AABB_traits<Kernel, Primitive>;
@@ -94,47 +93,6 @@ bool MeshIndex::closestPoint(const Eigen::Vector3d& p, Eigen::Vector3d& closest)
   }
   const Point c = this->Internals->tree.closest_point(toPoint(p));
   closest = Eigen::Vector3d(c.x(), c.y(), c.z());
-  return true;
-}
-
-bool MeshIndex::firstHit(const Eigen::Vector3d& origin,
-  const Eigen::Vector3d& direction,
-  int skipFace,
-  double minDistance,
-  double& distance) const
-{
-  if (!this->valid())
-  {
-    return false;
-  }
-  const auto& in = *this->Internals;
-  const Eigen::Vector3d start = origin + minDistance * direction;
-  const Ray ray(toPoint(start), Kernel::Vector_3(direction.x(), direction.y(), direction.z()));
-  const auto begin = in.triangles.cbegin();
-  auto skip = [&](TriangleIterator id)
-  { return in.faceOf[static_cast<std::size_t>(id - begin)] == skipFace; };
-  const auto hit = in.tree.first_intersection(ray, skip);
-  if (!hit)
-  {
-    return false;
-  }
-  const Point* p = boost::get<Point>(&hit->first);
-  if (!p)
-  {
-    // The ray runs inside a triangle's plane: take the segment's near end.
-    const auto* s = boost::get<Kernel::Segment_3>(&hit->first);
-    if (!s)
-    {
-      return false;
-    }
-    const Point a = s->source();
-    const Point b = s->target();
-    const double da = CGAL::squared_distance(a, toPoint(start));
-    const double db = CGAL::squared_distance(b, toPoint(start));
-    distance = std::sqrt(std::min(da, db)) + minDistance;
-    return true;
-  }
-  distance = std::sqrt(CGAL::squared_distance(*p, toPoint(start))) + minDistance;
   return true;
 }
 

@@ -1,4 +1,4 @@
-// A spatial search tree over one triangle mesh: closest point and first ray hit.
+// A spatial search tree over one triangle mesh: closest points and line hits.
 //
 // Backed by CGAL's AABB tree; CGAL types stay in MeshIndex.cxx so that the
 // heavy headers are compiled once.
@@ -30,19 +30,10 @@ public:
   // Closest point of the mesh to p; returns false for an invalid index.
   bool closestPoint(const Eigen::Vector3d& p, Eigen::Vector3d& closest) const;
 
-  // Distance along the ray (origin, unit direction) to its first hit on the mesh,
-  // ignoring triangle `skipFace` (the one the ray starts on, -1 for none) and
-  // hits closer than minDistance. Returns false when nothing is hit.
-  bool firstHit(const Eigen::Vector3d& origin,
-    const Eigen::Vector3d& direction,
-    int skipFace,
-    double minDistance,
-    double& distance) const;
-
   // Distance to the nearest hit on the mesh along the line through `origin`
   // with unit `direction`, on either side, ignoring triangle `skipFace` and hits
   // closer than minDistance. One traversal for both directions: cheaper than
-  // two firstHit calls. Returns false when the line hits nothing else.
+  // two ray casts. Returns false when the line hits nothing else.
   bool nearestHitAlongLine(const Eigen::Vector3d& origin,
     const Eigen::Vector3d& direction,
     int skipFace,

@@ -29,34 +29,8 @@ bool parallelFor(int count,
   std::atomic<bool> stop{ false };
   std::exception_ptr failure;
   std::mutex failureMutex;
-  auto work = [&]()
-  {
-    for (int i = next++; i < count && !stop; i = next++)
-    {
-      try
-      {
-        body(i);
-      }
-      catch (...)
-      {
-        std::lock_guard<std::mutex> lock(failureMutex);
-        if (!failure)
-        {
-          failure = std::current_exception();
-        }
-        stop = true;
-      }
-      ++done;
-    }
-  };
-  std::vector<std::thread> workers;
-  for (int t = 1; t < threads; ++t)
-  {
-    workers.emplace_back(work);
-  }
-  // The calling thread works too, reporting progress between its items.
-  bool aborted = false;
-  for (int i = next++; i < count && !stop; i = next++)
+  // Runs item i; an exception stops every thread and is rethrown by the caller.
+  auto runItem = [&](int i)
   {
     try
     {
@@ -72,6 +46,24 @@ bool parallelFor(int count,
       stop = true;
     }
     ++done;
+  };
+  auto work = [&]()
+  {
+    for (int i = next++; i < count && !stop; i = next++)
+    {
+      runItem(i);
+    }
+  };
+  std::vector<std::thread> workers;
+  for (int t = 1; t < threads; ++t)
+  {
+    workers.emplace_back(work);
+  }
+  // The calling thread works too, reporting progress between its items.
+  bool aborted = false;
+  for (int i = next++; i < count && !stop; i = next++)
+  {
+    runItem(i);
     if (!progress.report(static_cast<double>(done) / count))
     {
       aborted = true;

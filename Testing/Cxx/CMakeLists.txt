@@ -5,6 +5,7 @@ target_link_libraries(Mesh2FabRenderTests PRIVATE Mesh2FabPicture Mesh2Fab::Filt
   VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonTransforms VTK::RenderingCore VTK::TestingRendering
   VTK::RenderingOpenGL2 VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS Mesh2FabRenderTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+target_include_directories(Mesh2FabRenderTests PRIVATE "${CMAKE_SOURCE_DIR}/Filters/Testing/Cxx")
 target_compile_options(Mesh2FabRenderTests PRIVATE ${MESH2FAB_WARNING_FLAGS})
 
 foreach (name IN ITEMS FiveBoxTableGraph LackTableGraph GeneratedFurniture)

@@ -2,6 +2,7 @@
 // in red and the repetition graph in blue.
 //
 //   Mesh2FabRenderTests NAME DATA_DIR -V baseline.png -T temporary_dir
+#include "Mesh2FabTestUtilities.h"
 #include "Picture.h"
 
 #include "vtkMesh2FabArrayNames.h"
@@ -24,44 +25,6 @@
 #include <iostream>
 #include <string>
 
-namespace
-{
-vtkSmartPointer<vtkPolyData> Box(const double bounds[6], vtkIdType part)
-{
-  vtkNew<vtkCubeSource> cube;
-  cube->SetBounds(bounds);
-  cube->Update();
-  auto box = vtkSmartPointer<vtkPolyData>::New();
-  box->DeepCopy(cube->GetOutput());
-  vtkNew<vtkIdTypeArray> ids;
-  ids->SetName(mesh2fab::arrays::PartId);
-  ids->SetNumberOfValues(box->GetNumberOfCells());
-  ids->FillValue(part);
-  box->GetCellData()->AddArray(ids);
-  return box;
-}
-
-vtkSmartPointer<vtkPolyData> FiveBoxTable()
-{
-  vtkNew<vtkAppendPolyData> append;
-  vtkIdType id = 0;
-  for (double x : { -0.425, 0.425 })
-  {
-    for (double y : { -0.225, 0.225 })
-    {
-      const double leg[6] = { x - 0.025, x + 0.025, y - 0.025, y + 0.025, 0.0, 0.7 };
-      append->AddInputData(Box(leg, id++));
-    }
-  }
-  const double top[6] = { -0.5, 0.5, -0.3, 0.3, 0.7, 0.73 };
-  append->AddInputData(Box(top, 4));
-  append->Update();
-  auto table = vtkSmartPointer<vtkPolyData>::New();
-  table->ShallowCopy(append->GetOutput());
-  return table;
-}
-} // namespace
-
 int main(int argc, char* argv[])
 {
   if (argc < 3)
@@ -78,7 +41,7 @@ int main(int argc, char* argv[])
   options.height = 300;
   if (name == "FiveBoxTableGraph")
   {
-    analysis->SetInputData(FiveBoxTable());
+    analysis->SetInputData(mesh2fab_test::FiveBoxTable());
     options.upAxis = 2;
   }
   else if (name == "LackTableGraph")

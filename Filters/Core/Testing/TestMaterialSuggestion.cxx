@@ -16,30 +16,7 @@ namespace
 
 std::vector<Model> generated(std::uint64_t firstSeed, int perKind)
 {
-  std::vector<Model> models;
-  std::uint64_t seed = firstSeed;
-  for (auto category : { FurnitureCategory::Chair,
-         FurnitureCategory::Table,
-         FurnitureCategory::Bed,
-         FurnitureCategory::Cabinet })
-  {
-    for (auto style : { FurnitureStyle::Wood, FurnitureStyle::Metal, FurnitureStyle::Mixed })
-    {
-      for (int i = 0; i < perKind; ++i)
-      {
-        FurnitureOptions options;
-        options.category = category;
-        options.style = style;
-        options.seed = seed++;
-        Model model;
-        EXPECT_TRUE(generateFurniture(options, model).ok());
-        Warnings warnings;
-        EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
-        models.push_back(std::move(model));
-      }
-    }
-  }
-  return models;
+  return testing::generatedModels(firstSeed, perKind);
 }
 
 const TrainedDatabase& database()

@@ -1,5 +1,9 @@
 #include "TestShapes.h"
 
+#include "PartAnalysis.h"
+
+#include <gtest/gtest.h>
+
 #include <random>
 
 namespace mesh2fab
@@ -48,6 +52,34 @@ Model makeFiveBoxTable()
     makeBox(topSize), Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, height + 0.5 * topSize.z())));
   model.parts.push_back(makePart("top", top));
   return model;
+}
+
+std::vector<Model> generatedModels(std::uint64_t firstSeed,
+  int perKind,
+  const std::vector<FurnitureCategory>& categories,
+  const std::vector<FurnitureStyle>& styles)
+{
+  std::vector<Model> models;
+  std::uint64_t seed = firstSeed;
+  for (auto category : categories)
+  {
+    for (auto style : styles)
+    {
+      for (int i = 0; i < perKind; ++i)
+      {
+        FurnitureOptions options;
+        options.category = category;
+        options.style = style;
+        options.seed = seed++;
+        Model model;
+        EXPECT_TRUE(generateFurniture(options, model).ok());
+        Warnings warnings;
+        EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+        models.push_back(std::move(model));
+      }
+    }
+  }
+  return models;
 }
 
 } // namespace testing

@@ -1,12 +1,15 @@
 // Models built for the tests, with known answers.
 #pragma once
 
+#include "Furniture.h"
 #include "Model.h"
 #include "Primitives.h"
 
 #include <Eigen/Geometry>
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace mesh2fab
 {
@@ -23,6 +26,18 @@ Eigen::Matrix3d randomRotation(unsigned seed);
 // and four 0.05 x 0.05 x 0.7 legs under its corners, inset by 0.05.
 // Parts 0..3 are the legs, part 4 the top.
 Model makeFiveBoxTable();
+
+// Analysed generated models: `perKind` of each category and style listed,
+// seeds counting up from firstSeed.
+std::vector<Model> generatedModels(std::uint64_t firstSeed,
+  int perKind,
+  const std::vector<FurnitureCategory>& categories = { FurnitureCategory::Chair,
+    FurnitureCategory::Table,
+    FurnitureCategory::Bed,
+    FurnitureCategory::Cabinet },
+  const std::vector<FurnitureStyle>& styles = { FurnitureStyle::Wood,
+    FurnitureStyle::Metal,
+    FurnitureStyle::Mixed });
 
 } // namespace testing
 } // namespace mesh2fab

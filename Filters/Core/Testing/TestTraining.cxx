@@ -1,6 +1,7 @@
 // Training of a database: k-means, histograms, pair tables, and the cache.
 #include "Furniture.h"
 #include "PartAnalysis.h"
+#include "TestShapes.h"
 #include "Training.h"
 
 #include <gtest/gtest.h>
@@ -17,27 +18,10 @@ namespace
 
 std::vector<Model> smallDatabase(int perKind = 2)
 {
-  std::vector<Model> models;
-  std::uint64_t seed = 100;
-  for (auto category : { FurnitureCategory::Chair, FurnitureCategory::Table })
-  {
-    for (auto style : { FurnitureStyle::Wood, FurnitureStyle::Metal })
-    {
-      for (int i = 0; i < perKind; ++i)
-      {
-        FurnitureOptions options;
-        options.category = category;
-        options.style = style;
-        options.seed = seed++;
-        Model model;
-        EXPECT_TRUE(generateFurniture(options, model).ok());
-        Warnings warnings;
-        EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
-        models.push_back(std::move(model));
-      }
-    }
-  }
-  return models;
+  return testing::generatedModels(100,
+    perKind,
+    { FurnitureCategory::Chair, FurnitureCategory::Table },
+    { FurnitureStyle::Wood, FurnitureStyle::Metal });
 }
 
 TEST(KMeans, SeparatedClustersAreFound)
