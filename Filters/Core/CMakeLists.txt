@@ -14,6 +14,7 @@ set(mesh2fab_core_sources
   Parallel.cxx
   PartAnalysis.cxx
   Primitives.cxx
+  Reform.cxx
   Similarity.cxx
   TagFile.cxx
   Training.cxx)
@@ -30,6 +31,7 @@ set(mesh2fab_core_headers
   Parallel.h
   PartAnalysis.h
   Primitives.h
+  Reform.h
   Similarity.h
   TagFile.h
   Training.h

@@ -5,6 +5,7 @@ add_executable(Mesh2FabCoreTests
   TestMaterialSuggestion.cxx
   TestOrientedBox.cxx
   TestPartAnalysis.cxx
+  TestReform.cxx
   TestShapes.cxx
   TestTagFile.cxx
   TestTraining.cxx

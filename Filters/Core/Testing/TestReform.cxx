@@ -1,0 +1,221 @@
+// Reform: the contact solve against a dense reference, and wood to metal and
+// metal to wood on generated models left out of the database.
+#include "Reform.h"
+#include "TestShapes.h"
+#include "Training.h"
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include <random>
+#include <set>
+
+namespace mesh2fab
+{
+namespace
+{
+
+TEST(ContactSolve, MatchesADenseLeastSquaresReference)
+{
+  const int parts = 6;
+  const std::vector<std::array<int, 2>> contacts{
+    { { 0, 1 } }, { { 1, 2 } }, { { 2, 3 } }, { { 3, 0 } }, { { 2, 4 } }, { { 4, 5 } }, { { 1, 5 } }
+  };
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<std::array<Eigen::Vector3d, 2>> feet;
+  for (std::size_t c = 0; c < contacts.size(); ++c)
+  {
+    feet.push_back({ { Eigen::Vector3d(u(random), u(random), u(random)),
+      Eigen::Vector3d(u(random), u(random), u(random)) } });
+  }
+  Eigen::MatrixX3d t;
+  ASSERT_TRUE(solveContactTranslations(parts, contacts, feet, { 0 }, t).ok());
+  // Dense reference: unknowns t_1..t_5 per coordinate, rows (t_i - t_j) = p_j - p_i.
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    Eigen::MatrixXd a =
+      Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(contacts.size()), parts - 1);
+    Eigen::VectorXd b(static_cast<Eigen::Index>(contacts.size()));
+    for (std::size_t c = 0; c < contacts.size(); ++c)
+    {
+      const int i = contacts[c][0], j = contacts[c][1];
+      if (i > 0)
+      {
+        a(static_cast<Eigen::Index>(c), i - 1) += 1.0;
+      }
+      if (j > 0)
+      {
+        a(static_cast<Eigen::Index>(c), j - 1) -= 1.0;
+      }
+      b[static_cast<Eigen::Index>(c)] = feet[c][1][axis] - feet[c][0][axis];
+    }
+    const Eigen::VectorXd reference = a.colPivHouseholderQr().solve(b);
+    EXPECT_DOUBLE_EQ(t(0, axis), 0.0);
+    for (int p = 1; p < parts; ++p)
+    {
+      EXPECT_NEAR(t(p, axis), reference[p - 1], 1e-10);
+    }
+  }
+  // A group of touching parts without a fixed part cannot be solved.
+  EXPECT_FALSE(solveContactTranslations(parts, { { { 1, 2 } } }, { feet[0] }, { 0 }, t).ok());
+}
+
+TEST(ContactSolve, AConsistentSystemClosesEveryGap)
+{
+  // Feet that a set of translations can join exactly: the solve finds them.
+  const std::vector<std::array<int, 2>> contacts{ { { 0, 1 } }, { { 1, 2 } }, { { 0, 2 } } };
+  const Eigen::Vector3d shift1(0.1, 0.0, 0.0), shift2(0.0, -0.2, 0.05);
+  std::vector<std::array<Eigen::Vector3d, 2>> feet{
+    { { Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(0, 0, 0) - shift1 } },
+    { { Eigen::Vector3d(1, 0, 0) - shift1, Eigen::Vector3d(1, 0, 0) - shift2 } },
+    { { Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 1, 0) - shift2 } }
+  };
+  Eigen::MatrixX3d t;
+  ASSERT_TRUE(solveContactTranslations(3, contacts, feet, { 0 }, t).ok());
+  EXPECT_LT((t.row(1).transpose() - shift1).norm(), 1e-12);
+  EXPECT_LT((t.row(2).transpose() - shift2).norm(), 1e-12);
+}
+
+TEST(ContactSolve, ABarStretchesToReachBothWalls)
+{
+  // Two fixed walls 2 apart and a bar of length 1.8 between them: the bar
+  // stretches by about 0.2 / 1.8 (a little less, for the penalty) and stays centred.
+  const double half = 0.9, wall = 1.0;
+  const std::vector<std::array<int, 2>> contacts{ { { 0, 1 } }, { { 1, 2 } } };
+  const std::vector<std::array<Eigen::Vector3d, 2>> feet{
+    { { Eigen::Vector3d(-wall, 0, 0), Eigen::Vector3d(-half, 0, 0) } },
+    { { Eigen::Vector3d(half, 0, 0), Eigen::Vector3d(wall, 0, 0) } }
+  };
+  const std::vector<Eigen::Vector3d> centers{
+    Eigen::Vector3d(-wall, 0, 0), Eigen::Vector3d::Zero(), Eigen::Vector3d(wall, 0, 0)
+  };
+  const std::vector<Eigen::Vector3d> axes{
+    Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY()
+  };
+  Eigen::MatrixX3d t;
+  Eigen::VectorXd s;
+  ASSERT_TRUE(solveContactMotions(
+    3, contacts, feet, { 0, 2 }, centers, axes, { 1.0, 2 * half, 1.0 }, 0.001, t, s)
+                .ok());
+  EXPECT_NEAR(s[1], (wall - half) / half, 0.01);
+  EXPECT_LT(t.row(1).norm(), 1e-9);
+  EXPECT_DOUBLE_EQ(t.row(0).norm(), 0.0);
+}
+
+struct Fixture
+{
+  std::vector<Model> models;
+  TrainedDatabase trained;
+  Fixture()
+  {
+    models = testing::generatedModels(3000, 3);
+    Warnings warnings;
+    EXPECT_TRUE(trainDatabase(models, TrainingOptions(), trained, warnings).ok());
+  }
+};
+
+const Fixture& fixture()
+{
+  static Fixture f;
+  return f;
+}
+
+void checkReform(FurnitureCategory category, FurnitureStyle style, Material to, std::uint64_t seed)
+{
+  Model model = testing::generatedModels(seed, 1, { category }, { style })[0];
+  const Model original = model;
+  std::vector<Material> targets(model.parts.size(), to);
+  ReformReport report;
+  Warnings warnings;
+  const std::string label =
+    std::string(categoryName(category)) + "/" + styleName(style) + " to " + materialName(to);
+  ASSERT_TRUE(reformModel(
+    model, targets, fixture().models, fixture().trained, ReformOptions(), report, warnings)
+                .ok())
+    << label;
+  ASSERT_EQ(model.parts.size(), original.parts.size());
+  EXPECT_TRUE(model.analysed);
+  for (std::size_t p = 0; p < model.parts.size(); ++p)
+  {
+    EXPECT_EQ(model.parts[p].material, to) << label;
+    const auto& source = fixture().trained.parts[static_cast<std::size_t>(report.chosen[p])];
+    EXPECT_EQ(source.material, to) << label << " part " << p;
+    EXPECT_EQ(model.parts[p].sourceModel, source.model);
+    EXPECT_EQ(model.parts[p].sourcePart, source.part);
+    // Scaled along the original's longest axis to about its length (the
+    // contact solve may stretch it a little further to meet its neighbours).
+    const Eigen::Vector3d axis = original.parts[p].box.axes.col(0);
+    const Eigen::VectorXd along = model.parts[p].vertices * axis;
+    const double length = along.maxCoeff() - along.minCoeff();
+    EXPECT_NEAR(length, original.parts[p].box.extent[0], 0.25 * original.parts[p].box.extent[0])
+      << label << " part " << p;
+  }
+  for (const auto& r : original.repetitions)
+  {
+    EXPECT_EQ(
+      report.chosen[static_cast<std::size_t>(r[0])], report.chosen[static_cast<std::size_t>(r[1])])
+      << label;
+  }
+  EXPECT_LE(report.largestGap, 0.01 * original.scale) << label;
+  // The original contacts are contacts of the reformed model.
+  std::set<std::array<int, 2>> found;
+  for (const auto& c : model.contacts)
+  {
+    found.insert(c.parts);
+  }
+  for (const auto& c : original.contacts)
+  {
+    EXPECT_TRUE(found.count(c.parts))
+      << label << " lost contact " << original.parts[static_cast<std::size_t>(c.parts[0])].name
+      << "-" << original.parts[static_cast<std::size_t>(c.parts[1])].name;
+  }
+}
+
+TEST(Reform, WoodenChairToMetal)
+{
+  checkReform(FurnitureCategory::Chair, FurnitureStyle::Wood, Material::Metal, 777);
+}
+
+TEST(Reform, MetalChairToWood)
+{
+  checkReform(FurnitureCategory::Chair, FurnitureStyle::Metal, Material::Wood, 778);
+}
+
+TEST(Reform, WoodenTableToMetal)
+{
+  checkReform(FurnitureCategory::Table, FurnitureStyle::Wood, Material::Metal, 779);
+}
+
+TEST(Reform, BadInput)
+{
+  Model model =
+    testing::generatedModels(780, 1, { FurnitureCategory::Chair }, { FurnitureStyle::Wood })[0];
+  ReformReport report;
+  Warnings warnings;
+  Model unknown = model;
+  for (auto& part : unknown.parts)
+  {
+    part.material = Material::Unknown;
+  }
+  const std::vector<Material> keep(model.parts.size(), Material::Unknown);
+  EXPECT_FALSE(reformModel(
+    unknown, keep, fixture().models, fixture().trained, ReformOptions(), report, warnings)
+                 .ok());
+  EXPECT_FALSE(
+    reformModel(model, {}, fixture().models, fixture().trained, ReformOptions(), report, warnings)
+      .ok());
+  // A database of wooden models only cannot make metal furniture.
+  std::vector<Model> wood =
+    testing::generatedModels(781, 1, { FurnitureCategory::Chair }, { FurnitureStyle::Wood });
+  TrainedDatabase woodOnly;
+  ASSERT_TRUE(trainDatabase(wood, TrainingOptions(), woodOnly, warnings).ok());
+  const std::vector<Material> metal(model.parts.size(), Material::Metal);
+  const Status status =
+    reformModel(model, metal, wood, woodOnly, ReformOptions(), report, warnings);
+  EXPECT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("no metal part"), std::string::npos);
+}
+
+} // namespace
+} // namespace mesh2fab
