@@ -6,7 +6,8 @@ set(classes
   vtkMesh2FabFurnitureSource
   vtkMesh2FabMaterialSuggestion
   vtkMesh2FabPartAnalysis
-  vtkMesh2FabPartReader)
+  vtkMesh2FabPartReader
+  vtkMesh2FabReform)
 
 vtk_module_add_module(Mesh2Fab::Filters
   CLASSES ${classes}

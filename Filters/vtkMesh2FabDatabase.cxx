@@ -21,11 +21,13 @@
 
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
 #include <map>
 #include <mutex>
+#include <random>
 #include <sstream>
 
 namespace mesh2fab
@@ -260,17 +262,28 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> DatabaseFromModels(
 
 namespace
 {
-std::mutex trainedMutex;
-std::map<std::string, std::shared_ptr<const TrainedDatabase>>& trainedByIdentity()
+std::mutex modelsMutex;
+std::map<std::string, std::shared_ptr<const std::vector<Model>>>& modelsByIdentity()
 {
-  static std::map<std::string, std::shared_ptr<const TrainedDatabase>> cache;
+  static std::map<std::string, std::shared_ptr<const std::vector<Model>>> cache;
   return cache;
+}
+
+std::string trim(const std::string& s)
+{
+  const auto begin = s.find_first_not_of(" \t\r\n");
+  if (begin == std::string::npos)
+  {
+    return std::string();
+  }
+  return s.substr(begin, s.find_last_not_of(" \t\r\n") - begin + 1);
 }
 } // namespace
 
-bool TrainedDatabaseFor(vtkDataObject* connected,
+bool DatabaseFor(vtkDataObject* connected,
   const std::string& cacheDirectory,
-  std::shared_ptr<const TrainedDatabase>& trained,
+  const DatabaseSubset& subset,
+  DatabaseHandle& handle,
   std::string& error,
   Warnings& warnings)
 {
@@ -296,32 +309,79 @@ bool TrainedDatabaseFor(vtkDataObject* connected,
        << vtksys::SystemTools::ModifiedTime(path);
     identity = id.str();
   }
+  std::shared_ptr<const std::vector<Model>> all;
   {
-    std::lock_guard<std::mutex> lock(trainedMutex);
-    const auto it = trainedByIdentity().find(identity);
-    if (it != trainedByIdentity().end())
+    std::lock_guard<std::mutex> lock(modelsMutex);
+    const auto it = modelsByIdentity().find(identity);
+    if (it != modelsByIdentity().end())
     {
-      trained = it->second;
-      return true;
+      all = it->second;
     }
   }
-  vtkSmartPointer<vtkPartitionedDataSetCollection> file;
-  vtkDataObject* source = connected;
-  if (!connected)
+  if (!all)
   {
-    if (!ReadDatabaseFile(path, file, error))
+    vtkSmartPointer<vtkPartitionedDataSetCollection> file;
+    vtkDataObject* source = connected;
+    if (!connected)
+    {
+      if (!ReadDatabaseFile(path, file, error))
+      {
+        return false;
+      }
+      source = file;
+    }
+    auto models = std::make_shared<std::vector<Model>>();
+    if (!ModelsFromDatabase(source, *models, error, warnings))
     {
       return false;
     }
-    source = file;
+    all = models;
+    std::lock_guard<std::mutex> lock(modelsMutex);
+    modelsByIdentity()[identity] = all;
   }
-  std::vector<Model> models;
-  if (!ModelsFromDatabase(source, models, error, warnings))
+  // The subset: by category, then a random choice of models.
+  std::shared_ptr<const std::vector<Model>> chosen = all;
+  if (!trim(subset.categories).empty() || subset.models > 0)
   {
-    return false;
+    std::vector<std::string> wanted;
+    std::stringstream list(subset.categories);
+    std::string item;
+    while (std::getline(list, item, ','))
+    {
+      if (!trim(item).empty())
+      {
+        wanted.push_back(trim(item));
+      }
+    }
+    std::vector<const Model*> pool;
+    for (const auto& model : *all)
+    {
+      if (wanted.empty() || std::find(wanted.begin(), wanted.end(), model.category) != wanted.end())
+      {
+        pool.push_back(&model);
+      }
+    }
+    if (pool.empty())
+    {
+      error = "the database has no model of the categories '" + subset.categories + "'";
+      return false;
+    }
+    if (subset.models > 0 && static_cast<std::size_t>(subset.models) < pool.size())
+    {
+      std::mt19937 random(static_cast<unsigned>(subset.seed));
+      std::shuffle(pool.begin(), pool.end(), random);
+      pool.resize(static_cast<std::size_t>(subset.models));
+    }
+    auto models = std::make_shared<std::vector<Model>>();
+    for (const Model* m : pool)
+    {
+      models->push_back(*m);
+    }
+    chosen = models;
   }
   bool trainedNow = false;
-  const Status status = cachedTraining(models,
+  std::shared_ptr<const TrainedDatabase> trained;
+  const Status status = cachedTraining(*chosen,
     TrainingOptions(),
     cacheDirectory.empty() ? defaultCacheDirectory() : cacheDirectory,
     trained,
@@ -332,23 +392,10 @@ bool TrainedDatabaseFor(vtkDataObject* connected,
     error = "the database cannot be trained: " + status.message();
     return false;
   }
-  std::lock_guard<std::mutex> lock(trainedMutex);
-  trainedByIdentity()[identity] = trained;
+  handle.models = chosen;
+  handle.trained = trained;
   return true;
 }
-
-namespace
-{
-std::string trim(const std::string& s)
-{
-  const auto begin = s.find_first_not_of(" \t\r\n");
-  if (begin == std::string::npos)
-  {
-    return std::string();
-  }
-  return s.substr(begin, s.find_last_not_of(" \t\r\n") - begin + 1);
-}
-} // namespace
 
 bool ParsePartMaterials(const std::string& text,
   const Model& model,

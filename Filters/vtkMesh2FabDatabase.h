@@ -56,14 +56,33 @@ vtkSmartPointer<vtkPartitionedDataSetCollection> DatabaseFromModels(
   const std::vector<Model>& models,
   const std::vector<std::string>& names = {});
 
-// The trained database a data-driven filter uses: the one connected to its
-// database input, or the default database when `connected` is null. Reading
-// and training happen once: results are cached in memory (by the input's
-// identity and modification time, or the default file's path, size and time)
-// and training on disk in `cacheDirectory` (empty: defaultCacheDirectory()).
-bool TrainedDatabaseFor(vtkDataObject* connected,
+// Which models of a database a filter learns from (fig:subset and
+// fig:change_database of the paper: variations from other example sets).
+struct DatabaseSubset
+{
+  std::string categories; // comma-separated ModelCategory values; empty: all
+  int models = 0;         // a random subset of this many models; 0: all
+  int seed = 0;           // of the random subset
+};
+
+// A database as the data-driven filters use it: its models (for geometry) and
+// their training.
+struct DatabaseHandle
+{
+  std::shared_ptr<const std::vector<Model>> models;
+  std::shared_ptr<const TrainedDatabase> trained;
+};
+
+// The database a data-driven filter uses: the one connected to its database
+// input, or the default database when `connected` is null, restricted to
+// `subset`. Reading happens once per input (cached by the input's identity and
+// modification time, or the default file's path, size and time); training once
+// per content (in memory, and on disk in `cacheDirectory`, empty for
+// defaultCacheDirectory()).
+bool DatabaseFor(vtkDataObject* connected,
   const std::string& cacheDirectory,
-  std::shared_ptr<const TrainedDatabase>& trained,
+  const DatabaseSubset& subset,
+  DatabaseHandle& handle,
   std::string& error,
   Warnings& warnings);
 

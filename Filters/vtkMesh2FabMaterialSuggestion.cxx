@@ -81,9 +81,13 @@ int vtkMesh2FabMaterialSuggestion::RequestData(vtkInformation* vtkNotUsed(reques
   }
   this->UpdateProgress(0.05);
   mesh2fab::Warnings warnings;
-  std::shared_ptr<const mesh2fab::TrainedDatabase> trained;
-  if (!mesh2fab::TrainedDatabaseFor(
-        databaseInput, this->CacheDirectory ? this->CacheDirectory : "", trained, error, warnings))
+  mesh2fab::DatabaseHandle database;
+  if (!mesh2fab::DatabaseFor(databaseInput,
+        this->CacheDirectory ? this->CacheDirectory : "",
+        mesh2fab::DatabaseSubset(),
+        database,
+        error,
+        warnings))
   {
     vtkErrorMacro(<< "Cannot suggest materials: " << error << ".");
     return 0;
@@ -106,7 +110,7 @@ int vtkMesh2FabMaterialSuggestion::RequestData(vtkInformation* vtkNotUsed(reques
   options.propagation.damping = this->Damping;
   options.propagation.maxProduct = this->MaxProduct;
   const mesh2fab::Status status = mesh2fab::suggestMaterials(read.model,
-    *trained,
+    *database.trained,
     fixed,
     options,
     warnings,

@@ -252,5 +252,109 @@
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="Mesh2FabReform" class="vtkMesh2FabReform" label="Mesh2Fab Reform">
+      <Documentation long_help="Stage 3: every part replaced from the database for its target material, contacts restored." short_help="Reform for a target material.">
+        Section 4.3 of Mesh2Fab: each part is replaced by the database part that loopy
+        belief propagation chooses for its target material (shape, the database's contact
+        pairs, one choice for congruent parts); the replacements are aligned to the
+        original boxes, scaled along their longest axis, and moved back into contact by
+        least squares. Output 0 is the reformed model, analysed anew, with PartSourceModel
+        and PartSourcePart; output 1 its graphs. The default database is used when none is
+        connected.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>An analysed model with materials (Mesh2Fab Material Suggestion, or a tagged model).</Documentation>
+      </InputProperty>
+      <InputProperty name="Database" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataObject"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>A tagged database (Mesh2Fab Database); the default database when not connected.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Target" command="SetTarget" number_of_elements="1" default_values="3">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="As listed"/>
+          <Entry value="1" text="To wood"/>
+          <Entry value="2" text="To metal"/>
+          <Entry value="3" text="Flip"/>
+        </EnumerationDomain>
+        <Documentation>The target material of the whole model: wood, metal, flip (wood to metal and metal to wood), or only the parts listed in PartTargets.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="PartTargets" command="SetPartTargets" number_of_elements="1" default_values="">
+        <Documentation>Per-part targets that override Target, as part=material pairs separated by commas (part names or ids; wood or metal).</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="UseAllParts" command="SetUseAllParts" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Choose among every distinct database part instead of the 80 clustered candidates (slower, more variety).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Compact" command="SetCompact" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Add the area-ratio similarity, so that parts keep their compactness (as for cabinets).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SubsetSize" command="SetSubsetSize" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0" max="10000"/>
+        <Documentation>Learn from a random subset of this many database models (0: all), for variations.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SubsetSeed" command="SetSubsetSeed" number_of_elements="1" default_values="0">
+        <Documentation>Seed of the random subset.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="Categories" command="SetCategories" number_of_elements="1" default_values="">
+        <Documentation>Learn only from these database categories, separated by commas (chair, table, bed, cabinet); empty: all.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>Weight alpha of the contact term (equ:reform_all).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="Beta" command="SetBeta" number_of_elements="1" default_values="20">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>Weight beta of the term that gives congruent parts one replacement.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SigmaObb" command="SetSigmaObb" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0.001" max="1"/>
+        <Documentation>sigma_b of the OBB similarity.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SigmaAreaRatio" command="SetSigmaAreaRatio" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0.001" max="1"/>
+        <Documentation>sigma_r of the area-ratio similarity (with Compact).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="RestoreIterations" command="SetRestoreIterations" number_of_elements="1" default_values="5">
+        <IntRangeDomain name="range" min="1" max="50"/>
+        <Documentation>Least-squares contact solves at most, each with the foot points recomputed (the paper solves once).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="StretchToContacts" command="SetStretchToContacts" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Let each replacement also stretch along its longest axis to reach its neighbours.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="200">
+        <IntRangeDomain name="range" min="1" max="10000"/>
+        <Documentation>Iterations of belief propagation at most.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Damping" command="SetDamping" number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0" max="0.95"/>
+        <Documentation>Fraction of the previous message kept at each update.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="">
+        <Documentation>Folder of the training cache; empty for the default (~/.cache/mesh2fab).</Documentation>
+      </StringVectorProperty>
+      <OutputPort name="Model" index="0"/>
+      <OutputPort name="Graph" index="1"/>
+      <Hints>
+        <ShowInMenu category="Mesh2Fab"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

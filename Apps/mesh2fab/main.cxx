@@ -2,6 +2,7 @@
 //
 //   mesh2fab analyze INPUT [--out DIR] [--overwrite] [--up x|y|z|auto]
 //   mesh2fab suggest INPUT [--database FILE.vtpc] [--fixed name=material,...] [--out DIR]
+//   mesh2fab reform INPUT --to wood|metal|flip [--parts name=material,...] [--database FILE.vtpc]
 //   mesh2fab generate --category C --style S --seed N [--out DIR]
 //   mesh2fab database build --out FILE.vtpc [--default] [--scale N] [MODEL_FOLDER...]
 //   mesh2fab database info [FILE.vtpc]
@@ -17,6 +18,7 @@
 #include "vtkMesh2FabModel.h"
 #include "vtkMesh2FabPartAnalysis.h"
 #include "vtkMesh2FabPartReader.h"
+#include "vtkMesh2FabReform.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -246,6 +248,8 @@ struct CommonOptions
   std::string input;
   std::string database;
   std::string fixed;
+  std::string to = "flip";
+  std::string partTargets;
   std::string out = "mesh2fab-out";
   bool overwrite = false;
   std::string up = "auto";
@@ -292,11 +296,19 @@ int writeModelOutputs(vtkPolyData* model,
   return ExitSuccess;
 }
 
-int runAnalyze(const CommonOptions& options, bool suggest)
+enum class Stage
 {
+  Analyze,
+  Suggest,
+  Reform,
+};
+
+int runAnalyze(const CommonOptions& options, Stage stage)
+{
+  const bool suggest = stage != Stage::Analyze;
   using Clock = std::chrono::steady_clock;
   nlohmann::json report;
-  report["command"] = suggest ? "suggest" : "analyze";
+  report["command"] = stage == Stage::Reform ? "reform" : (suggest ? "suggest" : "analyze");
   report["input"] = options.input;
   report["version"] = "0.1.0";
   std::string error;
@@ -366,6 +378,8 @@ int runAnalyze(const CommonOptions& options, bool suggest)
       listener.watch(database);
     }
     suggestion->SetFixedMaterials(options.fixed.c_str());
+    // A tagged input keeps its materials; the others are suggested.
+    suggestion->SetUseInputMaterials(stage == Stage::Reform);
     listener.watch(suggestion);
     listener.stage = "material suggestion";
     start = Clock::now();
@@ -387,6 +401,37 @@ int runAnalyze(const CommonOptions& options, bool suggest)
     }
     model = suggestion->GetOutput();
     graph = vtkPolyData::SafeDownCast(suggestion->GetOutputDataObject(1));
+  }
+  vtkNew<vtkMesh2FabReform> reform;
+  if (stage == Stage::Reform)
+  {
+    reform->SetInputConnection(suggestion->GetOutputPort());
+    if (!options.database.empty())
+    {
+      reform->SetInputConnection(1, database->GetOutputPort());
+    }
+    reform->SetTarget(options.to == "wood" ? vtkMesh2FabReform::TO_WOOD
+        : options.to == "metal"            ? vtkMesh2FabReform::TO_METAL
+                                           : vtkMesh2FabReform::FLIP);
+    reform->SetPartTargets(options.partTargets.c_str());
+    listener.watch(reform);
+    listener.stage = "reform";
+    start = Clock::now();
+    reform->Update();
+    listener.endStage();
+    report["stages"]["reform"]["seconds"] =
+      std::chrono::duration<double>(Clock::now() - start).count();
+    if (!listener.errors.empty())
+    {
+      for (const auto& e : listener.errors)
+      {
+        std::cerr << "mesh2fab: " << e << "\n";
+      }
+      return ExitBadInput;
+    }
+    report["target"] = options.to;
+    model = reform->GetOutput();
+    graph = vtkPolyData::SafeDownCast(reform->GetOutputDataObject(1));
     report["database"] =
       options.database.empty() ? mesh2fab::DefaultDatabasePath() : options.database;
   }
@@ -404,10 +449,12 @@ int runAnalyze(const CommonOptions& options, bool suggest)
   const int code = writeModelOutputs(model, graph, options, picture, report);
   if (code == ExitSuccess)
   {
-    std::cout << "mesh2fab: " << (suggest ? "suggested materials for " : "analysed ")
-              << report["parts"] << " parts, " << report["contacts"] << " contacts, "
-              << report["repetitions"] << " repetitions; wrote " << report["outputs"].size()
-              << " files to " << options.out << "\n";
+    const char* done = stage == Stage::Reform ? "reformed "
+      : suggest                               ? "suggested materials for "
+                                              : "analysed ";
+    std::cout << "mesh2fab: " << done << report["parts"] << " parts, " << report["contacts"]
+              << " contacts, " << report["repetitions"] << " repetitions; wrote "
+              << report["outputs"].size() << " files to " << options.out << "\n";
   }
   return code;
 }
@@ -745,6 +792,34 @@ int main(int argc, char* argv[])
     ->capture_default_str();
   suggestCommand->add_flag("!--no-picture", options.picture, "do not render model.png");
 
+  CLI::App* reformCommand = app.add_subcommand("reform",
+    "Stages 1 to 3: analysis, materials (kept where the input has them, suggested elsewhere), and "
+    "reform: every part replaced from the database for its target material and put back in "
+    "contact");
+  reformCommand->add_option("input", options.input, "the model (as for analyze, or a tagged VTP)")
+    ->required();
+  reformCommand
+    ->add_option(
+      "--to", options.to, "target material: wood, metal, or flip (wood to metal and back)")
+    ->check(CLI::IsMember({ "wood", "metal", "flip" }))
+    ->capture_default_str();
+  reformCommand->add_option("--parts",
+    options.partTargets,
+    "per-part targets that override --to: name=wood,name=metal (names or part ids)");
+  reformCommand->add_option(
+    "--database", options.database, "a .vtpc database (default: the installed one)");
+  reformCommand->add_option(
+    "--fixed", options.fixed, "materials you know for the input's parts: name=wood,name=metal");
+  reformCommand->add_option("--out,-o", options.out, "output folder (created; must be empty)")
+    ->capture_default_str();
+  reformCommand->add_flag(
+    "--overwrite", options.overwrite, "replace files in a non-empty output folder");
+  reformCommand
+    ->add_option("--up", options.up, "the model's up axis for the picture: x, y, z or auto")
+    ->check(CLI::IsMember({ "x", "y", "z", "auto" }))
+    ->capture_default_str();
+  reformCommand->add_flag("!--no-picture", options.picture, "do not render model.png");
+
   GenerateOptions generate;
   CLI::App* generateCommand = app.add_subcommand("generate",
     "Build one tagged piece of procedural furniture (the models of the example database) and "
@@ -798,11 +873,15 @@ int main(int argc, char* argv[])
   {
     if (analyze->parsed())
     {
-      return runAnalyze(options, false);
+      return runAnalyze(options, Stage::Analyze);
     }
     if (suggestCommand->parsed())
     {
-      return runAnalyze(options, true);
+      return runAnalyze(options, Stage::Suggest);
+    }
+    if (reformCommand->parsed())
+    {
+      return runAnalyze(options, Stage::Reform);
     }
     if (generateCommand->parsed())
     {

@@ -122,4 +122,21 @@ check(code == 2 and "plastic" in text and "wood or metal" in text, "bad fixed ma
 code, text = run("suggest", os.path.join(data, "ikea", "table_lack"), "--database",
                  os.path.join(work, "nothing.vtpc"), "--out", os.path.join(work, "s3"))
 check(code == 2 and "does not exist" in text, "missing database: %d %s" % (code, text))
+# reform: a generated wooden chair to metal, and a real model flipped.
+code, text = run("generate", "--category", "chair", "--style", "wood", "--seed", "21", "--out", os.path.join(work, "wchair"))
+check(code == 0, "generate chair: %d %s" % (code, text))
+code, text = run("reform", os.path.join(work, "wchair", "model.vtp"), "--to", "metal", "--up", "z",
+                 "--out", os.path.join(work, "r1"))
+check(code == 0 and "reformed" in text, "reform: %d %s" % (code, text))
+with open(os.path.join(work, "r1", "parts.csv")) as f:
+    rows = [r.split(",") for r in f.read().splitlines()[1:]]
+check(rows and all(r[2] == "metal" for r in rows), "reformed materials: %s" % rows)
+report = json.load(open(os.path.join(work, "r1", "report.json")))
+check(report["command"] == "reform" and "reform" in report["stages"], "reform report: %s" % report)
+code, text = run("reform", os.path.join(data, "ikea", "chair_skogsta_2"), "--out", os.path.join(work, "r2"))
+check(code == 0, "reform real model: %d %s" % (code, text))
+code, text = run("reform", os.path.join(work, "wchair", "model.vtp"), "--to", "plastic", "--out", os.path.join(work, "r3"))
+check(code == 2, "unknown target: %d %s" % (code, text))
+code, text = run("reform", os.path.join(work, "wchair", "model.vtp"), "--parts", "seat=glass", "--out", os.path.join(work, "r4"))
+check(code == 2 and "wood or metal" in text, "bad part target: %d %s" % (code, text))
 print("command line ok")

@@ -8,7 +8,8 @@ vtk_module_autoinit(TARGETS Mesh2FabRenderTests MODULES VTK::RenderingOpenGL2 VT
 target_include_directories(Mesh2FabRenderTests PRIVATE "${CMAKE_SOURCE_DIR}/Filters/Testing/Cxx")
 target_compile_options(Mesh2FabRenderTests PRIVATE ${MESH2FAB_WARNING_FLAGS})
 
-foreach (name IN ITEMS FiveBoxTableGraph LackTableGraph GeneratedFurniture)
+foreach (name IN ITEMS FiveBoxTableGraph LackTableGraph GeneratedFurniture
+    ReformWoodChairToMetal ReformMetalChairToWood)
   add_test(NAME Mesh2Fab.Render.${name}
     COMMAND Mesh2FabRenderTests ${name} "${mesh2fab_data}"
       -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/${name}.png"

@@ -9,6 +9,7 @@
 #include "vtkMesh2FabFurnitureSource.h"
 #include "vtkMesh2FabPartAnalysis.h"
 #include "vtkMesh2FabPartReader.h"
+#include "vtkMesh2FabReform.h"
 
 #include "vtkAppendPolyData.h"
 #include "vtkCellData.h"
@@ -87,6 +88,37 @@ int main(int argc, char* argv[])
     options.height = 300;
     vtkSmartPointer<vtkRenderWindow> window =
       mesh2fab::RenderModel(row->GetOutput(), nullptr, options);
+    window->Render();
+    const int result = vtkRegressionTestImage(window);
+    return result == vtkRegressionTester::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;
+  }
+  else if (name == "ReformWoodChairToMetal" || name == "ReformMetalChairToWood")
+  {
+    // The input on the left, the reformed model on the right, coloured by material.
+    const bool toMetal = name == "ReformWoodChairToMetal";
+    vtkNew<vtkMesh2FabFurnitureSource> source;
+    source->SetCategory(vtkMesh2FabFurnitureSource::CHAIR);
+    source->SetStyle(
+      toMetal ? vtkMesh2FabFurnitureSource::WOOD : vtkMesh2FabFurnitureSource::METAL);
+    source->SetSeed(toMetal ? 21 : 22);
+    vtkNew<vtkMesh2FabReform> reform;
+    reform->SetInputConnection(source->GetOutputPort());
+    reform->SetTarget(toMetal ? vtkMesh2FabReform::TO_METAL : vtkMesh2FabReform::TO_WOOD);
+    vtkNew<vtkTransform> move;
+    move->Translate(0.7, 0.0, 0.0);
+    vtkNew<vtkTransformPolyDataFilter> place;
+    place->SetInputConnection(reform->GetOutputPort());
+    place->SetTransform(move);
+    vtkNew<vtkAppendPolyData> pair;
+    pair->AddInputConnection(source->GetOutputPort());
+    pair->AddInputConnection(place->GetOutputPort());
+    pair->Update();
+    options.colorBy = mesh2fab::ColorBy::Material;
+    options.drawGraph = false;
+    options.frontView = true;
+    options.zoom = 1.3;
+    vtkSmartPointer<vtkRenderWindow> window =
+      mesh2fab::RenderModel(pair->GetOutput(), nullptr, options);
     window->Render();
     const int result = vtkRegressionTestImage(window);
     return result == vtkRegressionTester::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -78,4 +78,26 @@ suggested = sm.Fetch(suggestion)
 materials = suggested.GetFieldData().GetArray("PartMaterial")
 assert materials.GetValue(0) == 2
 assert all(materials.GetValue(i) in (1, 2) for i in range(materials.GetNumberOfTuples()))
-print("furniture source, database and material suggestion ok")
+reform = Mesh2FabReform(Input=suggestion, Database=database)
+reform.Target = "Flip"
+reform.PartTargets = "0=wood"
+reform.UseAllParts = 0
+reform.Compact = 0
+reform.SubsetSize = 0
+reform.SubsetSeed = 0
+reform.Categories = ""
+reform.Alpha = 0.1
+reform.Beta = 20.0
+reform.SigmaObb = 0.1
+reform.SigmaAreaRatio = 0.1
+reform.RestoreIterations = 5
+reform.StretchToContacts = 1
+reform.MaxIterations = 200
+reform.Damping = 0.5
+reform.CacheDirectory = ""
+reform.UpdatePipeline()
+reformed = sm.Fetch(reform)
+materials = reformed.GetFieldData().GetArray("PartMaterial")
+assert materials.GetValue(0) == 1
+assert reformed.GetFieldData().GetArray("PartSourceModel").GetRange()[0] >= 0
+print("furniture source, database, material suggestion and reform ok")

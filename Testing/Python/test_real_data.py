@@ -1,4 +1,4 @@
-"""Part analysis on real IKEA models (CC-BY-4.0, see Data/ikea/README.md).
+"""Part analysis, material suggestion and reform on real IKEA models (CC-BY-4.0, see Data/ikea/README.md).
 
 Every model: one part per file, every part with a positive thickness or a
 warning that names it (open flat sheets), and a connected contact graph.
@@ -79,6 +79,20 @@ for folder in folders:
         if p["PartMaterial"] not in ("wood", "metal") or not 0.5 <= p["PartMaterialConfidence"] <= 1.0:
             failures.append("%s: part %s suggested %s with confidence %r" % (
                 folder, p["PartName"], p["PartMaterial"], p["PartMaterialConfidence"]))
+    # Reform to wood and to metal: every part replaced, of the target material.
+    reformed_to = {}
+    for target, code in (("wood", 1), ("metal", 2)):
+        reform = mesh2fab.vtkMesh2FabReform()
+        reform.SetInputConnection(suggestion.GetOutputPort())
+        reform.SetTarget(code)
+        reform.AddObserver("ErrorEvent", on_error)
+        reform.Update()
+        reformed = mesh2fab.part_table(reform.GetOutput())
+        if len(reformed) != len(parts) or any(p["PartMaterial"] != target for p in reformed):
+            failures.append("%s: reform to %s gave %s" % (folder, target, [p.get("PartMaterial") for p in reformed]))
+        if any(p.get("PartSourceModel", -1) < 0 for p in reformed):
+            failures.append("%s: reform to %s left a part without a source" % (folder, target))
+        reformed_to[target] = len(mesh2fab.contact_table(reform.GetOutput()))
     count = components(len(parts), [c["ContactPair"] for c in contacts])
     if count != 1:
         failures.append("%s: the contact graph has %d components" % (folder, count))
@@ -86,9 +100,9 @@ for folder in folders:
         angle = c["ContactAngle"]
         if angle == angle and not 0.0 <= angle <= 90.0:
             failures.append("%s: contact angle %r out of [0, 90]" % (folder, angle))
-    print("%-40s %2d parts %3d contacts %d warnings, suggested %s" % (
+    print("%-40s %2d parts %3d contacts %d warnings, suggested %s, reformed contacts wood %d metal %d" % (
         os.path.relpath(folder, os.path.dirname(folder) + "/.."), len(parts), len(contacts), len(warnings),
-        "".join(p["PartMaterial"][0] for p in suggested)))
+        "".join(p["PartMaterial"][0] for p in suggested), reformed_to["wood"], reformed_to["metal"]))
 
 for f in failures:
     print("FAIL", f)

@@ -3,5 +3,6 @@ vtk_add_test_cxx(mesh2fabFiltersCxxTests tests
   TestMesh2FabDatabase.cxx
   TestMesh2FabMaterialSuggestion.cxx
   TestMesh2FabPartReader.cxx
+  TestMesh2FabReform.cxx
   TestMesh2FabPartAnalysis.cxx)
 vtk_test_cxx_executable(mesh2fabFiltersCxxTests tests)

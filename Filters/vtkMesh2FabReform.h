@@ -1,0 +1,156 @@
+/**
+ * @class   vtkMesh2FabReform
+ * @brief   stage 3 of Mesh2Fab: parts replaced from the database for their target material
+ *
+ * Section 4.3 of the paper. Every part gets a target material (the whole model
+ * to wood or to metal, FLIP wood to metal and metal to wood, or per part by
+ * PartTargets) and is replaced by the database part that sum-product loopy
+ * belief propagation chooses for it (shape, target material, the database's
+ * contact pairs, one choice for congruent parts). The replacements are aligned
+ * to the original parts' boxes, scaled along their longest axis only, and moved
+ * back into contact by least squares (equ:contact), the part with most contacts
+ * fixed.
+ *
+ * Input 0: an analysed model with materials (tagged, or from
+ * vtkMesh2FabMaterialSuggestion). Input 1 (optional): a database; the default
+ * database when not connected. Output 0: the reformed model, analysed anew,
+ * with PartMaterial = the targets and PartSourceModel / PartSourcePart naming
+ * the database parts used. Output 1: its contact and repetition graphs.
+ */
+#ifndef vtkMesh2FabReform_h
+#define vtkMesh2FabReform_h
+
+#include "mesh2fabFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class MESH2FABFILTERS_EXPORT vtkMesh2FabReform : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkMesh2FabReform* New();
+  vtkTypeMacro(vtkMesh2FabReform, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum Targets
+  {
+    AS_LISTED = 0, // only the parts in PartTargets change; the others keep their material
+    TO_WOOD = 1,
+    TO_METAL = 2,
+    FLIP = 3 // wood to metal, metal to wood
+  };
+
+  /** Connects the database (a vtkPartitionedDataSetCollection of tagged models). */
+  void SetDatabaseConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+
+  ///@{
+  /** The target for the whole model: AS_LISTED, TO_WOOD, TO_METAL or FLIP (default). */
+  vtkSetClampMacro(Target, int, AS_LISTED, FLIP);
+  vtkGetMacro(Target, int);
+  ///@}
+  ///@{
+  /** Per-part targets that override Target: "seat=wood,leg_0=metal" (names or ids). */
+  vtkSetStringMacro(PartTargets);
+  vtkGetStringMacro(PartTargets);
+  ///@}
+  ///@{
+  /** Labels from every congruence representative instead of the 80 candidates. */
+  vtkSetMacro(UseAllParts, bool);
+  vtkGetMacro(UseAllParts, bool);
+  vtkBooleanMacro(UseAllParts, bool);
+  ///@}
+  ///@{
+  /** Add the area-ratio similarity: parts keep their compactness (cabinets). */
+  vtkSetMacro(Compact, bool);
+  vtkGetMacro(Compact, bool);
+  vtkBooleanMacro(Compact, bool);
+  ///@}
+  ///@{
+  /** Learn from a random subset of this many database models (0: all). */
+  vtkSetClampMacro(SubsetSize, int, 0, 1000000);
+  vtkGetMacro(SubsetSize, int);
+  ///@}
+  ///@{
+  /** Seed of the random subset. */
+  vtkSetMacro(SubsetSeed, int);
+  vtkGetMacro(SubsetSeed, int);
+  ///@}
+  ///@{
+  /** Learn only from these categories ("chair,bed"); empty: all. */
+  vtkSetStringMacro(Categories);
+  vtkGetStringMacro(Categories);
+  ///@}
+  ///@{
+  /** Weight alpha of the contact term (default 0.1). */
+  vtkSetClampMacro(Alpha, double, 0.0, 100.0);
+  vtkGetMacro(Alpha, double);
+  ///@}
+  ///@{
+  /** Weight beta of the repetition term (default 20). */
+  vtkSetClampMacro(Beta, double, 0.0, 1000.0);
+  vtkGetMacro(Beta, double);
+  ///@}
+  ///@{
+  /** sigma_b of rho_obb (default 0.1). */
+  vtkSetClampMacro(SigmaObb, double, 1e-6, 10.0);
+  vtkGetMacro(SigmaObb, double);
+  ///@}
+  ///@{
+  /** sigma_r of rho_area, with Compact (default 0.1). */
+  vtkSetClampMacro(SigmaAreaRatio, double, 1e-6, 10.0);
+  vtkGetMacro(SigmaAreaRatio, double);
+  ///@}
+  ///@{
+  /** Least-squares contact solves at most (default 5; the paper solves once). */
+  vtkSetClampMacro(RestoreIterations, int, 1, 100);
+  vtkGetMacro(RestoreIterations, int);
+  ///@}
+  ///@{
+  /** Let parts stretch along their longest axis to reach their neighbours (default on). */
+  vtkSetMacro(StretchToContacts, bool);
+  vtkGetMacro(StretchToContacts, bool);
+  vtkBooleanMacro(StretchToContacts, bool);
+  ///@}
+  ///@{
+  /** Iterations of belief propagation at most (default 200). */
+  vtkSetClampMacro(MaxIterations, int, 1, 100000);
+  vtkGetMacro(MaxIterations, int);
+  ///@}
+  ///@{
+  /** Message damping (default 0.5). */
+  vtkSetClampMacro(Damping, double, 0.0, 0.95);
+  vtkGetMacro(Damping, double);
+  ///@}
+  ///@{
+  /** Folder of the training cache; empty for the default. */
+  vtkSetStringMacro(CacheDirectory);
+  vtkGetStringMacro(CacheDirectory);
+  ///@}
+
+protected:
+  vtkMesh2FabReform();
+  ~vtkMesh2FabReform() override;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int Target = FLIP;
+  char* PartTargets = nullptr;
+  bool UseAllParts = false;
+  bool Compact = false;
+  int SubsetSize = 0;
+  int SubsetSeed = 0;
+  char* Categories = nullptr;
+  double Alpha = 0.1;
+  double Beta = 20.0;
+  double SigmaObb = 0.1;
+  double SigmaAreaRatio = 0.1;
+  int RestoreIterations = 5;
+  bool StretchToContacts = true;
+  int MaxIterations = 200;
+  double Damping = 0.5;
+  char* CacheDirectory = nullptr;
+
+private:
+  vtkMesh2FabReform(const vtkMesh2FabReform&) = delete;
+  void operator=(const vtkMesh2FabReform&) = delete;
+};
+
+#endif
