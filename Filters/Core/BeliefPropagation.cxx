@@ -85,6 +85,22 @@ Status runBeliefPropagation(const PairwiseMRF& mrf,
     messages[2 * e] = Eigen::VectorXd::Zero(mrf.unary[static_cast<std::size_t>(edge.b)].size());
     messages[2 * e + 1] = Eigen::VectorXd::Zero(mrf.unary[static_cast<std::size_t>(edge.a)].size());
   }
+  // Sum-product messages are matrix-vector products in the probability domain:
+  // m(t) = log sum_s exp(cavity_s) exp(psi(s, t)), with exp(psi - max psi)
+  // computed once per edge, so that an update costs no exponential per entry.
+  std::vector<Eigen::MatrixXd> expPotential(options.maxProduct ? 0 : edges);
+  std::vector<double> potentialPeak(edges, 0.0);
+  for (std::size_t e = 0; !options.maxProduct && e < edges; ++e)
+  {
+    const Eigen::MatrixXd& psi = mrf.edges[e].logPotential;
+    double peak = psi.maxCoeff();
+    if (!std::isfinite(peak))
+    {
+      peak = 0.0;
+    }
+    potentialPeak[e] = peak;
+    expPotential[e] = (psi.array() - peak).exp().matrix();
+  }
   // Sum of the unary and every incoming message at a variable.
   auto gather = [&](int v)
   {
@@ -112,12 +128,26 @@ Status runBeliefPropagation(const PairwiseMRF& mrf,
         const Eigen::MatrixXd& psi = edge.logPotential;
         const Eigen::Index targetLabels = direction == 0 ? psi.cols() : psi.rows();
         Eigen::VectorXd fresh(targetLabels);
-        for (Eigen::Index t = 0; t < targetLabels; ++t)
+        if (options.maxProduct)
         {
-          const Eigen::VectorXd terms = cavity +
-            (direction == 0 ? Eigen::VectorXd(psi.col(t))
-                            : Eigen::VectorXd(psi.row(t).transpose()));
-          fresh[t] = options.maxProduct ? terms.maxCoeff() : logSumExp(terms);
+          for (Eigen::Index t = 0; t < targetLabels; ++t)
+          {
+            const Eigen::VectorXd terms = cavity +
+              (direction == 0 ? Eigen::VectorXd(psi.col(t))
+                              : Eigen::VectorXd(psi.row(t).transpose()));
+            fresh[t] = terms.maxCoeff();
+          }
+        }
+        else
+        {
+          const double top = cavity.maxCoeff();
+          const Eigen::VectorXd weights = std::isfinite(top)
+            ? Eigen::VectorXd((cavity.array() - top).exp())
+            : Eigen::VectorXd::Zero(cavity.size());
+          const Eigen::VectorXd sums = direction == 0
+            ? Eigen::VectorXd(expPotential[e].transpose() * weights)
+            : Eigen::VectorXd(expPotential[e] * weights);
+          fresh = sums.array().log() + top + potentialPeak[e];
         }
         normalise(fresh);
         if (options.damping > 0.0)

@@ -39,7 +39,7 @@ struct BeliefPropagationOptions
   double damping = 0.5;
   // Largest change of a message (as normalised probabilities) below which the
   // messages have converged.
-  double tolerance = 1e-9;
+  double tolerance = 1e-6;
   // Max-product instead of sum-product.
   bool maxProduct = false;
 };

@@ -511,8 +511,15 @@ Status analyzeModel(Model& model,
       const double boxArea = part.box.area();
       part.areaRatio = boxArea > 0.0 ? part.area / boxArea : 0.0;
       auto generator = seededGenerator(options.seed, static_cast<std::uint64_t>(i), 1);
-      part.thickness = voteThickness(
-        part, cache, model.scale, options, generator, hits[static_cast<std::size_t>(i)]);
+      if (options.keepThickness && part.thickness > 0.0)
+      {
+        hits[static_cast<std::size_t>(i)] = 1;
+      }
+      else
+      {
+        part.thickness = voteThickness(
+          part, cache, model.scale, options, generator, hits[static_cast<std::size_t>(i)]);
+      }
       part.shapeClass = classifyShape(part, options);
       auto repetitionGenerator = seededGenerator(options.seed, static_cast<std::uint64_t>(i), 2);
       cache.repetitionSamples = sampleSurface(part.vertices,

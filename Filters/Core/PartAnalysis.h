@@ -62,6 +62,10 @@ struct PartAnalysisOptions
   // planar (a board or panel); parts that fit no class are "other".
   double planarFlatness = 0.35;
 
+  // Keep the thickness a part already has (when > 0) instead of voting again:
+  // reform knows it, since its replacements keep their source's thickness.
+  bool keepThickness = false;
+
   // Threads for the per-part and per-pair work (0: one per core). The result
   // does not depend on it.
   int threads = 0;

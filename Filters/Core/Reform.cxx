@@ -528,6 +528,7 @@ Status reformModel(Model& model,
     {
       part.faces.col(1).swap(part.faces.col(2));
     }
+    part.thickness = replacement.thickness; // scaling along the longest axis keeps it
     part.material = target[static_cast<std::size_t>(i)];
     part.materialConfidence = 1.0;
     part.sourceModel = source.model;

@@ -17,3 +17,8 @@ add_executable(BenchmarkMaterialSuggestion BenchmarkMaterialSuggestion.cxx)
 target_link_libraries(BenchmarkMaterialSuggestion PRIVATE Mesh2FabBenchmarkModels)
 target_compile_options(BenchmarkMaterialSuggestion PRIVATE ${MESH2FAB_WARNING_FLAGS})
 add_test(NAME Mesh2Fab.Benchmark.MaterialSuggestionRuns COMMAND BenchmarkMaterialSuggestion --quick)
+
+add_executable(BenchmarkReform BenchmarkReform.cxx)
+target_link_libraries(BenchmarkReform PRIVATE Mesh2FabBenchmarkModels)
+target_compile_options(BenchmarkReform PRIVATE ${MESH2FAB_WARNING_FLAGS})
+add_test(NAME Mesh2Fab.Benchmark.ReformRuns COMMAND BenchmarkReform 1)

@@ -108,6 +108,7 @@ TEST(BeliefPropagation, ExactOnTrees)
     bruteForce(mrf, exact, map);
     BeliefPropagationResult result;
     BeliefPropagationOptions options;
+    options.tolerance = 1e-13;
     ASSERT_TRUE(runBeliefPropagation(mrf, options, result).ok());
     EXPECT_TRUE(result.converged);
     for (int v = 0; v < 6; ++v)
