@@ -4,6 +4,7 @@
 set(classes
   vtkMesh2FabDatabaseReader
   vtkMesh2FabFurnitureSource
+  vtkMesh2FabJointInference
   vtkMesh2FabMaterialSuggestion
   vtkMesh2FabPartAnalysis
   vtkMesh2FabPartReader

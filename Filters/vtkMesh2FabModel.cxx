@@ -460,6 +460,11 @@ bool ReadModel(vtkPolyData* input, PolyDataModel& result, std::string& error)
     vtkDataArray* point = contactArray(arrays::ContactPoint, 3);
     vtkDataArray* distance = contactArray(arrays::ContactDistance, 1);
     vtkDataArray* angle = contactArray(arrays::ContactAngle, 1);
+    vtkDataArray* tenon = contactArray(arrays::JointTenonPart, 1);
+    vtkDataArray* mortise = contactArray(arrays::JointMortisePart, 1);
+    vtkDataArray* confidence = contactArray(arrays::JointConfidence, 1);
+    vtkDataArray* ambiguous = contactArray(arrays::JointAmbiguous, 1);
+    model.jointsInferred = tenon && mortise && confidence && ambiguous;
     auto* joint = vtkStringArray::SafeDownCast(fd->GetAbstractArray(arrays::JointType));
     if (joint && joint->GetNumberOfValues() != e)
     {
@@ -482,6 +487,13 @@ bool ReadModel(vtkPolyData* input, PolyDataModel& result, std::string& error)
       contact.distance = distance ? distance->GetComponent(c, 0) : 0.0;
       contact.angle = angle ? angle->GetComponent(c, 0) : notApplicable;
       contact.jointType = joint ? joint->GetValue(c) : std::string();
+      if (tenon && mortise && confidence && ambiguous)
+      {
+        contact.tenonPart = mapPart(tenon->GetComponent(c, 0));
+        contact.mortisePart = mapPart(mortise->GetComponent(c, 0));
+        contact.jointConfidence = confidence->GetComponent(c, 0);
+        contact.jointAmbiguous = ambiguous->GetComponent(c, 0) != 0;
+      }
       model.contacts.push_back(contact);
     }
   }
@@ -629,7 +641,8 @@ void WriteModelArrays(const Model& model, const std::vector<int>& cellPart, vtkP
   {
     fd->RemoveArray(arrays::JointType);
   }
-  // Arrays of later stages describe contacts as they were: they go with them.
+  // Arrays of later stages describe contacts as they were: they go with them,
+  // unless the model carries them.
   for (const char* stale : { arrays::ContactAngleFeasibility,
          arrays::JointTenonPart,
          arrays::JointMortisePart,
@@ -637,6 +650,25 @@ void WriteModelArrays(const Model& model, const std::vector<int>& cellPart, vtkP
          arrays::JointAmbiguous })
   {
     fd->RemoveArray(stale);
+  }
+  if (model.jointsInferred)
+  {
+    auto tenon = makeArray<vtkIdTypeArray>(arrays::JointTenonPart, 1, e);
+    auto mortise = makeArray<vtkIdTypeArray>(arrays::JointMortisePart, 1, e);
+    auto confidence = makeArray<vtkDoubleArray>(arrays::JointConfidence, 1, e);
+    auto ambiguous = makeArray<vtkIntArray>(arrays::JointAmbiguous, 1, e);
+    for (vtkIdType c = 0; c < e; ++c)
+    {
+      const Contact& contact = model.contacts[static_cast<std::size_t>(c)];
+      tenon->SetValue(c, contact.tenonPart);
+      mortise->SetValue(c, contact.mortisePart);
+      confidence->SetValue(c, contact.jointConfidence);
+      ambiguous->SetValue(c, contact.jointAmbiguous ? 1 : 0);
+    }
+    fd->AddArray(tenon);
+    fd->AddArray(mortise);
+    fd->AddArray(confidence);
+    fd->AddArray(ambiguous);
   }
 
   auto repetition = makeArray<vtkIdTypeArray>(

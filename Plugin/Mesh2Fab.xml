@@ -356,5 +356,65 @@
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="Mesh2FabJointInference" class="vtkMesh2FabJointInference" label="Mesh2Fab Joint Inference">
+      <Documentation long_help="Stage 5: a joint type for every contact, with tenon and mortise parts." short_help="Infer joint types.">
+        Section 4.5 of Mesh2Fab: each contact gets the joint type voted by its k nearest
+        tagged joints in the database (materials, part boxes, barycentre distance, angles
+        between the parts' principal directions). Writes JointType, JointConfidence,
+        JointAmbiguous (the paper's dashed joints), and for mortise and tenon and dovetail
+        joints JointTenonPart and JointMortisePart. Colour the graph output by JointType.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>An analysed model with materials (the output of Mesh2Fab Reform or Material Suggestion).</Documentation>
+      </InputProperty>
+      <InputProperty name="Database" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataObject"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>A tagged database (Mesh2Fab Database); the default database when not connected.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="Neighbours" command="SetNeighbours" number_of_elements="1" default_values="5">
+        <IntRangeDomain name="range" min="1" max="100"/>
+        <Documentation>k of the k-nearest-neighbour vote.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AmbiguityRatio" command="SetAmbiguityRatio" number_of_elements="1" default_values="0.6">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>A joint is ambiguous when the runner-up type's vote is at least this share of the winner's.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SigmaObb" command="SetSigmaObb" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0.001" max="1"/>
+        <Documentation>sigma_b of the OBB similarity.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SigmaDistance" command="SetSigmaDistance" number_of_elements="1" default_values="0.2">
+        <DoubleRangeDomain name="range" min="0.001" max="2"/>
+        <Documentation>sigma_pr of the similarity of barycentre distances.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SigmaAxisAngles" command="SetSigmaAxisAngles" number_of_elements="1" default_values="360">
+        <DoubleRangeDomain name="range" min="1" max="10000"/>
+        <Documentation>sigma_oa of the similarity of the 9 angles between the parts' principal directions, degrees.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="">
+        <Documentation>Folder of the training cache; empty for the default (~/.cache/mesh2fab).</Documentation>
+      </StringVectorProperty>
+      <OutputPort name="Model" index="0"/>
+      <OutputPort name="Graph" index="1"/>
+      <Hints>
+        <ShowInMenu category="Mesh2Fab"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

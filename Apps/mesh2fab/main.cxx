@@ -14,6 +14,7 @@
 #include "vtkMesh2FabDatabase.h"
 #include "vtkMesh2FabDatabaseReader.h"
 #include "vtkMesh2FabFurnitureSource.h"
+#include "vtkMesh2FabJointInference.h"
 #include "vtkMesh2FabMaterialSuggestion.h"
 #include "vtkMesh2FabModel.h"
 #include "vtkMesh2FabPartAnalysis.h"
@@ -243,6 +244,32 @@ void writeContactsCsv(vtkPolyData* model, const std::string& file)
   }
 }
 
+// The joint list: one row per contact with its inferred joint.
+void writeJointsCsv(vtkPolyData* model, const std::string& file)
+{
+  std::ofstream out(file);
+  vtkFieldData* fd = model->GetFieldData();
+  vtkDataArray* pair = fd->GetArray(mesh2fab::arrays::ContactPair);
+  auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray(mesh2fab::arrays::PartName));
+  auto* types = vtkStringArray::SafeDownCast(fd->GetAbstractArray(mesh2fab::arrays::JointType));
+  vtkDataArray* tenon = fd->GetArray(mesh2fab::arrays::JointTenonPart);
+  vtkDataArray* mortise = fd->GetArray(mesh2fab::arrays::JointMortisePart);
+  vtkDataArray* confidence = fd->GetArray(mesh2fab::arrays::JointConfidence);
+  vtkDataArray* ambiguous = fd->GetArray(mesh2fab::arrays::JointAmbiguous);
+  out << "contact,part_a,part_b,joint_type,tenon,mortise,confidence,ambiguous\n";
+  const vtkIdType e =
+    pair && types && tenon && mortise && confidence && ambiguous ? pair->GetNumberOfTuples() : 0;
+  auto name = [&](double id)
+  { return id >= 0 ? csvQuote(names->GetValue(static_cast<vtkIdType>(id))) : std::string(); };
+  for (vtkIdType c = 0; c < e; ++c)
+  {
+    out << c << "," << name(pair->GetComponent(c, 0)) << "," << name(pair->GetComponent(c, 1))
+        << "," << types->GetValue(c) << "," << name(tenon->GetComponent(c, 0)) << ","
+        << name(mortise->GetComponent(c, 0)) << "," << confidence->GetComponent(c, 0) << ","
+        << (ambiguous->GetComponent(c, 0) != 0 ? "yes" : "no") << "\n";
+  }
+}
+
 struct CommonOptions
 {
   std::string input;
@@ -289,6 +316,10 @@ int writeModelOutputs(vtkPolyData* model,
       std::cerr << "mesh2fab: no picture: " << error << "\n";
       report["warnings"].push_back("no picture: " + error);
     }
+  }
+  if (fd->GetArray(mesh2fab::arrays::JointTenonPart))
+  {
+    written.push_back("joints.csv");
   }
   written.push_back("report.json");
   report["outputs"] = written;
@@ -432,6 +463,35 @@ int runAnalyze(const CommonOptions& options, Stage stage)
     report["target"] = options.to;
     model = reform->GetOutput();
     graph = vtkPolyData::SafeDownCast(reform->GetOutputDataObject(1));
+  }
+  vtkNew<vtkMesh2FabJointInference> joints;
+  if (stage == Stage::Reform)
+  {
+    joints->SetInputConnection(reform->GetOutputPort());
+    if (!options.database.empty())
+    {
+      joints->SetInputConnection(1, database->GetOutputPort());
+    }
+    listener.watch(joints);
+    listener.stage = "joint inference";
+    start = Clock::now();
+    joints->Update();
+    listener.endStage();
+    report["stages"]["joints"]["seconds"] =
+      std::chrono::duration<double>(Clock::now() - start).count();
+    if (!listener.errors.empty())
+    {
+      for (const auto& e : listener.errors)
+      {
+        std::cerr << "mesh2fab: " << e << "\n";
+      }
+      return ExitInternal;
+    }
+    model = joints->GetOutput();
+    graph = vtkPolyData::SafeDownCast(joints->GetOutputDataObject(1));
+    writeJointsCsv(model, options.out + "/joints.csv");
+    report["joints"] =
+      model->GetFieldData()->GetArray(mesh2fab::arrays::ContactPair)->GetNumberOfTuples();
     report["database"] =
       options.database.empty() ? mesh2fab::DefaultDatabasePath() : options.database;
   }

@@ -5,6 +5,7 @@ set(mesh2fab_core_sources
   BeliefPropagation.cxx
   Furniture.cxx
   Geometry.cxx
+  JointInference.cxx
   Joints.cxx
   MeshIndex.cxx
   MaterialSuggestion.cxx
@@ -22,6 +23,7 @@ set(mesh2fab_core_headers
   BeliefPropagation.h
   Furniture.h
   Geometry.h
+  JointInference.h
   Joints.h
   MeshIndex.h
   MaterialSuggestion.h

@@ -88,6 +88,11 @@ struct Contact
   double distance = 0.0;                           // minimum distance found
   double angle = notApplicable;                    // degrees in [0, 90], NaN for N/A
   std::string jointType;                           // tag, where known
+  // Filled by joint inference (section 4.5).
+  int tenonPart = -1;   // the part whose end enters the other, -1 where not a tenon joint
+  int mortisePart = -1; // the part that receives it
+  double jointConfidence = notApplicable; // share of the winning type among the neighbours
+  bool jointAmbiguous = false;            // the second type came close (the paper's dashed joints)
 };
 
 // A multi-part model with its contact and repetition graphs.
@@ -99,6 +104,7 @@ struct Model
   double scale = 0.0;                          // ModelScale: OBB diagonal of the whole model
   std::string category;                        // ModelCategory, where known
   bool analysed = false;                       // part analysis has filled the fields above
+  bool jointsInferred = false; // joint inference has filled the contacts' joint fields
 
   int numberOfParts() const { return static_cast<int>(parts.size()); }
   std::size_t numberOfTriangles() const;

@@ -709,6 +709,7 @@ Status analyzeModel(Model& model,
     std::sort(model.repetitions.begin(), model.repetitions.end());
   }
   model.analysed = true;
+  model.jointsInferred = false; // the contacts are new
   range.report(1.0);
   return Status::success();
 }

@@ -132,7 +132,12 @@ with open(os.path.join(work, "r1", "parts.csv")) as f:
     rows = [r.split(",") for r in f.read().splitlines()[1:]]
 check(rows and all(r[2] == "metal" for r in rows), "reformed materials: %s" % rows)
 report = json.load(open(os.path.join(work, "r1", "report.json")))
-check(report["command"] == "reform" and "reform" in report["stages"], "reform report: %s" % report)
+check(report["command"] == "reform" and "reform" in report["stages"] and "joints" in report["stages"],
+      "reform report: %s" % report)
+with open(os.path.join(work, "r1", "joints.csv")) as f:
+    joints = [r.split(",") for r in f.read().splitlines()]
+check(joints[0][3] == "joint_type" and len(joints) == report["contacts"] + 1 and all(j[3] for j in joints[1:]),
+      "joints.csv: %s" % joints[:3])
 code, text = run("reform", os.path.join(data, "ikea", "chair_skogsta_2"), "--out", os.path.join(work, "r2"))
 check(code == 0, "reform real model: %d %s" % (code, text))
 code, text = run("reform", os.path.join(work, "wchair", "model.vtp"), "--to", "plastic", "--out", os.path.join(work, "r3"))

@@ -22,3 +22,8 @@ add_executable(BenchmarkReform BenchmarkReform.cxx)
 target_link_libraries(BenchmarkReform PRIVATE Mesh2FabBenchmarkModels)
 target_compile_options(BenchmarkReform PRIVATE ${MESH2FAB_WARNING_FLAGS})
 add_test(NAME Mesh2Fab.Benchmark.ReformRuns COMMAND BenchmarkReform 1)
+
+add_executable(BenchmarkJointInference BenchmarkJointInference.cxx)
+target_link_libraries(BenchmarkJointInference PRIVATE Mesh2FabBenchmarkModels)
+target_compile_options(BenchmarkJointInference PRIVATE ${MESH2FAB_WARNING_FLAGS})
+add_test(NAME Mesh2Fab.Benchmark.JointInferenceRuns COMMAND BenchmarkJointInference --quick)

@@ -100,4 +100,16 @@ reformed = sm.Fetch(reform)
 materials = reformed.GetFieldData().GetArray("PartMaterial")
 assert materials.GetValue(0) == 1
 assert reformed.GetFieldData().GetArray("PartSourceModel").GetRange()[0] >= 0
-print("furniture source, database, material suggestion and reform ok")
+joints = Mesh2FabJointInference(Input=reform, Database=database)
+joints.Neighbours = 5
+joints.AmbiguityRatio = 0.6
+joints.SigmaObb = 0.1
+joints.SigmaDistance = 0.2
+joints.SigmaAxisAngles = 360.0
+joints.CacheDirectory = ""
+joints.UpdatePipeline()
+jointed = sm.Fetch(joints)
+types = jointed.GetFieldData().GetAbstractArray("JointType")
+assert types.GetNumberOfValues() == jointed.GetFieldData().GetArray("ContactPair").GetNumberOfTuples() > 0
+assert jointed.GetFieldData().GetArray("JointTenonPart") is not None
+print("furniture source, database, material suggestion, reform and joints ok")

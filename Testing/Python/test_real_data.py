@@ -93,6 +93,14 @@ for folder in folders:
         if any(p.get("PartSourceModel", -1) < 0 for p in reformed):
             failures.append("%s: reform to %s left a part without a source" % (folder, target))
         reformed_to[target] = len(mesh2fab.contact_table(reform.GetOutput()))
+        # Joints for the reformed model: one per contact, of the vocabulary.
+        joints = mesh2fab.vtkMesh2FabJointInference()
+        joints.SetInputConnection(reform.GetOutputPort())
+        joints.AddObserver("ErrorEvent", on_error)
+        joints.Update()
+        inferred = mesh2fab.contact_table(joints.GetOutput())
+        if any(not c.get("JointType") for c in inferred):
+            failures.append("%s: a contact without a joint after reform to %s" % (folder, target))
     count = components(len(parts), [c["ContactPair"] for c in contacts])
     if count != 1:
         failures.append("%s: the contact graph has %d components" % (folder, count))

@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 add_executable(Mesh2FabCoreTests
   TestBeliefPropagation.cxx
   TestFurniture.cxx
+  TestJointInference.cxx
   TestMaterialSuggestion.cxx
   TestOrientedBox.cxx
   TestPartAnalysis.cxx
