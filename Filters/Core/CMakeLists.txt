@@ -2,7 +2,9 @@
 # angle stage). A static, position-independent library linked into the VTK
 # module, the command line and the unit tests.
 set(mesh2fab_core_sources
+  AngleOptimization.cxx
   BeliefPropagation.cxx
+  Fabrication.cxx
   Furniture.cxx
   Geometry.cxx
   JointInference.cxx
@@ -20,7 +22,9 @@ set(mesh2fab_core_sources
   TagFile.cxx
   Training.cxx)
 set(mesh2fab_core_headers
+  AngleOptimization.h
   BeliefPropagation.h
+  Fabrication.h
   Furniture.h
   Geometry.h
   JointInference.h
@@ -46,7 +50,23 @@ target_include_directories(Mesh2FabCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mesh2fab/Core>")
 find_package(Threads REQUIRED)
-target_link_libraries(Mesh2FabCore PUBLIC Eigen3::Eigen Threads::Threads PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json)
+# Ceres: Debian's CMake package points at its static, non position-independent
+# library; the core goes into shared libraries, so it links the shared one with
+# the package's include folders and dependencies.
+find_package(Ceres REQUIRED)
+find_library(MESH2FAB_CERES_SHARED_LIBRARY
+  NAMES ${CMAKE_SHARED_LIBRARY_PREFIX}ceres${CMAKE_SHARED_LIBRARY_SUFFIX} ceres
+  HINTS "${Ceres_DIR}/../../")
+if (NOT MESH2FAB_CERES_SHARED_LIBRARY)
+  set(MESH2FAB_CERES_SHARED_LIBRARY Ceres::ceres)
+endif ()
+add_library(mesh2fab_ceres INTERFACE)
+target_include_directories(mesh2fab_ceres SYSTEM INTERFACE
+  $<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>)
+target_link_libraries(mesh2fab_ceres INTERFACE "${MESH2FAB_CERES_SHARED_LIBRARY}" glog::glog Eigen3::Eigen)
+target_link_libraries(Mesh2FabCore
+  PUBLIC Eigen3::Eigen Threads::Threads
+  PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json $<BUILD_INTERFACE:mesh2fab_ceres>)
 target_compile_options(Mesh2FabCore PRIVATE ${MESH2FAB_WARNING_FLAGS})
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # CGAL's exact predicates need the default rounding behaviour.

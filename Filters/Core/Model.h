@@ -93,6 +93,10 @@ struct Contact
   int mortisePart = -1; // the part that receives it
   double jointConfidence = notApplicable; // share of the winning type among the neighbours
   bool jointAmbiguous = false;            // the second type came close (the paper's dashed joints)
+  // Filled by angle optimization (section 4.4).
+  double angleBefore = notApplicable; // angle of this pair before the stage, NaN for a new contact
+  double feasibility = notApplicable; // of the angle after, from the material's histogram
+  bool isNew = false;                 // the stage made this contact
 };
 
 // A multi-part model with its contact and repetition graphs.
@@ -105,6 +109,12 @@ struct Model
   std::string category;                        // ModelCategory, where known
   bool analysed = false;                       // part analysis has filled the fields above
   bool jointsInferred = false; // joint inference has filled the contacts' joint fields
+  // Angle optimization has filled the contacts' angleBefore, feasibility and
+  // isNew, and brokenContacts lists the contacts it broke (as they were).
+  bool anglesOptimized = false;
+  std::vector<Contact> brokenContacts;
+  // Unit up direction where the model says (ModelUpAxis), zero where unknown.
+  Eigen::Vector3d up = Eigen::Vector3d::Zero();
 
   int numberOfParts() const { return static_cast<int>(parts.size()); }
   std::size_t numberOfTriangles() const;

@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 add_executable(Mesh2FabCoreTests
+  TestAngleOptimization.cxx
   TestBeliefPropagation.cxx
   TestFurniture.cxx
   TestJointInference.cxx

@@ -1,0 +1,1261 @@
+#include "AngleOptimization.h"
+
+#include <ceres/ceres.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <map>
+#include <memory>
+#include <set>
+
+namespace mesh2fab
+{
+
+const char* angleRelaxationName(AngleRelaxation relaxation)
+{
+  switch (relaxation)
+  {
+    case AngleRelaxation::Slide:
+      return "slide";
+    case AngleRelaxation::Rotate:
+      return "rotate";
+    case AngleRelaxation::Release:
+      return "release";
+    case AngleRelaxation::Keep:
+      break;
+  }
+  return "keep";
+}
+
+double targetAngle(const TrainedDatabase& database,
+  Material material,
+  double angle,
+  double threshold)
+{
+  if (std::isnan(angle) || (material != Material::Wood && material != Material::Metal))
+  {
+    return angle;
+  }
+  const auto& histogram = database.angleHistograms[material == Material::Wood ? 0 : 1];
+  if (histogram.empty() || database.feasibility(material, angle) >= threshold)
+  {
+    return angle;
+  }
+  const double width = database.angleBinWidth;
+  const int bins = static_cast<int>(histogram.size());
+  double best = angle;
+  double bestDistance = std::numeric_limits<double>::infinity();
+  for (int b = 0; b < bins; ++b)
+  {
+    if (histogram[static_cast<std::size_t>(b)] < threshold)
+    {
+      continue;
+    }
+    const double lo = b * width;
+    const double hi = std::min(90.0, (b + 1) * width);
+    const double distance = angle < lo ? lo - angle : (angle > hi ? angle - hi : 0.0);
+    // The first and last bins hold the exact 0 and 90 degrees of parallel and
+    // orthogonal parts; an inner bin is represented by its centre.
+    const double point = b == 0 ? 0.0 : (b == bins - 1 ? 90.0 : 0.5 * (lo + hi));
+    if (distance < bestDistance - 1e-12)
+    {
+      bestDistance = distance;
+      best = point;
+    }
+  }
+  return best;
+}
+
+Material contactMaterial(const Model& model, const Contact& contact)
+{
+  const Material a = model.parts[static_cast<std::size_t>(contact.parts[0])].material;
+  const Material b = model.parts[static_cast<std::size_t>(contact.parts[1])].material;
+  return (a == b && (a == Material::Wood || a == Material::Metal)) ? a : Material::Unknown;
+}
+
+void computeFeasibility(Model& model, const TrainedDatabase& database)
+{
+  for (Contact& contact : model.contacts)
+  {
+    contact.feasibility = database.feasibility(contactMaterial(model, contact), contact.angle);
+  }
+}
+
+Eigen::Vector3d detectUpDirection(const Model& model)
+{
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d hi = -lo;
+  for (const Part& part : model.parts)
+  {
+    if (part.vertices.rows() > 0)
+    {
+      lo = lo.cwiseMin(part.vertices.colwise().minCoeff().transpose());
+      hi = hi.cwiseMax(part.vertices.colwise().maxCoeff().transpose());
+    }
+  }
+  const Eigen::Vector3d size = (hi - lo).cwiseMax(0.0);
+  const double tolerance = 0.005 * std::max(size.norm(), 1e-12);
+  // Candidates in the order that wins ties: +Z, +Y, +X, -Z, -Y, -X.
+  const int axes[6] = { 2, 1, 0, 2, 1, 0 };
+  const double signs[6] = { 1, 1, 1, -1, -1, -1 };
+  Eigen::Vector3d best = Eigen::Vector3d::UnitZ();
+  int bestFeet = -1;
+  for (int k = 0; k < 6; ++k)
+  {
+    const int axis = axes[k];
+    const double sign = signs[k];
+    const double ground = sign > 0 ? lo[axis] : -hi[axis];
+    const int u = (axis + 1) % 3;
+    const int v = (axis + 2) % 3;
+    const double width = std::max(size[u], size[v]);
+    int feet = 0;
+    for (const Part& part : model.parts)
+    {
+      double minU = std::numeric_limits<double>::infinity(), maxU = -minU;
+      double minV = minU, maxV = -minU;
+      bool touches = false;
+      for (Eigen::Index i = 0; i < part.vertices.rows(); ++i)
+      {
+        if (sign * part.vertices(i, axis) - ground <= tolerance)
+        {
+          touches = true;
+          minU = std::min(minU, part.vertices(i, u));
+          maxU = std::max(maxU, part.vertices(i, u));
+          minV = std::min(minV, part.vertices(i, v));
+          maxV = std::max(maxV, part.vertices(i, v));
+        }
+      }
+      if (touches && std::max(maxU - minU, maxV - minV) < 0.25 * width)
+      {
+        ++feet;
+      }
+    }
+    if (feet > bestFeet)
+    {
+      bestFeet = feet;
+      best = Eigen::Vector3d::Zero();
+      best[axis] = sign;
+    }
+  }
+  return best;
+}
+
+namespace
+{
+
+using Vec3 = Eigen::Vector3d;
+
+// Ceres residuals of equ:angle_opt, in coordinates normalised by ModelScale.
+
+// theta(s_i, s_j) - theta*: the angle of two lines, in [0, pi/2].
+struct AngleCost
+{
+  double target;
+  template <typename T>
+  bool operator()(const T* a1, const T* b1, const T* a2, const T* b2, T* r) const
+  {
+    T d1[3], d2[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      d1[k] = b1[k] - a1[k];
+      d2[k] = b2[k] - a2[k];
+    }
+    const T cx = d1[1] * d2[2] - d1[2] * d2[1];
+    const T cy = d1[2] * d2[0] - d1[0] * d2[2];
+    const T cz = d1[0] * d2[1] - d1[1] * d2[0];
+    const T cross = sqrt(cx * cx + cy * cy + cz * cz + T(1e-18));
+    const T dot = d1[0] * d2[0] + d1[1] * d2[1] + d1[2] * d2[2];
+    r[0] = atan2(cross, sqrt(dot * dot + T(1e-18))) - T(target);
+    return true;
+  }
+};
+
+// An end that slides on another part's segment: end = a + t (b - a) + offset.
+struct SlideCost
+{
+  Vec3 offset;
+  double weight;
+  template <typename T>
+  bool operator()(const T* end, const T* a, const T* b, const T* t, T* r) const
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      r[k] = T(this->weight) * (end[k] - (a[k] + t[0] * (b[k] - a[k])) - T(this->offset[k]));
+    }
+    return true;
+  }
+};
+
+// A fixed point that stays on a moving segment: a + t (b - a) + offset = point.
+struct ThroughCost
+{
+  Vec3 point;
+  double weight;
+  template <typename T>
+  bool operator()(const T* a, const T* b, const T* t, T* r) const
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      r[k] = T(this->weight) * (a[k] + t[0] * (b[k] - a[k]) - T(this->point[k]));
+    }
+    return true;
+  }
+};
+
+// weight (x - x0): an end pinned at a point (rotation about it) or, with a small
+// weight, pulled towards where it was.
+struct PointCost
+{
+  Vec3 point;
+  double weight;
+  template <typename T>
+  bool operator()(const T* x, T* r) const
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      r[k] = T(this->weight) * (x[k] - T(this->point[k]));
+    }
+    return true;
+  }
+};
+
+// sqrt(w_l) (|a - b|^2 - |a0 - b0|^2).
+struct LengthCost
+{
+  double squaredLength;
+  double weight;
+  template <typename T>
+  bool operator()(const T* a, const T* b, T* r) const
+  {
+    T l2 = T(0);
+    for (int k = 0; k < 3; ++k)
+    {
+      l2 += (a[k] - b[k]) * (a[k] - b[k]);
+    }
+    r[0] = T(std::sqrt(this->weight)) * (l2 - T(this->squaredLength));
+    return true;
+  }
+};
+
+// sqrt(w_r) exp(-(|a_m - a_n|^2 + |b_m - b_n|^2) / (2 sigma^2)): squared, the
+// paper's Repulse(s_m, s_n) times w_r.
+struct RepulsionCost
+{
+  double sigma;
+  double weight;
+  template <typename T>
+  bool operator()(const T* am, const T* bm, const T* an, const T* bn, T* r) const
+  {
+    T d = T(0);
+    for (int k = 0; k < 3; ++k)
+    {
+      d += (am[k] - an[k]) * (am[k] - an[k]) + (bm[k] - bn[k]) * (bm[k] - bn[k]);
+    }
+    r[0] = T(std::sqrt(this->weight)) * exp(-d / T(2.0 * this->sigma * this->sigma));
+    return true;
+  }
+};
+
+double lineAngle(const Vec3& d1, const Vec3& d2)
+{
+  const double cross = d1.cross(d2).norm();
+  return std::atan2(cross, std::abs(d1.dot(d2)));
+}
+
+// The motion that maps a part's old segment onto its new one: rotation of the
+// old direction onto the new, scaling along it, translation of the midpoint.
+struct SegmentMotion
+{
+  Vec3 c0 = Vec3::Zero(), u0 = Vec3::UnitX(), c1 = Vec3::Zero();
+  Eigen::Quaterniond rotation = Eigen::Quaterniond::Identity();
+  double stretch = 1.0;
+
+  SegmentMotion() = default;
+  SegmentMotion(const Vec3& a0, const Vec3& b0, const Vec3& a1, const Vec3& b1)
+  {
+    this->c0 = 0.5 * (a0 + b0);
+    this->c1 = 0.5 * (a1 + b1);
+    const double l0 = (b0 - a0).norm();
+    const double l1 = (b1 - a1).norm();
+    this->u0 = (b0 - a0) / l0;
+    this->rotation = Eigen::Quaterniond::FromTwoVectors(this->u0, (b1 - a1) / l1);
+    this->stretch = l1 / l0;
+  }
+  Vec3 apply(const Vec3& p) const
+  {
+    Vec3 q = p - this->c0;
+    q += (this->stretch - 1.0) * q.dot(this->u0) * this->u0;
+    return this->c1 + this->rotation * q;
+  }
+};
+
+struct ContactInfo
+{
+  std::array<bool, 2> segment{ { false, false } }; // the part is abstracted by a segment
+  std::array<double, 2> lambda{ { 0.0, 0.0 } };    // projection of c on the part's segment
+  std::array<int, 2> end{ { -1, -1 } };            // 0 or 1: c is at that end; -1: not at an end
+  Material material = Material::Unknown;
+  bool infeasible = false;
+  double target = notApplicable; // degrees
+  std::array<bool, 2> mover{ { false, false } };
+  int group = -1; // class of symmetric infeasible contacts
+  int side0 = 0;  // which of parts[0], parts[1] is side 0 of the class
+};
+
+struct Choice
+{
+  AngleRelaxation relaxation = AngleRelaxation::Keep;
+  int side = 0; // the side of the class that moves
+};
+
+int findRoot(std::vector<int>& parent, int x)
+{
+  while (parent[static_cast<std::size_t>(x)] != x)
+  {
+    parent[static_cast<std::size_t>(x)] =
+      parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+    x = parent[static_cast<std::size_t>(x)];
+  }
+  return x;
+}
+
+// Everything an assignment's solve and evaluation need, in normalised units.
+class Problem
+{
+public:
+  Problem(const Model& model,
+    const TrainedDatabase& database,
+    const AngleOptimizationOptions& options,
+    const Vec3& up)
+    : M(model)
+    , Database(database)
+    , Options(options)
+    , Up(up)
+  {
+    const std::size_t n = model.parts.size();
+    this->Scale = model.scale > 0.0 ? model.scale : 1.0;
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+    Eigen::Vector3d hi = -lo;
+    for (const Part& part : model.parts)
+    {
+      lo = lo.cwiseMin(part.vertices.colwise().minCoeff().transpose());
+      hi = hi.cwiseMax(part.vertices.colwise().maxCoeff().transpose());
+    }
+    this->Origin = 0.5 * (lo + hi);
+    this->ContactDistance = options.analysis.contactDistanceFraction;
+
+    this->IsSegment.assign(n, false);
+    this->A0.assign(n, Vec3::Zero());
+    this->B0.assign(n, Vec3::Zero());
+    this->Lowest.assign(n, 0.0);
+    double ground = std::numeric_limits<double>::infinity();
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      const Part& part = model.parts[p];
+      double lowest = std::numeric_limits<double>::infinity();
+      for (Eigen::Index v = 0; v < part.vertices.rows(); ++v)
+      {
+        lowest = std::min(lowest, this->normalise(part.vertices.row(v).transpose()).dot(up));
+      }
+      this->Lowest[p] = lowest;
+      ground = std::min(ground, lowest);
+      if (part.shapeClass != ShapeClass::Linear || !(part.box.extent[0] > 0.0))
+      {
+        continue;
+      }
+      const Vec3 axis = part.box.axes.col(0);
+      const Vec3 c = this->normalise(part.box.center);
+      const double half = 0.5 * part.box.extent[0] / this->Scale;
+      this->IsSegment[p] = true;
+      this->A0[p] = c - half * axis;
+      this->B0[p] = c + half * axis;
+    }
+    this->Ground = ground;
+
+    // Contacts: where they lie on each segment, and which are infeasible.
+    this->Info.resize(model.contacts.size());
+    std::vector<std::array<bool, 2>> hasEnd(n, { { false, false } });
+    for (std::size_t e = 0; e < model.contacts.size(); ++e)
+    {
+      const Contact& contact = model.contacts[e];
+      ContactInfo& info = this->Info[e];
+      const Vec3 c = this->normalise(contact.point);
+      for (int s = 0; s < 2; ++s)
+      {
+        const auto p = static_cast<std::size_t>(contact.parts[static_cast<std::size_t>(s)]);
+        if (!this->IsSegment[p])
+        {
+          continue;
+        }
+        const Vec3 d = this->B0[p] - this->A0[p];
+        const double lambda = std::clamp((c - this->A0[p]).dot(d) / d.squaredNorm(), 0.0, 1.0);
+        info.segment[static_cast<std::size_t>(s)] = true;
+        info.lambda[static_cast<std::size_t>(s)] = lambda;
+        info.end[static_cast<std::size_t>(s)] =
+          lambda <= options.endFraction ? 0 : (lambda >= 1.0 - options.endFraction ? 1 : -1);
+        if (info.end[static_cast<std::size_t>(s)] >= 0)
+        {
+          hasEnd[p][static_cast<std::size_t>(info.end[static_cast<std::size_t>(s)])] = true;
+        }
+      }
+      info.material = contactMaterial(model, contact);
+      info.target = targetAngle(database, info.material, contact.angle, options.feasibilityThreshold);
+      info.infeasible = !std::isnan(contact.angle) && (info.segment[0] || info.segment[1]) &&
+        database.feasibility(info.material, contact.angle) < options.feasibilityThreshold &&
+        std::abs(info.target - contact.angle) > 1e-9;
+    }
+
+    // Repetition classes; which parts may move (section 4.4: parts with no
+    // contact at one end are fixed, and parts whose symmetric partners have no
+    // angle problem).
+    std::vector<int> parent(n);
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      parent[p] = static_cast<int>(p);
+    }
+    for (const auto& r : model.repetitions)
+    {
+      parent[static_cast<std::size_t>(findRoot(parent, r[0]))] = findRoot(parent, r[1]);
+    }
+    this->RepetitionClass.resize(n);
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      this->RepetitionClass[p] = findRoot(parent, static_cast<int>(p));
+    }
+    std::vector<bool> hasProblem(n, false);
+    for (std::size_t e = 0; e < model.contacts.size(); ++e)
+    {
+      if (this->Info[e].infeasible)
+      {
+        for (int p : model.contacts[e].parts)
+        {
+          hasProblem[static_cast<std::size_t>(p)] = true;
+        }
+      }
+    }
+    this->Movable.assign(n, false);
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      bool partnerFine = false;
+      for (std::size_t q = 0; q < n; ++q)
+      {
+        partnerFine = partnerFine ||
+          (q != p && this->RepetitionClass[q] == this->RepetitionClass[p] && !hasProblem[q]);
+      }
+      const bool grounded = this->Lowest[p] - this->Ground <= this->ContactDistance;
+      this->Movable[p] = this->IsSegment[p] && hasProblem[p] && hasEnd[p][0] && hasEnd[p][1] &&
+        !partnerFine && !(grounded && options.fixGrounded);
+    }
+
+    // Classes of symmetric infeasible contacts, and their choices.
+    std::map<std::array<int, 2>, int> groupOf;
+    for (std::size_t e = 0; e < model.contacts.size(); ++e)
+    {
+      ContactInfo& info = this->Info[e];
+      if (!info.infeasible)
+      {
+        continue;
+      }
+      const Contact& contact = model.contacts[e];
+      for (int s = 0; s < 2; ++s)
+      {
+        const auto p = static_cast<std::size_t>(contact.parts[static_cast<std::size_t>(s)]);
+        info.mover[static_cast<std::size_t>(s)] =
+          this->Movable[p] && info.end[static_cast<std::size_t>(s)] >= 0;
+      }
+      const int c0 = this->RepetitionClass[static_cast<std::size_t>(contact.parts[0])];
+      const int c1 = this->RepetitionClass[static_cast<std::size_t>(contact.parts[1])];
+      info.side0 = c0 < c1 ? 0 : (c1 < c0 ? 1 : (info.end[0] >= 0 ? 0 : 1));
+      const std::array<int, 2> key{ { std::min(c0, c1), std::max(c0, c1) } };
+      auto it = groupOf.find(key);
+      if (it == groupOf.end())
+      {
+        it = groupOf.emplace(key, static_cast<int>(this->Choices.size())).first;
+        std::vector<Choice> choices;
+        for (int side = 0; side < 2; ++side)
+        {
+          if (info.mover[static_cast<std::size_t>(side == 0 ? info.side0 : 1 - info.side0)])
+          {
+            choices.push_back({ AngleRelaxation::Slide, side });
+            choices.push_back({ AngleRelaxation::Rotate, side });
+          }
+        }
+        if (choices.empty())
+        {
+          choices.push_back({ AngleRelaxation::Keep, 0 });
+        }
+        else
+        {
+          choices.push_back({ AngleRelaxation::Release, 0 });
+        }
+        this->Choices.push_back(choices);
+        this->Representative.push_back(static_cast<int>(e));
+      }
+      info.group = it->second;
+    }
+  }
+
+  Vec3 normalise(const Vec3& x) const { return (x - this->Origin) / this->Scale; }
+  Vec3 denormalise(const Vec3& x) const { return this->Origin + this->Scale * x; }
+
+  const std::vector<std::vector<Choice>>& choices() const { return this->Choices; }
+  const std::vector<ContactInfo>& info() const { return this->Info; }
+
+  // The relaxation and moving part of contact e under an assignment.
+  std::pair<AngleRelaxation, int> relaxationOf(std::size_t e, const std::vector<int>& assignment) const
+  {
+    const ContactInfo& info = this->Info[e];
+    if (!info.infeasible)
+    {
+      return { AngleRelaxation::Keep, -1 };
+    }
+    const Choice& choice =
+      this->Choices[static_cast<std::size_t>(info.group)][static_cast<std::size_t>(
+        assignment[static_cast<std::size_t>(info.group)])];
+    if (choice.relaxation == AngleRelaxation::Keep || choice.relaxation == AngleRelaxation::Release)
+    {
+      return { choice.relaxation, -1 };
+    }
+    const int s = choice.side == 0 ? info.side0 : 1 - info.side0;
+    if (!info.mover[static_cast<std::size_t>(s)])
+    {
+      return { AngleRelaxation::Release, -1 };
+    }
+    return { choice.relaxation, this->M.contacts[e].parts[static_cast<std::size_t>(s)] };
+  }
+
+  struct Solution
+  {
+    std::vector<Vec3> a, b;       // segments after, normalised
+    std::vector<bool> moving;     // per part
+    std::vector<bool> rotating;   // per part
+    std::vector<bool> keptByFit;  // per contact: a constraint holds it
+    double objective = 0.0;       // equ:angle_formulation plus the w_l, w_r terms
+    int broken = 0;
+    bool hanging = false;
+    double movement = 0.0;
+  };
+
+  // Solves equ:angle_opt for one assignment and evaluates the result.
+  Solution solve(const std::vector<int>& assignment) const
+  {
+    const std::size_t n = this->M.parts.size();
+    Solution solution;
+    solution.a = this->A0;
+    solution.b = this->B0;
+    solution.moving.assign(n, false);
+    solution.rotating.assign(n, false);
+    solution.keptByFit.assign(this->M.contacts.size(), false);
+    std::vector<std::pair<AngleRelaxation, int>> relaxation(this->M.contacts.size());
+    for (std::size_t e = 0; e < this->M.contacts.size(); ++e)
+    {
+      relaxation[e] = this->relaxationOf(e, assignment);
+      if (relaxation[e].second >= 0)
+      {
+        solution.moving[static_cast<std::size_t>(relaxation[e].second)] = true;
+        if (relaxation[e].first == AngleRelaxation::Rotate)
+        {
+          solution.rotating[static_cast<std::size_t>(relaxation[e].second)] = true;
+        }
+      }
+    }
+    if (std::none_of(solution.moving.begin(), solution.moving.end(), [](bool m) { return m; }))
+    {
+      this->evaluate(solution);
+      return solution;
+    }
+
+    ceres::Problem::Options problemOptions;
+    ceres::Problem problem(problemOptions);
+    std::vector<std::array<double, 3>> ends(2 * n);
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        ends[2 * p][static_cast<std::size_t>(k)] = this->A0[p][k];
+        ends[2 * p + 1][static_cast<std::size_t>(k)] = this->B0[p][k];
+      }
+    }
+    std::set<std::size_t> used;
+    auto block = [&](std::size_t p, int which) -> double*
+    {
+      double* x = ends[2 * p + static_cast<std::size_t>(which)].data();
+      if (used.insert(2 * p + static_cast<std::size_t>(which)).second)
+      {
+        problem.AddParameterBlock(x, 3);
+        if (!solution.moving[p])
+        {
+          problem.SetParameterBlockConstant(x);
+        }
+      }
+      return x;
+    };
+    const double w = this->Options.constraintWeight;
+    std::deque<double> parameters; // t of each slide, stable addresses
+    struct Constraint
+    {
+      std::size_t contact;
+      int kind; // 0 slide, 1 through, 2 pin
+      std::size_t part, host;
+      int end;
+      double* t;
+      Vec3 offset;
+    };
+    std::vector<Constraint> constraints;
+    // Slides per part: the hosts its ends slide on (for the repulsion term).
+    std::vector<std::array<int, 2>> slideHost(n, { { -1, -1 } });
+
+    auto addSlide = [&](std::size_t e, std::size_t p, int end, std::size_t host, double lambda)
+    {
+      const Vec3 endPoint = end == 0 ? this->A0[p] : this->B0[p];
+      const Vec3 foot = this->A0[host] + lambda * (this->B0[host] - this->A0[host]);
+      parameters.push_back(lambda);
+      double* t = &parameters.back();
+      auto* cost = new ceres::AutoDiffCostFunction<SlideCost, 3, 3, 3, 3, 1>(
+        new SlideCost{ endPoint - foot, w });
+      problem.AddResidualBlock(cost, nullptr, block(p, end), block(host, 0), block(host, 1), t);
+      problem.SetParameterLowerBound(t, 0, 0.0);
+      problem.SetParameterUpperBound(t, 0, 1.0);
+      constraints.push_back({ e, 0, p, host, end, t, endPoint - foot });
+      slideHost[p][static_cast<std::size_t>(end)] = static_cast<int>(host);
+    };
+    auto addPin = [&](std::size_t e, std::size_t p, int end)
+    {
+      const Vec3 endPoint = end == 0 ? this->A0[p] : this->B0[p];
+      auto* cost =
+        new ceres::AutoDiffCostFunction<PointCost, 3, 3>(new PointCost{ endPoint, w });
+      problem.AddResidualBlock(cost, nullptr, block(p, end));
+      constraints.push_back({ e, 2, p, p, end, nullptr, Vec3::Zero() });
+    };
+    auto addThrough = [&](std::size_t e, std::size_t p, double lambda)
+    {
+      parameters.push_back(lambda);
+      double* t = &parameters.back();
+      // The foot of the point on the segment stays where it is (the point keeps
+      // its offset from the axis).
+      const Vec3 foot = this->A0[p] + lambda * (this->B0[p] - this->A0[p]);
+      auto* cost =
+        new ceres::AutoDiffCostFunction<ThroughCost, 3, 3, 3, 1>(new ThroughCost{ foot, w });
+      problem.AddResidualBlock(cost, nullptr, block(p, 0), block(p, 1), t);
+      problem.SetParameterLowerBound(t, 0, 0.0);
+      problem.SetParameterUpperBound(t, 0, 1.0);
+      constraints.push_back({ e, 1, p, p, -1, t, foot });
+    };
+
+    for (std::size_t e = 0; e < this->M.contacts.size(); ++e)
+    {
+      const Contact& contact = this->M.contacts[e];
+      const ContactInfo& info = this->Info[e];
+      const auto p0 = static_cast<std::size_t>(contact.parts[0]);
+      const auto p1 = static_cast<std::size_t>(contact.parts[1]);
+      if (!solution.moving[p0] && !solution.moving[p1])
+      {
+        continue;
+      }
+      const AngleRelaxation r = relaxation[e].first;
+      if (r == AngleRelaxation::Release)
+      {
+        continue;
+      }
+      if (r == AngleRelaxation::Slide || r == AngleRelaxation::Rotate)
+      {
+        const auto m = static_cast<std::size_t>(relaxation[e].second);
+        const int s = m == p0 ? 0 : 1;
+        const auto host = s == 0 ? p1 : p0;
+        const int end = info.end[static_cast<std::size_t>(s)];
+        if (r == AngleRelaxation::Slide && info.segment[static_cast<std::size_t>(1 - s)])
+        {
+          addSlide(e, m, end, host, info.lambda[static_cast<std::size_t>(1 - s)]);
+        }
+        else
+        {
+          addPin(e, m, end);
+          // The part it turns about keeps the contact point too.
+          if (solution.moving[host] && info.segment[static_cast<std::size_t>(1 - s)])
+          {
+            addThrough(e, host, info.lambda[static_cast<std::size_t>(1 - s)]);
+          }
+        }
+      }
+      else if (info.segment[0] && info.segment[1])
+      {
+        // A kept contact between two segments: an end of a moving part slides
+        // on the other part; a moving part that hosts a fixed one keeps it.
+        bool constrained = false;
+        for (int s = 0; s < 2; ++s)
+        {
+          const auto p = s == 0 ? p0 : p1;
+          const auto other = s == 0 ? p1 : p0;
+          if (solution.moving[p] && info.end[static_cast<std::size_t>(s)] >= 0)
+          {
+            addSlide(e, p, info.end[static_cast<std::size_t>(s)], other,
+              info.lambda[static_cast<std::size_t>(1 - s)]);
+            constrained = true;
+          }
+        }
+        if (!constrained)
+        {
+          for (int s = 0; s < 2; ++s)
+          {
+            const auto p = s == 0 ? p0 : p1;
+            const auto other = s == 0 ? p1 : p0;
+            if (solution.moving[p] && !solution.moving[other])
+            {
+              addThrough(e, p, info.lambda[static_cast<std::size_t>(s)]);
+            }
+          }
+        }
+      }
+      // The angle term, for every kept contact between two segments.
+      if (info.segment[0] && info.segment[1] && !std::isnan(contact.angle))
+      {
+        const double target = (info.infeasible ? info.target : contact.angle) * M_PI / 180.0;
+        auto* cost = new ceres::AutoDiffCostFunction<AngleCost, 1, 3, 3, 3, 3>(
+          new AngleCost{ target });
+        problem.AddResidualBlock(
+          cost, nullptr, block(p0, 0), block(p0, 1), block(p1, 0), block(p1, 1));
+      }
+    }
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      if (!solution.moving[p])
+      {
+        continue;
+      }
+      for (int which = 0; which < 2; ++which)
+      {
+        auto* anchor = new ceres::AutoDiffCostFunction<PointCost, 3, 3>(
+          new PointCost{ which == 0 ? this->A0[p] : this->B0[p], this->Options.anchorWeight });
+        problem.AddResidualBlock(anchor, nullptr, block(p, which));
+      }
+      if (solution.rotating[p])
+      {
+        auto* cost = new ceres::AutoDiffCostFunction<LengthCost, 1, 3, 3>(
+          new LengthCost{ (this->B0[p] - this->A0[p]).squaredNorm(), this->Options.lengthWeight });
+        problem.AddResidualBlock(cost, nullptr, block(p, 0), block(p, 1));
+      }
+    }
+    // Repulsion between parts that slide on the same two parts.
+    for (std::size_t m = 0; m < n; ++m)
+    {
+      for (std::size_t q = m + 1; q < n; ++q)
+      {
+        if (!solution.moving[m] || !solution.moving[q] || slideHost[m][0] < 0 ||
+          slideHost[m][1] < 0)
+        {
+          continue;
+        }
+        std::array<int, 2> hm = slideHost[m], hq = slideHost[q];
+        bool swapped = false;
+        if (!(hm == hq))
+        {
+          std::swap(hq[0], hq[1]);
+          swapped = true;
+          if (!(hm == hq))
+          {
+            continue;
+          }
+        }
+        auto* cost = new ceres::AutoDiffCostFunction<RepulsionCost, 1, 3, 3, 3, 3>(
+          new RepulsionCost{ this->Options.repulsionSigma, this->Options.repulsionWeight });
+        problem.AddResidualBlock(cost, nullptr, block(m, 0), block(m, 1),
+          block(q, swapped ? 1 : 0), block(q, swapped ? 0 : 1));
+      }
+    }
+
+    ceres::Solver::Options solverOptions;
+    solverOptions.linear_solver_type = ceres::DENSE_QR;
+    solverOptions.max_num_iterations = this->Options.maxSolverIterations;
+    solverOptions.logging_type = ceres::SILENT;
+    solverOptions.minimizer_progress_to_stdout = false;
+    solverOptions.num_threads = 1;
+    solverOptions.function_tolerance = 1e-12;
+    solverOptions.parameter_tolerance = 1e-12;
+    ceres::Solver::Summary summary;
+    ceres::Solve(solverOptions, &problem, &summary);
+
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      if (solution.moving[p])
+      {
+        solution.a[p] = Vec3(ends[2 * p][0], ends[2 * p][1], ends[2 * p][2]);
+        solution.b[p] = Vec3(ends[2 * p + 1][0], ends[2 * p + 1][1], ends[2 * p + 1][2]);
+        if (!((solution.b[p] - solution.a[p]).norm() > 1e-6))
+        {
+          solution.hanging = true; // collapsed: reject
+          return solution;
+        }
+      }
+    }
+    // A part that did not move is not moving.
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      if (solution.moving[p] && (solution.a[p] - this->A0[p]).norm() < 1e-7 &&
+        (solution.b[p] - this->B0[p]).norm() < 1e-7)
+      {
+        solution.moving[p] = false;
+        solution.rotating[p] = false;
+        solution.a[p] = this->A0[p];
+        solution.b[p] = this->B0[p];
+      }
+    }
+    // Contacts whose constraints all hold are kept.
+    const double tolerance = 0.25 * this->ContactDistance;
+    std::vector<bool> failed(this->M.contacts.size(), false);
+    for (const Constraint& c : constraints)
+    {
+      const Vec3 end = c.end == 0 ? solution.a[c.part] : solution.b[c.part];
+      Vec3 gap;
+      if (c.kind == 0)
+      {
+        gap = end - (solution.a[c.host] + *c.t * (solution.b[c.host] - solution.a[c.host])) -
+          c.offset;
+      }
+      else if (c.kind == 1)
+      {
+        gap = solution.a[c.part] + *c.t * (solution.b[c.part] - solution.a[c.part]) - c.offset;
+      }
+      else
+      {
+        gap = end - (c.end == 0 ? this->A0[c.part] : this->B0[c.part]);
+      }
+      if (gap.norm() > tolerance)
+      {
+        failed[c.contact] = true;
+      }
+      else
+      {
+        solution.keptByFit[c.contact] = true;
+      }
+    }
+    for (std::size_t e = 0; e < failed.size(); ++e)
+    {
+      solution.keptByFit[e] = solution.keptByFit[e] && !failed[e];
+    }
+    this->evaluate(solution);
+    return solution;
+  }
+
+  // equ:angle_formulation on the solution's segments, and the hanging test.
+  void evaluate(Solution& solution) const
+  {
+    const std::size_t n = this->M.parts.size();
+    std::vector<SegmentMotion> motion(n);
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      if (solution.moving[p])
+      {
+        motion[p] = SegmentMotion(this->A0[p], this->B0[p], solution.a[p], solution.b[p]);
+        solution.movement +=
+          (solution.a[p] - this->A0[p]).norm() + (solution.b[p] - this->B0[p]).norm();
+      }
+    }
+    auto moved = [&](std::size_t p, const Vec3& x)
+    { return solution.moving[p] ? motion[p].apply(x) : x; };
+
+    std::vector<std::vector<Vec3>> pointsBefore(n), pointsAfter(n);
+    double objective = 0.0;
+    for (std::size_t e = 0; e < this->M.contacts.size(); ++e)
+    {
+      const Contact& contact = this->M.contacts[e];
+      const ContactInfo& info = this->Info[e];
+      const auto p0 = static_cast<std::size_t>(contact.parts[0]);
+      const auto p1 = static_cast<std::size_t>(contact.parts[1]);
+      const Vec3 c = this->normalise(contact.point);
+      pointsBefore[p0].push_back(c);
+      pointsBefore[p1].push_back(c);
+      bool persists = true;
+      Vec3 c0 = c, c1 = c;
+      if (solution.moving[p0] || solution.moving[p1])
+      {
+        c0 = moved(p0, c);
+        c1 = moved(p1, c);
+        persists = solution.keptByFit[e] ||
+          (c0 - c1).norm() <= this->ContactDistance + contact.distance / this->Scale;
+      }
+      if (!persists)
+      {
+        ++solution.broken;
+        continue;
+      }
+      pointsAfter[p0].push_back(c0);
+      pointsAfter[p1].push_back(c1);
+      double angle = contact.angle;
+      if (std::isnan(angle))
+      {
+        continue;
+      }
+      if ((solution.moving[p0] || solution.moving[p1]) && info.segment[0] && info.segment[1])
+      {
+        angle = lineAngle(solution.b[p0] - solution.a[p0], solution.b[p1] - solution.a[p1]) *
+          180.0 / M_PI;
+      }
+      const double target =
+        targetAngle(this->Database, info.material, angle, this->Options.feasibilityThreshold);
+      objective += std::pow((angle - target) * M_PI / 180.0, 2);
+    }
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      if (solution.rotating[p])
+      {
+        const double l0 = (this->B0[p] - this->A0[p]).squaredNorm();
+        const double l1 = (solution.b[p] - solution.a[p]).squaredNorm();
+        objective += this->Options.lengthWeight * (l1 - l0) * (l1 - l0);
+      }
+    }
+    solution.objective = objective;
+
+    // No hanging part: every part keeps at least two distinct contact points
+    // (the ground counts as one), or as many as it had.
+    const double groundTolerance = this->ContactDistance;
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      const Part& part = this->M.parts[p];
+      if (this->Lowest[p] - this->Ground <= groundTolerance)
+      {
+        pointsBefore[p].push_back(this->lowestPoint(part, SegmentMotion(), false));
+      }
+      if (solution.moving[p])
+      {
+        const Vec3 low = this->lowestPoint(part, motion[p], true);
+        if (low.dot(this->Up) - this->Ground <= groundTolerance)
+        {
+          pointsAfter[p].push_back(low);
+        }
+        else if (this->Lowest[p] - this->Ground <= groundTolerance)
+        {
+          ++solution.broken; // it left the ground
+        }
+      }
+      else if (this->Lowest[p] - this->Ground <= groundTolerance)
+      {
+        pointsAfter[p].push_back(this->lowestPoint(part, SegmentMotion(), false));
+      }
+      const double spacing = std::max(this->ContactDistance,
+        0.1 * part.box.extent[0] / this->Scale);
+      const int before = distinctPoints(pointsBefore[p], spacing);
+      const int after = distinctPoints(pointsAfter[p], spacing);
+      if (after < std::min(2, before))
+      {
+        solution.hanging = true;
+      }
+    }
+  }
+
+  Vec3 lowestPoint(const Part& part, const SegmentMotion& motion, bool move) const
+  {
+    Vec3 best = Vec3::Zero();
+    double lowest = std::numeric_limits<double>::infinity();
+    for (Eigen::Index v = 0; v < part.vertices.rows(); ++v)
+    {
+      Vec3 x = this->normalise(part.vertices.row(v).transpose());
+      if (move)
+      {
+        x = motion.apply(x);
+      }
+      const double h = x.dot(this->Up);
+      if (h < lowest)
+      {
+        lowest = h;
+        best = x;
+      }
+    }
+    return best;
+  }
+
+  static int distinctPoints(const std::vector<Vec3>& points, double spacing)
+  {
+    std::vector<Vec3> kept;
+    for (const Vec3& x : points)
+    {
+      if (std::none_of(kept.begin(), kept.end(),
+            [&](const Vec3& y) { return (x - y).norm() <= spacing; }))
+      {
+        kept.push_back(x);
+      }
+    }
+    return static_cast<int>(kept.size());
+  }
+
+  // Moves the parts of `model` by a solution.
+  void apply(const Solution& solution, Model& model) const
+  {
+    for (std::size_t p = 0; p < model.parts.size(); ++p)
+    {
+      if (!solution.moving[p])
+      {
+        continue;
+      }
+      const SegmentMotion motion(this->A0[p], this->B0[p], solution.a[p], solution.b[p]);
+      Part& part = model.parts[p];
+      for (Eigen::Index v = 0; v < part.vertices.rows(); ++v)
+      {
+        part.vertices.row(v) =
+          this->denormalise(motion.apply(this->normalise(part.vertices.row(v).transpose())))
+            .transpose();
+      }
+    }
+  }
+
+private:
+  const Model& M;
+  const TrainedDatabase& Database;
+  const AngleOptimizationOptions& Options;
+  Vec3 Up;
+  double Scale = 1.0;
+  Vec3 Origin = Vec3::Zero();
+  double ContactDistance = 0.01;
+  double Ground = 0.0;
+  std::vector<bool> IsSegment, Movable;
+  std::vector<Vec3> A0, B0;
+  std::vector<double> Lowest;
+  std::vector<int> RepetitionClass;
+  std::vector<ContactInfo> Info;
+  std::vector<std::vector<Choice>> Choices;
+  std::vector<int> Representative;
+};
+
+std::array<int, 2> pairKey(const Contact& contact)
+{
+  return { { std::min(contact.parts[0], contact.parts[1]),
+    std::max(contact.parts[0], contact.parts[1]) } };
+}
+
+} // namespace
+
+Status optimizeAngles(Model& model,
+  const TrainedDatabase& database,
+  const AngleOptimizationOptions& options,
+  AngleOptimizationReport& report,
+  Warnings& warnings,
+  const ProgressCallback& progress)
+{
+  const auto start = std::chrono::steady_clock::now();
+  report = AngleOptimizationReport();
+  if (Status status = validateModel(model); !status)
+  {
+    return status;
+  }
+  if (!model.analysed)
+  {
+    return Status::error("angle optimization needs an analysed model (run part analysis first)");
+  }
+  if (database.angleHistograms[0].empty() && database.angleHistograms[1].empty())
+  {
+    return Status::error("the database has no contact-angle histograms (no wood-wood or "
+                         "metal-metal contact with an angle)");
+  }
+  if (!(options.feasibilityThreshold >= 0.0 && options.feasibilityThreshold <= 1.0))
+  {
+    return Status::error("the feasibility threshold must lie in [0, 1]");
+  }
+  if (options.maxAssignments < 1)
+  {
+    return Status::error("at least one assignment must be allowed");
+  }
+  const bool unknownMaterial = std::any_of(model.parts.begin(), model.parts.end(),
+    [](const Part& part) { return part.material == Material::Unknown; });
+  if (unknownMaterial)
+  {
+    warnings.push_back("some parts have no material: their contacts are not judged (run "
+                       "material suggestion or reform first)");
+  }
+
+  // Up direction: the caller's, the model's, or detected.
+  Vec3 up = options.up;
+  if (!(up.norm() > 0.0) || !up.allFinite())
+  {
+    up = model.up;
+  }
+  if (!(up.norm() > 0.0) || !up.allFinite())
+  {
+    up = detectUpDirection(model);
+    report.upDetected = true;
+  }
+  up.normalize();
+  report.up = up;
+
+  const ProgressRange range(progress);
+  const Problem problem(model, database, options, up);
+  const auto& info = problem.info();
+  for (std::size_t e = 0; e < info.size(); ++e)
+  {
+    if (info[e].infeasible)
+    {
+      ++report.infeasibleBefore;
+      report.infeasibleContacts.push_back(static_cast<int>(e));
+    }
+  }
+  const auto& choices = problem.choices();
+  report.contactClasses = static_cast<int>(choices.size());
+
+  // Enumerate the assignments (mixed radix) up to the bound.
+  double total = 1.0;
+  for (const auto& c : choices)
+  {
+    total *= static_cast<double>(c.size());
+  }
+  report.assignmentsTotal = total;
+  const int count =
+    static_cast<int>(std::min<double>(total, static_cast<double>(options.maxAssignments)));
+  report.truncated = total > count;
+  if (report.truncated)
+  {
+    warnings.push_back("the angle optimization solved " + std::to_string(count) + " of " +
+      std::to_string(static_cast<long long>(total)) +
+      " slide/rotate/release assignments (raise the bound to search them all)");
+  }
+
+  std::vector<int> assignment(choices.size(), 0);
+  std::vector<int> best;
+  Problem::Solution bestSolution;
+  double bestScore = std::numeric_limits<double>::infinity();
+  bool chosen = false;
+  for (int k = 0; k < count; ++k)
+  {
+    if (!range.report(0.8 * k / std::max(1, count)))
+    {
+      return Status::aborted();
+    }
+    // Decode k into the mixed-radix assignment.
+    int rest = k;
+    for (std::size_t g = 0; g < choices.size(); ++g)
+    {
+      const int base = static_cast<int>(choices[g].size());
+      assignment[g] = rest % base;
+      rest /= base;
+    }
+    Problem::Solution solution = problem.solve(assignment);
+    ++report.assignmentsSolved;
+    if (solution.hanging)
+    {
+      ++report.rejectedHanging;
+      continue;
+    }
+    // Between solutions of (nearly) equal angles, the one that breaks fewer
+    // contacts and moves less wins.
+    const double score = solution.objective + options.brokenContactWeight * solution.broken +
+      options.movementWeight * solution.movement;
+    if (score < bestScore)
+    {
+      bestScore = score;
+      bestSolution = std::move(solution);
+      best = assignment;
+      chosen = true;
+    }
+  }
+
+  // The objective of the model as it is.
+  {
+    double before = 0.0;
+    for (std::size_t e = 0; e < model.contacts.size(); ++e)
+    {
+      const Contact& contact = model.contacts[e];
+      if (!std::isnan(contact.angle))
+      {
+        const double target = targetAngle(
+          database, contactMaterial(model, contact), contact.angle, options.feasibilityThreshold);
+        before += std::pow((contact.angle - target) * M_PI / 180.0, 2);
+      }
+    }
+    report.objectiveBefore = before;
+    if (!chosen || !(bestScore < before - 1e-12))
+    {
+      chosen = false;
+    }
+  }
+
+  const Model before = model;
+  std::vector<bool> moving(model.parts.size(), false);
+  if (chosen)
+  {
+    moving = bestSolution.moving;
+    report.objective = bestSolution.objective;
+    for (std::size_t e = 0; e < report.infeasibleContacts.size(); ++e)
+    {
+      const auto r = problem.relaxationOf(static_cast<std::size_t>(report.infeasibleContacts[e]), best);
+      report.relaxations.push_back(r.first);
+      report.movers.push_back(r.second);
+    }
+  }
+  else
+  {
+    report.objective = report.objectiveBefore;
+    for (std::size_t e = 0; e < report.infeasibleContacts.size(); ++e)
+    {
+      report.relaxations.push_back(AngleRelaxation::Keep);
+      report.movers.push_back(-1);
+    }
+  }
+  for (std::size_t p = 0; p < moving.size(); ++p)
+  {
+    if (moving[p])
+    {
+      report.movedParts.push_back(static_cast<int>(p));
+    }
+  }
+
+  if (!report.movedParts.empty())
+  {
+    problem.apply(bestSolution, model);
+    PartAnalysisOptions analysis = options.analysis;
+    analysis.keepThickness = true;
+    Warnings analysisWarnings;
+    if (Status status = analyzeModel(model, analysis, analysisWarnings,
+          [&](double f) { return range.report(0.8 + 0.2 * f); });
+        !status)
+    {
+      model = before;
+      return status;
+    }
+  }
+
+  // Compare the contacts after with those before.
+  std::map<std::array<int, 2>, const Contact*> old;
+  for (const Contact& contact : before.contacts)
+  {
+    old.emplace(pairKey(contact), &contact);
+  }
+  std::set<std::array<int, 2>> now;
+  computeFeasibility(model, database);
+  for (Contact& contact : model.contacts)
+  {
+    const auto key = pairKey(contact);
+    now.insert(key);
+    const auto it = old.find(key);
+    contact.isNew = it == old.end();
+    contact.angleBefore = contact.isNew ? notApplicable : it->second->angle;
+    report.newContacts += contact.isNew ? 1 : 0;
+    if (contact.feasibility < options.feasibilityThreshold)
+    {
+      ++report.infeasibleAfter;
+    }
+  }
+  model.brokenContacts.clear();
+  for (const Contact& contact : before.contacts)
+  {
+    if (now.count(pairKey(contact)) == 0)
+    {
+      model.brokenContacts.push_back(contact);
+    }
+  }
+  report.brokenContacts = static_cast<int>(model.brokenContacts.size());
+  model.anglesOptimized = true;
+  model.up = up;
+  if (report.infeasibleAfter > 0)
+  {
+    warnings.push_back(std::to_string(report.infeasibleAfter) +
+      " contact angle(s) remain infeasible for their material");
+  }
+  range.report(1.0);
+  report.seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return Status::success();
+}
+
+} // namespace mesh2fab

@@ -1,0 +1,143 @@
+// Material-aware angle optimization: section 4.4 of the paper.
+//
+// The contact angles of a model are compared with the database's histograms of
+// wood-wood and metal-metal contact angles (fig:angle_hist). A contact whose
+// feasibility is below a threshold is infeasible and gets as target the nearest
+// feasible angle. Elongated (linear) parts are abstracted by the segments
+// between the ends of their OBB's longest axis, and the infeasible contacts are
+// relaxed one of three ways, each enumerated:
+//   - slide: the moving part's end slides along the other part's segment,
+//     t in [0, 1] (the contact point changes);
+//   - rotate: the moving part turns about the contact point, its length kept by
+//     the w_l term;
+//   - release: delta_ij = 0 in equ:angle_formulation, the contact may break.
+// Every other contact of a moving part is kept: an end on a linear part slides
+// along it, an end on any other part stays where it is, and a part resting on
+// the middle of a moving one keeps lying on its segment. For each assignment
+// equ:angle_opt is solved with Ceres (bounded t, w_l, the repulsion w_r with
+// sigma between parts that slide on the same pair), the resulting contacts are
+// evaluated on the segments, and the assignment with the lowest value of
+// equ:angle_formulation that leaves no part hanging (every part keeps at least
+// two distinct contact points, counting the ground) is applied to the meshes.
+// The model is analysed again, so broken and new contacts appear.
+//
+// As the paper says, parts with no contact at one of their ends are fixed, and
+// so are parts whose symmetric partners (repetition graph) have no angle
+// problem; beyond it, parts that stand on the ground are fixed too. Contacts related by the repetition graph share one assignment, so
+// the enumeration runs over classes of symmetric contacts.
+#pragma once
+
+#include "Model.h"
+#include "PartAnalysis.h"
+#include "Status.h"
+#include "Training.h"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace mesh2fab
+{
+
+struct AngleOptimizationOptions
+{
+  // A contact is infeasible when the histogram value of its angle is below this.
+  double feasibilityThreshold = 0.2;
+  // Up direction of the model (the ground is below it), zero for: the model's
+  // own (Model::up) where it says, else detected (detectUpDirection).
+  Eigen::Vector3d up = Eigen::Vector3d::Zero();
+  // A contact within this fraction of a part's length of one of its ends is at
+  // that end.
+  double endFraction = 0.2;
+  // Weights of equ:angle_opt (w_l, w_r, sigma as a fraction of ModelScale).
+  double lengthWeight = 1.0;
+  double repulsionWeight = 0.1;
+  double repulsionSigma = 0.05;
+  // Weight of the contact constraints (kept by a penalty), and of a small pull
+  // of every moving end to where it was (so that free directions stay put).
+  double constraintWeight = 1000.0;
+  double anchorWeight = 1e-3;
+  // Beyond the paper, which keeps the solution of least angle objective only:
+  // solutions are ranked by that objective (radians squared) plus these weights
+  // times the contacts they break (leaving the ground counts) and the distance
+  // their segment ends move (in ModelScale), so that of two solutions with
+  // equally good angles the one that changes the model less wins.
+  double brokenContactWeight = 1e-4;
+  double movementWeight = 1e-3;
+  // Parts that stand on the ground stay: they are the base of the piece.
+  bool fixGrounded = true;
+  // Assignments solved at most; the rest of the enumeration is reported as cut.
+  int maxAssignments = 512;
+  int maxSolverIterations = 200;
+  // Analysis of the optimized model (its contacts are found anew).
+  PartAnalysisOptions analysis;
+};
+
+// One way an infeasible contact (or a class of symmetric ones) is relaxed.
+enum class AngleRelaxation : int
+{
+  Keep = 0, // nothing moves for it (no part may)
+  Slide = 1,
+  Rotate = 2,
+  Release = 3,
+};
+const char* angleRelaxationName(AngleRelaxation relaxation);
+
+struct AngleOptimizationReport
+{
+  Eigen::Vector3d up = Eigen::Vector3d::Zero();
+  bool upDetected = false;      // the up direction was detected, not given
+  int infeasibleBefore = 0;     // infeasible contacts before the stage
+  int infeasibleAfter = 0;      // after it (of the contacts found anew)
+  int contactClasses = 0;       // classes of symmetric infeasible contacts enumerated
+  double assignmentsTotal = 0;  // size of the enumeration
+  int assignmentsSolved = 0;    // assignments solved
+  bool truncated = false;       // the enumeration was cut at maxAssignments
+  int rejectedHanging = 0;      // solutions that left a part hanging
+  double objectiveBefore = 0.0; // equ:angle_formulation (radians squared) before
+  double objective = 0.0;       // of the chosen solution
+  std::vector<int> movedParts;
+  // Per infeasible contact (index into the contacts before): how it was relaxed
+  // and which part moved (-1 where none).
+  std::vector<int> infeasibleContacts;
+  std::vector<AngleRelaxation> relaxations;
+  std::vector<int> movers;
+  int brokenContacts = 0;
+  int newContacts = 0;
+  double seconds = 0.0;
+};
+
+// The target angle of an infeasible angle: a point of the nearest bin of the
+// histogram whose value is at least `threshold` (0 or 90 for the first and last
+// bins, the centre otherwise). Returns `angle` itself when it is feasible or
+// N/A, or when no bin is feasible.
+double targetAngle(const TrainedDatabase& database,
+  Material material,
+  double angle,
+  double threshold);
+
+// The material whose histogram judges a contact: that of both parts when they
+// agree (wood or metal), Unknown otherwise (mixed contacts are not judged).
+Material contactMaterial(const Model& model, const Contact& contact);
+
+// Fills every contact's feasibility from the histograms.
+void computeFeasibility(Model& model, const TrainedDatabase& database);
+
+// The up direction of a model that does not say: of the six axis directions,
+// the one below which the most parts stand on small feet (ends touching the
+// lowest plane over less than a quarter of the model's width); ties go to +Z,
+// then +Y.
+Eigen::Vector3d detectUpDirection(const Model& model);
+
+// Runs the stage on an analysed model with wood or metal parts. On success
+// the parts are moved, the model analysed again and the contacts' angleBefore,
+// feasibility and isNew fields and Model::brokenContacts filled.
+Status optimizeAngles(Model& model,
+  const TrainedDatabase& database,
+  const AngleOptimizationOptions& options,
+  AngleOptimizationReport& report,
+  Warnings& warnings,
+  const ProgressCallback& progress = ProgressCallback());
+
+} // namespace mesh2fab

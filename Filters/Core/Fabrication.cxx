@@ -1,0 +1,86 @@
+#include "Fabrication.h"
+
+#include "Joints.h"
+
+#include <algorithm>
+#include <map>
+#include <cmath>
+#include <numeric>
+
+namespace mesh2fab
+{
+
+std::vector<CutListRow> cutList(const Model& model)
+{
+  const int n = model.numberOfParts();
+  // Classes of the repetition graph (union-find), split by material.
+  std::vector<int> parent(static_cast<std::size_t>(n));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int x) {
+    while (parent[static_cast<std::size_t>(x)] != x)
+    {
+      x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+    }
+    return x;
+  };
+  for (const auto& r : model.repetitions)
+  {
+    if (model.parts[static_cast<std::size_t>(r[0])].material == model.parts[static_cast<std::size_t>(r[1])].material)
+    {
+      parent[static_cast<std::size_t>(find(r[0]))] = find(r[1]);
+    }
+  }
+  std::map<int, std::size_t> rowOf;
+  std::vector<CutListRow> rows;
+  for (int p = 0; p < n; ++p)
+  {
+    const int root = find(p);
+    auto it = rowOf.find(root);
+    if (it == rowOf.end())
+    {
+      it = rowOf.emplace(root, rows.size()).first;
+      CutListRow row;
+      const Part& part = model.parts[static_cast<std::size_t>(p)];
+      row.material = part.material;
+      row.length = part.box.extent[0];
+      row.width = part.box.extent[1];
+      row.height = part.box.extent[2];
+      row.stockThickness = part.thickness;
+      rows.push_back(row);
+    }
+    CutListRow& row = rows[it->second];
+    row.parts.push_back(p);
+    row.names += (row.names.empty() ? "" : ", ") + model.parts[static_cast<std::size_t>(p)].name;
+  }
+  return rows;
+}
+
+std::vector<JointListRow> jointList(const Model& model, const FabricationOptions& options)
+{
+  std::vector<JointListRow> rows;
+  for (std::size_t c = 0; c < model.contacts.size(); ++c)
+  {
+    const Contact& contact = model.contacts[c];
+    JointListRow row;
+    row.contact = static_cast<int>(c);
+    row.parts = contact.parts;
+    row.type = contact.jointType;
+    row.tenon = contact.tenonPart;
+    row.mortise = contact.mortisePart;
+    row.ambiguous = contact.jointAmbiguous;
+    row.confidence = std::isnan(contact.jointConfidence) ? 0.0 : contact.jointConfidence;
+    if (row.tenon >= 0 && row.mortise >= 0)
+    {
+      const Part& tenon = model.parts[static_cast<std::size_t>(row.tenon)];
+      const Part& mortise = model.parts[static_cast<std::size_t>(row.mortise)];
+      row.tenonThickness = options.tenonThicknessFraction * tenon.box.extent[2];
+      row.tenonWidth = options.tenonWidthFraction * tenon.box.extent[1];
+      row.tenonLength =
+        std::min(options.tenonDepth, options.tenonDepthFraction * mortise.box.extent[1]);
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+} // namespace mesh2fab

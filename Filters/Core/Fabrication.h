@@ -1,0 +1,61 @@
+// The fabrication specification (section 4.5, "Generating Fabrication
+// Specifications"): what a maker needs to build the model.
+//
+// The cut list has one row per group of identical parts (a class of the
+// repetition graph with one material): the parts' names, how many, the
+// material, and length x width x thickness (the OBB sides, longest first) in
+// the model's units and in millimetres, with the stock thickness d* (a board's
+// thickness, a tube's wall). The joint list has one row per contact: the two
+// parts, the joint type, the tenon and mortise parts, and for joints with a
+// tenon the tenon's size as woodworkers size it.
+#pragma once
+
+#include "Model.h"
+
+#include <string>
+#include <vector>
+
+namespace mesh2fab
+{
+
+struct FabricationOptions
+{
+  // Millimetres per model unit (1000 for models in metres).
+  double millimetresPerUnit = 1000.0;
+  // A tenon is this fraction of its part's thickness and of its width...
+  double tenonThicknessFraction = 1.0 / 3.0;
+  double tenonWidthFraction = 2.0 / 3.0;
+  // ...and enters the mortise part this fraction of its width, at most tenonDepth.
+  double tenonDepthFraction = 2.0 / 3.0;
+  double tenonDepth = 0.025; // model units
+};
+
+struct CutListRow
+{
+  std::vector<int> parts; // the identical parts
+  std::string names;      // their names, comma separated
+  Material material = Material::Unknown;
+  double length = 0.0, width = 0.0, height = 0.0; // OBB sides, model units, longest first
+  double stockThickness = 0.0;                   // d*, model units
+};
+
+struct JointListRow
+{
+  int contact = -1;
+  std::array<int, 2> parts{ { -1, -1 } };
+  std::string type;
+  int tenon = -1;
+  int mortise = -1;
+  bool ambiguous = false;
+  double confidence = 0.0;
+  // Tenon thickness x width x depth (model units), zero where there is no tenon.
+  double tenonThickness = 0.0, tenonWidth = 0.0, tenonLength = 0.0;
+};
+
+// The cut list of an analysed model, groups in order of their first part.
+std::vector<CutListRow> cutList(const Model& model);
+
+// The joint list of an analysed model (with joints inferred or tagged).
+std::vector<JointListRow> jointList(const Model& model, const FabricationOptions& options);
+
+} // namespace mesh2fab

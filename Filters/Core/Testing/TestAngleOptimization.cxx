@@ -1,0 +1,413 @@
+// Angle optimization (section 4.4) on models built for the test.
+#include "AngleOptimization.h"
+#include "PartAnalysis.h"
+#include "TestShapes.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace mesh2fab
+{
+namespace
+{
+
+constexpr double degree = M_PI / 180.0;
+
+// Histograms of 5-degree bins: wood feasible only near 0 and near 90 degrees,
+// metal feasible everywhere.
+TrainedDatabase histograms()
+{
+  TrainedDatabase database;
+  database.angleBinWidth = 5.0;
+  database.angleHistograms[0].assign(18, 0.02);
+  database.angleHistograms[0][0] = 0.4;
+  database.angleHistograms[0][17] = 1.0;
+  database.angleHistograms[1].assign(18, 0.6);
+  database.angleHistograms[1][17] = 1.0;
+  return database;
+}
+
+Part box(const std::string& name,
+  const Eigen::Vector3d& size,
+  const Eigen::Vector3d& center,
+  const Eigen::Matrix3d& rotation = Eigen::Matrix3d::Identity())
+{
+  Eigen::Affine3d transform = Eigen::Affine3d::Identity();
+  transform.translate(center);
+  transform.rotate(rotation);
+  return testing::makePart(name, transformed(makeBox(size), transform));
+}
+
+int partNamed(const Model& model, const std::string& name)
+{
+  for (int p = 0; p < model.numberOfParts(); ++p)
+  {
+    if (model.parts[static_cast<std::size_t>(p)].name == name)
+    {
+      return p;
+    }
+  }
+  return -1;
+}
+
+const Contact* contactBetween(const Model& model, int a, int b)
+{
+  for (const Contact& contact : model.contacts)
+  {
+    if ((contact.parts[0] == a && contact.parts[1] == b) ||
+      (contact.parts[0] == b && contact.parts[1] == a))
+    {
+      return &contact;
+    }
+  }
+  return nullptr;
+}
+
+// A chair, z up, front towards -y: four legs, a seat frame of four rails on
+// them, a seat board, and two back posts standing on the side rails, leaning
+// back so that they meet the side rails at `postAngle` degrees, joined at the
+// top by a rail.
+Model makeLeaningChair(double postAngle, Material material)
+{
+  Model model;
+  const double legHeight = 0.45;
+  const double rail = 0.04;
+  for (int sx : { -1, 1 })
+  {
+    for (int sy : { -1, 1 })
+    {
+      model.parts.push_back(box("leg_" + std::to_string(model.parts.size()),
+        Eigen::Vector3d(0.04, 0.04, legHeight), Eigen::Vector3d(sx * 0.2, sy * 0.2, 0.5 * legHeight)));
+    }
+  }
+  const double railZ = legHeight + 0.5 * rail;
+  for (int sx : { -1, 1 })
+  {
+    model.parts.push_back(box(sx < 0 ? "left_rail" : "right_rail", Eigen::Vector3d(rail, 0.44, rail),
+      Eigen::Vector3d(sx * 0.2, 0.0, railZ)));
+  }
+  for (int sy : { -1, 1 })
+  {
+    model.parts.push_back(box(sy < 0 ? "front_rail" : "back_rail",
+      Eigen::Vector3d(0.36, rail, rail), Eigen::Vector3d(0.0, sy * 0.2, railZ)));
+  }
+  model.parts.push_back(box("seat", Eigen::Vector3d(0.32, 0.32, 0.02),
+    Eigen::Vector3d(0.0, 0.0, legHeight + rail + 0.01)));
+  // Posts: 0.5 long, leaning back by (90 - postAngle) degrees about x.
+  const double lean = (90.0 - postAngle) * degree;
+  const double length = 0.5;
+  const double side = 0.03;
+  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(-lean, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Vector3d direction = rotation * Eigen::Vector3d::UnitZ();
+  const double railTop = legHeight + rail;
+  const Eigen::Vector3d bottomCentre(0.0, 0.0, railTop + 0.5 * side * std::sin(lean));
+  const Eigen::Vector3d topCentre = bottomCentre + length * direction;
+  for (int sx : { -1, 1 })
+  {
+    const Eigen::Vector3d centre = bottomCentre + 0.5 * length * direction + Eigen::Vector3d(sx * 0.2, 0, 0);
+    model.parts.push_back(box(sx < 0 ? "left_post" : "right_post",
+      Eigen::Vector3d(side, side, length), centre, rotation));
+  }
+  model.parts.push_back(box("top_rail", Eigen::Vector3d(0.4 - side, 0.03, 0.05),
+    Eigen::Vector3d(0.0, topCentre.y(), topCentre.z() - 0.04)));
+  for (Part& part : model.parts)
+  {
+    part.material = material;
+  }
+  model.up = Eigen::Vector3d::UnitZ();
+  Warnings warnings;
+  EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  return model;
+}
+
+// Distinct contact points of each part (the ground counting as one), after the
+// model's own contacts.
+std::vector<int> contactPointCounts(const Model& model, double spacing)
+{
+  std::vector<std::vector<Eigen::Vector3d>> points(model.parts.size());
+  for (const Contact& contact : model.contacts)
+  {
+    for (int p : contact.parts)
+    {
+      points[static_cast<std::size_t>(p)].push_back(contact.point);
+    }
+  }
+  double ground = std::numeric_limits<double>::infinity();
+  for (const Part& part : model.parts)
+  {
+    ground = std::min(ground, part.vertices.col(2).minCoeff());
+  }
+  std::vector<int> counts;
+  for (std::size_t p = 0; p < model.parts.size(); ++p)
+  {
+    const Part& part = model.parts[p];
+    Eigen::Index lowest = 0;
+    if (part.vertices.col(2).minCoeff(&lowest) <= ground + 0.005)
+    {
+      points[p].push_back(part.vertices.row(lowest).transpose());
+    }
+    std::vector<Eigen::Vector3d> kept;
+    for (const auto& x : points[p])
+    {
+      bool near = false;
+      for (const auto& y : kept)
+      {
+        near = near || (x - y).norm() <= spacing;
+      }
+      if (!near)
+      {
+        kept.push_back(x);
+      }
+    }
+    counts.push_back(static_cast<int>(kept.size()));
+  }
+  return counts;
+}
+
+TEST(AngleOptimization, TargetIsTheNearestFeasibleBin)
+{
+  const TrainedDatabase database = histograms();
+  EXPECT_DOUBLE_EQ(targetAngle(database, Material::Wood, 70.0, 0.2), 90.0);
+  EXPECT_DOUBLE_EQ(targetAngle(database, Material::Wood, 20.0, 0.2), 0.0);
+  EXPECT_DOUBLE_EQ(targetAngle(database, Material::Wood, 88.0, 0.2), 88.0); // feasible
+  EXPECT_DOUBLE_EQ(targetAngle(database, Material::Metal, 40.0, 0.2), 40.0);
+  EXPECT_TRUE(std::isnan(targetAngle(database, Material::Wood, notApplicable, 0.2)));
+  EXPECT_DOUBLE_EQ(targetAngle(database, Material::Unknown, 40.0, 0.2), 40.0);
+  // An inner feasible bin is represented by its centre.
+  TrainedDatabase inner = database;
+  inner.angleHistograms[0][9] = 0.5; // 45-50 degrees
+  EXPECT_DOUBLE_EQ(targetAngle(inner, Material::Wood, 60.0, 0.2), 47.5);
+}
+
+TEST(AngleOptimization, UpDirectionIsDetectedFromTheFeet)
+{
+  Model table = testing::makeFiveBoxTable();
+  EXPECT_TRUE(detectUpDirection(table).isApprox(Eigen::Vector3d::UnitZ()));
+  // The same table with y up (the IKEA models' convention).
+  const Eigen::Matrix3d zToY =
+    Eigen::AngleAxisd(-M_PI / 2, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  for (Part& part : table.parts)
+  {
+    part.vertices = (part.vertices * zToY.transpose()).eval();
+  }
+  EXPECT_TRUE(detectUpDirection(table).isApprox(Eigen::Vector3d::UnitY()))
+    << detectUpDirection(table).transpose();
+  // Upside down.
+  for (Part& part : table.parts)
+  {
+    part.vertices.col(1) *= -1.0;
+  }
+  EXPECT_TRUE(detectUpDirection(table).isApprox(-Eigen::Vector3d::UnitY()));
+}
+
+TEST(AngleOptimization, LeaningWoodenBackPostsAreStoodUpright)
+{
+  Model model = makeLeaningChair(70.0, Material::Wood);
+  const int leftPost = partNamed(model, "left_post");
+  const int leftRail = partNamed(model, "left_rail");
+  const int rightPost = partNamed(model, "right_post");
+  const int rightRail = partNamed(model, "right_rail");
+  const int topRail = partNamed(model, "top_rail");
+  const Contact* before = contactBetween(model, leftPost, leftRail);
+  ASSERT_NE(before, nullptr);
+  EXPECT_NEAR(before->angle, 70.0, 1.0);
+  ASSERT_NE(contactBetween(model, leftPost, topRail), nullptr);
+  const std::vector<int> countsBefore = contactPointCounts(model, 0.05);
+
+  const TrainedDatabase database = histograms();
+  AngleOptimizationOptions options;
+  AngleOptimizationReport report;
+  Warnings warnings;
+  ASSERT_TRUE(optimizeAngles(model, database, options, report, warnings).ok());
+  EXPECT_TRUE(model.anglesOptimized);
+  EXPECT_EQ(report.infeasibleBefore, 2);
+  EXPECT_EQ(report.contactClasses, 1); // the two posts share one assignment
+  EXPECT_FALSE(report.truncated);
+  ASSERT_EQ(report.relaxations.size(), 2u);
+  EXPECT_EQ(report.relaxations[0], AngleRelaxation::Slide);
+  EXPECT_EQ(report.relaxations[1], AngleRelaxation::Slide);
+  EXPECT_EQ(report.movedParts, (std::vector<int>{ leftPost, rightPost }));
+  EXPECT_LT(report.objective, 1e-3);
+  EXPECT_GT(report.objectiveBefore, 2 * std::pow(15 * degree, 2));
+
+  // Every wood-wood contact is within 3 degrees of a feasible angle.
+  for (const Contact& contact : model.contacts)
+  {
+    if (std::isnan(contact.angle))
+    {
+      continue;
+    }
+    const double target = targetAngle(database, Material::Wood, contact.angle, 0.2);
+    EXPECT_LE(std::abs(contact.angle - target), 3.0)
+      << model.parts[static_cast<std::size_t>(contact.parts[0])].name << " - "
+      << model.parts[static_cast<std::size_t>(contact.parts[1])].name;
+  }
+  // The posts still stand on the rails and hold the top rail, now upright.
+  for (auto [post, rail] : { std::pair{ leftPost, leftRail }, std::pair{ rightPost, rightRail } })
+  {
+    const Contact* after = contactBetween(model, post, rail);
+    ASSERT_NE(after, nullptr);
+    EXPECT_NEAR(after->angle, 90.0, 3.0);
+    EXPECT_NEAR(after->angleBefore, 70.0, 1.0);
+    EXPECT_GE(after->feasibility, 0.2);
+    EXPECT_NE(contactBetween(model, post, topRail), nullptr);
+    const Eigen::Vector3d axis = model.parts[static_cast<std::size_t>(post)].box.axes.col(0);
+    EXPECT_GT(std::abs(axis.z()), std::cos(3 * degree));
+  }
+  // No part hangs.
+  const std::vector<int> counts = contactPointCounts(model, 0.05);
+  for (std::size_t p = 0; p < counts.size(); ++p)
+  {
+    EXPECT_GE(counts[p], std::min(2, countsBefore[p])) << model.parts[p].name;
+  }
+  EXPECT_TRUE(model.brokenContacts.empty());
+  EXPECT_EQ(report.infeasibleAfter, 0);
+}
+
+TEST(AngleOptimization, FreeMetalAnglesStayWhereTheyWere)
+{
+  Model model = makeLeaningChair(70.0, Material::Metal);
+  const Model before = model;
+  AngleOptimizationReport report;
+  Warnings warnings;
+  ASSERT_TRUE(
+    optimizeAngles(model, histograms(), AngleOptimizationOptions(), report, warnings).ok());
+  EXPECT_EQ(report.infeasibleBefore, 0);
+  EXPECT_TRUE(report.movedParts.empty());
+  ASSERT_EQ(model.contacts.size(), before.contacts.size());
+  for (std::size_t c = 0; c < model.contacts.size(); ++c)
+  {
+    EXPECT_EQ(model.contacts[c].parts, before.contacts[c].parts);
+    EXPECT_TRUE(model.contacts[c].point.isApprox(before.contacts[c].point));
+    EXPECT_FALSE(model.contacts[c].isNew);
+    EXPECT_GE(model.contacts[c].feasibility, 0.2);
+  }
+  for (std::size_t p = 0; p < model.parts.size(); ++p)
+  {
+    EXPECT_EQ(model.parts[p].vertices, before.parts[p].vertices);
+  }
+}
+
+// fig:angle_illust (a): a wooden bar across a frame, touching all four sides
+// at angles near 40 and 50 degrees; it cannot be orthogonal to all four.
+Model makeFrameWithDiagonal()
+{
+  Model model;
+  const double width = 1.0, height = 0.8, bar = 0.05;
+  model.parts.push_back(box("bottom", Eigen::Vector3d(width, bar, bar),
+    Eigen::Vector3d(0, 0, 0.5 * bar)));
+  model.parts.push_back(box("top", Eigen::Vector3d(width, bar, bar),
+    Eigen::Vector3d(0, 0, height - 0.5 * bar)));
+  for (int sx : { -1, 1 })
+  {
+    model.parts.push_back(box(sx < 0 ? "left" : "right", Eigen::Vector3d(bar, bar, height - 2 * bar),
+      Eigen::Vector3d(sx * (0.5 * width - 0.5 * bar), 0, 0.5 * height)));
+  }
+  // The diagonal runs between the inner corners, its ends cut square.
+  const Eigen::Vector3d from(-0.5 * width + bar, 0, bar);
+  const Eigen::Vector3d to(0.5 * width - bar, 0, height - bar);
+  const Eigen::Vector3d d = (to - from).normalized();
+  const double thickness = 0.03;
+  const double length = (to - from).norm() - 2.0 * thickness;
+  const Eigen::Matrix3d rotation =
+    Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), d).toRotationMatrix();
+  model.parts.push_back(box("diagonal", Eigen::Vector3d(length, thickness, thickness),
+    0.5 * (from + to), rotation));
+  for (Part& part : model.parts)
+  {
+    part.material = Material::Wood;
+  }
+  model.up = Eigen::Vector3d::UnitZ();
+  PartAnalysisOptions analysis;
+  analysis.contactDistanceFraction = 0.03;
+  Warnings warnings;
+  EXPECT_TRUE(analyzeModel(model, analysis, warnings).ok());
+  return model;
+}
+
+TEST(AngleOptimization, BarAcrossAFrameEndsInOneOfTheTwoFeasibleConfigurations)
+{
+  Model model = makeFrameWithDiagonal();
+  const int diagonal = partNamed(model, "diagonal");
+  int touching = 0;
+  for (const Contact& contact : model.contacts)
+  {
+    touching += (contact.parts[0] == diagonal || contact.parts[1] == diagonal) ? 1 : 0;
+  }
+  ASSERT_EQ(touching, 4);
+
+  AngleOptimizationOptions options;
+  options.analysis.contactDistanceFraction = 0.03;
+  AngleOptimizationReport report;
+  Warnings warnings;
+  ASSERT_TRUE(optimizeAngles(model, histograms(), options, report, warnings).ok());
+  EXPECT_EQ(report.infeasibleBefore, 4);
+  EXPECT_EQ(report.contactClasses, 2); // with the sides, with the top and bottom
+  EXPECT_EQ(report.movedParts, std::vector<int>{ diagonal });
+  // Horizontal between the sides, or vertical between top and bottom.
+  const Eigen::Vector3d axis = model.parts[static_cast<std::size_t>(diagonal)].box.axes.col(0);
+  const bool horizontal = std::abs(axis.z()) < std::sin(3 * degree);
+  const bool vertical = std::abs(axis.z()) > std::cos(3 * degree);
+  EXPECT_TRUE(horizontal || vertical) << axis.transpose();
+  const std::vector<std::string> keep =
+    horizontal ? std::vector<std::string>{ "left", "right" } : std::vector<std::string>{ "top", "bottom" };
+  const std::vector<std::string> broken =
+    horizontal ? std::vector<std::string>{ "top", "bottom" } : std::vector<std::string>{ "left", "right" };
+  for (const auto& name : keep)
+  {
+    const Contact* contact = contactBetween(model, diagonal, partNamed(model, name));
+    ASSERT_NE(contact, nullptr) << name;
+    EXPECT_NEAR(contact->angle, 90.0, 3.0);
+  }
+  for (const auto& name : broken)
+  {
+    EXPECT_EQ(contactBetween(model, diagonal, partNamed(model, name)), nullptr) << name;
+  }
+  EXPECT_EQ(model.brokenContacts.size(), 2u);
+  EXPECT_EQ(report.brokenContacts, 2);
+}
+
+TEST(AngleOptimization, TheEnumerationBoundIsReported)
+{
+  Model model = makeFrameWithDiagonal();
+  AngleOptimizationOptions options;
+  options.analysis.contactDistanceFraction = 0.03;
+  options.maxAssignments = 2;
+  AngleOptimizationReport report;
+  Warnings warnings;
+  ASSERT_TRUE(optimizeAngles(model, histograms(), options, report, warnings).ok());
+  EXPECT_TRUE(report.truncated);
+  EXPECT_EQ(report.assignmentsSolved, 2);
+  // With the sides: slide or rotate the bar or a side, or release (5); with the
+  // top and bottom: slide or rotate the bar, or release (3: the bottom stands on
+  // the ground and stays).
+  EXPECT_EQ(report.assignmentsTotal, 15.0);
+  EXPECT_FALSE(warnings.empty());
+}
+
+TEST(AngleOptimization, BadInputIsRefused)
+{
+  Model model = makeLeaningChair(70.0, Material::Wood);
+  AngleOptimizationReport report;
+  Warnings warnings;
+  TrainedDatabase empty;
+  EXPECT_FALSE(optimizeAngles(model, empty, AngleOptimizationOptions(), report, warnings).ok());
+  Model unanalysed;
+  unanalysed.parts.push_back(model.parts[0]);
+  EXPECT_FALSE(
+    optimizeAngles(unanalysed, histograms(), AngleOptimizationOptions(), report, warnings).ok());
+  AngleOptimizationOptions options;
+  options.feasibilityThreshold = 2.0;
+  EXPECT_FALSE(optimizeAngles(model, histograms(), options, report, warnings).ok());
+  // Aborting leaves the model as it was.
+  const Model before = model;
+  const Status status = optimizeAngles(model, histograms(), AngleOptimizationOptions(), report,
+    warnings, [](double) { return false; });
+  EXPECT_TRUE(status.wasAborted());
+  const auto post = static_cast<std::size_t>(partNamed(model, "left_post"));
+  EXPECT_EQ(model.parts[post].vertices, before.parts[post].vertices);
+}
+
+} // namespace
+} // namespace mesh2fab
