@@ -2,7 +2,9 @@
 # model (vtkMesh2FabModel), map properties to options, report progress and
 # errors. No algorithm lives here.
 set(classes
+  vtkMesh2FabAngleOptimization
   vtkMesh2FabDatabaseReader
+  vtkMesh2FabDatabaseStage
   vtkMesh2FabFurnitureSource
   vtkMesh2FabJointInference
   vtkMesh2FabMaterialSuggestion
@@ -13,8 +15,8 @@ set(classes
 vtk_module_add_module(Mesh2Fab::Filters
   CLASSES ${classes}
   HEADERS vtkMesh2FabArrayNames.h
-  SOURCES vtkMesh2FabModel.cxx vtkMesh2FabDatabase.cxx
-  PRIVATE_HEADERS vtkMesh2FabModel.h vtkMesh2FabDatabase.h)
+  SOURCES vtkMesh2FabModel.cxx vtkMesh2FabDatabase.cxx vtkMesh2FabStage.cxx
+  PRIVATE_HEADERS vtkMesh2FabModel.h vtkMesh2FabDatabase.h vtkMesh2FabStage.h)
 vtk_module_link(Mesh2Fab::Filters PRIVATE Mesh2Fab::Core)
 vtk_module_compile_options(Mesh2Fab::Filters PRIVATE ${MESH2FAB_WARNING_FLAGS})
 

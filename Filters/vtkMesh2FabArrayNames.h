@@ -18,18 +18,24 @@
  *
  * Field data, one tuple per contact (E)
  * - ContactPair (2 ids), ContactPoint (3), ContactDistance, ContactAngle
- *   (degrees in [0, 90], NaN for N/A), ContactAngleFeasibility (after the angle
- *   stage), JointType (string), JointTenonPart, JointMortisePart (-1 where not
- *   a tenon joint), JointConfidence, JointAmbiguous.
+ *   (degrees in [0, 90], NaN for N/A); after the angle stage
+ *   ContactAngleFeasibility, ContactAngleBefore (NaN for a contact the stage
+ *   made) and ContactIsNew (int); JointType (string), JointTenonPart,
+ *   JointMortisePart (-1 where not a tenon joint), JointConfidence,
+ *   JointAmbiguous.
+ *
+ * Field data, one tuple per contact the angle stage broke: BrokenContactPair
+ * (2 ids), BrokenContactPoint (3), BrokenContactAngle (the angle it had).
  *
  * Field data, one tuple per repetition edge: RepetitionPair (2 ids).
  *
  * Model-level field data: ModelScale (OBB diagonal, section 4.1),
- * ModelCategory (string, where known).
+ * ModelCategory (string, where known), ModelUpAxis (3: the unit up direction,
+ * where known; the angle stage writes the one it used).
  *
  * The graph output of a filter holds lines between part centres and contact
  * points with the per-contact arrays as cell data, plus GraphEdgeKind
- * (0 contact, 1 repetition).
+ * (0 contact, 1 repetition, 2 contact broken by the angle stage).
  */
 #ifndef vtkMesh2FabArrayNames_h
 #define vtkMesh2FabArrayNames_h
@@ -60,16 +66,23 @@ constexpr const char* ContactPoint = "ContactPoint";
 constexpr const char* ContactDistance = "ContactDistance";
 constexpr const char* ContactAngle = "ContactAngle";
 constexpr const char* ContactAngleFeasibility = "ContactAngleFeasibility";
+constexpr const char* ContactAngleBefore = "ContactAngleBefore";
+constexpr const char* ContactIsNew = "ContactIsNew";
 constexpr const char* JointType = "JointType";
 constexpr const char* JointTenonPart = "JointTenonPart";
 constexpr const char* JointMortisePart = "JointMortisePart";
 constexpr const char* JointConfidence = "JointConfidence";
 constexpr const char* JointAmbiguous = "JointAmbiguous";
+// Per contact broken by the angle stage.
+constexpr const char* BrokenContactPair = "BrokenContactPair";
+constexpr const char* BrokenContactPoint = "BrokenContactPoint";
+constexpr const char* BrokenContactAngle = "BrokenContactAngle";
 // Per repetition edge.
 constexpr const char* RepetitionPair = "RepetitionPair";
 // Per model.
 constexpr const char* ModelScale = "ModelScale";
 constexpr const char* ModelCategory = "ModelCategory";
+constexpr const char* ModelUpAxis = "ModelUpAxis";
 // Graph output.
 constexpr const char* GraphEdgeKind = "GraphEdgeKind";
 } // namespace arrays

@@ -20,17 +20,14 @@
 #define vtkMesh2FabJointInference_h
 
 #include "mesh2fabFiltersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMesh2FabDatabaseStage.h"
 
-class MESH2FABFILTERS_EXPORT vtkMesh2FabJointInference : public vtkPolyDataAlgorithm
+class MESH2FABFILTERS_EXPORT vtkMesh2FabJointInference : public vtkMesh2FabDatabaseStage
 {
 public:
   static vtkMesh2FabJointInference* New();
-  vtkTypeMacro(vtkMesh2FabJointInference, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMesh2FabJointInference, vtkMesh2FabDatabaseStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  /** Connects the database (a vtkPartitionedDataSetCollection of tagged models). */
-  void SetDatabaseConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
   ///@{
   /** k of the k-nearest-neighbour vote (default 5). */
@@ -57,16 +54,10 @@ public:
   vtkSetClampMacro(SigmaAxisAngles, double, 1e-3, 10000.0);
   vtkGetMacro(SigmaAxisAngles, double);
   ///@}
-  ///@{
-  /** Folder of the training cache; empty for the default. */
-  vtkSetStringMacro(CacheDirectory);
-  vtkGetStringMacro(CacheDirectory);
-  ///@}
 
 protected:
   vtkMesh2FabJointInference();
   ~vtkMesh2FabJointInference() override;
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Neighbours = 5;
@@ -74,7 +65,6 @@ protected:
   double SigmaObb = 0.1;
   double SigmaDistance = 0.2;
   double SigmaAxisAngles = 360.0;
-  char* CacheDirectory = nullptr;
 
 private:
   vtkMesh2FabJointInference(const vtkMesh2FabJointInference&) = delete;

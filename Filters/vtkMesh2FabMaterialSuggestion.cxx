@@ -1,7 +1,6 @@
 #include "vtkMesh2FabMaterialSuggestion.h"
 
-#include "vtkMesh2FabDatabase.h"
-#include "vtkMesh2FabModel.h"
+#include "vtkMesh2FabStage.h"
 
 #include "MaterialSuggestion.h"
 
@@ -14,29 +13,12 @@
 vtkStandardNewMacro(vtkMesh2FabMaterialSuggestion);
 
 //------------------------------------------------------------------------------
-vtkMesh2FabMaterialSuggestion::vtkMesh2FabMaterialSuggestion()
-{
-  this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(2);
-}
+vtkMesh2FabMaterialSuggestion::vtkMesh2FabMaterialSuggestion() {}
 
 //------------------------------------------------------------------------------
 vtkMesh2FabMaterialSuggestion::~vtkMesh2FabMaterialSuggestion()
 {
   this->SetFixedMaterials(nullptr);
-  this->SetCacheDirectory(nullptr);
-}
-
-//------------------------------------------------------------------------------
-int vtkMesh2FabMaterialSuggestion::FillInputPortInformation(int port, vtkInformation* info)
-{
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-    return 1;
-  }
-  return this->Superclass::FillInputPortInformation(port, info);
 }
 
 //------------------------------------------------------------------------------
@@ -49,25 +31,18 @@ int vtkMesh2FabMaterialSuggestion::RequestData(vtkInformation* vtkNotUsed(reques
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* graph = vtkPolyData::GetData(outputVector, 1);
 
+  mesh2fab::StageRun run(this, "suggest materials");
   mesh2fab::PolyDataModel read;
+  if (!run.readAnalysed(input, read, "Mesh2Fab Part Analysis"))
+  {
+    return 0;
+  }
   std::string error;
-  if (!mesh2fab::ReadModel(input, read, error))
-  {
-    vtkErrorMacro(<< "Cannot suggest materials: " << error << ".");
-    return 0;
-  }
-  if (!read.model.analysed)
-  {
-    vtkErrorMacro(<< "Cannot suggest materials: the input has no part analysis arrays; "
-                     "run Mesh2Fab Part Analysis first.");
-    return 0;
-  }
   std::vector<mesh2fab::Material> fixed;
   if (!mesh2fab::ParsePartMaterials(
         this->FixedMaterials ? this->FixedMaterials : "", read.model, fixed, error))
   {
-    vtkErrorMacro(<< "FixedMaterials: " << error << ".");
-    return 0;
+    return run.fail("FixedMaterials: " + error);
   }
   if (this->UseInputMaterials)
   {
@@ -82,14 +57,9 @@ int vtkMesh2FabMaterialSuggestion::RequestData(vtkInformation* vtkNotUsed(reques
   this->UpdateProgress(0.05);
   mesh2fab::Warnings warnings;
   mesh2fab::DatabaseHandle database;
-  if (!mesh2fab::DatabaseFor(databaseInput,
-        this->CacheDirectory ? this->CacheDirectory : "",
-        mesh2fab::DatabaseSubset(),
-        database,
-        error,
-        warnings))
+  if (!run.database(
+        databaseInput, this->CacheDirectory, mesh2fab::DatabaseSubset(), database, warnings))
   {
-    vtkErrorMacro(<< "Cannot suggest materials: " << error << ".");
     return 0;
   }
   if (this->GetAbortExecute())
@@ -109,28 +79,13 @@ int vtkMesh2FabMaterialSuggestion::RequestData(vtkInformation* vtkNotUsed(reques
   options.propagation.maxIterations = this->MaxIterations;
   options.propagation.damping = this->Damping;
   options.propagation.maxProduct = this->MaxProduct;
-  const mesh2fab::Status status = mesh2fab::suggestMaterials(read.model,
-    *database.trained,
-    fixed,
-    options,
-    warnings,
-    [this](double f)
-    {
-      this->UpdateProgress(0.1 + 0.9 * f);
-      return !this->GetAbortExecute();
-    });
-  if (status.wasAborted())
+  const mesh2fab::Status status = mesh2fab::suggestMaterials(
+    read.model, *database.trained, fixed, options, warnings, run.progress(0.1, 1.0));
+  bool write = false;
+  const int result = run.finish(status, "Material suggestion failed", warnings, write);
+  if (!write)
   {
-    return 1;
-  }
-  if (!status)
-  {
-    vtkErrorMacro(<< "Material suggestion failed: " << status.message() << ".");
-    return 0;
-  }
-  for (const auto& w : warnings)
-  {
-    vtkWarningMacro(<< w << ".");
+    return result;
   }
   mesh2fab::WriteStageOutputs(read, output, graph);
   return 1;

@@ -23,17 +23,14 @@
 #define vtkMesh2FabMaterialSuggestion_h
 
 #include "mesh2fabFiltersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMesh2FabDatabaseStage.h"
 
-class MESH2FABFILTERS_EXPORT vtkMesh2FabMaterialSuggestion : public vtkPolyDataAlgorithm
+class MESH2FABFILTERS_EXPORT vtkMesh2FabMaterialSuggestion : public vtkMesh2FabDatabaseStage
 {
 public:
   static vtkMesh2FabMaterialSuggestion* New();
-  vtkTypeMacro(vtkMesh2FabMaterialSuggestion, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMesh2FabMaterialSuggestion, vtkMesh2FabDatabaseStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  /** Connects the database (a vtkPartitionedDataSetCollection of tagged models). */
-  void SetDatabaseConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
   ///@{
   /** Weight alpha of the contact term (default 0.1, as the paper). */
@@ -118,7 +115,6 @@ public:
 protected:
   vtkMesh2FabMaterialSuggestion();
   ~vtkMesh2FabMaterialSuggestion() override;
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double Alpha = 0.1;
@@ -135,7 +131,6 @@ protected:
   int MaxIterations = 200;
   double Damping = 0.5;
   bool MaxProduct = false;
-  char* CacheDirectory = nullptr;
 
 private:
   vtkMesh2FabMaterialSuggestion(const vtkMesh2FabMaterialSuggestion&) = delete;

@@ -465,6 +465,10 @@ bool ReadModel(vtkPolyData* input, PolyDataModel& result, std::string& error)
     vtkDataArray* confidence = contactArray(arrays::JointConfidence, 1);
     vtkDataArray* ambiguous = contactArray(arrays::JointAmbiguous, 1);
     model.jointsInferred = tenon && mortise && confidence && ambiguous;
+    vtkDataArray* feasibility = contactArray(arrays::ContactAngleFeasibility, 1);
+    vtkDataArray* angleBefore = contactArray(arrays::ContactAngleBefore, 1);
+    vtkDataArray* isNew = contactArray(arrays::ContactIsNew, 1);
+    model.anglesOptimized = feasibility && angleBefore && isNew;
     auto* joint = vtkStringArray::SafeDownCast(fd->GetAbstractArray(arrays::JointType));
     if (joint && joint->GetNumberOfValues() != e)
     {
@@ -493,6 +497,12 @@ bool ReadModel(vtkPolyData* input, PolyDataModel& result, std::string& error)
         contact.mortisePart = mapPart(mortise->GetComponent(c, 0));
         contact.jointConfidence = confidence->GetComponent(c, 0);
         contact.jointAmbiguous = ambiguous->GetComponent(c, 0) != 0;
+      }
+      if (model.anglesOptimized)
+      {
+        contact.feasibility = feasibility->GetComponent(c, 0);
+        contact.angleBefore = angleBefore->GetComponent(c, 0);
+        contact.isNew = isNew->GetComponent(c, 0) != 0;
       }
       model.contacts.push_back(contact);
     }
@@ -524,6 +534,46 @@ bool ReadModel(vtkPolyData* input, PolyDataModel& result, std::string& error)
     if (category->GetNumberOfValues() > 0)
     {
       model.category = category->GetValue(0);
+    }
+  }
+  if (vtkDataArray* up = fd->GetArray(arrays::ModelUpAxis))
+  {
+    if (up->GetNumberOfComponents() == 3 && up->GetNumberOfTuples() > 0)
+    {
+      const Eigen::Vector3d u(
+        up->GetComponent(0, 0), up->GetComponent(0, 1), up->GetComponent(0, 2));
+      if (!u.allFinite() || !(u.norm() > 0.0))
+      {
+        error = "the ModelUpAxis array must hold a finite, non-zero direction";
+        return false;
+      }
+      model.up = u.normalized();
+    }
+  }
+  if (model.anglesOptimized)
+  {
+    vtkDataArray* pairs = fd->GetArray(arrays::BrokenContactPair);
+    vtkDataArray* points = fd->GetArray(arrays::BrokenContactPoint);
+    vtkDataArray* angles = fd->GetArray(arrays::BrokenContactAngle);
+    if (pairs && points && angles && pairs->GetNumberOfComponents() == 2 &&
+      points->GetNumberOfComponents() == 3 &&
+      points->GetNumberOfTuples() == pairs->GetNumberOfTuples() &&
+      angles->GetNumberOfTuples() == pairs->GetNumberOfTuples())
+    {
+      for (vtkIdType b = 0; b < pairs->GetNumberOfTuples(); ++b)
+      {
+        Contact contact;
+        contact.parts = { { mapPart(pairs->GetComponent(b, 0)),
+          mapPart(pairs->GetComponent(b, 1)) } };
+        if (contact.parts[0] < 0 || contact.parts[1] < 0)
+        {
+          continue;
+        }
+        contact.point = Eigen::Vector3d(
+          points->GetComponent(b, 0), points->GetComponent(b, 1), points->GetComponent(b, 2));
+        contact.angle = angles->GetComponent(b, 0);
+        model.brokenContacts.push_back(contact);
+      }
     }
   }
   result.triangles = triangles;
@@ -644,12 +694,51 @@ void WriteModelArrays(const Model& model, const std::vector<int>& cellPart, vtkP
   // Arrays of later stages describe contacts as they were: they go with them,
   // unless the model carries them.
   for (const char* stale : { arrays::ContactAngleFeasibility,
+         arrays::ContactAngleBefore,
+         arrays::ContactIsNew,
+         arrays::BrokenContactPair,
+         arrays::BrokenContactPoint,
+         arrays::BrokenContactAngle,
          arrays::JointTenonPart,
          arrays::JointMortisePart,
          arrays::JointConfidence,
          arrays::JointAmbiguous })
   {
     fd->RemoveArray(stale);
+  }
+  if (model.anglesOptimized)
+  {
+    auto feasibility = makeArray<vtkDoubleArray>(arrays::ContactAngleFeasibility, 1, e);
+    auto before = makeArray<vtkDoubleArray>(arrays::ContactAngleBefore, 1, e);
+    auto isNew = makeArray<vtkIntArray>(arrays::ContactIsNew, 1, e);
+    for (vtkIdType c = 0; c < e; ++c)
+    {
+      const Contact& contact = model.contacts[static_cast<std::size_t>(c)];
+      feasibility->SetValue(c, contact.feasibility);
+      before->SetValue(c, contact.angleBefore);
+      isNew->SetValue(c, contact.isNew ? 1 : 0);
+    }
+    fd->AddArray(feasibility);
+    fd->AddArray(before);
+    fd->AddArray(isNew);
+    const auto b = static_cast<vtkIdType>(model.brokenContacts.size());
+    auto brokenPair = makeArray<vtkIdTypeArray>(arrays::BrokenContactPair, 2, b);
+    auto brokenPoint = makeArray<vtkDoubleArray>(arrays::BrokenContactPoint, 3, b);
+    auto brokenAngle = makeArray<vtkDoubleArray>(arrays::BrokenContactAngle, 1, b);
+    for (vtkIdType k = 0; k < b; ++k)
+    {
+      const Contact& contact = model.brokenContacts[static_cast<std::size_t>(k)];
+      brokenPair->SetComponent(k, 0, contact.parts[0]);
+      brokenPair->SetComponent(k, 1, contact.parts[1]);
+      for (int d = 0; d < 3; ++d)
+      {
+        brokenPoint->SetComponent(k, d, contact.point[d]);
+      }
+      brokenAngle->SetValue(k, contact.angle);
+    }
+    fd->AddArray(brokenPair);
+    fd->AddArray(brokenPoint);
+    fd->AddArray(brokenAngle);
   }
   if (model.jointsInferred)
   {
@@ -687,6 +776,15 @@ void WriteModelArrays(const Model& model, const std::vector<int>& cellPart, vtkP
     auto scale = makeArray<vtkDoubleArray>(arrays::ModelScale, 1, 1);
     scale->SetValue(0, model.scale);
     fd->AddArray(scale);
+  }
+  if (model.up.norm() > 0.0)
+  {
+    auto up = makeArray<vtkDoubleArray>(arrays::ModelUpAxis, 3, 1);
+    for (int d = 0; d < 3; ++d)
+    {
+      up->SetComponent(0, d, model.up[d]);
+    }
+    fd->AddArray(up);
   }
   if (!model.category.empty())
   {
@@ -761,8 +859,30 @@ vtkSmartPointer<vtkPolyData> ToGraph(const Model& model)
     distance->InsertNextValue(contact.distance);
     joint->InsertNextValue(contact.jointType);
   }
+  auto feasibility = makeArray<vtkDoubleArray>(arrays::ContactAngleFeasibility, 1, 0);
+  for (const auto& contact : model.contacts)
+  {
+    feasibility->InsertNextValue(model.anglesOptimized ? contact.feasibility : nan);
+  }
+  // Contacts the angle stage broke, drawn as they were.
+  for (const auto& contact : model.brokenContacts)
+  {
+    const vtkIdType c = points->InsertNextPoint(contact.point.data());
+    pointPart->InsertNextValue(-1);
+    const vtkIdType ids[3] = { contact.parts[0], c, contact.parts[1] };
+    lines->InsertNextCell(3, ids);
+    kind->InsertNextValue(2);
+    const double p[2] = { static_cast<double>(contact.parts[0]),
+      static_cast<double>(contact.parts[1]) };
+    pair->InsertNextTuple(p);
+    angle->InsertNextValue(contact.angle);
+    distance->InsertNextValue(nan);
+    joint->InsertNextValue("");
+    feasibility->InsertNextValue(nan);
+  }
   for (const auto& repetition : model.repetitions)
   {
+    feasibility->InsertNextValue(nan);
     const vtkIdType ids[2] = { repetition[0], repetition[1] };
     lines->InsertNextCell(2, ids);
     kind->InsertNextValue(1);
@@ -780,6 +900,10 @@ vtkSmartPointer<vtkPolyData> ToGraph(const Model& model)
   graph->GetCellData()->AddArray(angle);
   graph->GetCellData()->AddArray(distance);
   graph->GetCellData()->AddArray(joint);
+  if (model.anglesOptimized)
+  {
+    graph->GetCellData()->AddArray(feasibility);
+  }
   graph->GetCellData()->SetActiveScalars(arrays::GraphEdgeKind);
   return graph;
 }

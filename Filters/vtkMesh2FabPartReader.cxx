@@ -294,6 +294,24 @@ int vtkMesh2FabPartReader::RequestData(vtkInformation*,
   {
     vtkWarningMacro(<< "'" << path << "': " << w);
   }
+  // OBJ files are +Y up by convention (IKEA, PartNet, ShapeNet models); other
+  // formats say nothing unless they carry ModelUpAxis.
+  if (model.up.norm() == 0.0)
+  {
+    bool obj = lowerExtension(path) == ".obj";
+    if (vtksys::SystemTools::FileIsDirectory(path))
+    {
+      const std::vector<std::string> files = partFiles(path);
+      obj = !files.empty() &&
+        std::all_of(files.begin(),
+          files.end(),
+          [](const std::string& f) { return lowerExtension(f) == ".obj"; });
+    }
+    if (obj)
+    {
+      model.up = Eigen::Vector3d::UnitY();
+    }
+  }
   output->ShallowCopy(mesh2fab::ToPolyData(model));
   this->UpdateProgress(1.0);
   return 1;

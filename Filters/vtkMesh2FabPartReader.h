@@ -14,7 +14,9 @@
  *
  * The output is a Mesh2Fab model: triangles with the PartId and Material cell
  * arrays and the PartName and PartMaterial field arrays
- * (vtkMesh2FabArrayNames.h). Polygons are triangulated.
+ * (vtkMesh2FabArrayNames.h). Polygons are triangulated. OBJ input (a file,
+ * or a folder of OBJ parts) gets ModelUpAxis (0, 1, 0): OBJ models are +Y up
+ * by convention.
  *
  * @sa vtkMesh2FabPartAnalysis
  */

@@ -1,7 +1,6 @@
 #include "vtkMesh2FabReform.h"
 
-#include "vtkMesh2FabDatabase.h"
-#include "vtkMesh2FabModel.h"
+#include "vtkMesh2FabStage.h"
 
 #include "Reform.h"
 
@@ -14,30 +13,13 @@
 vtkStandardNewMacro(vtkMesh2FabReform);
 
 //------------------------------------------------------------------------------
-vtkMesh2FabReform::vtkMesh2FabReform()
-{
-  this->SetNumberOfInputPorts(2);
-  this->SetNumberOfOutputPorts(2);
-}
+vtkMesh2FabReform::vtkMesh2FabReform() {}
 
 //------------------------------------------------------------------------------
 vtkMesh2FabReform::~vtkMesh2FabReform()
 {
   this->SetPartTargets(nullptr);
   this->SetCategories(nullptr);
-  this->SetCacheDirectory(nullptr);
-}
-
-//------------------------------------------------------------------------------
-int vtkMesh2FabReform::FillInputPortInformation(int port, vtkInformation* info)
-{
-  if (port == 1)
-  {
-    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
-    info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
-    return 1;
-  }
-  return this->Superclass::FillInputPortInformation(port, info);
 }
 
 //------------------------------------------------------------------------------
@@ -50,26 +32,19 @@ int vtkMesh2FabReform::RequestData(vtkInformation* vtkNotUsed(request),
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* graph = vtkPolyData::GetData(outputVector, 1);
 
+  mesh2fab::StageRun run(this, "reform");
   mesh2fab::PolyDataModel read;
+  if (!run.readAnalysed(input, read, "Mesh2Fab Part Analysis (and Material Suggestion)"))
+  {
+    return 0;
+  }
   std::string error;
-  if (!mesh2fab::ReadModel(input, read, error))
-  {
-    vtkErrorMacro(<< "Cannot reform: " << error << ".");
-    return 0;
-  }
-  if (!read.model.analysed)
-  {
-    vtkErrorMacro(<< "Cannot reform: the input has no part analysis arrays; run Mesh2Fab Part "
-                     "Analysis (and Material Suggestion) first.");
-    return 0;
-  }
   mesh2fab::Model& model = read.model;
   std::vector<mesh2fab::Material> listed;
   if (!mesh2fab::ParsePartMaterials(
         this->PartTargets ? this->PartTargets : "", model, listed, error))
   {
-    vtkErrorMacro(<< "PartTargets: " << error << ".");
-    return 0;
+    return run.fail("PartTargets: " + error);
   }
   std::vector<mesh2fab::Material> targets(model.parts.size(), mesh2fab::Material::Unknown);
   for (std::size_t p = 0; p < model.parts.size(); ++p)
@@ -110,14 +85,8 @@ int vtkMesh2FabReform::RequestData(vtkInformation* vtkNotUsed(request),
   subset.models = this->SubsetSize;
   subset.seed = this->SubsetSeed;
   mesh2fab::DatabaseHandle database;
-  if (!mesh2fab::DatabaseFor(databaseInput,
-        this->CacheDirectory ? this->CacheDirectory : "",
-        subset,
-        database,
-        error,
-        warnings))
+  if (!run.database(databaseInput, this->CacheDirectory, subset, database, warnings))
   {
-    vtkErrorMacro(<< "Cannot reform: " << error << ".");
     return 0;
   }
   if (this->GetAbortExecute())
@@ -143,23 +112,12 @@ int vtkMesh2FabReform::RequestData(vtkInformation* vtkNotUsed(request),
     options,
     report,
     warnings,
-    [this](double f)
-    {
-      this->UpdateProgress(0.05 + 0.95 * f);
-      return !this->GetAbortExecute();
-    });
-  if (status.wasAborted())
+    run.progress(0.05, 1.0));
+  bool write = false;
+  const int result = run.finish(status, "Reform failed", warnings, write);
+  if (!write)
   {
-    return 1;
-  }
-  if (!status)
-  {
-    vtkErrorMacro(<< "Reform failed: " << status.message() << ".");
-    return 0;
-  }
-  for (const auto& w : warnings)
-  {
-    vtkWarningMacro(<< w << ".");
+    return result;
   }
   // New geometry: the output is built from the reformed model (the input's own
   // point and cell arrays belonged to the old parts).

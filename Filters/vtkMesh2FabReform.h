@@ -21,13 +21,13 @@
 #define vtkMesh2FabReform_h
 
 #include "mesh2fabFiltersModule.h" // For export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkMesh2FabDatabaseStage.h"
 
-class MESH2FABFILTERS_EXPORT vtkMesh2FabReform : public vtkPolyDataAlgorithm
+class MESH2FABFILTERS_EXPORT vtkMesh2FabReform : public vtkMesh2FabDatabaseStage
 {
 public:
   static vtkMesh2FabReform* New();
-  vtkTypeMacro(vtkMesh2FabReform, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkMesh2FabReform, vtkMesh2FabDatabaseStage);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum Targets
@@ -37,9 +37,6 @@ public:
     TO_METAL = 2,
     FLIP = 3 // wood to metal, metal to wood
   };
-
-  /** Connects the database (a vtkPartitionedDataSetCollection of tagged models). */
-  void SetDatabaseConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
 
   ///@{
   /** The target for the whole model: AS_LISTED, TO_WOOD, TO_METAL or FLIP (default). */
@@ -119,16 +116,10 @@ public:
   vtkSetClampMacro(Damping, double, 0.0, 0.95);
   vtkGetMacro(Damping, double);
   ///@}
-  ///@{
-  /** Folder of the training cache; empty for the default. */
-  vtkSetStringMacro(CacheDirectory);
-  vtkGetStringMacro(CacheDirectory);
-  ///@}
 
 protected:
   vtkMesh2FabReform();
   ~vtkMesh2FabReform() override;
-  int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Target = FLIP;
@@ -146,7 +137,6 @@ protected:
   bool StretchToContacts = true;
   int MaxIterations = 200;
   double Damping = 0.5;
-  char* CacheDirectory = nullptr;
 
 private:
   vtkMesh2FabReform(const vtkMesh2FabReform&) = delete;

@@ -356,6 +356,84 @@
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="Mesh2FabAngleOptimization" class="vtkMesh2FabAngleOptimization" label="Mesh2Fab Angle Optimization">
+      <Documentation long_help="Stage 4: contact angles made feasible for the material; contacts may break and form." short_help="Optimize contact angles.">
+        Section 4.4 of Mesh2Fab: contact angles between wooden parts (and between metal
+        parts) are judged by the database's contact-angle histograms. Elongated parts
+        with an infeasible contact slide along their neighbours, turn about the contact or
+        let it go; every combination is solved and the best one that leaves no part hanging
+        is applied. Writes ContactAngleFeasibility, ContactAngleBefore, ContactIsNew, and
+        the contacts it broke (BrokenContactPair); the graph output shows them as edges of
+        GraphEdgeKind 2. Colour the graph by ContactAngleFeasibility.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>An analysed model with materials (the output of Mesh2Fab Reform or Material Suggestion).</Documentation>
+      </InputProperty>
+      <InputProperty name="Database" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkDataObject"/>
+        </DataTypeDomain>
+        <Hints>
+          <Optional/>
+        </Hints>
+        <Documentation>A tagged database (Mesh2Fab Database); the default database when not connected.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="FeasibilityThreshold" command="SetFeasibilityThreshold" number_of_elements="1" default_values="0.2">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>A contact whose angle's histogram value (the highest bin being 1) is below this is infeasible.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UpAxis" command="SetUpAxis" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Automatic"/>
+          <Entry value="1" text="+X"/>
+          <Entry value="2" text="+Y"/>
+          <Entry value="3" text="+Z"/>
+          <Entry value="4" text="-X"/>
+          <Entry value="5" text="-Y"/>
+          <Entry value="6" text="-Z"/>
+        </EnumerationDomain>
+        <Documentation>The up direction, for the ground: Automatic takes the model's ModelUpAxis, else the direction below which most parts stand on small feet.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="MaxAssignments" command="SetMaxAssignments" number_of_elements="1" default_values="512">
+        <IntRangeDomain name="range" min="1" max="100000"/>
+        <Documentation>Slide/rotate/release assignments solved at most; a warning says when the enumeration was cut.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LengthWeight" command="SetLengthWeight" number_of_elements="1" default_values="1">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>w_l: how strongly rotating parts keep their length.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RepulsionWeight" command="SetRepulsionWeight" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>w_r: repulsion between parts that slide on the same two parts.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RepulsionSigma" command="SetRepulsionSigma" number_of_elements="1" default_values="0.05">
+        <DoubleRangeDomain name="range" min="0.001" max="1"/>
+        <Documentation>sigma of the repulsion, a fraction of the model's size.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FixGrounded" command="SetFixGrounded" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep the parts that stand on the ground where they are.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="">
+        <Documentation>Folder of the training cache; empty for the default (~/.cache/mesh2fab).</Documentation>
+      </StringVectorProperty>
+      <OutputPort name="Model" index="0"/>
+      <OutputPort name="Graph" index="1"/>
+      <Hints>
+        <ShowInMenu category="Mesh2Fab"/>
+      </Hints>
+    </SourceProxy>
     <SourceProxy name="Mesh2FabJointInference" class="vtkMesh2FabJointInference" label="Mesh2Fab Joint Inference">
       <Documentation long_help="Stage 5: a joint type for every contact, with tenon and mortise parts." short_help="Infer joint types.">
         Section 4.5 of Mesh2Fab: each contact gets the joint type voted by its k nearest

@@ -10,6 +10,7 @@
 // Exit codes: 0 success, 1 internal failure, 2 bad usage or bad input.
 #include "Picture.h"
 
+#include "vtkMesh2FabAngleOptimization.h"
 #include "vtkMesh2FabArrayNames.h"
 #include "vtkMesh2FabDatabase.h"
 #include "vtkMesh2FabDatabaseReader.h"
@@ -227,7 +228,18 @@ void writeContactsCsv(vtkPolyData* model, const std::string& file)
   vtkDataArray* distance = fd->GetArray(mesh2fab::arrays::ContactDistance);
   auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray(mesh2fab::arrays::PartName));
   auto* joints = vtkStringArray::SafeDownCast(fd->GetAbstractArray(mesh2fab::arrays::JointType));
-  out << "contact,part_a,part_b,name_a,name_b,x,y,z,distance,angle_degrees,joint_type\n";
+  vtkDataArray* before = fd->GetArray(mesh2fab::arrays::ContactAngleBefore);
+  vtkDataArray* feasibility = fd->GetArray(mesh2fab::arrays::ContactAngleFeasibility);
+  vtkDataArray* isNew = fd->GetArray(mesh2fab::arrays::ContactIsNew);
+  const bool angles = before && feasibility && isNew;
+  out << "contact,part_a,part_b,name_a,name_b,x,y,z,distance,angle_degrees,joint_type";
+  if (angles)
+  {
+    out << ",angle_before_degrees,feasibility,new";
+  }
+  out << "\n";
+  auto number = [](double value)
+  { return std::isnan(value) ? std::string("N/A") : std::to_string(value); };
   const vtkIdType e = pair ? pair->GetNumberOfTuples() : 0;
   for (vtkIdType c = 0; c < e; ++c)
   {
@@ -239,8 +251,14 @@ void writeContactsCsv(vtkPolyData* model, const std::string& file)
         << point->GetComponent(c, 1) << "," << point->GetComponent(c, 2) << ","
         << distance->GetComponent(c, 0) << ","
         << (std::isnan(value) ? std::string("N/A") : std::to_string(value)) << ","
-        << (joints && c < joints->GetNumberOfValues() ? joints->GetValue(c) : std::string())
-        << "\n";
+        << (joints && c < joints->GetNumberOfValues() ? joints->GetValue(c) : std::string());
+    if (angles)
+    {
+      out << "," << number(before->GetComponent(c, 0)) << ","
+          << number(feasibility->GetComponent(c, 0)) << ","
+          << (isNew->GetComponent(c, 0) != 0 ? 1 : 0);
+    }
+    out << "\n";
   }
 }
 
@@ -281,6 +299,8 @@ struct CommonOptions
   bool overwrite = false;
   std::string up = "auto";
   bool picture = true;
+  bool angles = true;
+  double angleThreshold = 0.2;
 };
 
 // Writes model.vtp, graph.vtp, parts.csv, contacts.csv, model.png and report.json.
@@ -464,10 +484,68 @@ int runAnalyze(const CommonOptions& options, Stage stage)
     model = reform->GetOutput();
     graph = vtkPolyData::SafeDownCast(reform->GetOutputDataObject(1));
   }
+  vtkNew<vtkMesh2FabAngleOptimization> angles;
+  vtkAlgorithm* beforeJoints = reform;
+  if (stage == Stage::Reform && options.angles)
+  {
+    angles->SetInputConnection(reform->GetOutputPort());
+    if (!options.database.empty())
+    {
+      angles->SetInputConnection(1, database->GetOutputPort());
+    }
+    angles->SetFeasibilityThreshold(options.angleThreshold);
+    angles->SetUpAxis(options.up == "x" ? vtkMesh2FabAngleOptimization::UP_PLUS_X
+        : options.up == "y"             ? vtkMesh2FabAngleOptimization::UP_PLUS_Y
+        : options.up == "z"             ? vtkMesh2FabAngleOptimization::UP_PLUS_Z
+                                        : vtkMesh2FabAngleOptimization::UP_AUTOMATIC);
+    listener.watch(angles);
+    listener.stage = "angle optimization";
+    start = Clock::now();
+    angles->Update();
+    listener.endStage();
+    report["stages"]["angles"]["seconds"] =
+      std::chrono::duration<double>(Clock::now() - start).count();
+    if (!listener.errors.empty())
+    {
+      for (const auto& e : listener.errors)
+      {
+        std::cerr << "mesh2fab: " << e << "\n";
+      }
+      return ExitInternal;
+    }
+    nlohmann::json summary;
+    summary["infeasible_before"] = angles->GetInfeasibleBefore();
+    summary["infeasible_after"] = angles->GetInfeasibleAfter();
+    summary["assignments_solved"] = angles->GetAssignmentsSolved();
+    summary["enumeration_cut"] = angles->GetTruncated();
+    summary["threshold"] = options.angleThreshold;
+    vtkFieldData* afd = angles->GetOutput()->GetFieldData();
+    auto* partNames =
+      vtkStringArray::SafeDownCast(afd->GetAbstractArray(mesh2fab::arrays::PartName));
+    summary["broken"] = nlohmann::json::array();
+    if (vtkDataArray* broken = afd->GetArray(mesh2fab::arrays::BrokenContactPair))
+    {
+      vtkDataArray* brokenAngle = afd->GetArray(mesh2fab::arrays::BrokenContactAngle);
+      for (vtkIdType b = 0; b < broken->GetNumberOfTuples(); ++b)
+      {
+        const double angle = brokenAngle ? brokenAngle->GetComponent(b, 0) : std::nan("");
+        summary["broken"].push_back(
+          { partNames->GetValue(static_cast<vtkIdType>(broken->GetComponent(b, 0))),
+            partNames->GetValue(static_cast<vtkIdType>(broken->GetComponent(b, 1))),
+            std::isnan(angle) ? nlohmann::json() : nlohmann::json(angle) });
+      }
+    }
+    if (vtkDataArray* up = afd->GetArray(mesh2fab::arrays::ModelUpAxis))
+    {
+      summary["up"] = { up->GetComponent(0, 0), up->GetComponent(0, 1), up->GetComponent(0, 2) };
+    }
+    report["angles"] = summary;
+    beforeJoints = angles;
+  }
   vtkNew<vtkMesh2FabJointInference> joints;
   if (stage == Stage::Reform)
   {
-    joints->SetInputConnection(reform->GetOutputPort());
+    joints->SetInputConnection(beforeJoints->GetOutputPort());
     if (!options.database.empty())
     {
       joints->SetInputConnection(1, database->GetOutputPort());
@@ -879,6 +957,14 @@ int main(int argc, char* argv[])
     ->check(CLI::IsMember({ "x", "y", "z", "auto" }))
     ->capture_default_str();
   reformCommand->add_flag("!--no-picture", options.picture, "do not render model.png");
+  reformCommand->add_flag("!--no-angles",
+    options.angles,
+    "skip the angle optimization (contact angles made feasible for the material)");
+  reformCommand
+    ->add_option("--angle-threshold",
+      options.angleThreshold,
+      "contacts whose angle's histogram value is below this are infeasible")
+    ->check(CLI::Range(0.0, 1.0));
 
   GenerateOptions generate;
   CLI::App* generateCommand = app.add_subcommand("generate",

@@ -404,7 +404,8 @@ public:
         }
       }
       info.material = contactMaterial(model, contact);
-      info.target = targetAngle(database, info.material, contact.angle, options.feasibilityThreshold);
+      info.target =
+        targetAngle(database, info.material, contact.angle, options.feasibilityThreshold);
       info.infeasible = !std::isnan(contact.angle) && (info.segment[0] || info.segment[1]) &&
         database.feasibility(info.material, contact.angle) < options.feasibilityThreshold &&
         std::abs(info.target - contact.angle) > 1e-9;
@@ -507,16 +508,16 @@ public:
   const std::vector<ContactInfo>& info() const { return this->Info; }
 
   // The relaxation and moving part of contact e under an assignment.
-  std::pair<AngleRelaxation, int> relaxationOf(std::size_t e, const std::vector<int>& assignment) const
+  std::pair<AngleRelaxation, int> relaxationOf(std::size_t e,
+    const std::vector<int>& assignment) const
   {
     const ContactInfo& info = this->Info[e];
     if (!info.infeasible)
     {
       return { AngleRelaxation::Keep, -1 };
     }
-    const Choice& choice =
-      this->Choices[static_cast<std::size_t>(info.group)][static_cast<std::size_t>(
-        assignment[static_cast<std::size_t>(info.group)])];
+    const Choice& choice = this->Choices[static_cast<std::size_t>(
+      info.group)][static_cast<std::size_t>(assignment[static_cast<std::size_t>(info.group)])];
     if (choice.relaxation == AngleRelaxation::Keep || choice.relaxation == AngleRelaxation::Release)
     {
       return { choice.relaxation, -1 };
@@ -531,11 +532,11 @@ public:
 
   struct Solution
   {
-    std::vector<Vec3> a, b;       // segments after, normalised
-    std::vector<bool> moving;     // per part
-    std::vector<bool> rotating;   // per part
-    std::vector<bool> keptByFit;  // per contact: a constraint holds it
-    double objective = 0.0;       // equ:angle_formulation plus the w_l, w_r terms
+    std::vector<Vec3> a, b;      // segments after, normalised
+    std::vector<bool> moving;    // per part
+    std::vector<bool> rotating;  // per part
+    std::vector<bool> keptByFit; // per contact: a constraint holds it
+    double objective = 0.0;      // equ:angle_formulation plus the w_l, w_r terms
     int broken = 0;
     bool hanging = false;
     double movement = 0.0;
@@ -627,8 +628,7 @@ public:
     auto addPin = [&](std::size_t e, std::size_t p, int end)
     {
       const Vec3 endPoint = end == 0 ? this->A0[p] : this->B0[p];
-      auto* cost =
-        new ceres::AutoDiffCostFunction<PointCost, 3, 3>(new PointCost{ endPoint, w });
+      auto* cost = new ceres::AutoDiffCostFunction<PointCost, 3, 3>(new PointCost{ endPoint, w });
       problem.AddResidualBlock(cost, nullptr, block(p, end));
       constraints.push_back({ e, 2, p, p, end, nullptr, Vec3::Zero() });
     };
@@ -693,7 +693,10 @@ public:
           const auto other = s == 0 ? p1 : p0;
           if (solution.moving[p] && info.end[static_cast<std::size_t>(s)] >= 0)
           {
-            addSlide(e, p, info.end[static_cast<std::size_t>(s)], other,
+            addSlide(e,
+              p,
+              info.end[static_cast<std::size_t>(s)],
+              other,
               info.lambda[static_cast<std::size_t>(1 - s)]);
             constrained = true;
           }
@@ -715,8 +718,8 @@ public:
       if (info.segment[0] && info.segment[1] && !std::isnan(contact.angle))
       {
         const double target = (info.infeasible ? info.target : contact.angle) * M_PI / 180.0;
-        auto* cost = new ceres::AutoDiffCostFunction<AngleCost, 1, 3, 3, 3, 3>(
-          new AngleCost{ target });
+        auto* cost =
+          new ceres::AutoDiffCostFunction<AngleCost, 1, 3, 3, 3, 3>(new AngleCost{ target });
         problem.AddResidualBlock(
           cost, nullptr, block(p0, 0), block(p0, 1), block(p1, 0), block(p1, 1));
       }
@@ -763,8 +766,12 @@ public:
         }
         auto* cost = new ceres::AutoDiffCostFunction<RepulsionCost, 1, 3, 3, 3, 3>(
           new RepulsionCost{ this->Options.repulsionSigma, this->Options.repulsionWeight });
-        problem.AddResidualBlock(cost, nullptr, block(m, 0), block(m, 1),
-          block(q, swapped ? 1 : 0), block(q, swapped ? 0 : 1));
+        problem.AddResidualBlock(cost,
+          nullptr,
+          block(m, 0),
+          block(m, 1),
+          block(q, swapped ? 1 : 0),
+          block(q, swapped ? 0 : 1));
       }
     }
 
@@ -813,8 +820,8 @@ public:
       Vec3 gap;
       if (c.kind == 0)
       {
-        gap = end - (solution.a[c.host] + *c.t * (solution.b[c.host] - solution.a[c.host])) -
-          c.offset;
+        gap =
+          end - (solution.a[c.host] + *c.t * (solution.b[c.host] - solution.a[c.host])) - c.offset;
       }
       else if (c.kind == 1)
       {
@@ -936,8 +943,8 @@ public:
       {
         pointsAfter[p].push_back(this->lowestPoint(part, SegmentMotion(), false));
       }
-      const double spacing = std::max(this->ContactDistance,
-        0.1 * part.box.extent[0] / this->Scale);
+      const double spacing =
+        std::max(this->ContactDistance, 0.1 * part.box.extent[0] / this->Scale);
       const int before = distinctPoints(pointsBefore[p], spacing);
       const int after = distinctPoints(pointsAfter[p], spacing);
       if (after < std::min(2, before))
@@ -973,8 +980,8 @@ public:
     std::vector<Vec3> kept;
     for (const Vec3& x : points)
     {
-      if (std::none_of(kept.begin(), kept.end(),
-            [&](const Vec3& y) { return (x - y).norm() <= spacing; }))
+      if (std::none_of(
+            kept.begin(), kept.end(), [&](const Vec3& y) { return (x - y).norm() <= spacing; }))
       {
         kept.push_back(x);
       }
@@ -1058,7 +1065,8 @@ Status optimizeAngles(Model& model,
   {
     return Status::error("at least one assignment must be allowed");
   }
-  const bool unknownMaterial = std::any_of(model.parts.begin(), model.parts.end(),
+  const bool unknownMaterial = std::any_of(model.parts.begin(),
+    model.parts.end(),
     [](const Part& part) { return part.material == Material::Unknown; });
   if (unknownMaterial)
   {
@@ -1087,8 +1095,13 @@ Status optimizeAngles(Model& model,
   {
     if (info[e].infeasible)
     {
-      ++report.infeasibleBefore;
       report.infeasibleContacts.push_back(static_cast<int>(e));
+    }
+    const Contact& contact = model.contacts[e];
+    if (database.feasibility(contactMaterial(model, contact), contact.angle) <
+      options.feasibilityThreshold)
+    {
+      ++report.infeasibleBefore;
     }
   }
   const auto& choices = problem.choices();
@@ -1178,7 +1191,8 @@ Status optimizeAngles(Model& model,
     report.objective = bestSolution.objective;
     for (std::size_t e = 0; e < report.infeasibleContacts.size(); ++e)
     {
-      const auto r = problem.relaxationOf(static_cast<std::size_t>(report.infeasibleContacts[e]), best);
+      const auto r =
+        problem.relaxationOf(static_cast<std::size_t>(report.infeasibleContacts[e]), best);
       report.relaxations.push_back(r.first);
       report.movers.push_back(r.second);
     }
@@ -1206,8 +1220,8 @@ Status optimizeAngles(Model& model,
     PartAnalysisOptions analysis = options.analysis;
     analysis.keepThickness = true;
     Warnings analysisWarnings;
-    if (Status status = analyzeModel(model, analysis, analysisWarnings,
-          [&](double f) { return range.report(0.8 + 0.2 * f); });
+    if (Status status = analyzeModel(
+          model, analysis, analysisWarnings, [&](double f) { return range.report(0.8 + 0.2 * f); });
         !status)
     {
       model = before;
@@ -1253,8 +1267,7 @@ Status optimizeAngles(Model& model,
       " contact angle(s) remain infeasible for their material");
   }
   range.report(1.0);
-  report.seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return Status::success();
 }
 

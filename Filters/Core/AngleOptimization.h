@@ -23,8 +23,9 @@
 //
 // As the paper says, parts with no contact at one of their ends are fixed, and
 // so are parts whose symmetric partners (repetition graph) have no angle
-// problem; beyond it, parts that stand on the ground are fixed too. Contacts related by the repetition graph share one assignment, so
-// the enumeration runs over classes of symmetric contacts.
+// problem; beyond it, parts that stand on the ground are fixed too. Contacts related by the
+// repetition graph share one assignment, so the enumeration runs over classes of symmetric
+// contacts.
 #pragma once
 
 #include "Model.h"
@@ -88,8 +89,8 @@ struct AngleOptimizationReport
 {
   Eigen::Vector3d up = Eigen::Vector3d::Zero();
   bool upDetected = false;      // the up direction was detected, not given
-  int infeasibleBefore = 0;     // infeasible contacts before the stage
-  int infeasibleAfter = 0;      // after it (of the contacts found anew)
+  int infeasibleBefore = 0;     // contacts with a feasibility below the threshold, before
+  int infeasibleAfter = 0;      // after (of the contacts found anew)
   int contactClasses = 0;       // classes of symmetric infeasible contacts enumerated
   double assignmentsTotal = 0;  // size of the enumeration
   int assignmentsSolved = 0;    // assignments solved
@@ -98,8 +99,9 @@ struct AngleOptimizationReport
   double objectiveBefore = 0.0; // equ:angle_formulation (radians squared) before
   double objective = 0.0;       // of the chosen solution
   std::vector<int> movedParts;
-  // Per infeasible contact (index into the contacts before): how it was relaxed
-  // and which part moved (-1 where none).
+  // Per infeasible contact the stage could act on (at least one of its parts
+  // linear; index into the contacts before): how it was relaxed and which part
+  // moved (-1 where none).
   std::vector<int> infeasibleContacts;
   std::vector<AngleRelaxation> relaxations;
   std::vector<int> movers;

@@ -3,8 +3,8 @@
 #include "Joints.h"
 
 #include <algorithm>
-#include <map>
 #include <cmath>
+#include <map>
 #include <numeric>
 
 namespace mesh2fab
@@ -16,16 +16,19 @@ std::vector<CutListRow> cutList(const Model& model)
   // Classes of the repetition graph (union-find), split by material.
   std::vector<int> parent(static_cast<std::size_t>(n));
   std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x) {
+  auto find = [&](int x)
+  {
     while (parent[static_cast<std::size_t>(x)] != x)
     {
-      x = parent[static_cast<std::size_t>(x)] = parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
+      x = parent[static_cast<std::size_t>(x)] =
+        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
     }
     return x;
   };
   for (const auto& r : model.repetitions)
   {
-    if (model.parts[static_cast<std::size_t>(r[0])].material == model.parts[static_cast<std::size_t>(r[1])].material)
+    if (model.parts[static_cast<std::size_t>(r[0])].material ==
+      model.parts[static_cast<std::size_t>(r[1])].material)
     {
       parent[static_cast<std::size_t>(find(r[0]))] = find(r[1]);
     }

@@ -36,7 +36,7 @@ struct CutListRow
   std::string names;      // their names, comma separated
   Material material = Material::Unknown;
   double length = 0.0, width = 0.0, height = 0.0; // OBB sides, model units, longest first
-  double stockThickness = 0.0;                   // d*, model units
+  double stockThickness = 0.0;                    // d*, model units
 };
 
 struct JointListRow

@@ -901,6 +901,7 @@ Status generateFurniture(const FurnitureOptions& options, Model& model)
   }
   model = Model();
   model.category = categoryName(options.category);
+  model.up = Eigen::Vector3d::UnitZ();
   Builder b(model, options);
   const bool mixed = options.style == FurnitureStyle::Mixed;
   switch (options.category)

@@ -710,6 +710,8 @@ Status analyzeModel(Model& model,
   }
   model.analysed = true;
   model.jointsInferred = false; // the contacts are new
+  model.anglesOptimized = false;
+  model.brokenContacts.clear();
   range.report(1.0);
   return Status::success();
 }

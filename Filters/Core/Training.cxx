@@ -64,7 +64,7 @@ struct Hasher
 std::string databaseKey(const std::vector<Model>& models, const TrainingOptions& options)
 {
   Hasher h;
-  h.pod(std::uint32_t(1)); // format of the trained data
+  h.pod(std::uint32_t(2)); // format of the trained data
   h.pod(options.clusters);
   h.pod(options.kmeansIterations);
   h.pod(options.seed);
@@ -312,6 +312,11 @@ Status trainDatabase(const std::vector<Model>& models,
       std::max(0, std::min(bins - 1, static_cast<int>(contact.angle / options.angleBinWidth)));
     trained.angleHistograms[a == Material::Wood ? 0 : 1][static_cast<std::size_t>(bin)] += 1.0;
   }
+  // Feasibility on a logarithmic scale of the counts, log(1 + n) / log(1 + n_max):
+  // what the histogram says is whether an angle is built at all ("the
+  // possibility/difficulty of constructing different contact angles"), so a
+  // bin with a few examples is possible even beside a peak of thousands at 90
+  // degrees, and a bin with none is not.
   for (auto& histogram : trained.angleHistograms)
   {
     const double peak = *std::max_element(histogram.begin(), histogram.end());
@@ -319,7 +324,7 @@ Status trainDatabase(const std::vector<Model>& models,
     {
       for (double& v : histogram)
       {
-        v /= peak;
+        v = std::log1p(v) / std::log1p(peak);
       }
     }
   }

@@ -68,8 +68,9 @@ struct TrainedDatabase
   std::vector<DatabasePart> parts;
   std::vector<DatabaseContact> contacts;
   std::vector<int> candidates; // part indices, nearest to each k-means centre
-  // Contact-angle histograms, normalised so that the highest bin is 1
-  // (feasibility), index 0 wood-wood, 1 metal-metal.
+  // Contact-angle histograms as feasibility, log(1 + n) / log(1 + n_max) of the
+  // counts n per bin (the highest bin is 1, an empty bin 0), index 0 wood-wood,
+  // 1 metal-metal.
   std::array<std::vector<double>, 2> angleHistograms;
   double angleBinWidth = 5.0;
   // equ:reform_contact for candidates (a, b) and target materials (Mi, Mj):

@@ -78,38 +78,44 @@ Model makeLeaningChair(double postAngle, Material material)
     for (int sy : { -1, 1 })
     {
       model.parts.push_back(box("leg_" + std::to_string(model.parts.size()),
-        Eigen::Vector3d(0.04, 0.04, legHeight), Eigen::Vector3d(sx * 0.2, sy * 0.2, 0.5 * legHeight)));
+        Eigen::Vector3d(0.04, 0.04, legHeight),
+        Eigen::Vector3d(sx * 0.2, sy * 0.2, 0.5 * legHeight)));
     }
   }
   const double railZ = legHeight + 0.5 * rail;
   for (int sx : { -1, 1 })
   {
-    model.parts.push_back(box(sx < 0 ? "left_rail" : "right_rail", Eigen::Vector3d(rail, 0.44, rail),
+    model.parts.push_back(box(sx < 0 ? "left_rail" : "right_rail",
+      Eigen::Vector3d(rail, 0.44, rail),
       Eigen::Vector3d(sx * 0.2, 0.0, railZ)));
   }
   for (int sy : { -1, 1 })
   {
     model.parts.push_back(box(sy < 0 ? "front_rail" : "back_rail",
-      Eigen::Vector3d(0.36, rail, rail), Eigen::Vector3d(0.0, sy * 0.2, railZ)));
+      Eigen::Vector3d(0.36, rail, rail),
+      Eigen::Vector3d(0.0, sy * 0.2, railZ)));
   }
-  model.parts.push_back(box("seat", Eigen::Vector3d(0.32, 0.32, 0.02),
-    Eigen::Vector3d(0.0, 0.0, legHeight + rail + 0.01)));
+  model.parts.push_back(box(
+    "seat", Eigen::Vector3d(0.32, 0.32, 0.02), Eigen::Vector3d(0.0, 0.0, legHeight + rail + 0.01)));
   // Posts: 0.5 long, leaning back by (90 - postAngle) degrees about x.
   const double lean = (90.0 - postAngle) * degree;
   const double length = 0.5;
   const double side = 0.03;
-  const Eigen::Matrix3d rotation = Eigen::AngleAxisd(-lean, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d rotation =
+    Eigen::AngleAxisd(-lean, Eigen::Vector3d::UnitX()).toRotationMatrix();
   const Eigen::Vector3d direction = rotation * Eigen::Vector3d::UnitZ();
   const double railTop = legHeight + rail;
   const Eigen::Vector3d bottomCentre(0.0, 0.0, railTop + 0.5 * side * std::sin(lean));
   const Eigen::Vector3d topCentre = bottomCentre + length * direction;
   for (int sx : { -1, 1 })
   {
-    const Eigen::Vector3d centre = bottomCentre + 0.5 * length * direction + Eigen::Vector3d(sx * 0.2, 0, 0);
-    model.parts.push_back(box(sx < 0 ? "left_post" : "right_post",
-      Eigen::Vector3d(side, side, length), centre, rotation));
+    const Eigen::Vector3d centre =
+      bottomCentre + 0.5 * length * direction + Eigen::Vector3d(sx * 0.2, 0, 0);
+    model.parts.push_back(box(
+      sx < 0 ? "left_post" : "right_post", Eigen::Vector3d(side, side, length), centre, rotation));
   }
-  model.parts.push_back(box("top_rail", Eigen::Vector3d(0.4 - side, 0.03, 0.05),
+  model.parts.push_back(box("top_rail",
+    Eigen::Vector3d(0.4 - side, 0.03, 0.05),
     Eigen::Vector3d(0.0, topCentre.y(), topCentre.z() - 0.04)));
   for (Part& part : model.parts)
   {
@@ -295,13 +301,14 @@ Model makeFrameWithDiagonal()
 {
   Model model;
   const double width = 1.0, height = 0.8, bar = 0.05;
-  model.parts.push_back(box("bottom", Eigen::Vector3d(width, bar, bar),
-    Eigen::Vector3d(0, 0, 0.5 * bar)));
-  model.parts.push_back(box("top", Eigen::Vector3d(width, bar, bar),
-    Eigen::Vector3d(0, 0, height - 0.5 * bar)));
+  model.parts.push_back(
+    box("bottom", Eigen::Vector3d(width, bar, bar), Eigen::Vector3d(0, 0, 0.5 * bar)));
+  model.parts.push_back(
+    box("top", Eigen::Vector3d(width, bar, bar), Eigen::Vector3d(0, 0, height - 0.5 * bar)));
   for (int sx : { -1, 1 })
   {
-    model.parts.push_back(box(sx < 0 ? "left" : "right", Eigen::Vector3d(bar, bar, height - 2 * bar),
+    model.parts.push_back(box(sx < 0 ? "left" : "right",
+      Eigen::Vector3d(bar, bar, height - 2 * bar),
       Eigen::Vector3d(sx * (0.5 * width - 0.5 * bar), 0, 0.5 * height)));
   }
   // The diagonal runs between the inner corners, its ends cut square.
@@ -312,8 +319,8 @@ Model makeFrameWithDiagonal()
   const double length = (to - from).norm() - 2.0 * thickness;
   const Eigen::Matrix3d rotation =
     Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitX(), d).toRotationMatrix();
-  model.parts.push_back(box("diagonal", Eigen::Vector3d(length, thickness, thickness),
-    0.5 * (from + to), rotation));
+  model.parts.push_back(
+    box("diagonal", Eigen::Vector3d(length, thickness, thickness), 0.5 * (from + to), rotation));
   for (Part& part : model.parts)
   {
     part.material = Material::Wood;
@@ -350,10 +357,10 @@ TEST(AngleOptimization, BarAcrossAFrameEndsInOneOfTheTwoFeasibleConfigurations)
   const bool horizontal = std::abs(axis.z()) < std::sin(3 * degree);
   const bool vertical = std::abs(axis.z()) > std::cos(3 * degree);
   EXPECT_TRUE(horizontal || vertical) << axis.transpose();
-  const std::vector<std::string> keep =
-    horizontal ? std::vector<std::string>{ "left", "right" } : std::vector<std::string>{ "top", "bottom" };
-  const std::vector<std::string> broken =
-    horizontal ? std::vector<std::string>{ "top", "bottom" } : std::vector<std::string>{ "left", "right" };
+  const std::vector<std::string> keep = horizontal ? std::vector<std::string>{ "left", "right" }
+                                                   : std::vector<std::string>{ "top", "bottom" };
+  const std::vector<std::string> broken = horizontal ? std::vector<std::string>{ "top", "bottom" }
+                                                     : std::vector<std::string>{ "left", "right" };
   for (const auto& name : keep)
   {
     const Contact* contact = contactBetween(model, diagonal, partNamed(model, name));
@@ -402,8 +409,12 @@ TEST(AngleOptimization, BadInputIsRefused)
   EXPECT_FALSE(optimizeAngles(model, histograms(), options, report, warnings).ok());
   // Aborting leaves the model as it was.
   const Model before = model;
-  const Status status = optimizeAngles(model, histograms(), AngleOptimizationOptions(), report,
-    warnings, [](double) { return false; });
+  const Status status = optimizeAngles(model,
+    histograms(),
+    AngleOptimizationOptions(),
+    report,
+    warnings,
+    [](double) { return false; });
   EXPECT_TRUE(status.wasAborted());
   const auto post = static_cast<std::size_t>(partNamed(model, "left_post"));
   EXPECT_EQ(model.parts[post].vertices, before.parts[post].vertices);

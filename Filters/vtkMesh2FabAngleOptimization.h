@@ -1,0 +1,114 @@
+/**
+ * @class   vtkMesh2FabAngleOptimization
+ * @brief   Stage 4 of Mesh2Fab: contact angles made feasible for the material.
+ *
+ * Section 4.4 of "Mesh2Fab: Reforming Shapes for Material-specific
+ * Fabrication". The contact angles of the input model (wood-wood and
+ * metal-metal contacts) are judged by the database's contact-angle histograms;
+ * each contact whose feasibility is below FeasibilityThreshold gets the nearest
+ * feasible angle as target. Elongated parts, abstracted by segments, then slide
+ * along their neighbours, turn about their contact points or let a contact go,
+ * every combination being solved (Ceres) and the best one that leaves no part
+ * hanging applied; the model is analysed again, so broken and new contacts
+ * show. Contacts related by the repetition graph move alike.
+ *
+ * Input 0: an analysed model with materials (the output of Mesh2Fab Reform or
+ * Material Suggestion). Input 1 (optional): the database; the default database
+ * when it is not connected.
+ *
+ * Output 0: the model, parts moved, with ContactAngleFeasibility,
+ * ContactAngleBefore, ContactIsNew, the Broken* arrays and ModelUpAxis.
+ * Output 1: the contact graph, broken contacts as edges of GraphEdgeKind 2.
+ */
+#ifndef vtkMesh2FabAngleOptimization_h
+#define vtkMesh2FabAngleOptimization_h
+
+#include "mesh2fabFiltersModule.h" // For export macro
+#include "vtkMesh2FabDatabaseStage.h"
+
+class MESH2FABFILTERS_EXPORT vtkMesh2FabAngleOptimization : public vtkMesh2FabDatabaseStage
+{
+public:
+  static vtkMesh2FabAngleOptimization* New();
+  vtkTypeMacro(vtkMesh2FabAngleOptimization, vtkMesh2FabDatabaseStage);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum UpAxes
+  {
+    UP_AUTOMATIC = 0, // the model's ModelUpAxis where it has one, else detected
+    UP_PLUS_X = 1,
+    UP_PLUS_Y = 2,
+    UP_PLUS_Z = 3,
+    UP_MINUS_X = 4,
+    UP_MINUS_Y = 5,
+    UP_MINUS_Z = 6
+  };
+
+  ///@{
+  /** A contact whose histogram value is below this is infeasible (default 0.2). */
+  vtkSetClampMacro(FeasibilityThreshold, double, 0.0, 1.0);
+  vtkGetMacro(FeasibilityThreshold, double);
+  ///@}
+  ///@{
+  /** The up direction of the model, for the ground (default UP_AUTOMATIC). */
+  vtkSetClampMacro(UpAxis, int, UP_AUTOMATIC, UP_MINUS_Z);
+  vtkGetMacro(UpAxis, int);
+  ///@}
+  ///@{
+  /** Slide/rotate/release assignments solved at most (default 512). */
+  vtkSetClampMacro(MaxAssignments, int, 1, 1000000);
+  vtkGetMacro(MaxAssignments, int);
+  ///@}
+  ///@{
+  /** w_l, the length term of rotating parts (default 1). */
+  vtkSetClampMacro(LengthWeight, double, 0.0, 1e6);
+  vtkGetMacro(LengthWeight, double);
+  ///@}
+  ///@{
+  /** w_r, the repulsion between parts sliding on the same pair (default 0.1). */
+  vtkSetClampMacro(RepulsionWeight, double, 0.0, 1e6);
+  vtkGetMacro(RepulsionWeight, double);
+  ///@}
+  ///@{
+  /** sigma of the repulsion, a fraction of ModelScale (default 0.05). */
+  vtkSetClampMacro(RepulsionSigma, double, 1e-6, 10.0);
+  vtkGetMacro(RepulsionSigma, double);
+  ///@}
+  ///@{
+  /** Keep the parts that stand on the ground where they are (default on). */
+  vtkSetMacro(FixGrounded, bool);
+  vtkGetMacro(FixGrounded, bool);
+  vtkBooleanMacro(FixGrounded, bool);
+  ///@}
+
+  ///@{
+  /** After an update: infeasible contacts before and after, assignments solved. */
+  vtkGetMacro(InfeasibleBefore, int);
+  vtkGetMacro(InfeasibleAfter, int);
+  vtkGetMacro(AssignmentsSolved, int);
+  vtkGetMacro(Truncated, bool);
+  ///@}
+
+protected:
+  vtkMesh2FabAngleOptimization();
+  ~vtkMesh2FabAngleOptimization() override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double FeasibilityThreshold = 0.2;
+  int UpAxis = UP_AUTOMATIC;
+  int MaxAssignments = 512;
+  double LengthWeight = 1.0;
+  double RepulsionWeight = 0.1;
+  double RepulsionSigma = 0.05;
+  bool FixGrounded = true;
+  int InfeasibleBefore = 0;
+  int InfeasibleAfter = 0;
+  int AssignmentsSolved = 0;
+  bool Truncated = false;
+
+private:
+  vtkMesh2FabAngleOptimization(const vtkMesh2FabAngleOptimization&) = delete;
+  void operator=(const vtkMesh2FabAngleOptimization&) = delete;
+};
+
+#endif
