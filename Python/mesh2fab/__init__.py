@@ -67,7 +67,8 @@ def contact_table(model):
     count = pairs.GetNumberOfTuples() if pairs is not None else 0
     columns = {}
     for name in ("ContactPair", "ContactPoint", "ContactDistance", "ContactAngle",
-                 "ContactAngleFeasibility", "JointType", "JointTenonPart",
+                 "ContactAngleFeasibility", "ContactAngleBefore", "ContactIsNew",
+                 "JointType", "JointTenonPart",
                  "JointMortisePart", "JointConfidence", "JointAmbiguous"):
         values = _values(fd, name, count)
         if values is not None:

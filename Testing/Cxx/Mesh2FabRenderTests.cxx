@@ -5,6 +5,7 @@
 #include "Mesh2FabTestUtilities.h"
 #include "Picture.h"
 
+#include "vtkMesh2FabAngleOptimization.h"
 #include "vtkMesh2FabArrayNames.h"
 #include "vtkMesh2FabFurnitureSource.h"
 #include "vtkMesh2FabPartAnalysis.h"
@@ -117,6 +118,31 @@ int main(int argc, char* argv[])
     options.drawGraph = false;
     options.frontView = true;
     options.zoom = 1.3;
+    vtkSmartPointer<vtkRenderWindow> window =
+      mesh2fab::RenderModel(pair->GetOutput(), nullptr, options);
+    window->Render();
+    const int result = vtkRegressionTestImage(window);
+    return result == vtkRegressionTester::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;
+  }
+  else if (name == "AngleOptimizationLeaningChair")
+  {
+    // A wooden chair whose back posts lean back at 70 degrees to the side rails
+    // (left), and after the angle stage (right): the posts stand upright on
+    // the rails, still holding the top rail.
+    analysis->SetInputData(mesh2fab_test::LeaningChair(70.0, 1));
+    vtkNew<vtkMesh2FabAngleOptimization> angles;
+    angles->SetInputConnection(analysis->GetOutputPort());
+    vtkNew<vtkTransform> move;
+    move->Translate(0.8, 0.0, 0.0);
+    vtkNew<vtkTransformPolyDataFilter> place;
+    place->SetInputConnection(angles->GetOutputPort());
+    place->SetTransform(move);
+    vtkNew<vtkAppendPolyData> pair;
+    pair->AddInputConnection(analysis->GetOutputPort());
+    pair->AddInputConnection(place->GetOutputPort());
+    pair->Update();
+    options.drawGraph = false;
+    options.zoom = 1.0;
     vtkSmartPointer<vtkRenderWindow> window =
       mesh2fab::RenderModel(pair->GetOutput(), nullptr, options);
     window->Render();

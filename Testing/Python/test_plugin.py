@@ -100,7 +100,24 @@ reformed = sm.Fetch(reform)
 materials = reformed.GetFieldData().GetArray("PartMaterial")
 assert materials.GetValue(0) == 1
 assert reformed.GetFieldData().GetArray("PartSourceModel").GetRange()[0] >= 0
-joints = Mesh2FabJointInference(Input=reform, Database=database)
+angles = Mesh2FabAngleOptimization(Input=reform, Database=database)
+angles.FeasibilityThreshold = 0.2
+angles.UpAxis = "+Z"
+angles.MaxAssignments = 512
+angles.LengthWeight = 1.0
+angles.RepulsionWeight = 0.1
+angles.RepulsionSigma = 0.05
+angles.FixGrounded = 1
+angles.CacheDirectory = ""
+angles.UpdatePipeline()
+optimized = sm.Fetch(angles)
+feasibility = optimized.GetFieldData().GetArray("ContactAngleFeasibility")
+assert feasibility is not None
+assert feasibility.GetNumberOfTuples() == optimized.GetFieldData().GetArray("ContactPair").GetNumberOfTuples()
+assert tuple(optimized.GetFieldData().GetArray("ModelUpAxis").GetTuple3(0)) == (0.0, 0.0, 1.0)
+graph = sm.Fetch(angles, idx=1)
+assert graph.GetCellData().GetArray("ContactAngleFeasibility") is not None
+joints = Mesh2FabJointInference(Input=angles, Database=database)
 joints.Neighbours = 5
 joints.AmbiguityRatio = 0.6
 joints.SigmaObb = 0.1
@@ -112,4 +129,4 @@ jointed = sm.Fetch(joints)
 types = jointed.GetFieldData().GetAbstractArray("JointType")
 assert types.GetNumberOfValues() == jointed.GetFieldData().GetArray("ContactPair").GetNumberOfTuples() > 0
 assert jointed.GetFieldData().GetArray("JointTenonPart") is not None
-print("furniture source, database, material suggestion, reform and joints ok")
+print("furniture source, database, material suggestion, reform, angles and joints ok")

@@ -93,9 +93,28 @@ for folder in folders:
         if any(p.get("PartSourceModel", -1) < 0 for p in reformed):
             failures.append("%s: reform to %s left a part without a source" % (folder, target))
         reformed_to[target] = len(mesh2fab.contact_table(reform.GetOutput()))
+        # Angle optimization: every contact judged, none made worse, the model
+        # still one connected piece (OBJ input is +Y up).
+        angles = mesh2fab.vtkMesh2FabAngleOptimization()
+        angles.SetInputConnection(reform.GetOutputPort())
+        angles.AddObserver("ErrorEvent", on_error)
+        angles.Update()
+        optimized = angles.GetOutput()
+        after = mesh2fab.contact_table(optimized)
+        if any(not 0.0 <= c.get("ContactAngleFeasibility", -1) <= 1.0 for c in after):
+            failures.append("%s: a contact without feasibility after the angle stage (%s)" % (folder, target))
+        if angles.GetInfeasibleAfter() > angles.GetInfeasibleBefore():
+            failures.append("%s: the angle stage made %d infeasible contacts of %d (%s)" % (
+                folder, angles.GetInfeasibleAfter(), angles.GetInfeasibleBefore(), target))
+        up = optimized.GetFieldData().GetArray("ModelUpAxis")
+        if up is None or tuple(up.GetTuple3(0)) != (0.0, 1.0, 0.0):
+            failures.append("%s: the angle stage did not take +Y up" % folder)
+        if components(len(parts), [c["ContactPair"] for c in after]) > components(
+                len(parts), [c["ContactPair"] for c in mesh2fab.contact_table(reform.GetOutput())]):
+            failures.append("%s: the angle stage split the model (%s)" % (folder, target))
         # Joints for the reformed model: one per contact, of the vocabulary.
         joints = mesh2fab.vtkMesh2FabJointInference()
-        joints.SetInputConnection(reform.GetOutputPort())
+        joints.SetInputConnection(angles.GetOutputPort())
         joints.AddObserver("ErrorEvent", on_error)
         joints.Update()
         inferred = mesh2fab.contact_table(joints.GetOutput())

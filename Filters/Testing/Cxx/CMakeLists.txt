@@ -1,5 +1,6 @@
 vtk_add_test_cxx(mesh2fabFiltersCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
+  TestMesh2FabAngleOptimization.cxx
   TestMesh2FabDatabase.cxx
   TestMesh2FabMaterialSuggestion.cxx
   TestMesh2FabPartReader.cxx

@@ -11,11 +11,17 @@
 #include "vtkCommand.h"
 #include "vtkCubeSource.h"
 #include "vtkExecutive.h"
+#include "vtkFieldData.h"
 #include "vtkIdTypeArray.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
 
+#include <cmath>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -94,6 +100,101 @@ inline vtkSmartPointer<vtkPolyData> FiveBoxTable()
   auto table = vtkSmartPointer<vtkPolyData>::New();
   table->ShallowCopy(append->GetOutput());
   return table;
+}
+
+// A box of `size` centred at `centre`, turned by `angle` degrees about x, all
+// cells tagged `part`.
+inline vtkSmartPointer<vtkPolyData> TurnedBox(const double size[3],
+  const double centre[3],
+  double angle,
+  vtkIdType part)
+{
+  auto box = Box(-0.5 * size[0],
+    -0.5 * size[1],
+    -0.5 * size[2],
+    0.5 * size[0],
+    0.5 * size[1],
+    0.5 * size[2],
+    part);
+  vtkNew<vtkTransform> transform;
+  transform->Translate(centre);
+  transform->RotateX(angle);
+  vtkNew<vtkTransformPolyDataFilter> move;
+  move->SetInputData(box);
+  move->SetTransform(transform);
+  move->Update();
+  auto moved = vtkSmartPointer<vtkPolyData>::New();
+  moved->DeepCopy(move->GetOutput());
+  return moved;
+}
+
+// A chair, z up, front towards -y, every part of `material` (1 wood, 2
+// metal): four legs, four seat rails on them, a seat board, and two back posts
+// standing on the side rails, leaning back so that they meet them at
+// `postAngle` degrees, joined at the top by a rail. Parts: 0-3 legs,
+// 4 left_rail, 5 right_rail, 6 front_rail, 7 back_rail, 8 seat, 9 left_post,
+// 10 right_post, 11 top_rail. PartName and PartMaterial are set.
+inline vtkSmartPointer<vtkPolyData> LeaningChair(double postAngle, int material)
+{
+  vtkNew<vtkAppendPolyData> append;
+  std::vector<std::string> names;
+  auto add = [&](const std::string& name,
+               double sx,
+               double sy,
+               double sz,
+               double cx,
+               double cy,
+               double cz,
+               double angle = 0.0)
+  {
+    const double size[3] = { sx, sy, sz };
+    const double centre[3] = { cx, cy, cz };
+    append->AddInputData(TurnedBox(size, centre, angle, static_cast<vtkIdType>(names.size())));
+    names.push_back(name);
+  };
+  const double leg = 0.45, rail = 0.04;
+  for (int sx : { -1, 1 })
+  {
+    for (int sy : { -1, 1 })
+    {
+      add("leg_" + std::to_string(names.size()), 0.04, 0.04, leg, sx * 0.2, sy * 0.2, 0.5 * leg);
+    }
+  }
+  add("left_rail", rail, 0.44, rail, -0.2, 0.0, leg + 0.5 * rail);
+  add("right_rail", rail, 0.44, rail, 0.2, 0.0, leg + 0.5 * rail);
+  add("front_rail", 0.36, rail, rail, 0.0, -0.2, leg + 0.5 * rail);
+  add("back_rail", 0.36, rail, rail, 0.0, 0.2, leg + 0.5 * rail);
+  add("seat", 0.32, 0.32, 0.02, 0.0, 0.0, leg + rail + 0.01);
+  const double lean = (90.0 - postAngle) * M_PI / 180.0;
+  const double length = 0.5, side = 0.03;
+  const double bottom = leg + rail + 0.5 * side * std::sin(lean);
+  // The posts lean back (towards +y): their axis is (0, sin, cos) of the lean.
+  const double cy = 0.5 * length * std::sin(lean);
+  const double cz = bottom + 0.5 * length * std::cos(lean);
+  add("left_post", side, side, length, -0.2, cy, cz, -(90.0 - postAngle));
+  add("right_post", side, side, length, 0.2, cy, cz, -(90.0 - postAngle));
+  add("top_rail",
+    0.4 - side,
+    0.03,
+    0.05,
+    0.0,
+    length * std::sin(lean),
+    bottom + length * std::cos(lean) - 0.04);
+  append->Update();
+  auto chair = vtkSmartPointer<vtkPolyData>::New();
+  chair->ShallowCopy(append->GetOutput());
+  vtkNew<vtkStringArray> partNames;
+  partNames->SetName(mesh2fab::arrays::PartName);
+  vtkNew<vtkIntArray> materials;
+  materials->SetName(mesh2fab::arrays::PartMaterial);
+  for (const auto& name : names)
+  {
+    partNames->InsertNextValue(name);
+    materials->InsertNextValue(material);
+  }
+  chair->GetFieldData()->AddArray(partNames);
+  chair->GetFieldData()->AddArray(materials);
+  return chair;
 }
 
 #define M2F_CHECK(condition)                                                                       \
