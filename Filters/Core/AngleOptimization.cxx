@@ -224,6 +224,24 @@ struct PointCost
   }
 };
 
+// weight (x - x0) . n: a point that stays in a plane.
+struct PlaneCost
+{
+  Vec3 point;
+  Vec3 normal;
+  double weight;
+  template <typename T>
+  bool operator()(const T* x, T* r) const
+  {
+    r[0] = T(0);
+    for (int k = 0; k < 3; ++k)
+    {
+      r[0] += T(this->weight) * (x[k] - T(this->point[k])) * T(this->normal[k]);
+    }
+    return true;
+  }
+};
+
 // sqrt(w_l) (|a - b|^2 - |a0 - b0|^2).
 struct LengthCost
 {
@@ -507,6 +525,77 @@ public:
   const std::vector<std::vector<Choice>>& choices() const { return this->Choices; }
   const std::vector<ContactInfo>& info() const { return this->Info; }
 
+  // The assignment that moves nothing: every class released (or kept).
+  std::vector<int> identity() const
+  {
+    std::vector<int> assignment;
+    for (const auto& choices : this->Choices)
+    {
+      assignment.push_back(static_cast<int>(choices.size()) - 1);
+    }
+    return assignment;
+  }
+
+  // Classes of infeasible contacts whose possible movers are the same parts or
+  // touch, as connected groups. Groups do not interact: each is enumerated
+  // with the others kept still, so the work is a sum over groups instead of a
+  // product.
+  std::vector<std::vector<int>> independentGroups() const
+  {
+    const std::size_t n = this->M.parts.size();
+    const std::size_t classes = this->Choices.size();
+    std::vector<std::vector<int>> classesOf(n);
+    for (std::size_t e = 0; e < this->Info.size(); ++e)
+    {
+      const ContactInfo& info = this->Info[e];
+      for (int s = 0; s < 2; ++s)
+      {
+        if (info.infeasible && info.mover[static_cast<std::size_t>(s)])
+        {
+          classesOf[static_cast<std::size_t>(
+                      this->M.contacts[e].parts[static_cast<std::size_t>(s)])]
+            .push_back(info.group);
+        }
+      }
+    }
+    std::vector<int> parent(classes);
+    for (std::size_t g = 0; g < classes; ++g)
+    {
+      parent[g] = static_cast<int>(g);
+    }
+    auto unite = [&](const std::vector<int>& a, const std::vector<int>& b)
+    {
+      for (int x : a)
+      {
+        for (int y : b)
+        {
+          parent[static_cast<std::size_t>(findRoot(parent, x))] = findRoot(parent, y);
+        }
+      }
+    };
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      unite(classesOf[p], classesOf[p]);
+    }
+    for (const Contact& contact : this->M.contacts)
+    {
+      unite(classesOf[static_cast<std::size_t>(contact.parts[0])],
+        classesOf[static_cast<std::size_t>(contact.parts[1])]);
+    }
+    std::map<int, std::vector<int>> byRoot;
+    for (std::size_t g = 0; g < classes; ++g)
+    {
+      byRoot[findRoot(parent, static_cast<int>(g))].push_back(static_cast<int>(g));
+    }
+    std::vector<std::vector<int>> groups;
+    for (auto& [root, members] : byRoot)
+    {
+      groups.push_back(members);
+    }
+    std::sort(groups.begin(), groups.end());
+    return groups;
+  }
+
   // The relaxation and moving part of contact e under an assignment.
   std::pair<AngleRelaxation, int> relaxationOf(std::size_t e,
     const std::vector<int>& assignment) const
@@ -601,7 +690,7 @@ public:
     struct Constraint
     {
       std::size_t contact;
-      int kind; // 0 slide, 1 through, 2 pin
+      int kind; // 0 slide, 1 through, 2 pin, 3 on a board's plane
       std::size_t part, host;
       int end;
       double* t;
@@ -631,6 +720,18 @@ public:
       auto* cost = new ceres::AutoDiffCostFunction<PointCost, 3, 3>(new PointCost{ endPoint, w });
       problem.AddResidualBlock(cost, nullptr, block(p, end));
       constraints.push_back({ e, 2, p, p, end, nullptr, Vec3::Zero() });
+    };
+    // An end on a board stays in the plane of the board's face (it may slide
+    // over the board); the contact holds while it stays over the board.
+    auto addPlane = [&](std::size_t e, std::size_t p, int end, std::size_t board)
+    {
+      const Vec3 endPoint = end == 0 ? this->A0[p] : this->B0[p];
+      const Vec3 normal = this->M.parts[board].box.axes.col(2);
+      auto* cost =
+        new ceres::AutoDiffCostFunction<PlaneCost, 1, 3>(new PlaneCost{ endPoint, normal, w });
+      problem.AddResidualBlock(cost, nullptr, block(p, end));
+      const Vec3 c = this->normalise(this->M.contacts[e].point);
+      constraints.push_back({ e, 3, p, board, end, nullptr, endPoint - c });
     };
     auto addThrough = [&](std::size_t e, std::size_t p, double lambda)
     {
@@ -711,6 +812,26 @@ public:
             {
               addThrough(e, p, info.lambda[static_cast<std::size_t>(s)]);
             }
+          }
+        }
+      }
+      else if (info.segment[0] != info.segment[1])
+      {
+        // An end of a moving part on a board slides over the board; on any
+        // other part it stays where it is.
+        const int s = info.segment[0] ? 0 : 1;
+        const auto p = s == 0 ? p0 : p1;
+        const auto other = s == 0 ? p1 : p0;
+        const int end = info.end[static_cast<std::size_t>(s)];
+        if (solution.moving[p] && end >= 0)
+        {
+          if (this->M.parts[other].shapeClass == ShapeClass::Planar)
+          {
+            addPlane(e, p, end, other);
+          }
+          else
+          {
+            addPin(e, p, end);
           }
         }
       }
@@ -827,9 +948,29 @@ public:
       {
         gap = solution.a[c.part] + *c.t * (solution.b[c.part] - solution.a[c.part]) - c.offset;
       }
-      else
+      else if (c.kind == 2)
       {
         gap = end - (c.end == 0 ? this->A0[c.part] : this->B0[c.part]);
+      }
+      else
+      {
+        // In the board's plane, and over the board.
+        const OrientedBox& box = this->M.parts[c.host].box;
+        const Vec3 foot = end - c.offset;
+        const Vec3 local = box.axes.transpose() * (foot - this->normalise(box.center));
+        gap = Vec3(0.0,
+          0.0,
+          local[2] -
+            (this->normalise(this->M.contacts[c.contact].point) - this->normalise(box.center))
+              .dot(box.axes.col(2)));
+        const double margin = this->ContactDistance;
+        for (int k = 0; k < 2; ++k)
+        {
+          if (std::abs(local[k]) > 0.5 * box.extent[k] / this->Scale + margin)
+          {
+            gap[k] = 1.0; // off the board
+          }
+        }
       }
       if (gap.norm() > tolerance)
       {
@@ -1107,59 +1248,150 @@ Status optimizeAngles(Model& model,
   const auto& choices = problem.choices();
   report.contactClasses = static_cast<int>(choices.size());
 
-  // Enumerate the assignments (mixed radix) up to the bound.
-  double total = 1.0;
-  for (const auto& c : choices)
+  // Enumerate the assignments (mixed radix) of each independent group up to
+  // the bound, the other groups kept still.
+  const std::vector<std::vector<int>> groups = problem.independentGroups();
+  report.independentGroups = static_cast<int>(groups.size());
+  std::vector<int> counts;
+  double planned = 0.0;
+  for (const auto& group : groups)
   {
-    total *= static_cast<double>(c.size());
-  }
-  report.assignmentsTotal = total;
-  const int count =
-    static_cast<int>(std::min<double>(total, static_cast<double>(options.maxAssignments)));
-  report.truncated = total > count;
-  if (report.truncated)
-  {
-    warnings.push_back("the angle optimization solved " + std::to_string(count) + " of " +
-      std::to_string(static_cast<long long>(total)) +
-      " slide/rotate/release assignments (raise the bound to search them all)");
+    double total = 1.0;
+    for (int g : group)
+    {
+      total *= static_cast<double>(choices[static_cast<std::size_t>(g)].size());
+    }
+    report.assignmentsTotal += total;
+    const int count =
+      static_cast<int>(std::min<double>(total, static_cast<double>(options.maxAssignments)));
+    counts.push_back(count);
+    planned += count;
+    if (total > count)
+    {
+      report.truncated = true;
+      warnings.push_back("the angle optimization solved " + std::to_string(count) + " of " +
+        std::to_string(static_cast<long long>(total)) +
+        " slide/rotate/release assignments of a group of contacts (raise the bound to search "
+        "them all)");
+    }
   }
 
-  std::vector<int> assignment(choices.size(), 0);
-  std::vector<int> best;
-  Problem::Solution bestSolution;
-  double bestScore = std::numeric_limits<double>::infinity();
-  bool chosen = false;
-  for (int k = 0; k < count; ++k)
+  auto scoreOf = [&](const Problem::Solution& solution)
   {
-    if (!range.report(0.8 * k / std::max(1, count)))
-    {
-      return Status::aborted();
-    }
-    // Decode k into the mixed-radix assignment.
-    int rest = k;
-    for (std::size_t g = 0; g < choices.size(); ++g)
-    {
-      const int base = static_cast<int>(choices[g].size());
-      assignment[g] = rest % base;
-      rest /= base;
-    }
-    Problem::Solution solution = problem.solve(assignment);
-    ++report.assignmentsSolved;
-    if (solution.hanging)
-    {
-      ++report.rejectedHanging;
-      continue;
-    }
     // Between solutions of (nearly) equal angles, the one that breaks fewer
     // contacts and moves less wins.
-    const double score = solution.objective + options.brokenContactWeight * solution.broken +
+    return solution.objective + options.brokenContactWeight * solution.broken +
       options.movementWeight * solution.movement;
-    if (score < bestScore)
+  };
+  const std::vector<int> identity = problem.identity();
+  Problem::Solution still = problem.solve(identity);
+  const double stillScore = scoreOf(still);
+  struct GroupBest
+  {
+    std::vector<int> assignment;
+    Problem::Solution solution;
+    double gain = 0.0;
+  };
+  std::vector<GroupBest> groupBest;
+  int solved = 0;
+  for (std::size_t c = 0; c < groups.size(); ++c)
+  {
+    GroupBest best;
+    best.assignment = identity;
+    double bestScore = stillScore;
+    std::vector<int> assignment = identity;
+    for (int k = 0; k < counts[c]; ++k)
     {
-      bestScore = score;
-      bestSolution = std::move(solution);
-      best = assignment;
-      chosen = true;
+      if (!range.report(0.8 * solved / std::max(1.0, planned)))
+      {
+        return Status::aborted();
+      }
+      int rest = k;
+      for (int g : groups[c])
+      {
+        const int base = static_cast<int>(choices[static_cast<std::size_t>(g)].size());
+        assignment[static_cast<std::size_t>(g)] = rest % base;
+        rest /= base;
+      }
+      Problem::Solution solution = problem.solve(assignment);
+      ++solved;
+      ++report.assignmentsSolved;
+      if (solution.hanging)
+      {
+        ++report.rejectedHanging;
+        continue;
+      }
+      const double score = scoreOf(solution);
+      if (score < bestScore - 1e-12)
+      {
+        bestScore = score;
+        best.assignment = assignment;
+        best.solution = std::move(solution);
+      }
+    }
+    best.gain = stillScore - bestScore;
+    if (best.gain > 0.0)
+    {
+      groupBest.push_back(std::move(best));
+    }
+  }
+
+  // The groups' best assignments together; should parts they share as
+  // neighbours then hang, groups are added one at a time, largest gain first,
+  // each kept only where the whole still stands.
+  std::vector<int> best = identity;
+  Problem::Solution bestSolution = std::move(still);
+  double bestScore = stillScore;
+  bool chosen = false;
+  if (groupBest.size() == 1)
+  {
+    best = groupBest[0].assignment;
+    bestSolution = std::move(groupBest[0].solution);
+    bestScore = stillScore - groupBest[0].gain;
+    chosen = true;
+  }
+  else if (!groupBest.empty())
+  {
+    // `base` with the classes a group's best assignment moves.
+    auto overlay = [&](std::vector<int> base, const GroupBest& g)
+    {
+      for (std::size_t x = 0; x < base.size(); ++x)
+      {
+        if (g.assignment[x] != identity[x])
+        {
+          base[x] = g.assignment[x];
+        }
+      }
+      return base;
+    };
+    auto consider = [&](const std::vector<int>& trial)
+    {
+      Problem::Solution solution = problem.solve(trial);
+      ++report.assignmentsSolved;
+      if (!solution.hanging && scoreOf(solution) < bestScore)
+      {
+        best = trial;
+        bestScore = scoreOf(solution);
+        bestSolution = std::move(solution);
+        chosen = true;
+        return true;
+      }
+      return false;
+    };
+    std::vector<int> all = identity;
+    for (const auto& g : groupBest)
+    {
+      all = overlay(all, g);
+    }
+    if (!consider(all))
+    {
+      std::sort(groupBest.begin(),
+        groupBest.end(),
+        [](const GroupBest& a, const GroupBest& b) { return a.gain > b.gain; });
+      for (const auto& g : groupBest)
+      {
+        consider(overlay(best, g));
+      }
     }
   }
 

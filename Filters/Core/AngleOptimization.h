@@ -92,7 +92,8 @@ struct AngleOptimizationReport
   int infeasibleBefore = 0;     // contacts with a feasibility below the threshold, before
   int infeasibleAfter = 0;      // after (of the contacts found anew)
   int contactClasses = 0;       // classes of symmetric infeasible contacts enumerated
-  double assignmentsTotal = 0;  // size of the enumeration
+  int independentGroups = 0;    // groups of classes that do not interact, each enumerated alone
+  double assignmentsTotal = 0;  // size of the enumeration (summed over the groups)
   int assignmentsSolved = 0;    // assignments solved
   bool truncated = false;       // the enumeration was cut at maxAssignments
   int rejectedHanging = 0;      // solutions that left a part hanging

@@ -21,19 +21,7 @@ using namespace mesh2fab;
 int main(int argc, char* argv[])
 {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  std::vector<Model> models;
-  for (const auto& entry : defaultDatabaseRecipe())
-  {
-    FurnitureOptions options;
-    options.category = entry.category;
-    options.style = entry.style;
-    options.seed = entry.seed;
-    Model model;
-    Warnings warnings;
-    generateFurniture(options, model);
-    analyzeModel(model, PartAnalysisOptions(), warnings);
-    models.push_back(std::move(model));
-  }
+  const std::vector<Model> models = benchmark::defaultDatabaseModels();
   const std::size_t queries = quick ? 12 : models.size();
   std::map<std::string, std::pair<int, int>> perCategory; // right, total
   std::map<std::string, std::map<std::string, int>> confusion;

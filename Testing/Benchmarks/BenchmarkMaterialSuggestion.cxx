@@ -83,24 +83,7 @@ Score evaluate(const std::vector<Model>& models,
 int main(int argc, char* argv[])
 {
   const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-  const auto recipe = defaultDatabaseRecipe();
-  std::vector<Model> models;
-  for (const auto& entry : recipe)
-  {
-    FurnitureOptions options;
-    options.category = entry.category;
-    options.style = entry.style;
-    options.seed = entry.seed;
-    Model model;
-    Warnings warnings;
-    generateFurniture(options, model);
-    analyzeModel(model, PartAnalysisOptions(), warnings);
-    models.push_back(std::move(model));
-    if (quick && models.size() >= 40)
-    {
-      break;
-    }
-  }
+  const std::vector<Model> models = benchmark::defaultDatabaseModels(1, quick ? 40 : 0);
   std::vector<Variant> variants(4);
   variants[0].name = "paper (all terms)";
   variants[1].name = "unary only";

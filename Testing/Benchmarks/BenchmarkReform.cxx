@@ -46,18 +46,7 @@ int main(int argc, char* argv[])
     {
       break;
     }
-    std::vector<Model> models;
-    for (const auto& entry : defaultDatabaseRecipe(2014, scale))
-    {
-      FurnitureOptions options;
-      options.category = entry.category;
-      options.style = entry.style;
-      options.seed = entry.seed;
-      Model model;
-      generateFurniture(options, model);
-      analyzeModel(model, PartAnalysisOptions(), warnings);
-      models.push_back(std::move(model));
-    }
+    const std::vector<Model> models = benchmark::defaultDatabaseModels(scale);
     TrainedDatabase trained;
     trainDatabase(models, TrainingOptions(), trained, warnings);
     double best = 1e9;

@@ -27,3 +27,8 @@ add_executable(BenchmarkJointInference BenchmarkJointInference.cxx)
 target_link_libraries(BenchmarkJointInference PRIVATE Mesh2FabBenchmarkModels)
 target_compile_options(BenchmarkJointInference PRIVATE ${MESH2FAB_WARNING_FLAGS})
 add_test(NAME Mesh2Fab.Benchmark.JointInferenceRuns COMMAND BenchmarkJointInference --quick)
+
+add_executable(BenchmarkAngleOptimization BenchmarkAngleOptimization.cxx)
+target_link_libraries(BenchmarkAngleOptimization PRIVATE Mesh2FabBenchmarkModels)
+target_compile_options(BenchmarkAngleOptimization PRIVATE ${MESH2FAB_WARNING_FLAGS})
+add_test(NAME Mesh2Fab.Benchmark.AngleOptimizationRuns COMMAND BenchmarkAngleOptimization --quick)

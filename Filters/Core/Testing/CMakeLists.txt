@@ -12,6 +12,7 @@ add_executable(Mesh2FabCoreTests
   TestTagFile.cxx
   TestTraining.cxx
   TestShapes.h)
-target_link_libraries(Mesh2FabCoreTests PRIVATE Mesh2Fab::Core GTest::gtest GTest::gtest_main)
+# The models built for the benchmarks serve the tests too.
+target_link_libraries(Mesh2FabCoreTests PRIVATE Mesh2Fab::Core Mesh2FabBenchmarkModels GTest::gtest GTest::gtest_main)
 target_compile_options(Mesh2FabCoreTests PRIVATE ${MESH2FAB_WARNING_FLAGS})
 gtest_discover_tests(Mesh2FabCoreTests TEST_PREFIX "Core." DISCOVERY_TIMEOUT 60)

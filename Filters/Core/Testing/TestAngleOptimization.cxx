@@ -1,5 +1,6 @@
 // Angle optimization (section 4.4) on models built for the test.
 #include "AngleOptimization.h"
+#include "BenchmarkModels.h"
 #include "PartAnalysis.h"
 #include "TestShapes.h"
 
@@ -64,59 +65,11 @@ const Contact* contactBetween(const Model& model, int a, int b)
   return nullptr;
 }
 
-// A chair, z up, front towards -y: four legs, a seat frame of four rails on
-// them, a seat board, and two back posts standing on the side rails, leaning
-// back so that they meet the side rails at `postAngle` degrees, joined at the
-// top by a rail.
+// The leaning chair of the benchmarks, analysed, every part of `material`.
 Model makeLeaningChair(double postAngle, Material material)
 {
   Model model;
-  const double legHeight = 0.45;
-  const double rail = 0.04;
-  for (int sx : { -1, 1 })
-  {
-    for (int sy : { -1, 1 })
-    {
-      model.parts.push_back(box("leg_" + std::to_string(model.parts.size()),
-        Eigen::Vector3d(0.04, 0.04, legHeight),
-        Eigen::Vector3d(sx * 0.2, sy * 0.2, 0.5 * legHeight)));
-    }
-  }
-  const double railZ = legHeight + 0.5 * rail;
-  for (int sx : { -1, 1 })
-  {
-    model.parts.push_back(box(sx < 0 ? "left_rail" : "right_rail",
-      Eigen::Vector3d(rail, 0.44, rail),
-      Eigen::Vector3d(sx * 0.2, 0.0, railZ)));
-  }
-  for (int sy : { -1, 1 })
-  {
-    model.parts.push_back(box(sy < 0 ? "front_rail" : "back_rail",
-      Eigen::Vector3d(0.36, rail, rail),
-      Eigen::Vector3d(0.0, sy * 0.2, railZ)));
-  }
-  model.parts.push_back(box(
-    "seat", Eigen::Vector3d(0.32, 0.32, 0.02), Eigen::Vector3d(0.0, 0.0, legHeight + rail + 0.01)));
-  // Posts: 0.5 long, leaning back by (90 - postAngle) degrees about x.
-  const double lean = (90.0 - postAngle) * degree;
-  const double length = 0.5;
-  const double side = 0.03;
-  const Eigen::Matrix3d rotation =
-    Eigen::AngleAxisd(-lean, Eigen::Vector3d::UnitX()).toRotationMatrix();
-  const Eigen::Vector3d direction = rotation * Eigen::Vector3d::UnitZ();
-  const double railTop = legHeight + rail;
-  const Eigen::Vector3d bottomCentre(0.0, 0.0, railTop + 0.5 * side * std::sin(lean));
-  const Eigen::Vector3d topCentre = bottomCentre + length * direction;
-  for (int sx : { -1, 1 })
-  {
-    const Eigen::Vector3d centre =
-      bottomCentre + 0.5 * length * direction + Eigen::Vector3d(sx * 0.2, 0, 0);
-    model.parts.push_back(box(
-      sx < 0 ? "left_post" : "right_post", Eigen::Vector3d(side, side, length), centre, rotation));
-  }
-  model.parts.push_back(box("top_rail",
-    Eigen::Vector3d(0.4 - side, 0.03, 0.05),
-    Eigen::Vector3d(0.0, topCentre.y(), topCentre.z() - 0.04)));
+  benchmark::addLeaningChair(model, postAngle);
   for (Part& part : model.parts)
   {
     part.material = material;

@@ -1,0 +1,183 @@
+// Angle optimization (section 4.4) against the default database's histograms:
+// seconds for a 27-part wooden armchair whose arm posts lean, and how the time
+// grows with the number of infeasible contacts (a row of k leaning chairs, each
+// with its own post length, so 2k infeasible contacts in k independent groups).
+//
+//   BenchmarkAngleOptimization [--quick]
+#include "AngleOptimization.h"
+#include "BenchmarkModels.h"
+#include "Furniture.h"
+#include "PartAnalysis.h"
+#include "Training.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+using namespace mesh2fab;
+
+namespace
+{
+
+struct Timing
+{
+  double seconds = 1e9;
+  double enumeration = 0.0; // of the best run: until the chosen solution is applied
+  AngleOptimizationReport report;
+};
+
+Timing timeStage(const Model& model, const TrainedDatabase& trained, int runs)
+{
+  Timing timing;
+  for (int run = 0; run < runs; ++run)
+  {
+    Model query = model;
+    Warnings warnings;
+    const auto start = std::chrono::steady_clock::now();
+    double enumeration = 0.0;
+    const Status status = optimizeAngles(query,
+      trained,
+      AngleOptimizationOptions(),
+      timing.report,
+      warnings,
+      [&](double f)
+      {
+        if (f <= 0.8)
+        {
+          enumeration =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        }
+        return true;
+      });
+    const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (seconds < timing.seconds)
+    {
+      timing.seconds = seconds;
+      timing.enumeration = enumeration;
+    }
+    if (!status)
+    {
+      std::fprintf(stderr, "angle optimization failed: %s\n", status.message().c_str());
+      std::exit(EXIT_FAILURE);
+    }
+  }
+  return timing;
+}
+
+Model analysed(Model model)
+{
+  for (auto& part : model.parts)
+  {
+    part.material = Material::Wood;
+  }
+  model.up = Eigen::Vector3d::UnitZ();
+  Warnings warnings;
+  analyzeModel(model, PartAnalysisOptions(), warnings);
+  return model;
+}
+
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  const int runs = quick ? 1 : 3;
+  const std::vector<Model> models = benchmark::defaultDatabaseModels();
+  Warnings warnings;
+  TrainedDatabase trained;
+  trainDatabase(models, TrainingOptions(), trained, warnings);
+
+  const Model armchair = analysed(benchmark::makeArmchair(16, 0, 20.0));
+  const Timing chair = timeStage(armchair, trained, runs);
+  std::printf("Angle optimization of a %zu-part wooden armchair, arm posts leaning 20 degrees "
+              "(%zu contacts)\n",
+    armchair.parts.size(),
+    armchair.contacts.size());
+  std::printf("  %.4f s (best of %d; enumeration and solves %.4f s, analysis of the result "
+              "%.4f s): %d infeasible before, %d after, %d assignments solved, %zu parts moved\n",
+    chair.seconds,
+    runs,
+    chair.enumeration,
+    chair.seconds - chair.enumeration,
+    chair.report.infeasibleBefore,
+    chair.report.infeasibleAfter,
+    chair.report.assignmentsSolved,
+    chair.report.movedParts.size());
+
+  if (std::getenv("MESH2FAB_BENCHMARK_VERBOSE"))
+  {
+    for (std::size_t i = 0; i < chair.report.relaxations.size(); ++i)
+    {
+      const Contact& c =
+        armchair.contacts[static_cast<std::size_t>(chair.report.infeasibleContacts[i])];
+      std::printf("  %s - %s at %.1f: %s by %d\n",
+        armchair.parts[c.parts[0]].name.c_str(),
+        armchair.parts[c.parts[1]].name.c_str(),
+        c.angle,
+        angleRelaxationName(chair.report.relaxations[i]),
+        chair.report.movers[i]);
+    }
+    std::printf("  objective %g before %g, rejected %d\n",
+      chair.report.objective,
+      chair.report.objectiveBefore,
+      chair.report.rejectedHanging);
+  }
+  std::printf("\nGrowth with the number of infeasible contacts: a row of k leaning chairs\n");
+  std::printf("%4s %6s %11s %8s %12s %8s %10s %10s %10s %8s\n",
+    "k",
+    "parts",
+    "infeasible",
+    "groups",
+    "one product",
+    "solved",
+    "seconds",
+    "solves s",
+    "analysis s",
+    "growth");
+  double previous = 0.0;
+  int previousInfeasible = 0;
+  for (int k : { 1, 2, 4, 8 })
+  {
+    if (quick && k > 2)
+    {
+      break;
+    }
+    Model row;
+    for (int c = 0; c < k; ++c)
+    {
+      benchmark::addLeaningChair(row, 70.0, 0.5 + 0.02 * c, 0.8 * c);
+    }
+    row = analysed(row);
+    const Timing timing = timeStage(row, trained, runs);
+    char growth[32] = "";
+    if (previous > 0.0)
+    {
+      std::snprintf(growth,
+        sizeof growth,
+        "%.2f",
+        std::log(timing.enumeration / previous) /
+          std::log(static_cast<double>(timing.report.infeasibleBefore) / previousInfeasible));
+    }
+    std::printf("%4d %6zu %11d %8d %12.0f %8d %10.4f %10.4f %10.4f %8s\n",
+      k,
+      row.parts.size(),
+      timing.report.infeasibleBefore,
+      timing.report.independentGroups,
+      std::pow(3.0, timing.report.contactClasses),
+      timing.report.assignmentsSolved,
+      timing.seconds,
+      timing.enumeration,
+      timing.seconds - timing.enumeration,
+      growth);
+    std::fflush(stdout);
+    previous = timing.enumeration;
+    previousInfeasible = timing.report.infeasibleBefore;
+  }
+  std::printf("(one product: the assignments of one exhaustive enumeration over all classes; "
+              "growth: exponent of the solve time against infeasible contacts)\n");
+  return EXIT_SUCCESS;
+}
