@@ -494,5 +494,46 @@
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="Mesh2FabFabricationSpecification" class="vtkMesh2FabFabricationSpecification" label="Mesh2Fab Fabrication Specification">
+      <Documentation long_help="The cut list and the joint list: what a maker needs to build the model." short_help="Cut list and joint list.">
+        Section 4.5 of Mesh2Fab, "Generating Fabrication Specifications". The cut list has one
+        row per group of identical parts (a class of the repetition graph with one material):
+        their names, how many, the material, the stock (bar, bent tube or rod, board, block) and
+        length x width x thickness in the model's units and in millimetres. The joint list has
+        one row per contact: the parts, the joint type, the tenon and mortise parts and the
+        tenon's size. Both show in the spreadsheet view.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>An analysed model, best with joints (the output of Mesh2Fab Joint Inference).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="MillimetresPerUnit" command="SetMillimetresPerUnit" number_of_elements="1" default_values="1000">
+        <DoubleRangeDomain name="range" min="0.001" max="100000"/>
+        <Documentation>Millimetres per model unit: 1000 for a model in metres, 10 in centimetres, 25.4 in inches.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TenonThicknessFraction" command="SetTenonThicknessFraction" number_of_elements="1" default_values="0.333333">
+        <DoubleRangeDomain name="range" min="0.01" max="1"/>
+        <Documentation>A tenon's thickness as a fraction of its part's thickness.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TenonWidthFraction" command="SetTenonWidthFraction" number_of_elements="1" default_values="0.666667">
+        <DoubleRangeDomain name="range" min="0.01" max="1"/>
+        <Documentation>A tenon's width as a fraction of its part's width.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TenonDepthFraction" command="SetTenonDepthFraction" number_of_elements="1" default_values="0.666667">
+        <DoubleRangeDomain name="range" min="0.01" max="1"/>
+        <Documentation>How far a tenon enters the mortise part, as a fraction of that part's depth along the tenon.</Documentation>
+      </DoubleVectorProperty>
+      <OutputPort name="CutList" index="0"/>
+      <OutputPort name="JointList" index="1"/>
+      <Hints>
+        <ShowInMenu category="Mesh2Fab"/>
+      </Hints>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -14,6 +14,7 @@
 #include "vtkMesh2FabArrayNames.h"
 #include "vtkMesh2FabDatabase.h"
 #include "vtkMesh2FabDatabaseReader.h"
+#include "vtkMesh2FabFabricationSpecification.h"
 #include "vtkMesh2FabFurnitureSource.h"
 #include "vtkMesh2FabJointInference.h"
 #include "vtkMesh2FabMaterialSuggestion.h"
@@ -30,10 +31,13 @@
 #include "vtkPartitionedDataSetCollection.h"
 #include "vtkPolyData.h"
 #include "vtkStringArray.h"
+#include "vtkTable.h"
+#include "vtkVariant.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include "Furniture.h"
 #include "Joints.h"
+#include "ObjParts.h"
 #include "PartAnalysis.h"
 #include "TagFile.h"
 #include "Training.h"
@@ -44,6 +48,7 @@
 #include <vtksys/Directory.hxx>
 #include <vtksys/SystemTools.hxx>
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <fstream>
@@ -107,6 +112,24 @@ struct Listener
     {
       std::cerr << "\r" << this->stage << " done\n";
     }
+  }
+
+  // Runs one stage: watches and updates `algorithm`, records its seconds in
+  // report["stages"][key]; returns false, the errors printed, when it failed.
+  bool run(vtkAlgorithm* algorithm, const char* label, const char* key, nlohmann::json& report)
+  {
+    this->watch(algorithm);
+    this->stage = label;
+    const auto start = std::chrono::steady_clock::now();
+    algorithm->Update();
+    this->endStage();
+    report["stages"][key]["seconds"] =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (const auto& e : this->errors)
+    {
+      std::cerr << "mesh2fab: " << e << "\n";
+    }
+    return this->errors.empty();
   }
 };
 
@@ -262,30 +285,83 @@ void writeContactsCsv(vtkPolyData* model, const std::string& file)
   }
 }
 
-// The joint list: one row per contact with its inferred joint.
-void writeJointsCsv(vtkPolyData* model, const std::string& file)
+// "TenonThicknessMm" -> "tenon_thickness_mm", "PartA" -> "part_a".
+std::string snakeCase(const std::string& name)
+{
+  std::string out;
+  for (std::size_t i = 0; i < name.size(); ++i)
+  {
+    const char c = name[i];
+    if (std::isupper(static_cast<unsigned char>(c)))
+    {
+      if (i > 0)
+      {
+        out += '_';
+      }
+      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    }
+    else
+    {
+      out += c;
+    }
+  }
+  return out;
+}
+
+// A table (cut list, joint list) as CSV, the column names in snake case.
+void writeTableCsv(vtkTable* table, const std::string& file)
 {
   std::ofstream out(file);
-  vtkFieldData* fd = model->GetFieldData();
-  vtkDataArray* pair = fd->GetArray(mesh2fab::arrays::ContactPair);
-  auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray(mesh2fab::arrays::PartName));
-  auto* types = vtkStringArray::SafeDownCast(fd->GetAbstractArray(mesh2fab::arrays::JointType));
-  vtkDataArray* tenon = fd->GetArray(mesh2fab::arrays::JointTenonPart);
-  vtkDataArray* mortise = fd->GetArray(mesh2fab::arrays::JointMortisePart);
-  vtkDataArray* confidence = fd->GetArray(mesh2fab::arrays::JointConfidence);
-  vtkDataArray* ambiguous = fd->GetArray(mesh2fab::arrays::JointAmbiguous);
-  out << "contact,part_a,part_b,joint_type,tenon,mortise,confidence,ambiguous\n";
-  const vtkIdType e =
-    pair && types && tenon && mortise && confidence && ambiguous ? pair->GetNumberOfTuples() : 0;
-  auto name = [&](double id)
-  { return id >= 0 ? csvQuote(names->GetValue(static_cast<vtkIdType>(id))) : std::string(); };
-  for (vtkIdType c = 0; c < e; ++c)
+  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
   {
-    out << c << "," << name(pair->GetComponent(c, 0)) << "," << name(pair->GetComponent(c, 1))
-        << "," << types->GetValue(c) << "," << name(tenon->GetComponent(c, 0)) << ","
-        << name(mortise->GetComponent(c, 0)) << "," << confidence->GetComponent(c, 0) << ","
-        << (ambiguous->GetComponent(c, 0) != 0 ? "yes" : "no") << "\n";
+    out << (c ? "," : "") << snakeCase(table->GetColumnName(c));
   }
+  out << "\n";
+  for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
+  {
+    for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+    {
+      const vtkVariant value = table->GetValue(r, c);
+      std::string text;
+      if (value.IsString())
+      {
+        text = csvQuote(value.ToString());
+      }
+      else if (value.IsDouble() || value.IsFloat())
+      {
+        const double x = value.ToDouble();
+        text = std::isnan(x) ? std::string("N/A") : std::to_string(x);
+      }
+      else
+      {
+        text = value.ToString();
+      }
+      out << (c ? "," : "") << text;
+    }
+    out << "\n";
+  }
+}
+
+// The model as one OBJ (an object per part) and one STL per part in parts/.
+bool writeMeshes(vtkPolyData* data, const std::string& folder, std::string& error)
+{
+  mesh2fab::PolyDataModel read;
+  if (!mesh2fab::ReadModel(data, read, error))
+  {
+    return false;
+  }
+  mesh2fab::Status status = mesh2fab::writeObjParts(folder + "/model.obj", read.model.parts);
+  const std::string parts = folder + "/parts";
+  vtksys::SystemTools::MakeDirectory(parts);
+  for (std::size_t p = 0; p < read.model.parts.size() && status; ++p)
+  {
+    const std::string prefix = (p < 10 ? "0" : "") + std::to_string(p) + "_";
+    status = mesh2fab::writeStlPart(
+      parts + "/" + prefix + mesh2fab::fileSafeName(read.model.parts[p].name) + ".stl",
+      read.model.parts[p]);
+  }
+  error = status.message();
+  return status.ok();
 }
 
 struct CommonOptions
@@ -301,6 +377,7 @@ struct CommonOptions
   bool picture = true;
   bool angles = true;
   double angleThreshold = 0.2;
+  double millimetresPerUnit = 1000.0;
 };
 
 // Writes model.vtp, graph.vtp, parts.csv, contacts.csv, model.png and report.json.
@@ -308,7 +385,8 @@ int writeModelOutputs(vtkPolyData* model,
   vtkPolyData* graph,
   const CommonOptions& options,
   const mesh2fab::PictureOptions& picture,
-  nlohmann::json& report)
+  nlohmann::json& report,
+  const std::vector<std::string>& alreadyWritten = {})
 {
   const std::string base = options.out + "/";
   if (!writeVtp(model, base + "model.vtp") || !writeVtp(graph, base + "graph.vtp"))
@@ -337,10 +415,7 @@ int writeModelOutputs(vtkPolyData* model,
       report["warnings"].push_back("no picture: " + error);
     }
   }
-  if (fd->GetArray(mesh2fab::arrays::JointTenonPart))
-  {
-    written.push_back("joints.csv");
-  }
+  written.insert(written.end(), alreadyWritten.begin(), alreadyWritten.end());
   written.push_back("report.json");
   report["outputs"] = written;
   std::ofstream(base + "report.json") << std::setw(2) << report << "\n";
@@ -357,7 +432,6 @@ enum class Stage
 int runAnalyze(const CommonOptions& options, Stage stage)
 {
   const bool suggest = stage != Stage::Analyze;
-  using Clock = std::chrono::steady_clock;
   nlohmann::json report;
   report["command"] = stage == Stage::Reform ? "reform" : (suggest ? "suggest" : "analyze");
   report["input"] = options.input;
@@ -377,41 +451,21 @@ int runAnalyze(const CommonOptions& options, Stage stage)
   Listener listener;
   vtkNew<vtkMesh2FabPartReader> reader;
   reader->SetFileName(options.input.c_str());
-  listener.watch(reader);
-  listener.stage = "reading";
-  auto start = Clock::now();
-  reader->Update();
-  listener.endStage();
-  report["stages"]["read"]["seconds"] = std::chrono::duration<double>(Clock::now() - start).count();
-  if (!listener.errors.empty())
+  if (!listener.run(reader, "reading", "read", report))
   {
-    for (const auto& e : listener.errors)
-    {
-      std::cerr << "mesh2fab: " << e << "\n";
-    }
     return ExitBadInput;
   }
 
   vtkNew<vtkMesh2FabPartAnalysis> analysis;
   analysis->SetInputConnection(reader->GetOutputPort());
-  listener.watch(analysis);
-  listener.stage = "part analysis";
-  start = Clock::now();
-  analysis->Update();
-  listener.endStage();
-  report["stages"]["analyze"]["seconds"] =
-    std::chrono::duration<double>(Clock::now() - start).count();
+  const bool analysed = listener.run(analysis, "part analysis", "analyze", report);
   report["warnings"] = listener.warnings;
   for (const auto& w : listener.warnings)
   {
     std::cerr << "mesh2fab: warning: " << w << "\n";
   }
-  if (!listener.errors.empty())
+  if (!analysed)
   {
-    for (const auto& e : listener.errors)
-    {
-      std::cerr << "mesh2fab: " << e << "\n";
-    }
     return ExitBadInput;
   }
 
@@ -431,19 +485,8 @@ int runAnalyze(const CommonOptions& options, Stage stage)
     suggestion->SetFixedMaterials(options.fixed.c_str());
     // A tagged input keeps its materials; the others are suggested.
     suggestion->SetUseInputMaterials(stage == Stage::Reform);
-    listener.watch(suggestion);
-    listener.stage = "material suggestion";
-    start = Clock::now();
-    suggestion->Update();
-    listener.endStage();
-    report["stages"]["suggest"]["seconds"] =
-      std::chrono::duration<double>(Clock::now() - start).count();
-    if (!listener.errors.empty())
+    if (!listener.run(suggestion, "material suggestion", "suggest", report))
     {
-      for (const auto& e : listener.errors)
-      {
-        std::cerr << "mesh2fab: " << e << "\n";
-      }
       return ExitBadInput;
     }
     for (const auto& w : listener.warnings)
@@ -465,19 +508,8 @@ int runAnalyze(const CommonOptions& options, Stage stage)
         : options.to == "metal"            ? vtkMesh2FabReform::TO_METAL
                                            : vtkMesh2FabReform::FLIP);
     reform->SetPartTargets(options.partTargets.c_str());
-    listener.watch(reform);
-    listener.stage = "reform";
-    start = Clock::now();
-    reform->Update();
-    listener.endStage();
-    report["stages"]["reform"]["seconds"] =
-      std::chrono::duration<double>(Clock::now() - start).count();
-    if (!listener.errors.empty())
+    if (!listener.run(reform, "reform", "reform", report))
     {
-      for (const auto& e : listener.errors)
-      {
-        std::cerr << "mesh2fab: " << e << "\n";
-      }
       return ExitBadInput;
     }
     report["target"] = options.to;
@@ -498,19 +530,8 @@ int runAnalyze(const CommonOptions& options, Stage stage)
         : options.up == "y"             ? vtkMesh2FabAngleOptimization::UP_PLUS_Y
         : options.up == "z"             ? vtkMesh2FabAngleOptimization::UP_PLUS_Z
                                         : vtkMesh2FabAngleOptimization::UP_AUTOMATIC);
-    listener.watch(angles);
-    listener.stage = "angle optimization";
-    start = Clock::now();
-    angles->Update();
-    listener.endStage();
-    report["stages"]["angles"]["seconds"] =
-      std::chrono::duration<double>(Clock::now() - start).count();
-    if (!listener.errors.empty())
+    if (!listener.run(angles, "angle optimization", "angles", report))
     {
-      for (const auto& e : listener.errors)
-      {
-        std::cerr << "mesh2fab: " << e << "\n";
-      }
       return ExitInternal;
     }
     nlohmann::json summary;
@@ -543,6 +564,7 @@ int runAnalyze(const CommonOptions& options, Stage stage)
     beforeJoints = angles;
   }
   vtkNew<vtkMesh2FabJointInference> joints;
+  std::vector<std::string> extraOutputs;
   if (stage == Stage::Reform)
   {
     joints->SetInputConnection(beforeJoints->GetOutputPort());
@@ -550,26 +572,41 @@ int runAnalyze(const CommonOptions& options, Stage stage)
     {
       joints->SetInputConnection(1, database->GetOutputPort());
     }
-    listener.watch(joints);
-    listener.stage = "joint inference";
-    start = Clock::now();
-    joints->Update();
-    listener.endStage();
-    report["stages"]["joints"]["seconds"] =
-      std::chrono::duration<double>(Clock::now() - start).count();
-    if (!listener.errors.empty())
+    if (!listener.run(joints, "joint inference", "joints", report))
     {
-      for (const auto& e : listener.errors)
-      {
-        std::cerr << "mesh2fab: " << e << "\n";
-      }
       return ExitInternal;
     }
     model = joints->GetOutput();
     graph = vtkPolyData::SafeDownCast(joints->GetOutputDataObject(1));
-    writeJointsCsv(model, options.out + "/joints.csv");
     report["joints"] =
       model->GetFieldData()->GetArray(mesh2fab::arrays::ContactPair)->GetNumberOfTuples();
+    // The fabrication specification: cut list, joint list, and the parts as
+    // meshes to cut or print.
+    vtkNew<vtkMesh2FabFabricationSpecification> specification;
+    specification->SetInputConnection(joints->GetOutputPort());
+    specification->SetMillimetresPerUnit(options.millimetresPerUnit);
+    if (!listener.run(specification, "fabrication specification", "specification", report))
+    {
+      return ExitInternal;
+    }
+    auto* cuts = vtkTable::SafeDownCast(specification->GetOutputDataObject(0));
+    writeTableCsv(cuts, options.out + "/cutlist.csv");
+    writeTableCsv(
+      vtkTable::SafeDownCast(specification->GetOutputDataObject(1)), options.out + "/joints.csv");
+    report["cut_list_rows"] = cuts->GetNumberOfRows();
+    report["millimetres_per_unit"] = options.millimetresPerUnit;
+    extraOutputs = { "cutlist.csv", "joints.csv" };
+    std::string meshError;
+    if (writeMeshes(model, options.out, meshError))
+    {
+      extraOutputs.push_back("model.obj");
+      extraOutputs.push_back("parts/");
+    }
+    else
+    {
+      std::cerr << "mesh2fab: cannot write the meshes: " << meshError << "\n";
+      return ExitInternal;
+    }
     report["database"] =
       options.database.empty() ? mesh2fab::DefaultDatabasePath() : options.database;
   }
@@ -584,7 +621,7 @@ int runAnalyze(const CommonOptions& options, Stage stage)
   {
     picture.colorBy = mesh2fab::ColorBy::Material;
   }
-  const int code = writeModelOutputs(model, graph, options, picture, report);
+  const int code = writeModelOutputs(model, graph, options, picture, report, extraOutputs);
   if (code == ExitSuccess)
   {
     const char* done = stage == Stage::Reform ? "reformed "
@@ -965,6 +1002,11 @@ int main(int argc, char* argv[])
       options.angleThreshold,
       "contacts whose angle's histogram value is below this are infeasible")
     ->check(CLI::Range(0.0, 1.0));
+  reformCommand
+    ->add_option("--mm-per-unit",
+      options.millimetresPerUnit,
+      "millimetres per model unit for the cut list (1000: metres, 10: centimetres, 25.4: inches)")
+    ->check(CLI::PositiveNumber);
 
   GenerateOptions generate;
   CLI::App* generateCommand = app.add_subcommand("generate",

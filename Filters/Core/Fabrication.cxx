@@ -45,6 +45,7 @@ std::vector<CutListRow> cutList(const Model& model)
       CutListRow row;
       const Part& part = model.parts[static_cast<std::size_t>(p)];
       row.material = part.material;
+      row.shapeClass = part.shapeClass;
       row.length = part.box.extent[0];
       row.width = part.box.extent[1];
       row.height = part.box.extent[2];
@@ -56,6 +57,13 @@ std::vector<CutListRow> cutList(const Model& model)
     row.names += (row.names.empty() ? "" : ", ") + model.parts[static_cast<std::size_t>(p)].name;
   }
   return rows;
+}
+
+bool validFabricationOptions(const FabricationOptions& options)
+{
+  auto fraction = [](double f) { return f > 0.0 && f <= 1.0; };
+  return fraction(options.tenonThicknessFraction) && fraction(options.tenonWidthFraction) &&
+    fraction(options.tenonDepthFraction);
 }
 
 std::vector<JointListRow> jointList(const Model& model, const FabricationOptions& options)
@@ -78,8 +86,14 @@ std::vector<JointListRow> jointList(const Model& model, const FabricationOptions
       const Part& mortise = model.parts[static_cast<std::size_t>(row.mortise)];
       row.tenonThickness = options.tenonThicknessFraction * tenon.box.extent[2];
       row.tenonWidth = options.tenonWidthFraction * tenon.box.extent[1];
-      row.tenonLength =
-        std::min(options.tenonDepth, options.tenonDepthFraction * mortise.box.extent[1]);
+      // Depth of the mortise part along the tenon's axis.
+      const Eigen::Vector3d axis = tenon.box.axes.col(0);
+      double depth = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        depth += mortise.box.extent[k] * std::abs(mortise.box.axes.col(k).dot(axis));
+      }
+      row.tenonLength = options.tenonDepthFraction * depth;
     }
     rows.push_back(row);
   }

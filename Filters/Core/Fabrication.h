@@ -5,13 +5,15 @@
 // repetition graph with one material): the parts' names, how many, the
 // material, and length x width x thickness (the OBB sides, longest first) in
 // the model's units and in millimetres, with the stock thickness d* (a board's
-// thickness, a tube's wall). The joint list has one row per contact: the two
-// parts, the joint type, the tenon and mortise parts, and for joints with a
-// tenon the tenon's size as woodworkers size it.
+// thickness, a tube's wall), in the model's units (the caller converts). The
+// joint list has one row per contact: the two parts, the joint type, the tenon
+// and mortise parts, and for joints with a tenon the tenon's size as
+// woodworkers size it.
 #pragma once
 
 #include "Model.h"
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -20,14 +22,13 @@ namespace mesh2fab
 
 struct FabricationOptions
 {
-  // Millimetres per model unit (1000 for models in metres).
-  double millimetresPerUnit = 1000.0;
-  // A tenon is this fraction of its part's thickness and of its width...
+  // A tenon is this fraction of its part's thickness and of its width (the
+  // woodworker's rule of thirds)...
   double tenonThicknessFraction = 1.0 / 3.0;
   double tenonWidthFraction = 2.0 / 3.0;
-  // ...and enters the mortise part this fraction of its width, at most tenonDepth.
+  // ...and enters the mortise part this fraction of the mortise part's depth
+  // along the tenon's axis.
   double tenonDepthFraction = 2.0 / 3.0;
-  double tenonDepth = 0.025; // model units
 };
 
 struct CutListRow
@@ -35,6 +36,7 @@ struct CutListRow
   std::vector<int> parts; // the identical parts
   std::string names;      // their names, comma separated
   Material material = Material::Unknown;
+  ShapeClass shapeClass = ShapeClass::Other;      // bar, bent tube or rod, board, block
   double length = 0.0, width = 0.0, height = 0.0; // OBB sides, model units, longest first
   double stockThickness = 0.0;                    // d*, model units
 };
@@ -54,6 +56,9 @@ struct JointListRow
 
 // The cut list of an analysed model, groups in order of their first part.
 std::vector<CutListRow> cutList(const Model& model);
+
+// Fails (an empty list and false) when options are out of range.
+bool validFabricationOptions(const FabricationOptions& options);
 
 // The joint list of an analysed model (with joints inferred or tagged).
 std::vector<JointListRow> jointList(const Model& model, const FabricationOptions& options);

@@ -1,7 +1,12 @@
 #include "ObjParts.h"
 
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <fstream>
 #include <map>
@@ -213,6 +218,86 @@ Status readObjParts(const std::string& fileName, std::vector<Part>& parts, Warni
     return Status::error("'" + fileName + "': " + status.message());
   }
   return status;
+}
+
+std::string fileSafeName(const std::string& name)
+{
+  std::string safe = name.empty() ? std::string("part") : name;
+  for (char& c : safe)
+  {
+    const bool keep =
+      std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+    c = keep ? c : '_';
+  }
+  return safe;
+}
+
+Status writeObjParts(const std::string& fileName, const std::vector<Part>& parts)
+{
+  std::ofstream out(fileName);
+  if (!out)
+  {
+    return Status::error("cannot write '" + fileName + "'");
+  }
+  out.precision(9);
+  out << "# Mesh2Fab model: one object per part\n";
+  long offset = 1;
+  for (const Part& part : parts)
+  {
+    std::string name = part.name.empty() ? std::string("part") : part.name;
+    for (char& c : name)
+    {
+      c = std::isspace(static_cast<unsigned char>(c)) ? '_' : c;
+    }
+    out << "o " << name << "\n";
+    for (Eigen::Index v = 0; v < part.vertices.rows(); ++v)
+    {
+      out << "v " << part.vertices(v, 0) << " " << part.vertices(v, 1) << " " << part.vertices(v, 2)
+          << "\n";
+    }
+    for (Eigen::Index f = 0; f < part.faces.rows(); ++f)
+    {
+      out << "f " << offset + part.faces(f, 0) << " " << offset + part.faces(f, 1) << " "
+          << offset + part.faces(f, 2) << "\n";
+    }
+    offset += static_cast<long>(part.vertices.rows());
+  }
+  return out ? Status::success() : Status::error("cannot write '" + fileName + "'");
+}
+
+Status writeStlPart(const std::string& fileName, const Part& part)
+{
+  std::ofstream out(fileName, std::ios::binary);
+  if (!out)
+  {
+    return Status::error("cannot write '" + fileName + "'");
+  }
+  char header[80] = {};
+  const std::string title = "Mesh2Fab part " + part.name;
+  std::copy_n(title.begin(), std::min<std::size_t>(title.size(), sizeof header), header);
+  out.write(header, sizeof header);
+  const auto count = static_cast<std::uint32_t>(part.faces.rows());
+  out.write(reinterpret_cast<const char*>(&count), sizeof count);
+  for (Eigen::Index f = 0; f < part.faces.rows(); ++f)
+  {
+    const Eigen::Vector3d a = part.vertices.row(part.faces(f, 0)).transpose();
+    const Eigen::Vector3d b = part.vertices.row(part.faces(f, 1)).transpose();
+    const Eigen::Vector3d c = part.vertices.row(part.faces(f, 2)).transpose();
+    Eigen::Vector3d n = (b - a).cross(c - a);
+    n = n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : Eigen::Vector3d::Zero();
+    float values[12];
+    for (int k = 0; k < 3; ++k)
+    {
+      values[k] = static_cast<float>(n[k]);
+      values[3 + k] = static_cast<float>(a[k]);
+      values[6 + k] = static_cast<float>(b[k]);
+      values[9 + k] = static_cast<float>(c[k]);
+    }
+    out.write(reinterpret_cast<const char*>(values), sizeof values);
+    const std::uint16_t attribute = 0;
+    out.write(reinterpret_cast<const char*>(&attribute), sizeof attribute);
+  }
+  return out ? Status::success() : Status::error("cannot write '" + fileName + "'");
 }
 
 } // namespace mesh2fab

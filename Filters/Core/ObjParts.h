@@ -1,4 +1,6 @@
-// Wavefront OBJ text to parts: every `o` or `g` statement starts a part named
+// Wavefront OBJ text to parts, and parts to OBJ and STL files.
+//
+// Reading: every `o` or `g` statement starts a part named
 // by it; faces before any of them go to a part named after the file (or
 // "part"). Polygons are split into triangle fans; texture and normal indices
 // are ignored; negative (relative) indices are supported. Groups that have no
@@ -24,5 +26,16 @@ Status parseObjParts(std::istream& input,
 
 // Reads an OBJ file into parts; fails with a message naming the file and line.
 Status readObjParts(const std::string& fileName, std::vector<Part>& parts, Warnings& warnings);
+
+// Writes the parts as one OBJ, each an `o` group named by the part (spaces
+// made underscores), so that parseObjParts reads the same parts back.
+Status writeObjParts(const std::string& fileName, const std::vector<Part>& parts);
+
+// Writes one part as a binary STL (facet normals from the vertex order).
+Status writeStlPart(const std::string& fileName, const Part& part);
+
+// A part name made safe as a file name: letters, digits, '-', '_' and '.' kept,
+// anything else '_'.
+std::string fileSafeName(const std::string& name);
 
 } // namespace mesh2fab

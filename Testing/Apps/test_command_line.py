@@ -1,4 +1,5 @@
 """mesh2fab analyze: what it writes, its exit codes, and what it refuses."""
+import csv
 import json
 import os
 import subprocess
@@ -138,6 +139,24 @@ with open(os.path.join(work, "r1", "joints.csv")) as f:
     joints = [r.split(",") for r in f.read().splitlines()]
 check(joints[0][3] == "joint_type" and len(joints) == report["contacts"] + 1 and all(j[3] for j in joints[1:]),
       "joints.csv: %s" % joints[:3])
+# The fabrication specification: a cut list whose counts add up to the parts,
+# the model as OBJ (an object per part) and one STL per part.
+with open(os.path.join(work, "r1", "cutlist.csv")) as f:
+    cut_rows = list(csv.DictReader(f))
+check(cut_rows and sum(int(r["count"]) for r in cut_rows) == report["parts"] and
+      all(float(r["length_mm"]) >= float(r["width_mm"]) >= float(r["thickness_mm"]) > 0 for r in cut_rows),
+      "cutlist.csv: %s" % cut_rows[:3])
+legs = [r for r in cut_rows if "leg" in r["parts"]]
+check(legs and all(int(r["count"]) == r["parts"].count(",") + 1 for r in legs), "cut list legs: %s" % legs)
+with open(os.path.join(work, "r1", "model.obj")) as f:
+    objects = [line.split()[1] for line in f if line.startswith("o ")]
+check(len(objects) == report["parts"], "model.obj objects: %s" % objects)
+stls = sorted(os.listdir(os.path.join(work, "r1", "parts")))
+check(len(stls) == report["parts"] and all(s.endswith(".stl") for s in stls), "parts/: %s" % stls)
+check(all(o in report["outputs"] for o in ("cutlist.csv", "joints.csv", "model.obj", "parts/")),
+      "outputs: %s" % report["outputs"])
+check("angles" in report and report["angles"]["infeasible_after"] <= report["angles"]["infeasible_before"] + 0,
+      "angles report: %s" % report.get("angles"))
 code, text = run("reform", os.path.join(data, "ikea", "chair_skogsta_2"), "--out", os.path.join(work, "r2"))
 check(code == 0, "reform real model: %d %s" % (code, text))
 code, text = run("reform", os.path.join(work, "wchair", "model.vtp"), "--to", "plastic", "--out", os.path.join(work, "r3"))

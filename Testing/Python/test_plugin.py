@@ -129,4 +129,16 @@ jointed = sm.Fetch(joints)
 types = jointed.GetFieldData().GetAbstractArray("JointType")
 assert types.GetNumberOfValues() == jointed.GetFieldData().GetArray("ContactPair").GetNumberOfTuples() > 0
 assert jointed.GetFieldData().GetArray("JointTenonPart") is not None
-print("furniture source, database, material suggestion, reform, angles and joints ok")
+spec = Mesh2FabFabricationSpecification(Input=joints)
+spec.MillimetresPerUnit = 1000.0
+spec.TenonThicknessFraction = 1.0 / 3.0
+spec.TenonWidthFraction = 2.0 / 3.0
+spec.TenonDepthFraction = 2.0 / 3.0
+spec.UpdatePipeline()
+cuts = sm.Fetch(spec)
+joint_list = sm.Fetch(spec, idx=1)
+assert cuts.GetNumberOfRows() > 0
+assert sum(cuts.GetValueByName(r, "Count").ToInt() for r in range(cuts.GetNumberOfRows())) == \
+    jointed.GetFieldData().GetAbstractArray("PartName").GetNumberOfTuples()
+assert joint_list.GetNumberOfRows() == jointed.GetFieldData().GetArray("ContactPair").GetNumberOfTuples()
+print("furniture source, database, material suggestion, reform, angles, joints and specification ok")

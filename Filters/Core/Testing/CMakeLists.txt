@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 add_executable(Mesh2FabCoreTests
   TestAngleOptimization.cxx
   TestBeliefPropagation.cxx
+  TestFabrication.cxx
   TestFurniture.cxx
   TestJointInference.cxx
   TestMaterialSuggestion.cxx

@@ -1,0 +1,165 @@
+#include "vtkMesh2FabFabricationSpecification.h"
+
+#include "vtkMesh2FabStage.h"
+
+#include "Fabrication.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkTable.h"
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkMesh2FabFabricationSpecification);
+
+namespace
+{
+const char* stockShape(mesh2fab::ShapeClass shape)
+{
+  switch (shape)
+  {
+    case mesh2fab::ShapeClass::Linear:
+      return "bar";
+    case mesh2fab::ShapeClass::Curvilinear:
+      return "bent";
+    case mesh2fab::ShapeClass::Planar:
+      return "board";
+    default:
+      break;
+  }
+  return "block";
+}
+
+template <typename Array>
+Array* addColumn(vtkTable* table, const char* name)
+{
+  vtkNew<Array> column;
+  column->SetName(name);
+  table->AddColumn(column);
+  return column;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+vtkMesh2FabFabricationSpecification::vtkMesh2FabFabricationSpecification()
+{
+  this->SetNumberOfOutputPorts(2);
+}
+
+//------------------------------------------------------------------------------
+int vtkMesh2FabFabricationSpecification::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkMesh2FabFabricationSpecification::RequestData(vtkInformation* vtkNotUsed(request),
+  vtkInformationVector** inputVector,
+  vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkTable* cuts = vtkTable::GetData(outputVector, 0);
+  vtkTable* joints = vtkTable::GetData(outputVector, 1);
+  mesh2fab::StageRun run(this, "list the parts and joints");
+  mesh2fab::PolyDataModel read;
+  if (!run.readAnalysed(input, read, "Mesh2Fab Part Analysis (and Joint Inference)"))
+  {
+    return 0;
+  }
+  const mesh2fab::Model& model = read.model;
+  mesh2fab::FabricationOptions options;
+  options.tenonThicknessFraction = this->TenonThicknessFraction;
+  options.tenonWidthFraction = this->TenonWidthFraction;
+  options.tenonDepthFraction = this->TenonDepthFraction;
+  const double mm = this->MillimetresPerUnit;
+  this->UpdateProgress(0.3);
+
+  auto* names = addColumn<vtkStringArray>(cuts, "Parts");
+  auto* count = addColumn<vtkIntArray>(cuts, "Count");
+  auto* material = addColumn<vtkStringArray>(cuts, "Material");
+  auto* shape = addColumn<vtkStringArray>(cuts, "Shape");
+  auto* length = addColumn<vtkDoubleArray>(cuts, "Length");
+  auto* width = addColumn<vtkDoubleArray>(cuts, "Width");
+  auto* thickness = addColumn<vtkDoubleArray>(cuts, "Thickness");
+  auto* stock = addColumn<vtkDoubleArray>(cuts, "StockThickness");
+  auto* lengthMm = addColumn<vtkDoubleArray>(cuts, "LengthMm");
+  auto* widthMm = addColumn<vtkDoubleArray>(cuts, "WidthMm");
+  auto* thicknessMm = addColumn<vtkDoubleArray>(cuts, "ThicknessMm");
+  auto* stockMm = addColumn<vtkDoubleArray>(cuts, "StockThicknessMm");
+  for (const mesh2fab::CutListRow& row : mesh2fab::cutList(model))
+  {
+    names->InsertNextValue(row.names);
+    count->InsertNextValue(static_cast<int>(row.parts.size()));
+    material->InsertNextValue(mesh2fab::materialName(row.material));
+    shape->InsertNextValue(stockShape(row.shapeClass));
+    length->InsertNextValue(row.length);
+    width->InsertNextValue(row.width);
+    thickness->InsertNextValue(row.height);
+    stock->InsertNextValue(row.stockThickness);
+    lengthMm->InsertNextValue(row.length * mm);
+    widthMm->InsertNextValue(row.width * mm);
+    thicknessMm->InsertNextValue(row.height * mm);
+    stockMm->InsertNextValue(row.stockThickness * mm);
+  }
+  this->UpdateProgress(0.6);
+  if (this->GetAbortExecute())
+  {
+    return 1;
+  }
+
+  auto partName = [&](int p)
+  { return p >= 0 ? model.parts[static_cast<std::size_t>(p)].name : std::string(); };
+  auto* contact = addColumn<vtkIntArray>(joints, "Contact");
+  auto* partA = addColumn<vtkStringArray>(joints, "PartA");
+  auto* partB = addColumn<vtkStringArray>(joints, "PartB");
+  auto* type = addColumn<vtkStringArray>(joints, "JointType");
+  auto* tenon = addColumn<vtkStringArray>(joints, "Tenon");
+  auto* mortise = addColumn<vtkStringArray>(joints, "Mortise");
+  auto* confidence = addColumn<vtkDoubleArray>(joints, "Confidence");
+  auto* ambiguous = addColumn<vtkIntArray>(joints, "Ambiguous");
+  auto* angle = addColumn<vtkDoubleArray>(joints, "Angle");
+  auto* tenonThickness = addColumn<vtkDoubleArray>(joints, "TenonThicknessMm");
+  auto* tenonWidth = addColumn<vtkDoubleArray>(joints, "TenonWidthMm");
+  auto* tenonLength = addColumn<vtkDoubleArray>(joints, "TenonLengthMm");
+  for (const mesh2fab::JointListRow& row : mesh2fab::jointList(model, options))
+  {
+    contact->InsertNextValue(row.contact);
+    partA->InsertNextValue(partName(row.parts[0]));
+    partB->InsertNextValue(partName(row.parts[1]));
+    type->InsertNextValue(row.type);
+    tenon->InsertNextValue(partName(row.tenon));
+    mortise->InsertNextValue(partName(row.mortise));
+    confidence->InsertNextValue(row.confidence);
+    ambiguous->InsertNextValue(row.ambiguous ? 1 : 0);
+    angle->InsertNextValue(model.contacts[static_cast<std::size_t>(row.contact)].angle);
+    tenonThickness->InsertNextValue(row.tenonThickness * mm);
+    tenonWidth->InsertNextValue(row.tenonWidth * mm);
+    tenonLength->InsertNextValue(row.tenonLength * mm);
+  }
+  if (!model.jointsInferred &&
+    std::all_of(model.contacts.begin(),
+      model.contacts.end(),
+      [](const mesh2fab::Contact& c) { return c.jointType.empty(); }))
+  {
+    vtkWarningMacro(<< "The model has no joints: the joint list names the contacts only; run "
+                       "Mesh2Fab Joint Inference first.");
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkMesh2FabFabricationSpecification::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "MillimetresPerUnit: " << this->MillimetresPerUnit << "\n";
+  os << indent << "TenonThicknessFraction: " << this->TenonThicknessFraction << "\n";
+  os << indent << "TenonWidthFraction: " << this->TenonWidthFraction << "\n";
+  os << indent << "TenonDepthFraction: " << this->TenonDepthFraction << "\n";
+}
