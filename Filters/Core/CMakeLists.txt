@@ -7,6 +7,7 @@ set(mesh2fab_core_sources
   Fabrication.cxx
   Furniture.cxx
   Geometry.cxx
+  JointForming.cxx
   JointInference.cxx
   Joints.cxx
   MeshIndex.cxx
@@ -27,6 +28,7 @@ set(mesh2fab_core_headers
   Fabrication.h
   Furniture.h
   Geometry.h
+  JointForming.h
   JointInference.h
   Joints.h
   MeshIndex.h

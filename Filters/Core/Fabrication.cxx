@@ -2,6 +2,8 @@
 
 #include "Joints.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -59,6 +61,38 @@ std::vector<CutListRow> cutList(const Model& model)
   return rows;
 }
 
+bool tenonBlock(const Model& model,
+  const Contact& contact,
+  const FabricationOptions& sizes,
+  OrientedBox& block)
+{
+  const int n = model.numberOfParts();
+  if (contact.tenonPart < 0 || contact.mortisePart < 0 || contact.tenonPart >= n ||
+    contact.mortisePart >= n || contact.tenonPart == contact.mortisePart)
+  {
+    return false;
+  }
+  const OrientedBox& tenon = model.parts[static_cast<std::size_t>(contact.tenonPart)].box;
+  const OrientedBox& mortise = model.parts[static_cast<std::size_t>(contact.mortisePart)].box;
+  const double side = (contact.point - tenon.center).dot(tenon.axes.col(0)) >= 0.0 ? 1.0 : -1.0;
+  const Eigen::Vector3d along = side * tenon.axes.col(0);
+  // Depth of the mortise part along the tenon.
+  double depth = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    depth += mortise.extent[k] * std::abs(mortise.axes.col(k).dot(along));
+  }
+  block.extent = Eigen::Vector3d(sizes.tenonDepthFraction * depth,
+    sizes.tenonWidthFraction * tenon.extent[1],
+    sizes.tenonThicknessFraction * tenon.extent[2]);
+  block.axes.col(0) = along;
+  block.axes.col(1) = tenon.axes.col(1);
+  block.axes.col(2) = along.cross(tenon.axes.col(1));
+  const Eigen::Vector3d face = tenon.center + 0.5 * tenon.extent[0] * along;
+  block.center = face + 0.5 * block.extent[0] * along;
+  return block.extent.minCoeff() > 0.0;
+}
+
 bool validFabricationOptions(const FabricationOptions& options)
 {
   auto fraction = [](double f) { return f > 0.0 && f <= 1.0; };
@@ -80,20 +114,12 @@ std::vector<JointListRow> jointList(const Model& model, const FabricationOptions
     row.mortise = contact.mortisePart;
     row.ambiguous = contact.jointAmbiguous;
     row.confidence = std::isnan(contact.jointConfidence) ? 0.0 : contact.jointConfidence;
-    if (row.tenon >= 0 && row.mortise >= 0)
+    OrientedBox block;
+    if (tenonBlock(model, contact, options, block))
     {
-      const Part& tenon = model.parts[static_cast<std::size_t>(row.tenon)];
-      const Part& mortise = model.parts[static_cast<std::size_t>(row.mortise)];
-      row.tenonThickness = options.tenonThicknessFraction * tenon.box.extent[2];
-      row.tenonWidth = options.tenonWidthFraction * tenon.box.extent[1];
-      // Depth of the mortise part along the tenon's axis.
-      const Eigen::Vector3d axis = tenon.box.axes.col(0);
-      double depth = 0.0;
-      for (int k = 0; k < 3; ++k)
-      {
-        depth += mortise.box.extent[k] * std::abs(mortise.box.axes.col(k).dot(axis));
-      }
-      row.tenonLength = options.tenonDepthFraction * depth;
+      row.tenonLength = block.extent[0];
+      row.tenonWidth = block.extent[1];
+      row.tenonThickness = block.extent[2];
     }
     rows.push_back(row);
   }

@@ -60,6 +60,17 @@ std::vector<CutListRow> cutList(const Model& model);
 // Fails (an empty list and false) when options are out of range.
 bool validFabricationOptions(const FabricationOptions& options);
 
+// The tenon of a tenon joint (contact.tenonPart and mortisePart set), before
+// any clearance: it stands on the end face of the tenon part's OBB nearer the
+// contact point. `block.axes` column 0 runs along the tenon into the mortise
+// part, column 1 along the tenon part's width, column 2 along its thickness;
+// `block.extent` holds the full sizes along them (length, width, thickness:
+// not sorted). Returns false when the contact has no tenon.
+bool tenonBlock(const Model& model,
+  const Contact& contact,
+  const FabricationOptions& sizes,
+  OrientedBox& block);
+
 // The joint list of an analysed model (with joints inferred or tagged).
 std::vector<JointListRow> jointList(const Model& model, const FabricationOptions& options);
 

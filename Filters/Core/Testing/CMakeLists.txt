@@ -4,6 +4,7 @@ add_executable(Mesh2FabCoreTests
   TestBeliefPropagation.cxx
   TestFabrication.cxx
   TestFurniture.cxx
+  TestJointForming.cxx
   TestJointInference.cxx
   TestMaterialSuggestion.cxx
   TestOrientedBox.cxx
