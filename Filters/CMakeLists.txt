@@ -7,6 +7,7 @@ set(classes
   vtkMesh2FabDatabaseStage
   vtkMesh2FabFabricationSpecification
   vtkMesh2FabFurnitureSource
+  vtkMesh2FabJointForming
   vtkMesh2FabJointInference
   vtkMesh2FabMaterialSuggestion
   vtkMesh2FabPartAnalysis

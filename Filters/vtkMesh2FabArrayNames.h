@@ -14,7 +14,8 @@
  *   first), PartOBBExtent (3, full side lengths, descending),
  * - PartArea, PartAreaRatio (A_P / A_obb), PartThickness (voted d*),
  *   PartShapeClass (int: 0 linear, 1 curvilinear, 2 planar, 3 other),
- * - PartSourceModel, PartSourcePart (after reform: which database part).
+ * - PartSourceModel, PartSourcePart (after reform: which database part),
+ * - PartFormed (int, after joint forming: 1 where tenons or mortises were cut).
  *
  * Field data, one tuple per contact (E)
  * - ContactPair (2 ids), ContactPoint (3), ContactDistance, ContactAngle
@@ -60,6 +61,7 @@ constexpr const char* PartThickness = "PartThickness";
 constexpr const char* PartShapeClass = "PartShapeClass";
 constexpr const char* PartSourceModel = "PartSourceModel";
 constexpr const char* PartSourcePart = "PartSourcePart";
+constexpr const char* PartFormed = "PartFormed";
 // Per contact.
 constexpr const char* ContactPair = "ContactPair";
 constexpr const char* ContactPoint = "ContactPoint";

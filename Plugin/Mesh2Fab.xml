@@ -494,6 +494,50 @@
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="Mesh2FabJointForming" class="vtkMesh2FabJointForming" label="Mesh2Fab Joint Forming">
+      <Documentation long_help="Stage 6: tenons and mortises cut into the parts' meshes." short_help="Cut tenons and mortises.">
+        Section 4.5 of Mesh2Fab: for every mortise-and-tenon joint the tenon is added to the
+        tenon part and the mortise, grown by the fit clearance, is cut out of the mortise part,
+        by constructive solid geometry on the parts' closed meshes (CGAL corefinement). Parts
+        that are not closed solids are left as they are, with a warning naming them. PartFormed
+        marks the parts that changed.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A model with joints (the output of Mesh2Fab Joint Inference).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Clearance" command="SetClearance" number_of_elements="1" default_values="0.2">
+        <DoubleRangeDomain name="range" min="0" max="5"/>
+        <Documentation>Fit clearance between tenon and mortise, in millimetres.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MillimetresPerUnit" command="SetMillimetresPerUnit" number_of_elements="1" default_values="1000">
+        <DoubleRangeDomain name="range" min="0.001" max="100000"/>
+        <Documentation>Millimetres per model unit: 1000 for a model in metres.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TenonThicknessFraction" command="SetTenonThicknessFraction" number_of_elements="1" default_values="0.333333">
+        <DoubleRangeDomain name="range" min="0.01" max="1"/>
+        <Documentation>A tenon's thickness as a fraction of its part's thickness.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TenonWidthFraction" command="SetTenonWidthFraction" number_of_elements="1" default_values="0.666667">
+        <DoubleRangeDomain name="range" min="0.01" max="1"/>
+        <Documentation>A tenon's width as a fraction of its part's width.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TenonDepthFraction" command="SetTenonDepthFraction" number_of_elements="1" default_values="0.666667">
+        <DoubleRangeDomain name="range" min="0.01" max="1"/>
+        <Documentation>How far a tenon enters the mortise part, as a fraction of that part's depth along the tenon.</Documentation>
+      </DoubleVectorProperty>
+      <OutputPort name="Model" index="0"/>
+      <OutputPort name="Graph" index="1"/>
+      <Hints>
+        <ShowInMenu category="Mesh2Fab"/>
+      </Hints>
+    </SourceProxy>
     <SourceProxy name="Mesh2FabFabricationSpecification" class="vtkMesh2FabFabricationSpecification" label="Mesh2Fab Fabrication Specification">
       <Documentation long_help="The cut list and the joint list: what a maker needs to build the model." short_help="Cut list and joint list.">
         Section 4.5 of Mesh2Fab, "Generating Fabrication Specifications". The cut list has one

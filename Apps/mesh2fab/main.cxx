@@ -16,6 +16,7 @@
 #include "vtkMesh2FabDatabaseReader.h"
 #include "vtkMesh2FabFabricationSpecification.h"
 #include "vtkMesh2FabFurnitureSource.h"
+#include "vtkMesh2FabJointForming.h"
 #include "vtkMesh2FabJointInference.h"
 #include "vtkMesh2FabMaterialSuggestion.h"
 #include "vtkMesh2FabModel.h"
@@ -378,6 +379,8 @@ struct CommonOptions
   bool angles = true;
   double angleThreshold = 0.2;
   double millimetresPerUnit = 1000.0;
+  bool forming = true;
+  double clearanceMm = 0.2;
 };
 
 // Writes model.vtp, graph.vtp, parts.csv, contacts.csv, model.png and report.json.
@@ -564,6 +567,7 @@ int runAnalyze(const CommonOptions& options, Stage stage)
     beforeJoints = angles;
   }
   vtkNew<vtkMesh2FabJointInference> joints;
+  vtkNew<vtkMesh2FabJointForming> forming; // outlives the stage: `model` may be its output
   std::vector<std::string> extraOutputs;
   if (stage == Stage::Reform)
   {
@@ -582,8 +586,24 @@ int runAnalyze(const CommonOptions& options, Stage stage)
       model->GetFieldData()->GetArray(mesh2fab::arrays::ContactPair)->GetNumberOfTuples();
     // The fabrication specification: cut list, joint list, and the parts as
     // meshes to cut or print.
+    vtkAlgorithm* designed = joints;
+    if (options.forming)
+    {
+      forming->SetInputConnection(joints->GetOutputPort());
+      forming->SetClearance(options.clearanceMm);
+      forming->SetMillimetresPerUnit(options.millimetresPerUnit);
+      if (!listener.run(forming, "joint forming", "forming", report))
+      {
+        return ExitInternal;
+      }
+      report["formed_joints"] = forming->GetFormedJoints();
+      report["unformed_joints"] = forming->GetSkippedJoints();
+      model = forming->GetOutput();
+      graph = vtkPolyData::SafeDownCast(forming->GetOutputDataObject(1));
+      designed = forming;
+    }
     vtkNew<vtkMesh2FabFabricationSpecification> specification;
-    specification->SetInputConnection(joints->GetOutputPort());
+    specification->SetInputConnection(designed->GetOutputPort());
     specification->SetMillimetresPerUnit(options.millimetresPerUnit);
     if (!listener.run(specification, "fabrication specification", "specification", report))
     {
@@ -1007,6 +1027,12 @@ int main(int argc, char* argv[])
       options.millimetresPerUnit,
       "millimetres per model unit for the cut list (1000: metres, 10: centimetres, 25.4: inches)")
     ->check(CLI::PositiveNumber);
+  reformCommand->add_flag(
+    "!--no-forming", options.forming, "do not cut tenons and mortises into the meshes");
+  reformCommand
+    ->add_option(
+      "--clearance", options.clearanceMm, "fit clearance between tenon and mortise, in millimetres")
+    ->check(CLI::Range(0.0, 100.0));
 
   GenerateOptions generate;
   CLI::App* generateCommand = app.add_subcommand("generate",

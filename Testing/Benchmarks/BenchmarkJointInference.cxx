@@ -1,10 +1,12 @@
 // Joint inference report (the paper's fig:statistics, right): accuracy per
 // category with each query model left out of the database, a confusion
-// matrix of joint types, and the time for a 27-part model with 50 contacts.
+// matrix of joint types, and the time for a 27-part model with 50 contacts;
+// then the time to form the joints of that model.
 //
 //   BenchmarkJointInference [--quick]
 #include "BenchmarkModels.h"
 #include "Furniture.h"
+#include "JointForming.h"
 #include "JointInference.h"
 #include "PartAnalysis.h"
 #include "Training.h"
@@ -117,5 +119,38 @@ int main(int argc, char* argv[])
     chair.contacts.size(),
     trained.contacts.size(),
     best);
+
+  // Joint forming of the same chair with its inferred joints (CSG on its
+  // closed meshes).
+  Model jointed = chair;
+  inferJoints(jointed, trained, JointInferenceOptions(), warnings);
+  std::map<std::string, int> inferred;
+  for (const auto& contact : jointed.contacts)
+  {
+    ++inferred[contact.jointType];
+  }
+  double forming = 1e9;
+  JointFormingReport report;
+  const int formingRuns = quick ? 1 : 3;
+  for (int run = 0; run < formingRuns; ++run)
+  {
+    Model query = jointed;
+    Warnings formingWarnings;
+    const auto start = std::chrono::steady_clock::now();
+    formJoints(query, JointFormingOptions(), report, formingWarnings);
+    forming = std::min(
+      forming, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::printf("joint forming of its %d mortise-and-tenon joints (%zu triangles): %.4f s (goal: "
+              "under 3 s), %zu left unformed; joint types:",
+    report.formed,
+    jointed.numberOfTriangles(),
+    forming,
+    report.skippedContacts.size());
+  for (const auto& [type, count] : inferred)
+  {
+    std::printf(" %s %d", type.c_str(), count);
+  }
+  std::printf("\n");
   return 0;
 }

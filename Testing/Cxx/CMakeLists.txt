@@ -9,7 +9,8 @@ target_include_directories(Mesh2FabRenderTests PRIVATE "${CMAKE_SOURCE_DIR}/Filt
 target_compile_options(Mesh2FabRenderTests PRIVATE ${MESH2FAB_WARNING_FLAGS})
 
 foreach (name IN ITEMS FiveBoxTableGraph LackTableGraph GeneratedFurniture
-    ReformWoodChairToMetal ReformMetalChairToWood AngleOptimizationLeaningChair)
+    ReformWoodChairToMetal ReformMetalChairToWood AngleOptimizationLeaningChair
+    JointFormingExplodedTable)
   add_test(NAME Mesh2Fab.Render.${name}
     COMMAND Mesh2FabRenderTests ${name} "${mesh2fab_data}"
       -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/${name}.png"

@@ -8,24 +8,31 @@
 #include "vtkMesh2FabAngleOptimization.h"
 #include "vtkMesh2FabArrayNames.h"
 #include "vtkMesh2FabFurnitureSource.h"
+#include "vtkMesh2FabJointForming.h"
+#include "vtkMesh2FabJointInference.h"
 #include "vtkMesh2FabPartAnalysis.h"
 #include "vtkMesh2FabPartReader.h"
 #include "vtkMesh2FabReform.h"
 
 #include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkCubeSource.h"
 #include "vtkIdTypeArray.h"
 #include "vtkNew.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 
+#include <array>
 #include <cstdlib>
 #include <iostream>
+#include <map>
 #include <string>
+#include <vector>
 
 int main(int argc, char* argv[])
 {
@@ -145,6 +152,72 @@ int main(int argc, char* argv[])
     options.zoom = 1.0;
     vtkSmartPointer<vtkRenderWindow> window =
       mesh2fab::RenderModel(pair->GetOutput(), nullptr, options);
+    window->Render();
+    const int result = vtkRegressionTestImage(window);
+    return result == vtkRegressionTester::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;
+  }
+  else if (name == "JointFormingExplodedTable")
+  {
+    // A generated wooden table with its joints inferred and formed, every part
+    // pulled away from the middle so that the tenons on the aprons and the
+    // mortises in the legs show.
+    vtkNew<vtkMesh2FabFurnitureSource> table;
+    table->SetCategory(vtkMesh2FabFurnitureSource::TABLE);
+    table->SetStyle(vtkMesh2FabFurnitureSource::WOOD);
+    table->SetSeed(8101);
+    vtkNew<vtkMesh2FabJointInference> inference;
+    inference->SetInputConnection(table->GetOutputPort());
+    vtkNew<vtkMesh2FabJointForming> forming;
+    forming->SetInputConnection(inference->GetOutputPort());
+    forming->Update();
+    vtkNew<vtkPolyData> exploded;
+    exploded->DeepCopy(forming->GetOutput());
+    vtkPoints* points = exploded->GetPoints();
+    auto* partOf =
+      vtkIdTypeArray::SafeDownCast(exploded->GetCellData()->GetArray(mesh2fab::arrays::PartId));
+    // Each part's centre from its points, then the part moved out by 40%.
+    std::vector<int> pointPart(static_cast<std::size_t>(points->GetNumberOfPoints()), -1);
+    for (vtkIdType c = 0; c < exploded->GetNumberOfCells(); ++c)
+    {
+      vtkIdType n = 0;
+      const vtkIdType* ids = nullptr;
+      exploded->GetPolys()->GetCellAtId(c, n, ids);
+      for (vtkIdType k = 0; k < n; ++k)
+      {
+        pointPart[static_cast<std::size_t>(ids[k])] = static_cast<int>(partOf->GetValue(c));
+      }
+    }
+    std::map<int, std::array<double, 4>> sums;
+    double bounds[6];
+    exploded->GetBounds(bounds);
+    const double middle[3] = {
+      0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]), 0.5 * (bounds[4] + bounds[5])
+    };
+    for (vtkIdType p = 0; p < points->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      points->GetPoint(p, x);
+      auto& sum = sums[pointPart[static_cast<std::size_t>(p)]];
+      sum[0] += x[0];
+      sum[1] += x[1];
+      sum[2] += x[2];
+      sum[3] += 1.0;
+    }
+    for (vtkIdType p = 0; p < points->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      points->GetPoint(p, x);
+      const auto& sum = sums[pointPart[static_cast<std::size_t>(p)]];
+      for (int k = 0; k < 3; ++k)
+      {
+        x[k] += 0.4 * (sum[static_cast<std::size_t>(k)] / sum[3] - middle[k]);
+      }
+      points->SetPoint(p, x);
+    }
+    options.drawGraph = false;
+    options.width = 500;
+    options.height = 400;
+    vtkSmartPointer<vtkRenderWindow> window = mesh2fab::RenderModel(exploded, nullptr, options);
     window->Render();
     const int result = vtkRegressionTestImage(window);
     return result == vtkRegressionTester::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;

@@ -129,7 +129,18 @@ jointed = sm.Fetch(joints)
 types = jointed.GetFieldData().GetAbstractArray("JointType")
 assert types.GetNumberOfValues() == jointed.GetFieldData().GetArray("ContactPair").GetNumberOfTuples() > 0
 assert jointed.GetFieldData().GetArray("JointTenonPart") is not None
-spec = Mesh2FabFabricationSpecification(Input=joints)
+forming = Mesh2FabJointForming(Input=joints)
+forming.Clearance = 0.2
+forming.MillimetresPerUnit = 1000.0
+forming.TenonThicknessFraction = 1.0 / 3.0
+forming.TenonWidthFraction = 2.0 / 3.0
+forming.TenonDepthFraction = 2.0 / 3.0
+forming.UpdatePipeline()
+formed = sm.Fetch(forming)
+assert formed.GetFieldData().GetArray("PartFormed") is not None
+assert formed.GetFieldData().GetArray("PartFormed").GetNumberOfTuples() == \
+    jointed.GetFieldData().GetAbstractArray("PartName").GetNumberOfTuples()
+spec = Mesh2FabFabricationSpecification(Input=forming)
 spec.MillimetresPerUnit = 1000.0
 spec.TenonThicknessFraction = 1.0 / 3.0
 spec.TenonWidthFraction = 2.0 / 3.0
@@ -141,4 +152,4 @@ assert cuts.GetNumberOfRows() > 0
 assert sum(cuts.GetValueByName(r, "Count").ToInt() for r in range(cuts.GetNumberOfRows())) == \
     jointed.GetFieldData().GetAbstractArray("PartName").GetNumberOfTuples()
 assert joint_list.GetNumberOfRows() == jointed.GetFieldData().GetArray("ContactPair").GetNumberOfTuples()
-print("furniture source, database, material suggestion, reform, angles, joints and specification ok")
+print("furniture source, database, material suggestion, reform, angles, joints, forming and specification ok")

@@ -3,6 +3,7 @@ vtk_add_test_cxx(mesh2fabFiltersCxxTests tests
   TestMesh2FabAngleOptimization.cxx
   TestMesh2FabDatabase.cxx
   TestMesh2FabFabricationSpecification.cxx
+  TestMesh2FabJointForming.cxx
   TestMesh2FabMaterialSuggestion.cxx
   TestMesh2FabPartReader.cxx
   TestMesh2FabReform.cxx

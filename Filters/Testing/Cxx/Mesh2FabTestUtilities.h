@@ -65,6 +65,27 @@ private:
   vtkNew<Swallow> Executive;
 };
 
+// Updates a filter (marked modified) and returns how many errors it reported;
+// the warnings' count and the first error where asked.
+inline std::size_t Run(vtkAlgorithm* filter,
+  std::size_t* warnings = nullptr,
+  std::string* firstError = nullptr)
+{
+  vtkNew<MessageObserver> messages;
+  messages->Watch(filter);
+  filter->Modified();
+  filter->Update();
+  if (warnings)
+  {
+    *warnings = messages->Warnings.size();
+  }
+  if (firstError && !messages->Errors.empty())
+  {
+    *firstError = messages->Errors.front();
+  }
+  return messages->Errors.size();
+}
+
 // An axis-aligned box (quads) from (x0, y0, z0) to (x1, y1, z1), all cells tagged `part`.
 inline vtkSmartPointer<vtkPolyData>
 Box(double x0, double y0, double z0, double x1, double y1, double z1, vtkIdType part)

@@ -13,16 +13,7 @@
 
 namespace
 {
-using mesh2fab_test::MessageObserver;
-
-std::size_t ErrorsFor(vtkAlgorithm* filter)
-{
-  vtkNew<MessageObserver> messages;
-  messages->Watch(filter);
-  filter->Modified();
-  filter->Update();
-  return messages->Errors.size();
-}
+using mesh2fab_test::Run;
 
 // The contact between parts a and b, -1 where there is none.
 vtkIdType ContactBetween(vtkFieldData* fd, vtkIdType a, vtkIdType b)
@@ -52,7 +43,7 @@ int TestMesh2FabAngleOptimization(int, char*[])
   analysis->SetInputData(mesh2fab_test::LeaningChair(70.0, 1));
   vtkNew<vtkMesh2FabAngleOptimization> angles;
   angles->SetInputConnection(analysis->GetOutputPort());
-  M2F_CHECK(ErrorsFor(angles) == 0);
+  M2F_CHECK(Run(angles) == 0);
   M2F_CHECK(angles->GetInfeasibleBefore() == 2);
   M2F_CHECK(angles->GetInfeasibleAfter() == 0);
   M2F_CHECK(!angles->GetTruncated());
@@ -85,7 +76,7 @@ int TestMesh2FabAngleOptimization(int, char*[])
   metal->SetInputData(mesh2fab_test::LeaningChair(70.0, 2));
   vtkNew<vtkMesh2FabAngleOptimization> free;
   free->SetInputConnection(metal->GetOutputPort());
-  M2F_CHECK(ErrorsFor(free) == 0);
+  M2F_CHECK(Run(free) == 0);
   M2F_CHECK(free->GetInfeasibleBefore() == 0);
   M2F_CHECK(free->GetOutput()->GetNumberOfPoints() == metal->GetOutput()->GetNumberOfPoints());
   for (vtkIdType p = 0; p < metal->GetOutput()->GetNumberOfPoints(); ++p)
@@ -99,14 +90,14 @@ int TestMesh2FabAngleOptimization(int, char*[])
   // Bad input: not analysed, empty, an unreadable database.
   vtkNew<vtkMesh2FabAngleOptimization> raw;
   raw->SetInputData(mesh2fab_test::LeaningChair(70.0, 1));
-  M2F_CHECK(ErrorsFor(raw) == 1);
+  M2F_CHECK(Run(raw) == 1);
   vtkNew<vtkPolyData> empty;
   raw->SetInputData(empty);
-  M2F_CHECK(ErrorsFor(raw) == 1);
+  M2F_CHECK(Run(raw) == 1);
   vtkNew<vtkPolyData> notADatabase;
   vtkNew<vtkMesh2FabAngleOptimization> badDatabase;
   badDatabase->SetInputConnection(analysis->GetOutputPort());
   badDatabase->SetInputData(1, notADatabase);
-  M2F_CHECK(ErrorsFor(badDatabase) == 1);
+  M2F_CHECK(Run(badDatabase) == 1);
   return EXIT_SUCCESS;
 }

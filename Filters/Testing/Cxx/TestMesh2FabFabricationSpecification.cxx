@@ -17,20 +17,7 @@
 
 namespace
 {
-using mesh2fab_test::MessageObserver;
-
-std::size_t Run(vtkAlgorithm* filter, std::size_t* warnings = nullptr)
-{
-  vtkNew<MessageObserver> messages;
-  messages->Watch(filter);
-  filter->Modified();
-  filter->Update();
-  if (warnings)
-  {
-    *warnings = messages->Warnings.size();
-  }
-  return messages->Errors.size();
-}
+using mesh2fab_test::Run;
 
 bool Near(double a, double b, double tolerance)
 {
