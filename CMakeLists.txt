@@ -14,6 +14,9 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif ()
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(MESH2FAB_ENABLE_SANITIZERS "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The algorithms alone (Filters/Core, their tests, benchmarks and fuzz target),
+# without VTK and ParaView: what the sanitizer build of Scripts/test.sh builds.
+option(MESH2FAB_CORE_ONLY "Build only the VTK-free core, its tests and benchmarks" OFF)
 
 include(GNUInstallDirs)
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
@@ -39,6 +42,13 @@ if (BUILD_TESTING)
 endif ()
 
 add_subdirectory(Filters/Core)
+if (MESH2FAB_CORE_ONLY)
+  if (BUILD_TESTING)
+    add_subdirectory(Testing/Benchmarks)
+    add_subdirectory(Testing/Fuzz)
+  endif ()
+  return()
+endif ()
 
 # The VTK layer is built against ParaView's bundled VTK (Debian's ParaView
 # 5.11), as a module that is also a ParaView plugin and a Python package.

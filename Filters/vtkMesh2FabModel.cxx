@@ -380,6 +380,21 @@ bool ReadModel(vtkPolyData* input, PolyDataModel& result, std::string& error)
   };
   error.clear();
   vtkDataArray* material = partArray(fd, arrays::PartMaterial, 1, labelCount, error);
+  if (material)
+  {
+    for (vtkIdType t = 0; t < material->GetNumberOfTuples(); ++t)
+    {
+      const double value = material->GetComponent(t, 0);
+      if (!(value == 0.0 || value == 1.0 || value == 2.0))
+      {
+        std::ostringstream text;
+        text << value;
+        error = "the PartMaterial array holds " + text.str() + " at tuple " + std::to_string(t) +
+          ": materials are 0 (unknown), 1 (wood) or 2 (metal)";
+        return false;
+      }
+    }
+  }
   forEachPart(material,
     [](Part& part, vtkDataArray* a, vtkIdType t)
     {

@@ -396,6 +396,12 @@ Status validateModel(const Model& model)
     {
       return Status::error(partLabel(model, i) + " has NaN or infinite coordinates");
     }
+    // Squared distances and areas of larger coordinates overflow.
+    if (part.vertices.rows() > 0 && part.vertices.cwiseAbs().maxCoeff() > maxCoordinate)
+    {
+      return Status::error(
+        partLabel(model, i) + " has coordinates beyond 1e100 (rescale the model)");
+    }
     if (part.faces.minCoeff() < 0 || part.faces.maxCoeff() >= part.vertices.rows())
     {
       return Status::error(
@@ -698,7 +704,11 @@ Status analyzeModel(Model& model,
     for (const auto& entry : members)
     {
       const auto& group = entry.second;
-      for (std::size_t a = 0; a < group.size(); ++a)
+      // Small classes are joined as cliques (the paper's figure); large ones
+      // as a star around their first member, the same classes with a linear
+      // number of edges.
+      const bool clique = static_cast<int>(group.size()) <= options.repetitionCliqueLimit;
+      for (std::size_t a = 0; a < (clique ? group.size() : 1); ++a)
       {
         for (std::size_t b = a + 1; b < group.size(); ++b)
         {

@@ -45,6 +45,11 @@ struct PartAnalysisOptions
   int repetitionSamples = 200;
   // Mirror images (left and right arms) count as repetitions.
   bool mirroredRepetitions = true;
+  // The members of a class of congruent parts are all joined in G_r when the
+  // class has at most this many; a larger class (the slats of a bed, a box of
+  // screws) is joined as a star around its first member, so that G_r stays
+  // linear in the number of parts.
+  int repetitionCliqueLimit = 12;
 
   // Shape classes for the contact angle (section 4.2). A part is linear when its
   // longest OBB side is at least `elongationRatio` times the second and its area
@@ -77,8 +82,12 @@ struct PartAnalysisOptions
   std::uint64_t seed = 20140101;
 };
 
+// The largest coordinate magnitude the analysis accepts: beyond it squared
+// distances overflow.
+constexpr double maxCoordinate = 1e100;
+
 // Checks that the model can be analysed: at least one part, every part with
-// triangles, indices in range, finite coordinates.
+// triangles, indices in range, finite coordinates within maxCoordinate.
 Status validateModel(const Model& model);
 
 // Runs the whole analysis and fills every analysis field of `model`

@@ -163,4 +163,12 @@ code, text = run("reform", os.path.join(work, "wchair", "model.vtp"), "--to", "p
 check(code == 2, "unknown target: %d %s" % (code, text))
 code, text = run("reform", os.path.join(work, "wchair", "model.vtp"), "--parts", "seat=glass", "--out", os.path.join(work, "r4"))
 check(code == 2 and "wood or metal" in text, "bad part target: %d %s" % (code, text))
+# An output folder that cannot be made, and an input that cannot be read.
+code, text = run("analyze", os.path.join(data, "ikea", "table_lack"), "--out", "/proc/mesh2fab-cannot-write")
+check(code == 2 and "mesh2fab-cannot-write" in text, "unwritable output folder: %d %s" % (code, text))
+garbage = os.path.join(work, "garbage.stl")
+with open(garbage, "wb") as f:
+    f.write(b"\x00garbage")
+code, text = run("analyze", garbage, "--out", os.path.join(work, "g1"))
+check(code == 2, "unreadable input: %d %s" % (code, text))
 print("command line ok")

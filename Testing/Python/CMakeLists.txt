@@ -24,3 +24,8 @@ endif ()
 add_test(NAME Mesh2Fab.Python.ReadmeExamples
   COMMAND ${system_python} "${CMAKE_CURRENT_SOURCE_DIR}/test_readme.py" "${CMAKE_SOURCE_DIR}")
 set_tests_properties(Mesh2Fab.Python.ReadmeExamples PROPERTIES ENVIRONMENT "${mesh2fab_python_env}")
+
+add_test(NAME Mesh2Fab.Python.BadInput
+  COMMAND ${system_python} "${CMAKE_CURRENT_SOURCE_DIR}/test_bad_input.py")
+set_tests_properties(Mesh2Fab.Python.BadInput PROPERTIES ENVIRONMENT "${mesh2fab_python_env}"
+  TIMEOUT 600)
