@@ -17,7 +17,11 @@ if (MESH2FAB_PVPYTHON)
   add_test(NAME Mesh2Fab.Python.Plugin
     COMMAND ${MESH2FAB_PVPYTHON} --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin.py"
       "$<TARGET_FILE:Mesh2Fab>")
-  set_tests_properties(Mesh2Fab.Python.PvpythonImport Mesh2Fab.Python.Plugin PROPERTIES
+  add_test(NAME Mesh2Fab.Python.Macro
+    COMMAND ${MESH2FAB_PVPYTHON} --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/test_macro.py"
+      "$<TARGET_FILE:Mesh2Fab>" "${CMAKE_SOURCE_DIR}/Plugin/Macros/Mesh2FabPipeline.py"
+      "${mesh2fab_data}/ikea/table_lack")
+  set_tests_properties(Mesh2Fab.Python.PvpythonImport Mesh2Fab.Python.Plugin Mesh2Fab.Python.Macro PROPERTIES
     ENVIRONMENT "${mesh2fab_python_env}" LABELS "render")
 endif ()
 
