@@ -97,6 +97,20 @@ paraview_plugin_build(
 
 add_subdirectory(Apps/mesh2fab)
 
+# The CMake package: find_package(Mesh2Fab) from an installed tree.
+include(CMakePackageConfigHelpers)
+set(MESH2FAB_DATABASE_INSTALL "${CMAKE_INSTALL_DATADIR}/mesh2fab/database.vtpc")
+set(MESH2FAB_PLUGIN_INSTALL "${CMAKE_INSTALL_LIBDIR}/paraview-plugins/Mesh2Fab/Mesh2Fab.so")
+configure_package_config_file(CMake/Mesh2FabConfig.cmake.in
+  "${CMAKE_BINARY_DIR}/CMake/Mesh2FabConfig.cmake"
+  INSTALL_DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/Mesh2Fab"
+  PATH_VARS MESH2FAB_DATABASE_INSTALL MESH2FAB_PLUGIN_INSTALL)
+write_basic_package_version_file("${CMAKE_BINARY_DIR}/CMake/Mesh2FabConfigVersion.cmake"
+  COMPATIBILITY SameMinorVersion)
+install(FILES "${CMAKE_BINARY_DIR}/CMake/Mesh2FabConfig.cmake"
+  "${CMAKE_BINARY_DIR}/CMake/Mesh2FabConfigVersion.cmake"
+  DESTINATION "${CMAKE_INSTALL_LIBDIR}/cmake/Mesh2Fab")
+
 if (BUILD_TESTING)
   add_subdirectory(Testing)
 endif ()

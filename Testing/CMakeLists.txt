@@ -14,3 +14,8 @@ add_subdirectory(Python)
 add_subdirectory(Apps)
 add_subdirectory(Benchmarks)
 add_subdirectory(Fuzz)
+
+# Install into a fresh prefix and build a downstream program against it.
+add_test(NAME Mesh2Fab.Install.Downstream
+  COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/Install/test_install.sh" "${CMAKE_BINARY_DIR}" "${CMAKE_SOURCE_DIR}")
+set_tests_properties(Mesh2Fab.Install.Downstream PROPERTIES TIMEOUT 900)

@@ -18,6 +18,8 @@ target_link_libraries(mesh2fab PRIVATE Mesh2FabPicture Mesh2Fab::Filters Mesh2Fa
 target_compile_options(mesh2fab PRIVATE ${MESH2FAB_WARNING_FLAGS})
 set_target_properties(mesh2fab PROPERTIES
   INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# Installed, it finds its libraries beside it (bin/../lib).
+set_target_properties(mesh2fab PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 install(TARGETS mesh2fab RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
 
 # The default database, generated at build time from the furniture source (not
