@@ -32,3 +32,8 @@ add_executable(BenchmarkAngleOptimization BenchmarkAngleOptimization.cxx)
 target_link_libraries(BenchmarkAngleOptimization PRIVATE Mesh2FabBenchmarkModels)
 target_compile_options(BenchmarkAngleOptimization PRIVATE ${MESH2FAB_WARNING_FLAGS})
 add_test(NAME Mesh2Fab.Benchmark.AngleOptimizationRuns COMMAND BenchmarkAngleOptimization --quick)
+
+add_executable(BenchmarkPipeline BenchmarkPipeline.cxx)
+target_link_libraries(BenchmarkPipeline PRIVATE Mesh2FabBenchmarkModels)
+target_compile_options(BenchmarkPipeline PRIVATE ${MESH2FAB_WARNING_FLAGS})
+add_test(NAME Mesh2Fab.Benchmark.PipelineRuns COMMAND BenchmarkPipeline)

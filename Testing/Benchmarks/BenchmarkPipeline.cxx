@@ -1,0 +1,157 @@
+// The whole pipeline on a 27-part chair with the default database, stage by
+// stage, beside the paper's figures (material suggestion 4.6 s, reform 15.3 s,
+// joint inference 3.9 s; goal: under 1 s from file to written outputs).
+//
+// The chair is written as an OBJ and read back (the reader's work), then
+// analysed, its materials suggested, reformed to metal, its angles optimized,
+// its joints inferred and formed, and its cut list, OBJ and STL files written.
+// The database is trained once beforehand (the filters cache the training).
+// With the path of the mesh2fab command line as argument, the same file is
+// also run through `mesh2fab reform` and its wall time printed.
+//
+//   BenchmarkPipeline [path/to/mesh2fab]
+#include "AngleOptimization.h"
+#include "BenchmarkModels.h"
+#include "Fabrication.h"
+#include "JointForming.h"
+#include "JointInference.h"
+#include "MaterialSuggestion.h"
+#include "ObjParts.h"
+#include "PartAnalysis.h"
+#include "Reform.h"
+#include "Training.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+using namespace mesh2fab;
+
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+void check(const Status& status, const char* stage)
+{
+  if (!status)
+  {
+    std::fprintf(stderr, "%s failed: %s\n", stage, status.message().c_str());
+    std::exit(EXIT_FAILURE);
+  }
+}
+} // namespace
+
+int main(int argc, char* argv[])
+{
+  const std::vector<Model> models = benchmark::defaultDatabaseModels();
+  Warnings warnings;
+  TrainedDatabase trained;
+  const auto trainStart = Clock::now();
+  check(trainDatabase(models, TrainingOptions(), trained, warnings), "training");
+  const double training = since(trainStart);
+
+  const std::filesystem::path folder =
+    std::filesystem::temp_directory_path() / "mesh2fab-benchmark-pipeline";
+  std::filesystem::create_directories(folder / "parts");
+  const std::string input = (folder / "armchair.obj").string();
+  Model chair = benchmark::makeArmchair(32, 0);
+  check(writeObjParts(input, chair.parts), "writing the input");
+
+  struct Stage
+  {
+    const char* name;
+    double seconds;
+    const char* paper;
+  };
+  std::vector<Stage> stages;
+  const auto total = Clock::now();
+  auto start = Clock::now();
+  Model model;
+  check(readObjParts(input, model.parts, warnings), "reading");
+  stages.push_back({ "read OBJ", since(start), "" });
+  start = Clock::now();
+  check(analyzeModel(model, PartAnalysisOptions(), warnings), "part analysis");
+  stages.push_back({ "part analysis", since(start), "" });
+  start = Clock::now();
+  check(suggestMaterials(model,
+          trained,
+          std::vector<Material>(model.parts.size(), Material::Unknown),
+          MaterialSuggestionOptions(),
+          warnings),
+    "material suggestion");
+  stages.push_back({ "material suggestion", since(start), "4.6 s" });
+  start = Clock::now();
+  ReformReport reformReport;
+  check(reformModel(model,
+          std::vector<Material>(model.parts.size(), Material::Metal),
+          models,
+          trained,
+          ReformOptions(),
+          reformReport,
+          warnings),
+    "reform");
+  stages.push_back({ "reform to metal", since(start), "15.3 s" });
+  start = Clock::now();
+  AngleOptimizationReport angleReport;
+  check(optimizeAngles(model, trained, AngleOptimizationOptions(), angleReport, warnings),
+    "angle optimization");
+  stages.push_back({ "angle optimization", since(start), "" });
+  start = Clock::now();
+  check(inferJoints(model, trained, JointInferenceOptions(), warnings), "joint inference");
+  stages.push_back({ "joint inference", since(start), "3.9 s" });
+  start = Clock::now();
+  JointFormingReport formingReport;
+  check(formJoints(model, JointFormingOptions(), formingReport, warnings), "joint forming");
+  stages.push_back({ "joint forming", since(start), "" });
+  start = Clock::now();
+  const auto cuts = cutList(model);
+  const auto joints = jointList(model, FabricationOptions());
+  std::ofstream(folder / "cutlist.txt") << cuts.size() << " rows, " << joints.size() << " joints\n";
+  check(writeObjParts((folder / "model.obj").string(), model.parts), "writing the OBJ");
+  for (std::size_t p = 0; p < model.parts.size(); ++p)
+  {
+    check(writeStlPart((folder / "parts" / (fileSafeName(model.parts[p].name) + ".stl")).string(),
+            model.parts[p]),
+      "writing an STL");
+  }
+  stages.push_back({ "specification and files", since(start), "" });
+  const double all = since(total);
+
+  std::printf("Whole pipeline on a %zu-part armchair (%zu triangles in, %zu contacts), default "
+              "database of %d models (trained once beforehand in %.2f s)\n",
+    model.parts.size(),
+    chair.numberOfTriangles(),
+    model.contacts.size(),
+    trained.numberOfModels,
+    training);
+  std::printf("%-26s %10s %10s\n", "stage", "seconds", "paper");
+  for (const Stage& stage : stages)
+  {
+    std::printf("%-26s %10.4f %10s\n", stage.name, stage.seconds, stage.paper);
+  }
+  std::printf("%-26s %10.4f %10s   (goal: under 1 s)\n", "file to written outputs", all, "23.8 s");
+  std::printf("(%d joints formed, %zu cut list rows, %d infeasible angles before, %d after)\n",
+    formingReport.formed,
+    cuts.size(),
+    angleReport.infeasibleBefore,
+    angleReport.infeasibleAfter);
+
+  if (argc > 1)
+  {
+    const std::string command = std::string(argv[1]) + " reform " + input +
+      " --to metal --no-picture --overwrite --out " + (folder / "cli").string() + " > /dev/null";
+    start = Clock::now();
+    const int code = std::system(command.c_str());
+    std::printf("mesh2fab reform (a new process: VTK start-up, the database read and its cached "
+                "training loaded): %.3f s, exit %d\n",
+      since(start),
+      code);
+  }
+  return EXIT_SUCCESS;
+}
