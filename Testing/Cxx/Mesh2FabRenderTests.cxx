@@ -156,17 +156,25 @@ int main(int argc, char* argv[])
     const int result = vtkRegressionTestImage(window);
     return result == vtkRegressionTester::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;
   }
-  else if (name == "JointFormingExplodedTable")
+  else if (name == "JointFormingExplodedTable" || name == "MixedTableReformedToWoodFormed")
   {
-    // A generated wooden table with its joints inferred and formed, every part
-    // pulled away from the middle so that the tenons on the aprons and the
-    // mortises in the legs show.
+    // A generated wooden table (or a mixed one, wooden top on a metal frame,
+    // reformed to wood) with its
+    // joints inferred and formed, every part pulled away from the middle so
+    // that the tenons and the mortises show.
+    const bool reformed = name == "MixedTableReformedToWoodFormed";
     vtkNew<vtkMesh2FabFurnitureSource> table;
     table->SetCategory(vtkMesh2FabFurnitureSource::TABLE);
-    table->SetStyle(vtkMesh2FabFurnitureSource::WOOD);
-    table->SetSeed(8101);
+    table->SetStyle(
+      reformed ? vtkMesh2FabFurnitureSource::MIXED : vtkMesh2FabFurnitureSource::WOOD);
+    table->SetSeed(reformed ? 4 : 8101);
+    vtkNew<vtkMesh2FabReform> toWood;
+    toWood->SetInputConnection(table->GetOutputPort());
+    toWood->SetTarget(vtkMesh2FabReform::TO_WOOD);
+    vtkNew<vtkMesh2FabAngleOptimization> angles;
+    angles->SetInputConnection(toWood->GetOutputPort());
     vtkNew<vtkMesh2FabJointInference> inference;
-    inference->SetInputConnection(table->GetOutputPort());
+    inference->SetInputConnection(reformed ? angles->GetOutputPort() : table->GetOutputPort());
     vtkNew<vtkMesh2FabJointForming> forming;
     forming->SetInputConnection(inference->GetOutputPort());
     forming->Update();
@@ -217,6 +225,10 @@ int main(int argc, char* argv[])
     options.drawGraph = false;
     options.width = 500;
     options.height = 400;
+    if (reformed)
+    {
+      options.colorBy = mesh2fab::ColorBy::Material;
+    }
     vtkSmartPointer<vtkRenderWindow> window = mesh2fab::RenderModel(exploded, nullptr, options);
     window->Render();
     const int result = vtkRegressionTestImage(window);
