@@ -121,6 +121,29 @@ def apart():
     return append(box(0, 0, 0, 1, 1, 1, 0), box(5, 0, 0, 6, 1, 1, 1), box(10, 0, 0, 11, 1, 1, 2))
 
 
+def degenerate_and_duplicate():
+    """The table with a zero-area triangle and a repeated one in leg 0."""
+    data = table()
+    out = vtkPolyData()
+    out.DeepCopy(data)
+    ids = out.GetCellData().GetArray("PartId")
+    first = out.GetCell(0).GetPointIds()
+    p0 = out.GetPoints().InsertNextPoint(0.0, 0.0, 0.0)
+    p1 = out.GetPoints().InsertNextPoint(0.01, 0.0, 0.0)
+    p2 = out.GetPoints().InsertNextPoint(0.02, 0.0, 0.0)
+    polys = out.GetPolys()
+    polys.InsertNextCell(3, (p0, p1, p2))
+    polys.InsertNextCell(first.GetNumberOfIds(), [first.GetId(k) for k in range(first.GetNumberOfIds())])
+    ids.InsertNextValue(0)
+    ids.InsertNextValue(0)
+    return out
+
+
+def non_manifold():
+    """A part of two boxes that share only an edge, beside a plain box."""
+    return append(box(0, 0, 0, 1, 1, 1, 0), box(1, 1, 0, 2, 2, 1, 0), box(0, 0, 1, 1, 1, 2, 1))
+
+
 def contradictory_materials():
     data = table()
     materials = vtkIntArray()
@@ -143,6 +166,8 @@ cases = [
     ("PartId of the wrong length", short_part_ids, "error"),
     ("contradictory material tags", contradictory_materials, "error"),
     ("quads (triangulated)", table, "ok"),
+    ("degenerate and duplicate triangles", degenerate_and_duplicate, "ok"),
+    ("non-manifold edges", non_manifold, "ok"),
     ("one part", lambda: box(0, 0, 0, 1, 1, 1, 0), "warn"),
     ("parts that touch nothing", apart, "warn"),
     ("parts that all overlap", overlapping_parts, "ok"),
