@@ -2,6 +2,8 @@
 
 #include "vtkMesh2FabArrayNames.h"
 
+#include "PartAnalysis.h"
+
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
@@ -200,6 +202,13 @@ bool ReadModel(vtkPolyData* input, PolyDataModel& result, std::string& error)
     {
       std::ostringstream out;
       out << "point " << i << " has a NaN or infinite coordinate";
+      error = out.str();
+      return false;
+    }
+    if (std::max({ std::abs(p[0]), std::abs(p[1]), std::abs(p[2]) }) > maxCoordinate)
+    {
+      std::ostringstream out;
+      out << "point " << i << " has a coordinate beyond 1e100 (rescale the model)";
       error = out.str();
       return false;
     }

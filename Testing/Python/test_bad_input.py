@@ -54,6 +54,10 @@ def table(scale=1.0):
 def with_point(data, index, value):
     out = vtkPolyData()
     out.DeepCopy(data)
+    double = vtkPoints()
+    double.SetDataTypeToDouble()
+    double.DeepCopy(out.GetPoints())  # keeps 1e200 a finite double
+    out.SetPoints(double)
     p = list(out.GetPoint(index))
     p[0] = value
     out.GetPoints().SetPoint(index, p)
@@ -161,6 +165,7 @@ cases = [
     ("lines only", lines_only, "error"),
     ("NaN coordinate", lambda: with_point(table(), 3, float("nan")), "error"),
     ("infinite coordinate", lambda: with_point(table(), 3, float("inf")), "error"),
+    # Squares of such coordinates overflow (the fuzz target found a crash there).
     ("coordinate beyond 1e100", lambda: with_point(table(), 3, 1e200), "error"),
     ("PartId of floats", float_part_ids, "error"),
     ("PartId of the wrong length", short_part_ids, "error"),
