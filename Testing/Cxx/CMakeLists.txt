@@ -15,5 +15,6 @@ foreach (name IN ITEMS FiveBoxTableGraph LackTableGraph GeneratedFurniture
     COMMAND Mesh2FabRenderTests ${name} "${mesh2fab_data}"
       -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/${name}.png"
       -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
-  set_tests_properties(Mesh2Fab.Render.${name} PROPERTIES LABELS "render")
+  # One X client at a time: the tests share one virtual display.
+  set_tests_properties(Mesh2Fab.Render.${name} PROPERTIES LABELS "render" RESOURCE_LOCK display)
 endforeach ()

@@ -22,7 +22,7 @@ if (MESH2FAB_PVPYTHON)
       "$<TARGET_FILE:Mesh2Fab>" "${CMAKE_SOURCE_DIR}/Plugin/Macros/Mesh2FabPipeline.py"
       "${mesh2fab_data}/ikea/table_lack")
   set_tests_properties(Mesh2Fab.Python.PvpythonImport Mesh2Fab.Python.Plugin Mesh2Fab.Python.Macro PROPERTIES
-    ENVIRONMENT "${mesh2fab_python_env}" LABELS "render")
+    ENVIRONMENT "${mesh2fab_python_env}" LABELS "render" RESOURCE_LOCK display)
 endif ()
 
 add_test(NAME Mesh2Fab.Python.ReadmeExamples
