@@ -6,5 +6,5 @@ here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir="${MESH2FAB_BUILD_DIR:-$here/build}"
 "$here/Scripts/setup.sh"
 out="${1:-$here/out/chair_stefan}"
-xvfb-run -a -s "-screen 0 1280x1024x24" \
+xvfb-run -a -s "-screen 0 1280x1024x24 -noreset" \
   "$build_dir/bin/mesh2fab" reform "$here/Data/ikea/chair_stefan" --to metal --out "$out" --overwrite
