@@ -17,6 +17,7 @@ set(mesh2fab_core_sources
   OrientedBoxFit.cxx
   Parallel.cxx
   PartAnalysis.cxx
+  PartRefinement.cxx
   Primitives.cxx
   Reform.cxx
   Similarity.cxx
@@ -38,6 +39,7 @@ set(mesh2fab_core_headers
   OrientedBoxFit.h
   Parallel.h
   PartAnalysis.h
+  PartRefinement.h
   Primitives.h
   Reform.h
   Similarity.h

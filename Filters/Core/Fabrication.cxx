@@ -76,12 +76,7 @@ bool tenonBlock(const Model& model,
   const OrientedBox& mortise = model.parts[static_cast<std::size_t>(contact.mortisePart)].box;
   const double side = (contact.point - tenon.center).dot(tenon.axes.col(0)) >= 0.0 ? 1.0 : -1.0;
   const Eigen::Vector3d along = side * tenon.axes.col(0);
-  // Depth of the mortise part along the tenon.
-  double depth = 0.0;
-  for (int k = 0; k < 3; ++k)
-  {
-    depth += mortise.extent[k] * std::abs(mortise.axes.col(k).dot(along));
-  }
+  const double depth = sizeAlong(mortise, along); // of the mortise part along the tenon
   block.extent = Eigen::Vector3d(sizes.tenonDepthFraction * depth,
     sizes.tenonWidthFraction * tenon.extent[1],
     sizes.tenonThicknessFraction * tenon.extent[2]);
@@ -91,6 +86,43 @@ bool tenonBlock(const Model& model,
   const Eigen::Vector3d face = tenon.center + 0.5 * tenon.extent[0] * along;
   block.center = face + 0.5 * block.extent[0] * along;
   return block.extent.minCoeff() > 0.0;
+}
+
+double endness(const Part& part, const Eigen::Vector3d& point)
+{
+  const double half = 0.5 * part.box.extent[0];
+  if (!(half > 0.0))
+  {
+    return 0.0;
+  }
+  return std::min(1.0, std::abs((point - part.box.center).dot(part.box.axes.col(0))) / half);
+}
+
+void endAndFaceParts(const Model& model, const Contact& contact, int& end, int& face)
+{
+  const int n = model.numberOfParts();
+  if (contact.tenonPart >= 0 && contact.mortisePart >= 0 && contact.tenonPart < n &&
+    contact.mortisePart < n && contact.tenonPart != contact.mortisePart)
+  {
+    end = contact.tenonPart;
+    face = contact.mortisePart;
+    return;
+  }
+  const int i = contact.parts[0], j = contact.parts[1];
+  const double ei = endness(model.parts[static_cast<std::size_t>(i)], contact.point);
+  const double ej = endness(model.parts[static_cast<std::size_t>(j)], contact.point);
+  end = ei >= ej ? i : j;
+  face = ei >= ej ? j : i;
+}
+
+double sizeAlong(const OrientedBox& box, const Eigen::Vector3d& u)
+{
+  double size = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    size += box.extent[k] * std::abs(box.axes.col(k).dot(u));
+  }
+  return size;
 }
 
 bool validFabricationOptions(const FabricationOptions& options)

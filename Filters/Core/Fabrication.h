@@ -71,6 +71,17 @@ bool tenonBlock(const Model& model,
   const FabricationOptions& sizes,
   OrientedBox& block);
 
+// How near a point lies to an end of the part's longest axis: 0 at the
+// middle, 1 at (or beyond) an end.
+double endness(const Part& part, const Eigen::Vector3d& point);
+
+// The part of a contact whose end meets the other (the larger endness; the
+// tenon part where one is set) and the part it meets.
+void endAndFaceParts(const Model& model, const Contact& contact, int& end, int& face);
+
+// The size of a box along a unit direction: sum_k |axis_k . u| extent_k.
+double sizeAlong(const OrientedBox& box, const Eigen::Vector3d& u);
+
 // The joint list of an analysed model (with joints inferred or tagged).
 std::vector<JointListRow> jointList(const Model& model, const FabricationOptions& options);
 

@@ -1,6 +1,7 @@
 // The one translation unit of CGAL's corefinement (heavy to compile).
 #include "JointForming.h"
 
+#include "Geometry.h"
 #include "Joints.h"
 #include "Primitives.h"
 
@@ -17,7 +18,12 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <cmath>
+#include <deque>
+#include <limits>
 #include <map>
 #include <optional>
 #include <set>
@@ -134,6 +140,265 @@ double volumeOf(const Mesh& mesh)
   return std::abs(CGAL::to_double(PMP::volume(mesh)));
 }
 
+// A convex polygon, given in the plane of unit axes (u, v) through `origin`,
+// extruded along unit axis w from w0 to w1: a solid.
+Mesh prismMesh(const Eigen::Vector3d& origin,
+  const Eigen::Vector3d& u,
+  const Eigen::Vector3d& v,
+  const Eigen::Vector3d& w,
+  const std::vector<Eigen::Vector2d>& polygon,
+  double w0,
+  double w1)
+{
+  const int m = static_cast<int>(polygon.size());
+  Part part;
+  part.vertices.resize(2 * m, 3);
+  for (int k = 0; k < m; ++k)
+  {
+    const Eigen::Vector3d p = origin + polygon[static_cast<std::size_t>(k)].x() * u +
+      polygon[static_cast<std::size_t>(k)].y() * v;
+    part.vertices.row(k) = (p + w0 * w).transpose();
+    part.vertices.row(m + k) = (p + w1 * w).transpose();
+  }
+  part.faces.resize(2 * (m - 2) + 2 * m, 3);
+  int f = 0;
+  for (int k = 1; k + 1 < m; ++k)
+  {
+    part.faces.row(f++) << 0, k + 1, k;
+    part.faces.row(f++) << m, m + k, m + k + 1;
+  }
+  for (int k = 0; k < m; ++k)
+  {
+    const int next = (k + 1) % m;
+    part.faces.row(f++) << k, next, m + next;
+    part.faces.row(f++) << k, m + next, m + k;
+  }
+  Mesh mesh;
+  std::string reason;
+  toSolid(part, mesh, reason);
+  return mesh;
+}
+
+// A trapezoid in the (a, s) plane, symmetric about s = centre: half-width
+// h0 at a = a0 growing linearly to h1 at a = a1.
+std::vector<Eigen::Vector2d> trapezoid(double a0, double a1, double centre, double h0, double h1)
+{
+  return { { a0, centre - h0 }, { a1, centre - h1 }, { a1, centre + h1 }, { a0, centre + h0 } };
+}
+
+// A round solid (16 sides) of `radius` along unit `axis` from `from` to
+// `from + length axis`; `side` is a unit direction normal to the axis.
+Mesh cylinderMesh(const Eigen::Vector3d& from,
+  const Eigen::Vector3d& axis,
+  const Eigen::Vector3d& side,
+  double radius,
+  double length)
+{
+  Eigen::Affine3d pose = Eigen::Affine3d::Identity();
+  pose.linear().col(0) = side;
+  pose.linear().col(1) = axis.cross(side);
+  pose.linear().col(2) = axis;
+  pose.translation() = from;
+  const TriangleMesh cylinder = transformed(makeCylinder(radius, length, 16), pose);
+  Part part;
+  part.vertices = cylinder.vertices;
+  part.faces = cylinder.faces;
+  Mesh mesh;
+  std::string reason;
+  toSolid(part, mesh, reason);
+  return mesh;
+}
+
+// The frame of a joint at the end part's end: a along it into the face part,
+// w along its width, n = a x w; `shoulder` the centre of its end face.
+struct EndFrame
+{
+  Eigen::Vector3d a, w, n, shoulder;
+  double length = 0.0, width = 0.0, thickness = 0.0; // the end part's sides
+  double through = 0.0; // from the shoulder to the face part's far side, along a
+  double depth = 0.0;   // the face part's size along a
+};
+
+EndFrame endFrame(const Model& model, const Contact& contact, int end, int face)
+{
+  const OrientedBox& e = model.parts[static_cast<std::size_t>(end)].box;
+  const OrientedBox& f = model.parts[static_cast<std::size_t>(face)].box;
+  EndFrame frame;
+  const double side = (contact.point - e.center).dot(e.axes.col(0)) >= 0.0 ? 1.0 : -1.0;
+  frame.a = side * e.axes.col(0);
+  frame.w = e.axes.col(1);
+  frame.n = frame.a.cross(frame.w);
+  frame.length = e.extent[0];
+  frame.width = e.extent[1];
+  frame.thickness = e.extent[2];
+  frame.shoulder = e.center + 0.5 * e.extent[0] * frame.a;
+  frame.depth = sizeAlong(f, frame.a);
+  frame.through = (f.center - frame.shoulder).dot(frame.a) + 0.5 * frame.depth;
+  return frame;
+}
+
+// The outward normal of the face of `box` nearest `point`, and the box's size
+// along it.
+Eigen::Vector3d nearestFaceNormal(const OrientedBox& box,
+  const Eigen::Vector3d& point,
+  double& size)
+{
+  int best = 0;
+  double bestValue = -1.0;
+  double sign = 1.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double half = std::max(0.5 * box.extent[k], 1e-300);
+    const double s = (point - box.center).dot(box.axes.col(k)) / half;
+    if (std::abs(s) > bestValue)
+    {
+      bestValue = std::abs(s);
+      best = k;
+      sign = s >= 0.0 ? 1.0 : -1.0;
+    }
+  }
+  size = box.extent[best];
+  return sign * box.axes.col(best);
+}
+
+// Loops (or open chains) where the plane (point, normal) cuts a part's
+// triangles.
+std::vector<std::vector<Eigen::Vector3d>> sectionChains(const Part& part,
+  const Eigen::Vector3d& point,
+  const Eigen::Vector3d& normal,
+  std::vector<bool>& closed)
+{
+  const double scale = std::max(part.box.diagonal(), 1e-300);
+  const double tolerance = 1e-9 * scale;
+  auto key = [&](const Eigen::Vector3d& p)
+  {
+    return std::array<long long, 3>{ { std::llround(p.x() / tolerance),
+      std::llround(p.y() / tolerance),
+      std::llround(p.z() / tolerance) } };
+  };
+  auto distance = [&](Eigen::Index v)
+  {
+    const double d = (part.vertices.row(v).transpose() - point).dot(normal);
+    return d == 0.0 ? tolerance * 1e-3 : d; // on the plane counts as above
+  };
+  // The crossing on an edge, computed the same way from both of its triangles
+  // (from its lexicographically smaller end).
+  auto crossing = [&](Eigen::Index i, Eigen::Index j)
+  {
+    const Eigen::Vector3d pi = part.vertices.row(i).transpose();
+    const Eigen::Vector3d pj = part.vertices.row(j).transpose();
+    if (std::lexicographical_compare(pj.data(), pj.data() + 3, pi.data(), pi.data() + 3))
+    {
+      std::swap(i, j);
+    }
+    const double di = distance(i), dj = distance(j);
+    const double t = di / (di - dj);
+    return Eigen::Vector3d(part.vertices.row(i).transpose() +
+      t * (part.vertices.row(j) - part.vertices.row(i)).transpose());
+  };
+  std::vector<std::array<Eigen::Vector3d, 2>> segments;
+  for (Eigen::Index f = 0; f < part.faces.rows(); ++f)
+  {
+    std::vector<Eigen::Vector3d> ends;
+    for (int k = 0; k < 3; ++k)
+    {
+      const Eigen::Index i = part.faces(f, k), j = part.faces(f, (k + 1) % 3);
+      if ((distance(i) > 0.0) != (distance(j) > 0.0))
+      {
+        ends.push_back(crossing(i, j));
+      }
+    }
+    if (ends.size() == 2 && (ends[0] - ends[1]).norm() > tolerance)
+    {
+      segments.push_back({ { ends[0], ends[1] } });
+    }
+  }
+  std::map<std::array<long long, 3>, std::vector<std::size_t>> at;
+  for (std::size_t s = 0; s < segments.size(); ++s)
+  {
+    at[key(segments[s][0])].push_back(s);
+    at[key(segments[s][1])].push_back(s);
+  }
+  std::vector<bool> used(segments.size(), false);
+  std::vector<std::vector<Eigen::Vector3d>> chains;
+  closed.clear();
+  for (std::size_t first = 0; first < segments.size(); ++first)
+  {
+    if (used[first])
+    {
+      continue;
+    }
+    used[first] = true;
+    std::deque<Eigen::Vector3d> chain{ segments[first][0], segments[first][1] };
+    // Grows the chain at its back (forward) or front until no unused segment continues it.
+    auto grow = [&](bool forward)
+    {
+      for (;;)
+      {
+        const Eigen::Vector3d tip = forward ? chain.back() : chain.front();
+        bool grew = false;
+        for (std::size_t s : at[key(tip)])
+        {
+          if (used[s])
+          {
+            continue;
+          }
+          used[s] = true;
+          const bool firstEnd = key(segments[s][0]) == key(tip);
+          const Eigen::Vector3d next = firstEnd ? segments[s][1] : segments[s][0];
+          forward ? chain.push_back(next) : chain.push_front(next);
+          grew = true;
+          break;
+        }
+        if (!grew)
+        {
+          return;
+        }
+      }
+    };
+    grow(true);
+    const bool loop = chain.size() > 3 && key(chain.front()) == key(chain.back());
+    if (loop)
+    {
+      chain.pop_back();
+    }
+    else
+    {
+      grow(false);
+    }
+    chains.emplace_back(chain.begin(), chain.end());
+    closed.push_back(loop);
+  }
+  return chains;
+}
+
+double chainLength(const std::vector<Eigen::Vector3d>& chain, bool closed)
+{
+  double length = 0.0;
+  for (std::size_t k = 1; k < chain.size(); ++k)
+  {
+    length += (chain[k] - chain[k - 1]).norm();
+  }
+  return closed && chain.size() > 2 ? length + (chain.front() - chain.back()).norm() : length;
+}
+
+double distanceToChain(const std::vector<Eigen::Vector3d>& chain, const Eigen::Vector3d& p)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (const Eigen::Vector3d& q : chain)
+  {
+    best = std::min(best, (q - p).norm());
+  }
+  return best;
+}
+
+Eigen::Vector3d anyNormal(const Eigen::Vector3d& axis)
+{
+  const Eigen::Vector3d other =
+    std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  return axis.cross(other).normalized();
+}
+
 } // namespace
 
 bool isSolid(const Part& part, std::string& reason)
@@ -186,6 +451,22 @@ Status formJoints(Model& model,
   }
   const double clearance = options.clearanceMm / options.millimetresPerUnit;
   const ProgressRange range(progress);
+  std::set<int> changed;
+  if (options.refine)
+  {
+    PartRefinementOptions refinement = options.refinement;
+    refinement.sizes = options.sizes;
+    const Status refined = refineParts(model, refinement, report.refinement, warnings);
+    if (!refined.ok())
+    {
+      return refined;
+    }
+    changed.insert(report.refinement.refinedParts.begin(), report.refinement.refinedParts.end());
+  }
+  if (!range.report(0.05))
+  {
+    return Status::aborted();
+  }
 
   std::vector<std::optional<Mesh>> solids(model.parts.size());
   std::vector<std::string> notSolid(model.parts.size());
@@ -204,82 +485,425 @@ Status formJoints(Model& model,
     }
     return solids[i] ? &*solids[i] : nullptr;
   };
-  std::set<int> formed;
+  auto name = [&](int p) { return "'" + model.parts[static_cast<std::size_t>(p)].name + "'"; };
+
+  // Unions (add) and differences (!add) on the parts' solids, all or none.
+  struct Cut
+  {
+    int part;
+    Mesh tool;
+    bool add;
+  };
+  std::string failure;
+  auto apply = [&](std::vector<Cut>& cuts) -> bool
+  {
+    std::map<int, Mesh> result;
+    for (const Cut& cut : cuts)
+    {
+      Mesh* current = solid(cut.part);
+      if (!current)
+      {
+        failure = "part " + name(cut.part) + " " + notSolid[static_cast<std::size_t>(cut.part)];
+        return false;
+      }
+      if (!result.count(cut.part))
+      {
+        result[cut.part] = *current;
+      }
+    }
+    for (Cut& cut : cuts)
+    {
+      Mesh target = result[cut.part], out;
+      const bool done = cut.add ? PMP::corefine_and_compute_union(target, cut.tool, out)
+                                : PMP::corefine_and_compute_difference(target, cut.tool, out);
+      if (!done || !CGAL::is_closed(out) || out.number_of_faces() == 0)
+      {
+        failure = "the CSG on part " + name(cut.part) + " failed";
+        return false;
+      }
+      result[cut.part] = std::move(out);
+    }
+    for (auto& [p, mesh] : result)
+    {
+      *solids[static_cast<std::size_t>(p)] = std::move(mesh);
+      changed.insert(p);
+    }
+    return true;
+  };
+
+  std::vector<Part> dowels;
   const std::size_t count = model.contacts.size();
   for (std::size_t c = 0; c < count; ++c)
   {
-    if (!range.report(static_cast<double>(c) / std::max<std::size_t>(1, count)))
+    if (!range.report(0.05 + 0.95 * static_cast<double>(c) / std::max<std::size_t>(1, count)))
     {
       return Status::aborted();
     }
     const Contact& contact = model.contacts[c];
-    if (contact.jointType.empty() || contact.jointType == "none")
+    JointKind kind;
+    if (contact.jointType.empty() || !parseJointTag(contact.jointType, kind) ||
+      kind == JointKind::None)
     {
-      continue;
-    }
-    OrientedBox block;
-    if (contact.jointType != "mortise_and_tenon" ||
-      !tenonBlock(model, contact, options.sizes, block))
-    {
-      ++report.otherTypes;
       continue;
     }
     auto skip = [&](const std::string& why)
     {
       report.skippedContacts.push_back(static_cast<int>(c));
       report.skippedReasons.push_back(why);
-      warnings.push_back("joint " + std::to_string(c) + " not formed: " + why);
+      warnings.push_back(
+        "joint " + std::to_string(c) + " (" + contact.jointType + ") not formed: " + why);
     };
-    Mesh* tenon = solid(contact.tenonPart);
-    Mesh* mortise = solid(contact.mortisePart);
-    const std::string& tenonName = model.parts[static_cast<std::size_t>(contact.tenonPart)].name;
-    const std::string& mortiseName =
-      model.parts[static_cast<std::size_t>(contact.mortisePart)].name;
-    if (!tenon)
+    int end = -1, face = -1;
+    endAndFaceParts(model, contact, end, face);
+    const OrientedBox& endBox = model.parts[static_cast<std::size_t>(end)].box;
+    const OrientedBox& faceBox = model.parts[static_cast<std::size_t>(face)].box;
+    if (!(endBox.extent.minCoeff() > 0.0) || !(faceBox.extent.minCoeff() > 0.0))
     {
-      skip(
-        "tenon part '" + tenonName + "' " + notSolid[static_cast<std::size_t>(contact.tenonPart)]);
+      skip("a part of it is flat or empty");
       continue;
     }
-    if (!mortise)
+    const EndFrame frame = endFrame(model, contact, end, face);
+    const double overlap = 0.1 * std::min(frame.thickness, std::max(frame.depth, 1e-300));
+    std::vector<Cut> cuts;
+    bool marked = false;
+    switch (kind)
     {
-      skip("mortise part '" + mortiseName + "' " +
-        notSolid[static_cast<std::size_t>(contact.mortisePart)]);
-      continue;
+      case JointKind::MortiseAndTenon:
+      {
+        OrientedBox block;
+        if (contact.tenonPart < 0 || !tenonBlock(model, contact, options.sizes, block))
+        {
+          skip("it has no tenon and mortise parts");
+          continue;
+        }
+        // The tenon reaches a little back into its part so that the union has
+        // no coplanar shoulder; the mortise is the tenon grown by the
+        // clearance on its sides and at its end.
+        const double back = 0.1 * block.extent[0];
+        const Eigen::Vector3d along = block.axes.col(0);
+        cuts.push_back({ contact.tenonPart,
+          boxMesh(block.center - 0.5 * back * along,
+            block.axes,
+            Eigen::Vector3d(block.extent[0] + back, block.extent[1], block.extent[2])),
+          true });
+        cuts.push_back({ contact.mortisePart,
+          boxMesh(block.center + 0.5 * (clearance - back) * along,
+            block.axes,
+            Eigen::Vector3d(block.extent[0] + back + clearance,
+              block.extent[1] + 2.0 * clearance,
+              block.extent[2] + 2.0 * clearance)),
+          false });
+        break;
+      }
+      case JointKind::Dovetail:
+      {
+        const double t = frame.thickness, width = frame.width;
+        const Eigen::Vector3d centre = model.parts[static_cast<std::size_t>(end)].box.center;
+        const OrientedBox& fb = faceBox;
+        const double faceN = sizeAlong(fb, frame.n);
+        const double top = (fb.center - centre).dot(frame.n) + 0.5 * faceN;
+        const double bottom = (fb.center - centre).dot(frame.n) - 0.5 * faceN;
+        const double flush = 0.25 * t;
+        const int open = std::abs(top - 0.5 * t) <= flush ? 1
+          : std::abs(bottom + 0.5 * t) <= flush           ? -1
+                                                          : 0;
+        if (open != 0)
+        {
+          // Through dovetails at a corner.
+          const double d = frame.through;
+          if (!(d > 0.0))
+          {
+            skip("the tail part " + name(end) + " does not reach the pin part " + name(face));
+            continue;
+          }
+          const int tails = std::clamp(static_cast<int>(std::lround(width / (3.0 * t))), 1, 12);
+          const double pitch = width / tails;
+          const double slope = std::min(1.0 / 6.0, 0.2 * pitch / d);
+          const double half = 0.25 * pitch;
+          const double grow = clearance * std::sqrt(1.0 + slope * slope);
+          for (int k = 0; k < tails; ++k)
+          {
+            const double w = -0.5 * width + pitch * (k + 0.5);
+            cuts.push_back({ end,
+              prismMesh(frame.shoulder,
+                frame.a,
+                frame.w,
+                frame.n,
+                trapezoid(-overlap, d, w, half - overlap * slope, half + d * slope),
+                -0.5 * t,
+                0.5 * t),
+              true });
+            const double n0 = open > 0 ? -0.5 * t - clearance : -0.5 * t - overlap;
+            const double n1 = open > 0 ? 0.5 * t + overlap : 0.5 * t + clearance;
+            cuts.push_back({ face,
+              prismMesh(frame.shoulder,
+                frame.a,
+                frame.w,
+                frame.n,
+                trapezoid(-overlap,
+                  d + overlap,
+                  w,
+                  half - overlap * slope + grow,
+                  half + (d + overlap) * slope + grow),
+                n0,
+                n1),
+              false });
+          }
+        }
+        else
+        {
+          // A sliding dovetail: one flared tongue across the width.
+          const double d = options.sizes.tenonDepthFraction * frame.depth;
+          const double h0 = 0.5 * options.sizes.tenonThicknessFraction * t;
+          const double slope = std::min(1.0 / 6.0, std::max(0.0, 0.45 * t - h0) / d);
+          const double grow = clearance * std::sqrt(1.0 + slope * slope);
+          cuts.push_back({ end,
+            prismMesh(frame.shoulder,
+              frame.a,
+              frame.n,
+              frame.w,
+              trapezoid(-overlap, d, 0.0, h0 - overlap * slope, h0 + d * slope),
+              -0.5 * width,
+              0.5 * width),
+            true });
+          cuts.push_back({ face,
+            prismMesh(frame.shoulder,
+              frame.a,
+              frame.n,
+              frame.w,
+              trapezoid(-overlap,
+                d + clearance,
+                0.0,
+                h0 - overlap * slope + grow,
+                h0 + (d + clearance) * slope + grow),
+              -0.5 * width - clearance,
+              0.5 * width + clearance),
+            false });
+        }
+        break;
+      }
+      case JointKind::Dowel:
+      {
+        const double diameter = options.sizes.tenonThicknessFraction * frame.thickness;
+        const double intoFace =
+          std::min(options.sizes.tenonDepthFraction * frame.through, 3.0 * diameter);
+        const double intoEnd = std::min(0.4 * frame.length, 3.0 * diameter);
+        if (!(intoFace > 0.0))
+        {
+          skip("the dowelled part " + name(end) + " does not reach " + name(face));
+          continue;
+        }
+        const int count = frame.width < 4.0 * diameter
+          ? 1
+          : std::clamp(static_cast<int>(std::lround(frame.width / (16.0 * diameter))), 2, 12);
+        for (int k = 0; k < count; ++k)
+        {
+          const double w = frame.width * ((k + 0.5) / count - 0.5);
+          const Eigen::Vector3d base = frame.shoulder + w * frame.w;
+          const Mesh hole = cylinderMesh(base - (intoEnd + clearance) * frame.a,
+            frame.a,
+            frame.w,
+            0.5 * diameter + clearance,
+            intoEnd + intoFace + 2.0 * clearance);
+          cuts.push_back({ end, hole, false });
+          cuts.push_back({ face, hole, false });
+          Part dowel;
+          toPart(cylinderMesh(
+                   base - intoEnd * frame.a, frame.a, frame.w, 0.5 * diameter, intoEnd + intoFace),
+            dowel);
+          dowel.name = "dowel_" + std::to_string(c) + "_" + std::to_string(k);
+          dowel.material = Material::Wood;
+          dowel.materialConfidence = 1.0;
+          dowel.box.center = base + 0.5 * (intoFace - intoEnd) * frame.a;
+          dowel.box.axes.col(0) = frame.a;
+          dowel.box.axes.col(1) = frame.w;
+          dowel.box.axes.col(2) = frame.n;
+          dowel.box.extent = Eigen::Vector3d(intoEnd + intoFace, diameter, diameter);
+          if (dowel.box.extent[0] < diameter)
+          {
+            // A short dowel: its round sides are its longest.
+            dowel.box.axes.col(0) = frame.w;
+            dowel.box.axes.col(1) = frame.n;
+            dowel.box.axes.col(2) = frame.a;
+            dowel.box.extent = Eigen::Vector3d(diameter, diameter, intoEnd + intoFace);
+          }
+          dowel.area = surfaceArea(dowel.vertices, dowel.faces);
+          dowel.areaRatio = dowel.area / dowel.box.area();
+          dowel.thickness = diameter;
+          dowel.shapeClass = ShapeClass::Linear;
+          dowels.push_back(std::move(dowel));
+        }
+        break;
+      }
+      case JointKind::HalfLap:
+      {
+        const int a = contact.parts[0], b = contact.parts[1];
+        Mesh* ma = solid(a);
+        Mesh* mb = solid(b);
+        if (!ma || !mb)
+        {
+          const int bad = ma ? b : a;
+          skip("part " + name(bad) + " " + notSolid[static_cast<std::size_t>(bad)]);
+          continue;
+        }
+        const OrientedBox& ba = model.parts[static_cast<std::size_t>(a)].box;
+        const OrientedBox& bb = model.parts[static_cast<std::size_t>(b)].box;
+        Eigen::Vector3d n = ba.axes.col(0).cross(bb.axes.col(0));
+        if (n.norm() < 0.1)
+        {
+          skip("parts " + name(a) + " and " + name(b) + " are parallel: they do not cross");
+          continue;
+        }
+        n.normalize();
+        Mesh ca = *ma, cb = *mb, common;
+        if (!PMP::corefine_and_compute_intersection(ca, cb, common) || common.is_empty() ||
+          volumeOf(common) <= 1e-9 * std::min(ba.volume(), bb.volume()))
+        {
+          skip("parts " + name(a) + " and " + name(b) +
+            " do not overlap where they cross (a half lap needs them to)");
+          continue;
+        }
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        Eigen::Vector3d least = Eigen::Vector3d::Constant(lo), most = -least;
+        for (const auto vertex : common.vertices())
+        {
+          const Point& q = common.point(vertex);
+          const Eigen::Vector3d p(
+            CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+          lo = std::min(lo, p.dot(n));
+          hi = std::max(hi, p.dot(n));
+          least = least.cwiseMin(p);
+          most = most.cwiseMax(p);
+        }
+        const double mid = 0.5 * (lo + hi);
+        const Eigen::Vector3d crossing = 0.5 * (least + most);
+        // The upper part (along n) keeps the upper half of the crossing.
+        const bool aUpper = (ba.center - bb.center).dot(n) >= 0.0;
+        // Cuts `part` where `other` passes, between heights n0 and n1.
+        auto slab = [&](const OrientedBox& other, const OrientedBox& part, double n0, double n1)
+        {
+          Eigen::Matrix3d axes;
+          axes.col(0) = other.axes.col(0);
+          axes.col(1) = n.cross(other.axes.col(0)).normalized();
+          axes.col(2) = n;
+          const double across = sizeAlong(other, axes.col(1)) + 2.0 * clearance;
+          const double along = sizeAlong(part, axes.col(0)) + 2.0 * overlap + 2.0 * clearance;
+          Eigen::Vector3d centre =
+            crossing + (other.center - crossing).dot(axes.col(1)) * axes.col(1);
+          centre += (0.5 * (n0 + n1) - centre.dot(n)) * n;
+          return boxMesh(centre, axes, Eigen::Vector3d(along, across, n1 - n0));
+        };
+        const int upper = aUpper ? a : b, lower = aUpper ? b : a;
+        const OrientedBox& bu = aUpper ? ba : bb;
+        const OrientedBox& bl = aUpper ? bb : ba;
+        cuts.push_back({ upper, slab(bl, bu, lo - clearance, mid), false });
+        cuts.push_back({ lower, slab(bu, bl, mid, hi + clearance), false });
+        break;
+      }
+      case JointKind::Weld:
+      {
+        double faceSize = 0.0;
+        const Eigen::Vector3d normal = nearestFaceNormal(faceBox, contact.point, faceSize);
+        const Eigen::Vector3d plane = contact.point + 0.1 * endBox.extent[2] * normal;
+        std::vector<bool> closed;
+        const auto chains =
+          sectionChains(model.parts[static_cast<std::size_t>(end)], plane, normal, closed);
+        const double reach = 2.0 * endBox.extent[1] + faceSize;
+        int best = -1;
+        double bestLength = 0.0;
+        for (std::size_t k = 0; k < chains.size(); ++k)
+        {
+          const double length = chainLength(chains[k], closed[k]);
+          if (distanceToChain(chains[k], contact.point) <= reach && length > bestLength)
+          {
+            best = static_cast<int>(k);
+            bestLength = length;
+          }
+        }
+        if (best < 0)
+        {
+          skip("no seam found where " + name(end) + " meets " + name(face));
+          continue;
+        }
+        JointMarker seam;
+        seam.contact = static_cast<int>(c);
+        seam.type = contact.jointType;
+        seam.points = chains[static_cast<std::size_t>(best)];
+        seam.closed = closed[static_cast<std::size_t>(best)];
+        report.markers.push_back(std::move(seam));
+        marked = true;
+        break;
+      }
+      case JointKind::Bolt:
+      case JointKind::Screw:
+      case JointKind::Rivet:
+      {
+        double faceSize = 0.0;
+        const Eigen::Vector3d normal = nearestFaceNormal(faceBox, contact.point, faceSize);
+        const double intoEnd = std::min(3.0 * faceSize, 0.5 * sizeAlong(endBox, normal));
+        const double radius = std::min(faceSize, endBox.extent[2]) / 6.0;
+        const Eigen::Vector3d entry = contact.point - faceSize * normal;
+        JointMarker axis;
+        axis.contact = static_cast<int>(c);
+        axis.type = contact.jointType;
+        axis.points = { entry, contact.point + intoEnd * normal };
+        JointMarker ring = axis;
+        ring.points.clear();
+        ring.closed = true;
+        const Eigen::Vector3d u = anyNormal(normal), v = normal.cross(u);
+        for (int k = 0; k < 24; ++k)
+        {
+          const double angle = 2.0 * M_PI * k / 24.0;
+          ring.points.push_back(entry + radius * (std::cos(angle) * u + std::sin(angle) * v));
+        }
+        report.markers.push_back(std::move(axis));
+        report.markers.push_back(std::move(ring));
+        marked = true;
+        break;
+      }
+      default:
+        ++report.otherTypes;
+        continue;
     }
-    // The tenon reaches a little back into its part so that the union has no
-    // coplanar shoulder; the mortise is the tenon grown by the clearance on
-    // its sides and at its end.
-    const double overlap = 0.1 * block.extent[0];
-    const Eigen::Vector3d along = block.axes.col(0);
-    Mesh peg = boxMesh(block.center - 0.5 * overlap * along,
-      block.axes,
-      Eigen::Vector3d(block.extent[0] + overlap, block.extent[1], block.extent[2]));
-    Mesh hole = boxMesh(block.center + 0.5 * (clearance - overlap) * along,
-      block.axes,
-      Eigen::Vector3d(block.extent[0] + overlap + clearance,
-        block.extent[1] + 2.0 * clearance,
-        block.extent[2] + 2.0 * clearance));
-    Mesh tenonCopy = *tenon, mortiseCopy = *mortise;
-    Mesh joined, cut;
-    const bool united = PMP::corefine_and_compute_union(tenonCopy, peg, joined);
-    const bool carved = united && PMP::corefine_and_compute_difference(mortiseCopy, hole, cut);
-    if (!united || !carved || !CGAL::is_closed(joined) || !CGAL::is_closed(cut))
+    if (!marked)
     {
-      skip("the CSG of '" + tenonName + "' and '" + mortiseName + "' failed");
-      continue;
+      if (!apply(cuts))
+      {
+        skip(failure);
+        continue;
+      }
+      ++report.formed;
     }
-    *tenon = std::move(joined);
-    *mortise = std::move(cut);
-    formed.insert(contact.tenonPart);
-    formed.insert(contact.mortisePart);
-    ++report.formed;
+    ++report.formedByType[contact.jointType];
   }
-  for (int p : formed)
+  for (int p : changed)
   {
-    toPart(*solids[static_cast<std::size_t>(p)], model.parts[static_cast<std::size_t>(p)]);
+    if (solids[static_cast<std::size_t>(p)])
+    {
+      toPart(*solids[static_cast<std::size_t>(p)], model.parts[static_cast<std::size_t>(p)]);
+    }
   }
-  report.formedParts.assign(formed.begin(), formed.end());
+  report.formedParts.assign(changed.begin(), changed.end());
+  // Dowels of one size are congruent: one row of the cut list.
+  std::map<std::pair<long long, long long>, int> firstOfSize;
+  for (Part& dowel : dowels)
+  {
+    const int index = model.numberOfParts();
+    const double unit = 1e-9 * std::max(model.scale, 1e-300);
+    const std::pair<long long, long long> size{ std::llround(dowel.box.extent[0] / unit),
+      std::llround(dowel.box.extent[2] / unit) };
+    const auto it = firstOfSize.find(size);
+    if (it == firstOfSize.end())
+    {
+      firstOfSize[size] = index;
+    }
+    else
+    {
+      model.repetitions.push_back({ { it->second, index } });
+    }
+    model.parts.push_back(std::move(dowel));
+    report.addedParts.push_back(index);
+  }
   range.report(1.0);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return Status::success();

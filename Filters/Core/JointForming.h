@@ -1,27 +1,50 @@
-// Joint forming: the geometric modification of section 4.5. For every
-// mortise-and-tenon joint the tenon is made on the tenon part and cut out of
-// the mortise part, by constructive solid geometry on the parts' closed
-// meshes (CGAL's Polygon Mesh Processing corefinement, exact constructions).
+// Joint forming: the geometric modification of section 4.5, by constructive
+// solid geometry on the parts' closed meshes (CGAL's Polygon Mesh Processing
+// corefinement, exact constructions).
 //
-// The tenon stands on the end face of the tenon part's OBB that meets the
-// mortise part: its cross-section is tenonThicknessFraction of the part's
-// thickness by tenonWidthFraction of its width (the woodworker's rule of
-// thirds), centred on the face, and it enters the mortise part by
-// tenonDepthFraction of that part's depth along the tenon. The tenon part
-// gains the tenon (union); the mortise part loses the tenon grown by the fit
-// clearance on every side but the shoulder (difference), so that the two do
-// not interfere.
+// First the parts of tenon joints are made able to hold them (PartRefinement.h,
+// a quadratic program). Then every joint is formed by its type. A joint has an
+// end part, whose end meets the other (the tenon part where one is set), and a
+// face part. In the end part's frame, a runs along it into the face part, w
+// along its width and n along its thickness.
+//
+// - mortise_and_tenon: the tenon stands on the end face of the end part's OBB:
+//   tenonThicknessFraction of its thickness by tenonWidthFraction of its width
+//   (the woodworker's rule of thirds), centred on the face, entering the face
+//   part by tenonDepthFraction of that part's depth along a. The tenon part
+//   gains it (union); the face part loses it grown by the clearance (difference).
+// - dovetail: where the end part's face along n is flush with the face part's
+//   end (a carcass corner), through dovetails: tails across the width, each
+//   flaring 1:6 along a to the face part's far side, spanning the end part's
+//   thickness, cut out of the face part (open along n, the way they go in). Elsewhere
+//   (a shelf in a side) a sliding dovetail: one tongue across the whole width,
+//   flaring 1:6 in the thickness, tenonDepthFraction deep.
+// - dowel: round dowels of tenonThicknessFraction of the end part's thickness,
+//   one for a narrow part, else one per 16 diameters of width (at least two),
+//   entering each part by up to three diameters; holes (grown by the clearance)
+//   drilled in both parts, and the dowels added to the model as wooden parts.
+// - half_lap: where the two parts overlap as they cross, each loses the half
+//   of the crossing on the other's side of the mid-plane (normal to both parts'
+//   long axes), grown by the clearance across.
+// - weld: no cut; a marker, the seam: the loop where a plane just inside the
+//   end part, parallel to the face part's face at the contact, cuts it.
+// - bolt, screw, rivet: no cut; a marker, the fastener's axis through the face
+//   part (normal to its face at the contact) into the end part, and a ring of
+//   its diameter where it enters.
+// Other types (cam locks, hinges, brackets, finger joints) are counted, not cut.
 //
 // A part whose mesh is not closed, not manifold, self-intersecting or does not
 // bound a volume (after merging coincident vertices) is not formed; the joint
-// is reported with the reason. Joints of other types are not cut (dowels,
-// screws, welds, ... are listed by the fabrication specification).
+// is reported with the reason. Every formed part is a closed solid, and formed
+// parts do not interfere (their intersection is empty within the clearance).
 #pragma once
 
 #include "Fabrication.h"
 #include "Model.h"
+#include "PartRefinement.h"
 #include "Status.h"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -35,6 +58,19 @@ struct JointFormingOptions
   // millimetres per unit.
   double clearanceMm = 0.2;
   double millimetresPerUnit = 1000.0;
+  // Part refinement before the cuts (its `sizes` are taken from above).
+  bool refine = true;
+  PartRefinementOptions refinement;
+};
+
+// A mark in the output for a joint that is not cut: a weld seam (a closed
+// loop) or a fastener (its axis, then its ring as a closed loop).
+struct JointMarker
+{
+  int contact = -1;
+  std::string type;                    // the joint's tag
+  std::vector<Eigen::Vector3d> points; // a polyline
+  bool closed = false;                 // the polyline is a loop
 };
 
 struct JointFormingReport
@@ -43,12 +79,16 @@ struct JointFormingReport
   // Joints not cut, with the reason ("mortise part 'seat' is not closed").
   std::vector<int> skippedContacts;
   std::vector<std::string> skippedReasons;
-  int otherTypes = 0;           // joints of types that are not cut
-  std::vector<int> formedParts; // parts whose mesh changed
+  int otherTypes = 0;                      // joints of types neither cut nor marked
+  std::map<std::string, int> formedByType; // joints formed (cut or marked), by tag
+  std::vector<int> formedParts;            // parts whose mesh changed (refined or cut)
+  std::vector<int> addedParts;             // parts forming added (dowels), at the model's end
+  std::vector<JointMarker> markers;
+  PartRefinementReport refinement;
   double seconds = 0.0;
 };
 
-// Cuts every mortise-and-tenon joint of `model` (joints inferred or tagged).
+// Refines the parts, then forms every joint of `model` (inferred or tagged).
 Status formJoints(Model& model,
   const JointFormingOptions& options,
   JointFormingReport& report,

@@ -1,5 +1,6 @@
 #include "JointInference.h"
 
+#include "Fabrication.h"
 #include "Joints.h"
 
 #include <algorithm>
@@ -16,16 +17,6 @@ double logGaussian(double difference, double sigma)
   return -(difference * difference) / (sigma * sigma);
 }
 
-// How near the end of a part's longest axis a point lies: 0 at its middle, 1 at an end.
-double endness(const Part& part, const Eigen::Vector3d& point)
-{
-  const double half = 0.5 * part.box.extent[0];
-  if (!(half > 0.0))
-  {
-    return 0.0;
-  }
-  return std::min(1.0, std::abs((point - part.box.center).dot(part.box.axes.col(0))) / half);
-}
 } // namespace
 
 Status inferJoints(Model& model,

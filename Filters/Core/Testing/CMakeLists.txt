@@ -9,6 +9,7 @@ add_executable(Mesh2FabCoreTests
   TestMaterialSuggestion.cxx
   TestOrientedBox.cxx
   TestPartAnalysis.cxx
+  TestPartRefinement.cxx
   TestReform.cxx
   TestShapes.cxx
   TestTagFile.cxx

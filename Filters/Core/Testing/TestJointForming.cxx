@@ -1,6 +1,7 @@
 // Joint forming: tenons and mortises cut into a table built for the test.
 #include "JointForming.h"
 #include "PartAnalysis.h"
+#include "Primitives.h"
 #include "TestShapes.h"
 
 #include <gtest/gtest.h>
@@ -81,7 +82,7 @@ TEST(JointForming, OpenPartsAreLeftUnformedWithAReason)
   EXPECT_EQ(warnings.size(), 1u);
 }
 
-TEST(JointForming, OtherJointTypesAreNotCut)
+TEST(JointForming, FastenersAreMarkedNotCut)
 {
   Model table = tenonedTable();
   for (Contact& contact : table.contacts)
@@ -94,11 +95,243 @@ TEST(JointForming, OtherJointTypesAreNotCut)
   Warnings warnings;
   ASSERT_TRUE(formJoints(table, JointFormingOptions(), report, warnings).ok());
   EXPECT_EQ(report.formed, 0);
-  EXPECT_EQ(report.otherTypes, 4);
+  EXPECT_EQ(report.otherTypes, 0);
+  EXPECT_EQ(report.formedByType["screw"], 4);
   EXPECT_EQ(table.parts[4].vertices, before.parts[4].vertices);
+  // Per screw its axis, through the top's 30 mm from above the contact point
+  // and 90 mm down into the leg, and its ring where it enters: radius 1/6 of the top's 0.03.
+  ASSERT_EQ(report.markers.size(), 8u);
+  for (std::size_t m = 0; m < 8; m += 2)
+  {
+    const JointMarker& axis = report.markers[m];
+    const JointMarker& ring = report.markers[m + 1];
+    EXPECT_EQ(axis.type, "screw");
+    ASSERT_EQ(axis.points.size(), 2u);
+    EXPECT_FALSE(axis.closed);
+    const double z = table.contacts[static_cast<std::size_t>(axis.contact)].point.z();
+    EXPECT_NEAR(z, 0.7, 0.005);
+    EXPECT_NEAR(axis.points[0].z(), z + 0.03, 1e-9);
+    EXPECT_NEAR(axis.points[1].z(), z - 0.09, 1e-9);
+    EXPECT_NEAR((axis.points[0] - axis.points[1]).normalized().z(), 1.0, 1e-9);
+    EXPECT_TRUE(ring.closed);
+    EXPECT_EQ(ring.contact, axis.contact);
+    for (const Eigen::Vector3d& p : ring.points)
+    {
+      EXPECT_NEAR((p - axis.points[0]).norm(), 0.005, 1e-9);
+    }
+  }
+  for (Contact& contact : table.contacts)
+  {
+    contact.jointType = "hinge";
+  }
+  ASSERT_TRUE(formJoints(table, JointFormingOptions(), report, warnings).ok());
+  EXPECT_EQ(report.otherTypes, 4);
+  EXPECT_TRUE(report.markers.empty());
   JointFormingOptions bad;
   bad.clearanceMm = -1.0;
   EXPECT_FALSE(formJoints(table, bad, report, warnings).ok());
+}
+
+Part boxPart(const std::string& name,
+  const Eigen::Vector3d& lo,
+  const Eigen::Vector3d& hi,
+  Material material = Material::Wood)
+{
+  Eigen::Affine3d pose = Eigen::Affine3d::Identity();
+  pose.translation() = 0.5 * (lo + hi);
+  Part part = testing::makePart(name, transformed(makeBox(hi - lo), pose));
+  part.material = material;
+  return part;
+}
+
+// Two parts analysed, their one contact tagged `type`.
+Model joined(Part a, Part b, const std::string& type)
+{
+  Model model;
+  model.parts = { std::move(a), std::move(b) };
+  Warnings warnings;
+  EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  EXPECT_EQ(model.contacts.size(), 1u);
+  for (Contact& contact : model.contacts)
+  {
+    contact.jointType = type;
+  }
+  model.jointsInferred = true;
+  return model;
+}
+
+void expectSolidsApart(const Model& model)
+{
+  for (std::size_t p = 0; p < model.parts.size(); ++p)
+  {
+    std::string reason;
+    EXPECT_TRUE(isSolid(model.parts[p], reason)) << model.parts[p].name << ": " << reason;
+    for (std::size_t q = p + 1; q < model.parts.size(); ++q)
+    {
+      EXPECT_LT(intersectionVolume(model.parts[p], model.parts[q]), 1e-12)
+        << model.parts[p].name << " and " << model.parts[q].name;
+    }
+  }
+}
+
+TEST(JointForming, DowelsAreDrilledIntoBothPartsAndAdded)
+{
+  // An apron 300 x 80 x 20 mm butting into a 40 mm leg: dowels of 20/3 mm,
+  // two across the 80 mm width, 20 mm into each part (three diameters).
+  Model model = joined(boxPart("leg", { 0.0, 0.0, 0.0 }, { 0.04, 0.04, 0.5 }),
+    boxPart("apron", { 0.04, 0.01, 0.38 }, { 0.34, 0.03, 0.46 }),
+    "dowel");
+  const Model before = model;
+  JointFormingReport report;
+  Warnings warnings;
+  ASSERT_TRUE(formJoints(model, JointFormingOptions(), report, warnings).ok());
+  EXPECT_EQ(report.formed, 1);
+  EXPECT_EQ(report.formedParts, (std::vector<int>{ 0, 1 }));
+  ASSERT_EQ(report.addedParts, (std::vector<int>{ 2, 3 }));
+  ASSERT_EQ(model.parts.size(), 4u);
+  const double d = 0.02 / 3.0;
+  const double length = std::min(2.0 / 3.0 * 0.04, 3.0 * d) + 3.0 * d;
+  for (int p : { 2, 3 })
+  {
+    const Part& dowel = model.parts[static_cast<std::size_t>(p)];
+    EXPECT_EQ(dowel.material, Material::Wood);
+    EXPECT_NEAR(dowel.box.extent[0], length, 1e-12);
+    EXPECT_NEAR(dowel.box.extent[1], d, 1e-12);
+    EXPECT_NEAR(std::abs(dowel.box.axes.col(0).x()), 1.0, 1e-12);
+    // Across the apron's width (z) at a quarter from each edge.
+    EXPECT_NEAR(dowel.box.center.z(), p == 2 ? 0.40 : 0.44, 1e-9);
+  }
+  EXPECT_EQ(model.repetitions.size(), 1u); // the two dowels are congruent
+  expectSolidsApart(model);
+  // The holes are the dowels grown by the clearance: the two parts lost more
+  // than the dowels' volume.
+  const double dowels = solidVolume(model.parts[2]) + solidVolume(model.parts[3]);
+  const double lost = solidVolume(before.parts[0]) + solidVolume(before.parts[1]) -
+    solidVolume(model.parts[0]) - solidVolume(model.parts[1]);
+  EXPECT_GT(lost, dowels);
+  EXPECT_LT(lost, 1.2 * dowels);
+  const std::vector<CutListRow> rows = cutList(model);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[2].parts.size(), 2u);
+}
+
+TEST(JointForming, DovetailsAtACornerGoThrough)
+{
+  // A top 18 mm thick between two sides, flush with their tops: at each end
+  // six tails (300 mm / 3 thicknesses) through the side.
+  Model model;
+  model.parts = { boxPart("left", { 0.0, 0.0, 0.0 }, { 0.018, 0.3, 0.5 }),
+    boxPart("top", { 0.018, 0.0, 0.482 }, { 0.418, 0.3, 0.5 }),
+    boxPart("right", { 0.418, 0.0, 0.0 }, { 0.436, 0.3, 0.5 }) };
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  ASSERT_EQ(model.contacts.size(), 2u);
+  for (Contact& contact : model.contacts)
+  {
+    contact.jointType = "dovetail";
+    contact.tenonPart = 1;
+    contact.mortisePart = contact.parts[0] == 1 ? contact.parts[1] : contact.parts[0];
+  }
+  const Model before = model;
+  JointFormingReport report;
+  ASSERT_TRUE(formJoints(model, JointFormingOptions(), report, warnings).ok());
+  EXPECT_EQ(report.formed, 2) << (warnings.empty() ? "" : warnings.back());
+  expectSolidsApart(model);
+  // The tails reach through each side: the top now spans the whole width.
+  EXPECT_NEAR(model.parts[1].vertices.col(0).minCoeff(), 0.0, 1e-9);
+  EXPECT_NEAR(model.parts[1].vertices.col(0).maxCoeff(), 0.436, 1e-9);
+  const double gained = solidVolume(model.parts[1]) - solidVolume(before.parts[1]);
+  const double lost = solidVolume(before.parts[0]) - solidVolume(model.parts[0]);
+  // Tails 1/4 to 1/4 + 2 x 0.018 / 6 of the 50 mm pitch wide, 18 x 18 mm.
+  const double tails = 6 * 0.018 * 0.018 * (0.025 + 0.018 / 6.0);
+  EXPECT_NEAR(gained, 2 * tails, 1e-9);
+  EXPECT_GT(lost, tails);
+  EXPECT_LT(lost, 1.1 * tails);
+}
+
+TEST(JointForming, DovetailsAwayFromACornerSlide)
+{
+  // A shelf into the middle of a side: one flared tongue across its width.
+  Model model = joined(boxPart("side", { 0.0, 0.0, 0.0 }, { 0.018, 0.3, 0.5 }),
+    boxPart("shelf", { 0.018, 0.0, 0.2 }, { 0.418, 0.3, 0.218 }),
+    "dovetail");
+  model.contacts[0].tenonPart = 1;
+  model.contacts[0].mortisePart = 0;
+  const Model before = model;
+  JointFormingReport report;
+  Warnings warnings;
+  ASSERT_TRUE(formJoints(model, JointFormingOptions(), report, warnings).ok());
+  EXPECT_EQ(report.formed, 1);
+  expectSolidsApart(model);
+  // 2/3 of the side's 18 mm deep, from 6 mm thick at the shoulder, flaring 1:6.
+  const double d = 0.012, h0 = 0.003;
+  const double tongue = 0.3 * d * (2 * h0 + d / 6.0);
+  EXPECT_NEAR(solidVolume(model.parts[1]) - solidVolume(before.parts[1]), tongue, 1e-10);
+  EXPECT_NEAR(model.parts[1].vertices.col(0).minCoeff(), 0.018 - d, 1e-9);
+}
+
+TEST(JointForming, HalfLapsInterlockCrossingParts)
+{
+  // Two 40 mm stretchers crossing in one plane.
+  Model model = joined(boxPart("along_x", { -0.3, -0.02, 0.0 }, { 0.3, 0.02, 0.04 }),
+    boxPart("along_y", { -0.02, -0.3, 0.0 }, { 0.02, 0.3, 0.04 }),
+    "half_lap");
+  const Model before = model;
+  JointFormingReport report;
+  Warnings warnings;
+  ASSERT_TRUE(formJoints(model, JointFormingOptions(), report, warnings).ok());
+  EXPECT_EQ(report.formed, 1) << (warnings.empty() ? "" : warnings.back());
+  expectSolidsApart(model);
+  // Each lost half the 40 mm cube where they cross (and a clearance sliver).
+  const double half = 0.5 * 0.04 * 0.04 * 0.04;
+  for (int p : { 0, 1 })
+  {
+    const double lost = solidVolume(before.parts[static_cast<std::size_t>(p)]) -
+      solidVolume(model.parts[static_cast<std::size_t>(p)]);
+    EXPECT_GT(lost, half);
+    EXPECT_LT(lost, 1.05 * half);
+  }
+  // Parts that do not overlap cannot be half-lapped.
+  Model stacked = joined(boxPart("low", { -0.3, -0.02, 0.0 }, { 0.3, 0.02, 0.04 }),
+    boxPart("high", { -0.02, -0.3, 0.04 }, { 0.02, 0.3, 0.08 }),
+    "half_lap");
+  ASSERT_TRUE(formJoints(stacked, JointFormingOptions(), report, warnings).ok());
+  EXPECT_EQ(report.formed, 0);
+  ASSERT_EQ(report.skippedReasons.size(), 1u);
+  EXPECT_NE(report.skippedReasons[0].find("do not overlap"), std::string::npos);
+}
+
+TEST(JointForming, WeldsAreMarkedByTheirSeam)
+{
+  // A rod of radius 10 mm standing on a plate 10 mm thick.
+  Part rod = testing::makePart("rod",
+    transformed(makeCylinder(0.01, 0.3), Eigen::Affine3d(Eigen::Translation3d(0.1, 0.1, 0.01))));
+  rod.material = Material::Metal;
+  Model model = joined(boxPart("plate", { 0.0, 0.0, 0.0 }, { 0.2, 0.2, 0.01 }, Material::Metal),
+    std::move(rod),
+    "weld");
+  const Model before = model;
+  JointFormingReport report;
+  Warnings warnings;
+  ASSERT_TRUE(formJoints(model, JointFormingOptions(), report, warnings).ok());
+  EXPECT_EQ(report.formed, 0);
+  EXPECT_EQ(report.formedByType["weld"], 1);
+  ASSERT_EQ(report.markers.size(), 1u);
+  const JointMarker& seam = report.markers[0];
+  EXPECT_TRUE(seam.closed);
+  EXPECT_GE(seam.points.size(), 32u); // round the rod's 32 sides
+  // Just above the plate (a tenth of the rod's thickness), on the rod's wall.
+  const double z = model.contacts[0].point.z() + 0.1 * model.parts[1].box.extent[2];
+  EXPECT_GT(z, 0.01);
+  EXPECT_LT(z, 0.0126);
+  for (const Eigen::Vector3d& p : seam.points)
+  {
+    EXPECT_NEAR(p.z(), z, 1e-9);
+    const double r = std::hypot(p.x() - 0.1, p.y() - 0.1);
+    EXPECT_LE(r, 0.01 + 1e-9);
+    EXPECT_GE(r, 0.01 * std::cos(M_PI / 32.0) - 1e-9);
+  }
+  EXPECT_EQ(model.parts[1].vertices, before.parts[1].vertices);
 }
 
 } // namespace

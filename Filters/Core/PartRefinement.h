@@ -1,0 +1,69 @@
+// Fabrication-aware part refinement (section 4.5): the dimensions of parts
+// that meet in a tenon joint made able to hold it.
+//
+// After reform and angle optimization, a tenon part can be thicker than the
+// part that should receive its tenon, or long enough that its tenon would come
+// out of the far side. With each part's OBB as its proxy and the OBB centres
+// fixed, the new sides e (three per part) minimise
+//   sum over parts and axes ((e - e0) / e0)^2
+// subject to, for every mortise-and-tenon and dovetail joint (tenon part T,
+// mortise part M, tenon as Fabrication.h sizes it):
+//   - across the tenon (along T's width and thickness axes u), the tenon lies
+//     inside M with a wall on both sides;
+//   - along the tenon (axis a, from T into M), the tenon's end stays a wall
+//     short of M's far face;
+//   - M keeps its size along a (grown about its centre, it would push into
+//     T's shoulder);
+// with the wall wallFraction of M's size along a; and, for every part, each
+// side within [minimumScale, maximumScale] of its old value, and congruent
+// parts (the repetition graph) kept congruent. M's size along a direction u is
+// sum_k |axis_k . u| e_k, so every constraint is linear in e: a convex
+// quadratic program, solved exactly by CGAL's QP solver. Each part whose sides
+// change is scaled about its centre along its OBB axes.
+#pragma once
+
+#include "Fabrication.h"
+#include "Model.h"
+#include "Status.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace mesh2fab
+{
+
+struct PartRefinementOptions
+{
+  FabricationOptions sizes;   // the tenon's proportions (as joint forming cuts it)
+  double wallFraction = 0.15; // of the mortise part's depth along the tenon, each side
+  double minimumScale = 0.5;  // bounds on each side's change
+  double maximumScale = 2.0;
+  double tolerance = 1e-9; // relative change below which a part is left as it is
+};
+
+struct PartRefinementReport
+{
+  int joints = 0;                      // joints whose compatibility was constrained
+  int violatedBefore = 0;              // of them, joints whose parts could not hold them
+  std::vector<int> refinedParts;       // parts scaled
+  std::vector<Eigen::Vector3d> scales; // per refined part, the factor along each OBB axis
+  bool feasible = true;                // false when no dimensions satisfy every constraint
+  double objective = 0.0;              // sum of squared relative changes
+  double seconds = 0.0;
+};
+
+// Whether the parts of a tenon joint can hold it, with the given wall (the
+// constraints above, on the model as it is).
+bool jointFits(const Model& model, const Contact& contact, const PartRefinementOptions& options);
+
+// Solves the program above for the tenon joints of `model` (joints inferred or
+// tagged; tenon and mortise parts set) and scales the parts. An infeasible
+// program leaves the model unchanged, with a warning. Updates each scaled
+// part's mesh, box, area and thickness.
+Status refineParts(Model& model,
+  const PartRefinementOptions& options,
+  PartRefinementReport& report,
+  Warnings& warnings);
+
+} // namespace mesh2fab

@@ -1,0 +1,203 @@
+// Part refinement: a tenon joint whose parts cannot hold it made to, by the
+// closest dimensions (CGAL's quadratic programming).
+#include "Geometry.h"
+#include "JointForming.h"
+#include "PartAnalysis.h"
+#include "PartRefinement.h"
+#include "Primitives.h"
+#include "TestShapes.h"
+
+#include <Eigen/Geometry>
+
+#include <gtest/gtest.h>
+
+namespace mesh2fab
+{
+namespace
+{
+
+Part boxPart(const std::string& name, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi)
+{
+  Eigen::Affine3d pose = Eigen::Affine3d::Identity();
+  pose.translation() = 0.5 * (lo + hi);
+  Part part = testing::makePart(name, transformed(makeBox(hi - lo), pose));
+  part.material = Material::Wood;
+  return part;
+}
+
+// A leg 40 x 40 x 500 mm and an apron 300 long and 120 wide butting into it
+// with a tenon, the apron `thickness` thick and centred on the leg.
+Model legAndApron(double thickness)
+{
+  Model model;
+  model.parts.push_back(boxPart("leg", { 0.0, 0.0, 0.0 }, { 0.04, 0.04, 0.5 }));
+  model.parts.push_back(boxPart(
+    "apron", { 0.04, 0.02 - 0.5 * thickness, 0.36 }, { 0.34, 0.02 + 0.5 * thickness, 0.48 }));
+  Warnings warnings;
+  EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  EXPECT_EQ(model.contacts.size(), 1u);
+  for (Contact& contact : model.contacts)
+  {
+    contact.jointType = "mortise_and_tenon";
+    contact.tenonPart = 1;
+    contact.mortisePart = 0;
+  }
+  model.jointsInferred = true;
+  return model;
+}
+
+TEST(PartRefinement, JointsThatFitAreLeftAsTheyAre)
+{
+  Model model = legAndApron(0.02);
+  const Model before = model;
+  ASSERT_TRUE(jointFits(model, model.contacts[0], PartRefinementOptions()));
+  PartRefinementReport report;
+  Warnings warnings;
+  ASSERT_TRUE(refineParts(model, PartRefinementOptions(), report, warnings).ok());
+  EXPECT_EQ(report.joints, 1);
+  EXPECT_EQ(report.violatedBefore, 0);
+  EXPECT_TRUE(report.refinedParts.empty());
+  for (std::size_t p = 0; p < model.parts.size(); ++p)
+  {
+    EXPECT_EQ(model.parts[p].vertices, before.parts[p].vertices);
+  }
+}
+
+TEST(PartRefinement, AThickTenonPartAndAThinMortisePartMeetHalfWay)
+{
+  // The apron is 100 mm thick: its 33 mm tenon cannot stand in the 40 mm leg
+  // with walls of 15% (6 mm) on both sides.
+  Model model = legAndApron(0.1);
+  const PartRefinementOptions options;
+  ASSERT_FALSE(jointFits(model, model.contacts[0], options));
+  const Model before = model;
+  PartRefinementReport report;
+  Warnings warnings;
+  ASSERT_TRUE(refineParts(model, options, report, warnings).ok());
+  EXPECT_TRUE(report.feasible);
+  EXPECT_EQ(report.violatedBefore, 1);
+  EXPECT_TRUE(jointFits(model, model.contacts[0], options));
+  // The closest sides make the constraint tight: t/6 = L/2 - 6 mm for the
+  // apron's thickness t and the leg's side L across it (y); the leg's side
+  // along the tenon (x) is kept.
+  const Part& leg = model.parts[0];
+  const Part& apron = model.parts[1];
+  const AlignedBox legBounds = boundingBox(leg.vertices);
+  const double legAcross = legBounds.max.y() - legBounds.min.y();
+  EXPECT_NEAR(legBounds.max.x() - legBounds.min.x(), 0.04, 1e-9);
+  EXPECT_LT(apron.box.extent[2], 0.1 - 1e-3);
+  EXPECT_GT(legAcross, 0.04 + 1e-3);
+  EXPECT_NEAR(apron.box.extent[2] / 6.0, 0.5 * legAcross - 0.006, 1e-9);
+  // Each scaled about its centre: the mesh's bounding box is the new box.
+  for (int p : { 0, 1 })
+  {
+    const Part& part = model.parts[static_cast<std::size_t>(p)];
+    const AlignedBox bounds = boundingBox(part.vertices);
+    const Eigen::Vector3d sides = bounds.max - bounds.min;
+    Eigen::Vector3d sorted = sides;
+    std::sort(sorted.data(), sorted.data() + 3, std::greater<double>());
+    EXPECT_TRUE(sorted.isApprox(part.box.extent, 1e-9)) << sorted.transpose();
+    EXPECT_TRUE((0.5 * (bounds.max + bounds.min))
+                  .isApprox(before.parts[static_cast<std::size_t>(p)].box.center, 1e-9));
+    EXPECT_NEAR(part.area, surfaceArea(part.vertices, part.faces), 1e-12);
+  }
+  // The lengths do not change: nothing asks them to.
+  EXPECT_NEAR(leg.box.extent[0], 0.5, 1e-9);
+  EXPECT_NEAR(apron.box.extent[0], 0.3, 1e-9);
+  ASSERT_EQ(report.refinedParts, (std::vector<int>{ 0, 1 }));
+
+  // Joint forming refines before it cuts: the tenon then lies in the leg.
+  Model formed = before;
+  JointFormingReport forming;
+  ASSERT_TRUE(formJoints(formed, JointFormingOptions(), forming, warnings).ok());
+  EXPECT_EQ(forming.formed, 1);
+  EXPECT_EQ(forming.refinement.refinedParts, (std::vector<int>{ 0, 1 }));
+  std::string reason;
+  EXPECT_TRUE(isSolid(formed.parts[0], reason)) << reason;
+  EXPECT_TRUE(isSolid(formed.parts[1], reason)) << reason;
+  EXPECT_LT(intersectionVolume(formed.parts[0], formed.parts[1]), 1e-12);
+}
+
+TEST(PartRefinement, ATenonThatWouldComeOutOfTheFarSideShortensItsPart)
+{
+  // The apron reaches 30 mm into the 40 mm leg: its tenon (2/3 of 40 mm)
+  // would come out of the far side.
+  Model model = legAndApron(0.02);
+  for (Eigen::Index v = 0; v < model.parts[1].vertices.rows(); ++v)
+  {
+    if (model.parts[1].vertices(v, 0) < 0.05)
+    {
+      model.parts[1].vertices(v, 0) = 0.01;
+    }
+  }
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  for (Contact& contact : model.contacts)
+  {
+    contact.jointType = "mortise_and_tenon";
+    contact.tenonPart = 1;
+    contact.mortisePart = 0;
+  }
+  ASSERT_FALSE(model.contacts.empty());
+  ASSERT_FALSE(jointFits(model, model.contacts[0], PartRefinementOptions()));
+  PartRefinementReport report;
+  ASSERT_TRUE(refineParts(model, PartRefinementOptions(), report, warnings).ok());
+  EXPECT_TRUE(jointFits(model, model.contacts[0], PartRefinementOptions()));
+  EXPECT_LT(model.parts[1].box.extent[0], 0.33 - 1e-4);
+}
+
+TEST(PartRefinement, ImpossibleJointsLeaveTheModelWithAWarning)
+{
+  Model model = legAndApron(0.1);
+  const Model before = model;
+  PartRefinementOptions options;
+  options.minimumScale = 0.99; // no room to move
+  options.maximumScale = 1.01;
+  PartRefinementReport report;
+  Warnings warnings;
+  ASSERT_TRUE(refineParts(model, options, report, warnings).ok());
+  EXPECT_FALSE(report.feasible);
+  EXPECT_TRUE(report.refinedParts.empty());
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("no part dimensions"), std::string::npos);
+  EXPECT_EQ(model.parts[1].vertices, before.parts[1].vertices);
+  options.wallFraction = 0.5; // out of range
+  EXPECT_FALSE(refineParts(model, options, report, warnings).ok());
+}
+
+TEST(PartRefinement, CongruentPartsStayCongruent)
+{
+  Model table = testing::makeFiveBoxTable();
+  for (Part& part : table.parts)
+  {
+    part.material = Material::Wood;
+  }
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(table, PartAnalysisOptions(), warnings).ok());
+  ASSERT_FALSE(table.repetitions.empty());
+  for (Contact& contact : table.contacts)
+  {
+    contact.jointType = "mortise_and_tenon";
+    contact.tenonPart = std::min(contact.parts[0], contact.parts[1]);
+    contact.mortisePart = 4;
+  }
+  // Tenons 2/3 of the top's depth and walls of 40% of it: the legs must
+  // shorten (the top keeps its thickness, the depth of the mortises).
+  PartRefinementOptions options;
+  options.wallFraction = 0.4;
+  PartRefinementReport report;
+  ASSERT_TRUE(refineParts(table, options, report, warnings).ok());
+  ASSERT_TRUE(report.feasible);
+  for (const Contact& contact : table.contacts)
+  {
+    EXPECT_TRUE(jointFits(table, contact, options));
+  }
+  for (int leg = 1; leg < 4; ++leg)
+  {
+    EXPECT_TRUE(table.parts[static_cast<std::size_t>(leg)].box.extent.isApprox(
+      table.parts[0].box.extent, 1e-9));
+  }
+}
+
+} // namespace
+} // namespace mesh2fab
