@@ -15,7 +15,8 @@
  * - PartArea, PartAreaRatio (A_P / A_obb), PartThickness (voted d*),
  *   PartShapeClass (int: 0 linear, 1 curvilinear, 2 planar, 3 other),
  * - PartSourceModel, PartSourcePart (after reform: which database part),
- * - PartFormed (int, after joint forming: 1 where tenons or mortises were cut).
+ * - PartFormed (int, after joint forming: 0 unchanged, 1 refined or cut,
+ *   2 added by forming: a dowel).
  *
  * Field data, one tuple per contact (E)
  * - ContactPair (2 ids), ContactPoint (3), ContactDistance, ContactAngle
@@ -37,6 +38,10 @@
  * The graph output of a filter holds lines between part centres and contact
  * points with the per-contact arrays as cell data, plus GraphEdgeKind
  * (0 contact, 1 repetition, 2 contact broken by the angle stage).
+ *
+ * The marker output of joint forming holds polylines (weld seams, fastener
+ * axes and rings) with cell data MarkerContact (vtkIdType: the contact) and
+ * JointType (string).
  */
 #ifndef vtkMesh2FabArrayNames_h
 #define vtkMesh2FabArrayNames_h
@@ -62,6 +67,7 @@ constexpr const char* PartShapeClass = "PartShapeClass";
 constexpr const char* PartSourceModel = "PartSourceModel";
 constexpr const char* PartSourcePart = "PartSourcePart";
 constexpr const char* PartFormed = "PartFormed";
+constexpr const char* MarkerContact = "MarkerContact";
 // Per contact.
 constexpr const char* ContactPair = "ContactPair";
 constexpr const char* ContactPoint = "ContactPoint";

@@ -5,19 +5,24 @@
 
 #include "JointForming.h"
 
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkFieldData.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkObjectFactory.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStringArray.h"
 
 vtkStandardNewMacro(vtkMesh2FabJointForming);
 
 //------------------------------------------------------------------------------
 vtkMesh2FabJointForming::vtkMesh2FabJointForming()
 {
-  this->SetNumberOfOutputPorts(2);
+  this->SetNumberOfOutputPorts(3);
 }
 
 //------------------------------------------------------------------------------
@@ -25,10 +30,11 @@ int vtkMesh2FabJointForming::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector,
   vtkInformationVector* outputVector)
 {
-  this->FormedJoints = this->SkippedJoints = 0;
+  this->FormedJoints = this->SkippedJoints = this->RefinedParts = this->AddedParts = 0;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* graph = vtkPolyData::GetData(outputVector, 1);
+  vtkPolyData* markers = vtkPolyData::GetData(outputVector, 2);
   mesh2fab::StageRun run(this, "form joints");
   mesh2fab::PolyDataModel read;
   if (!run.readAnalysed(input, read, "Mesh2Fab Part Analysis and Joint Inference"))
@@ -41,6 +47,8 @@ int vtkMesh2FabJointForming::RequestData(vtkInformation* vtkNotUsed(request),
   options.sizes.tenonThicknessFraction = this->TenonThicknessFraction;
   options.sizes.tenonWidthFraction = this->TenonWidthFraction;
   options.sizes.tenonDepthFraction = this->TenonDepthFraction;
+  options.refine = this->RefineParts;
+  options.refinement.wallFraction = this->WallFraction;
   mesh2fab::JointFormingReport report;
   mesh2fab::Warnings warnings;
   const mesh2fab::Status status =
@@ -51,9 +59,16 @@ int vtkMesh2FabJointForming::RequestData(vtkInformation* vtkNotUsed(request),
   {
     return result;
   }
-  this->FormedJoints = report.formed;
+  int formedCount = 0;
+  for (const auto& entry : report.formedByType)
+  {
+    formedCount += entry.second;
+  }
+  this->FormedJoints = formedCount;
   this->SkippedJoints = static_cast<int>(report.skippedContacts.size());
-  if (report.formedParts.empty())
+  this->RefinedParts = static_cast<int>(report.refinement.refinedParts.size());
+  this->AddedParts = static_cast<int>(report.addedParts.size());
+  if (report.formedParts.empty() && report.addedParts.empty())
   {
     mesh2fab::WriteStageOutputs(read, output, graph);
   }
@@ -70,7 +85,43 @@ int vtkMesh2FabJointForming::RequestData(vtkInformation* vtkNotUsed(request),
   {
     formed->SetValue(p, 1);
   }
+  for (int p : report.addedParts)
+  {
+    formed->SetValue(p, 2);
+  }
   output->GetFieldData()->AddArray(formed);
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkIdTypeArray> contact;
+  contact->SetName(mesh2fab::arrays::MarkerContact);
+  vtkNew<vtkStringArray> type;
+  type->SetName(mesh2fab::arrays::JointType);
+  for (const mesh2fab::JointMarker& marker : report.markers)
+  {
+    const vtkIdType first = points->GetNumberOfPoints();
+    const auto count = static_cast<vtkIdType>(marker.points.size());
+    for (const Eigen::Vector3d& p : marker.points)
+    {
+      points->InsertNextPoint(p.data());
+    }
+    lines->InsertNextCell(count + (marker.closed ? 1 : 0));
+    for (vtkIdType k = 0; k < count; ++k)
+    {
+      lines->InsertCellPoint(first + k);
+    }
+    if (marker.closed)
+    {
+      lines->InsertCellPoint(first);
+    }
+    contact->InsertNextValue(marker.contact);
+    type->InsertNextValue(marker.type);
+  }
+  markers->SetPoints(points);
+  markers->SetLines(lines);
+  markers->GetCellData()->AddArray(contact);
+  markers->GetCellData()->AddArray(type);
   this->UpdateProgress(1.0);
   return 1;
 }
@@ -84,4 +135,6 @@ void vtkMesh2FabJointForming::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TenonThicknessFraction: " << this->TenonThicknessFraction << "\n";
   os << indent << "TenonWidthFraction: " << this->TenonWidthFraction << "\n";
   os << indent << "TenonDepthFraction: " << this->TenonDepthFraction << "\n";
+  os << indent << "RefineParts: " << this->RefineParts << "\n";
+  os << indent << "WallFraction: " << this->WallFraction << "\n";
 }

@@ -1,20 +1,28 @@
 /**
  * @class   vtkMesh2FabJointForming
- * @brief   Stage 6 of Mesh2Fab: tenons and mortises cut into the parts
+ * @brief   Stage 6 of Mesh2Fab: part refinement, then the joints cut or marked
  *
  * Section 4.5 of "Mesh2Fab: Reforming Shapes for Material-specific
- * Fabrication": for every mortise-and-tenon joint (JointType with
- * JointTenonPart and JointMortisePart, from Mesh2Fab Joint Inference or
- * tagged), the tenon is added to the tenon part and the mortise, grown by the
- * fit Clearance, cut out of the mortise part, by CGAL's corefinement on the
- * parts' closed meshes. The tenon stands on the tenon part's end face:
- * TenonThicknessFraction of its thickness by TenonWidthFraction of its width,
- * TenonDepthFraction of the mortise part's depth long.
+ * Fabrication". First, where the parts of a tenon joint cannot hold it (a
+ * tenon thicker than its mortise part, a tenon that would come out of the far
+ * side), the parts' OBB sides closest to the current ones that can (centres
+ * fixed, walls of WallFraction of the mortise part's depth) are found by
+ * quadratic programming (CGAL's exact solver) and the parts scaled to them
+ * (RefineParts). Then every joint (JointType, from Mesh2Fab Joint Inference or
+ * tagged) is formed by constructive solid geometry on the parts' closed
+ * meshes (CGAL's corefinement): mortise and tenon (TenonThicknessFraction of
+ * the tenon part's thickness by TenonWidthFraction of its width,
+ * TenonDepthFraction of the mortise part's depth long), dovetails (through
+ * tails at a corner, a sliding dovetail elsewhere), dowels (holes in both
+ * parts; the dowels are added to the model as parts) and half laps; every cut
+ * leaves the fit Clearance. Welds, bolts, screws and rivets are not cut but
+ * marked: output 2 holds their seams and axes as polylines.
  *
  * Parts that are not closed solids are left as they are, with a warning naming
- * the part and the reason; other joint types are not cut. The output is the
- * model with the formed parts (the analysis arrays describe the design as it
- * was), PartFormed marking the parts that changed; output 1 is its graph.
+ * the part and the reason. The output is the model with the formed parts (the
+ * analysis arrays describe the design as it was, but for refined parts and
+ * added dowels), PartFormed marking the parts that changed (1) or were added
+ * (2); output 1 is its graph; output 2 the markers.
  */
 #ifndef vtkMesh2FabJointForming_h
 #define vtkMesh2FabJointForming_h
@@ -50,9 +58,27 @@ public:
   ///@}
 
   ///@{
-  /** After an update: joints cut, and joints left uncut because a part is not a solid. */
+  /** Whether parts are refined (made able to hold their tenon joints) first (default on). */
+  vtkSetMacro(RefineParts, bool);
+  vtkGetMacro(RefineParts, bool);
+  vtkBooleanMacro(RefineParts, bool);
+  ///@}
+  ///@{
+  /** The wall beside and beyond a tenon, as a fraction of the mortise part's depth (0.15). */
+  vtkSetClampMacro(WallFraction, double, 0.0, 0.49);
+  vtkGetMacro(WallFraction, double);
+  ///@}
+
+  ///@{
+  /**
+   * After an update: joints cut or marked, joints left unformed (a part is not
+   * a solid, or the geometry does not allow the joint), parts refined, and
+   * parts added (dowels).
+   */
   vtkGetMacro(FormedJoints, int);
   vtkGetMacro(SkippedJoints, int);
+  vtkGetMacro(RefinedParts, int);
+  vtkGetMacro(AddedParts, int);
   ///@}
 
 protected:
@@ -65,8 +91,12 @@ protected:
   double TenonThicknessFraction = 1.0 / 3.0;
   double TenonWidthFraction = 2.0 / 3.0;
   double TenonDepthFraction = 2.0 / 3.0;
+  bool RefineParts = true;
+  double WallFraction = 0.15;
   int FormedJoints = 0;
   int SkippedJoints = 0;
+  int RefinedParts = 0;
+  int AddedParts = 0;
 
 private:
   vtkMesh2FabJointForming(const vtkMesh2FabJointForming&) = delete;

@@ -495,12 +495,16 @@
       </Hints>
     </SourceProxy>
     <SourceProxy name="Mesh2FabJointForming" class="vtkMesh2FabJointForming" label="Mesh2Fab Joint Forming">
-      <Documentation long_help="Stage 6: tenons and mortises cut into the parts' meshes." short_help="Cut tenons and mortises.">
-        Section 4.5 of Mesh2Fab: for every mortise-and-tenon joint the tenon is added to the
-        tenon part and the mortise, grown by the fit clearance, is cut out of the mortise part,
-        by constructive solid geometry on the parts' closed meshes (CGAL corefinement). Parts
-        that are not closed solids are left as they are, with a warning naming them. PartFormed
-        marks the parts that changed.
+      <Documentation long_help="Stage 6: parts refined to hold their joints, joints cut into the meshes or marked." short_help="Refine parts, cut and mark joints.">
+        Section 4.5 of Mesh2Fab. Where the parts of a tenon joint cannot hold it, their OBB sides
+        closest to the current ones that can are found by quadratic programming (CGAL) and the
+        parts scaled to them. Then every joint is formed by constructive solid geometry on the
+        parts' closed meshes (CGAL corefinement): mortise and tenon, dovetails (through at a
+        corner, sliding elsewhere), dowels (drilled into both parts and added as parts) and half
+        laps, each with the fit clearance. Welds, bolts, screws and rivets are marked, not cut:
+        the Markers output holds their seams and axes. Parts that are not closed solids are left
+        as they are, with a warning naming them. PartFormed marks the parts that changed (1) or
+        were added (2).
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -532,8 +536,17 @@
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>How far a tenon enters the mortise part, as a fraction of that part's depth along the tenon.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="RefineParts" command="SetRefineParts" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Make the parts of tenon joints able to hold them (quadratic programming) before cutting.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="WallFraction" command="SetWallFraction" number_of_elements="1" default_values="0.15">
+        <DoubleRangeDomain name="range" min="0" max="0.49"/>
+        <Documentation>The wall left beside and beyond a tenon, as a fraction of the mortise part's depth.</Documentation>
+      </DoubleVectorProperty>
       <OutputPort name="Model" index="0"/>
       <OutputPort name="Graph" index="1"/>
+      <OutputPort name="Markers" index="2"/>
       <Hints>
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>

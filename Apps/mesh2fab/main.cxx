@@ -380,6 +380,7 @@ struct CommonOptions
   double angleThreshold = 0.2;
   double millimetresPerUnit = 1000.0;
   bool forming = true;
+  bool refine = true;
   double clearanceMm = 0.2;
 };
 
@@ -592,12 +593,23 @@ int runAnalyze(const CommonOptions& options, Stage stage)
       forming->SetInputConnection(joints->GetOutputPort());
       forming->SetClearance(options.clearanceMm);
       forming->SetMillimetresPerUnit(options.millimetresPerUnit);
+      forming->SetRefineParts(options.refine);
       if (!listener.run(forming, "joint forming", "forming", report))
       {
         return ExitInternal;
       }
       report["formed_joints"] = forming->GetFormedJoints();
       report["unformed_joints"] = forming->GetSkippedJoints();
+      report["refined_parts"] = forming->GetRefinedParts();
+      report["added_parts"] = forming->GetAddedParts();
+      // Weld seams and fastener axes, to draw over the model.
+      if (!writeVtp(vtkPolyData::SafeDownCast(forming->GetOutputDataObject(2)),
+            options.out + "/markers.vtp"))
+      {
+        std::cerr << "mesh2fab: cannot write " << options.out << "/markers.vtp\n";
+        return ExitInternal;
+      }
+      extraOutputs.push_back("markers.vtp");
       model = forming->GetOutput();
       graph = vtkPolyData::SafeDownCast(forming->GetOutputDataObject(1));
       designed = forming;
@@ -615,7 +627,8 @@ int runAnalyze(const CommonOptions& options, Stage stage)
       vtkTable::SafeDownCast(specification->GetOutputDataObject(1)), options.out + "/joints.csv");
     report["cut_list_rows"] = cuts->GetNumberOfRows();
     report["millimetres_per_unit"] = options.millimetresPerUnit;
-    extraOutputs = { "cutlist.csv", "joints.csv" };
+    extraOutputs.push_back("cutlist.csv");
+    extraOutputs.push_back("joints.csv");
     std::string meshError;
     if (writeMeshes(model, options.out, meshError))
     {
@@ -1028,7 +1041,10 @@ int main(int argc, char* argv[])
       "millimetres per model unit for the cut list (1000: metres, 10: centimetres, 25.4: inches)")
     ->check(CLI::PositiveNumber);
   reformCommand->add_flag(
-    "!--no-forming", options.forming, "do not cut tenons and mortises into the meshes");
+    "!--no-forming", options.forming, "do not cut or mark the joints in the meshes");
+  reformCommand->add_flag("!--no-refine",
+    options.refine,
+    "do not resize parts that cannot hold their tenon joints before cutting");
   reformCommand
     ->add_option(
       "--clearance", options.clearanceMm, "fit clearance between tenon and mortise, in millimetres")

@@ -42,6 +42,10 @@ lut.IndexedColors = [0.8, 0.8, 0.8, 0.72, 0.53, 0.3, 0.55, 0.6, 0.65]
 graph = Show(OutputPort(forming, 1), view)
 ColorBy(graph, ("CELLS", "JointType"))
 graph.LineWidth = 3.0
+markers = Show(OutputPort(forming, 2), view)  # weld seams, bolt and screw axes
+markers.ColorArrayName = ["POINTS", ""]
+markers.AmbientColor = markers.DiffuseColor = [0.85, 0.1, 0.1]
+markers.LineWidth = 4.0
 view.ResetCamera()
 Render(view)
 

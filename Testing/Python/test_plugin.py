@@ -135,11 +135,19 @@ forming.MillimetresPerUnit = 1000.0
 forming.TenonThicknessFraction = 1.0 / 3.0
 forming.TenonWidthFraction = 2.0 / 3.0
 forming.TenonDepthFraction = 2.0 / 3.0
+forming.RefineParts = 1
+forming.WallFraction = 0.15
 forming.UpdatePipeline()
 formed = sm.Fetch(forming)
-assert formed.GetFieldData().GetArray("PartFormed") is not None
-assert formed.GetFieldData().GetArray("PartFormed").GetNumberOfTuples() == \
-    jointed.GetFieldData().GetAbstractArray("PartName").GetNumberOfTuples()
+formed_parts = formed.GetFieldData().GetAbstractArray("PartName").GetNumberOfTuples()
+part_formed = formed.GetFieldData().GetArray("PartFormed")
+assert part_formed is not None and part_formed.GetNumberOfTuples() == formed_parts
+# Parts the forming added (dowels) follow the model's own.
+original = jointed.GetFieldData().GetAbstractArray("PartName").GetNumberOfTuples()
+assert all(part_formed.GetValue(p) == 2 for p in range(original, formed_parts))
+assert all(part_formed.GetValue(p) in (0, 1) for p in range(original))
+markers = sm.Fetch(forming, idx=2)
+assert markers.GetCellData().GetArray("MarkerContact").GetNumberOfTuples() == markers.GetNumberOfCells()
 spec = Mesh2FabFabricationSpecification(Input=forming)
 spec.MillimetresPerUnit = 1000.0
 spec.TenonThicknessFraction = 1.0 / 3.0
@@ -149,7 +157,6 @@ spec.UpdatePipeline()
 cuts = sm.Fetch(spec)
 joint_list = sm.Fetch(spec, idx=1)
 assert cuts.GetNumberOfRows() > 0
-assert sum(cuts.GetValueByName(r, "Count").ToInt() for r in range(cuts.GetNumberOfRows())) == \
-    jointed.GetFieldData().GetAbstractArray("PartName").GetNumberOfTuples()
+assert sum(cuts.GetValueByName(r, "Count").ToInt() for r in range(cuts.GetNumberOfRows())) == formed_parts
 assert joint_list.GetNumberOfRows() == jointed.GetFieldData().GetArray("ContactPair").GetNumberOfTuples()
 print("furniture source, database, material suggestion, reform, angles, joints, forming and specification ok")
