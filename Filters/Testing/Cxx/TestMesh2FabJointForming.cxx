@@ -1,15 +1,18 @@
-// Joint forming on a generated wooden table with inferred joints: tenons cut,
-// every formed part a closed manifold; bad input.
+// Joint forming on a generated wooden table with inferred joints: tenons and
+// dowels cut, every formed part a closed manifold, screws marked; welds marked
+// on a metal chair; bad input.
 #include "Mesh2FabTestUtilities.h"
 
 #include "vtkMesh2FabFurnitureSource.h"
 #include "vtkMesh2FabJointForming.h"
 #include "vtkMesh2FabJointInference.h"
 
+#include "vtkCellData.h"
 #include "vtkFeatureEdges.h"
 #include "vtkFieldData.h"
 #include "vtkGeometryFilter.h"
 #include "vtkIdTypeArray.h"
+#include "vtkStringArray.h"
 #include "vtkThreshold.h"
 
 #include <cstdlib>
@@ -53,8 +56,13 @@ int TestMesh2FabJointForming(int, char*[])
   std::size_t warnings = 0;
   M2F_CHECK(Run(forming, &warnings) == 0);
   M2F_CHECK(warnings == 0);
-  M2F_CHECK(forming->GetFormedJoints() >= 4); // the aprons into the legs
+  // The trestle table of seed 8101: four mortise-and-tenon joints (posts into
+  // bearers and stretcher), two dowelled feet (two dowels each), two screwed
+  // bearers (marked).
+  M2F_CHECK(forming->GetFormedJoints() == 8);
   M2F_CHECK(forming->GetSkippedJoints() == 0);
+  M2F_CHECK(forming->GetAddedParts() == 4);
+  M2F_CHECK(forming->GetRefinedParts() == 0);
   vtkPolyData* formed = forming->GetOutput();
   vtkDataArray* flag = formed->GetFieldData()->GetArray(mesh2fab::arrays::PartFormed);
   M2F_CHECK(flag);
@@ -67,8 +75,48 @@ int TestMesh2FabJointForming(int, char*[])
       M2F_CHECK(OpenEdges(formed, p) == 0);
     }
   }
-  M2F_CHECK(changed >= 5);
+  M2F_CHECK(changed == 11); // the 7 wooden parts cut, the 4 dowels added
+  for (vtkIdType p = 8; p < 12; ++p)
+  {
+    M2F_CHECK(flag->GetComponent(p, 0) == 2);
+  }
   M2F_CHECK(formed->GetNumberOfCells() > inference->GetOutput()->GetNumberOfCells());
+  // The screws' axes and rings.
+  auto* markers = vtkPolyData::SafeDownCast(forming->GetOutputDataObject(2));
+  M2F_CHECK(markers && markers->GetNumberOfLines() == 4);
+  auto* types = vtkStringArray::SafeDownCast(
+    markers->GetCellData()->GetAbstractArray(mesh2fab::arrays::JointType));
+  auto* contacts =
+    vtkIdTypeArray::SafeDownCast(markers->GetCellData()->GetArray(mesh2fab::arrays::MarkerContact));
+  auto* jointTypes = vtkStringArray::SafeDownCast(
+    formed->GetFieldData()->GetAbstractArray(mesh2fab::arrays::JointType));
+  M2F_CHECK(types && contacts && jointTypes);
+  for (vtkIdType m = 0; m < 4; ++m)
+  {
+    M2F_CHECK(types->GetValue(m) == "screw");
+    M2F_CHECK(jointTypes->GetValue(contacts->GetValue(m)) == "screw");
+  }
+
+  // A tube-steel chair: its welds marked by their seams, nothing cut.
+  vtkNew<vtkMesh2FabFurnitureSource> chair;
+  chair->SetCategory(vtkMesh2FabFurnitureSource::CHAIR);
+  chair->SetStyle(vtkMesh2FabFurnitureSource::METAL);
+  chair->SetSeed(3);
+  vtkNew<vtkMesh2FabJointInference> chairJoints;
+  chairJoints->SetInputConnection(chair->GetOutputPort());
+  vtkNew<vtkMesh2FabJointForming> welding;
+  welding->SetInputConnection(chairJoints->GetOutputPort());
+  M2F_CHECK(Run(welding) == 0);
+  auto* seams = vtkPolyData::SafeDownCast(welding->GetOutputDataObject(2));
+  auto* seamTypes = vtkStringArray::SafeDownCast(
+    seams->GetCellData()->GetAbstractArray(mesh2fab::arrays::JointType));
+  vtkIdType welds = 0;
+  for (vtkIdType m = 0; seamTypes && m < seamTypes->GetNumberOfValues(); ++m)
+  {
+    welds += seamTypes->GetValue(m) == "weld" ? 1 : 0;
+  }
+  M2F_CHECK(welds > 0);
+  M2F_CHECK(welding->GetAddedParts() == 0);
 
   // Bad input: not analysed.
   vtkNew<vtkMesh2FabJointForming> raw;
