@@ -29,8 +29,10 @@ if not folders:
 stages = ["read", "analyze", "suggest", "reform", "angles", "joints", "forming", "specification"]
 work = tempfile.mkdtemp(prefix="mesh2fab-real-")
 failures, runs, total, formed, warnings_total = [], 0, 0.0, 0, 0
-print("%-28s %-6s %-6s %5s %-14s %8s %7s %8s" % ("model", "to", "status", "parts", "reached", "warnings",
-                                                 "joints", "seconds"))
+unformed, refined, added = 0, 0, 0
+print("%-28s %-6s %-6s %5s %-14s %8s %7s %8s %7s %5s %8s" % (
+    "model", "to", "status", "parts", "reached", "warnings", "joints", "unformed", "resized", "added",
+    "seconds"))
 for folder in folders:
     name = os.path.relpath(folder, arguments.data)
     for target in ("wood", "metal"):
@@ -59,12 +61,18 @@ for folder in folders:
         warnings = len(report.get("warnings", []))
         warnings_total += warnings
         formed += report.get("formed_joints", 0)
-        print("%-28s %-6s %-6s %5s %-14s %8d %7s %8.2f" % (name, target, status, report.get("parts", "-"),
-                                                          reached[-1] if reached else "-", warnings,
-                                                          report.get("formed_joints", "-"), seconds))
+        unformed += report.get("unformed_joints", 0)
+        refined += report.get("refined_parts", 0)
+        added += report.get("added_parts", 0)
+        print("%-28s %-6s %-6s %5s %-14s %8d %7s %8s %7s %5s %8.2f" % (
+            name, target, status, report.get("parts", "-"), reached[-1] if reached else "-", warnings,
+            report.get("formed_joints", "-"), report.get("unformed_joints", "-"),
+            report.get("refined_parts", "-"), report.get("added_parts", "-"), seconds))
         sys.stdout.flush()
-print("summary: %d models, %d runs, %d failures, %d warnings, %d joints formed, %.1f s in all (%.2f s a run)" % (
-    len(folders), runs, len(failures), warnings_total, formed, total, total / max(1, runs)))
+print("summary: %d models, %d runs, %d failures, %d warnings, %d joints formed (cut or marked), %d not "
+      "formed, %d parts resized, %d dowels added, %.1f s in all (%.2f s a run)" % (
+          len(folders), runs, len(failures), warnings_total, formed, unformed, refined, added, total,
+          total / max(1, runs)))
 for f in failures:
     print("FAIL", f)
 sys.exit(1 if failures else 0)

@@ -74,6 +74,7 @@ struct Listener
 {
   std::vector<std::string> errors;
   std::vector<std::string> warnings;
+  std::size_t reported = 0; // warnings run() has printed and put in the report
   std::string stage;
   bool terminal = isatty(STDERR_FILENO) != 0;
 
@@ -93,7 +94,8 @@ struct Listener
     const std::string text = callData ? static_cast<const char*>(callData) : "";
     // VTK's messages start with the class and address: keep what follows.
     const auto cut = text.find("): ");
-    const std::string message = cut == std::string::npos ? text : text.substr(cut + 3);
+    std::string message = cut == std::string::npos ? text : text.substr(cut + 3);
+    message.erase(message.find_last_not_of(" \n\r\t") + 1);
     (event == vtkCommand::ErrorEvent ? self->errors : self->warnings).push_back(message);
   }
 
@@ -126,6 +128,11 @@ struct Listener
     this->endStage();
     report["stages"][key]["seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    for (; this->reported < this->warnings.size(); ++this->reported)
+    {
+      std::cerr << "mesh2fab: warning: " << this->warnings[this->reported] << "\n";
+      report["warnings"].push_back(this->warnings[this->reported]);
+    }
     for (const auto& e : this->errors)
     {
       std::cerr << "mesh2fab: " << e << "\n";
@@ -452,6 +459,7 @@ int runAnalyze(const CommonOptions& options, Stage stage)
     return ExitBadInput;
   }
 
+  report["warnings"] = nlohmann::json::array(); // every stage's, in order
   Listener listener;
   vtkNew<vtkMesh2FabPartReader> reader;
   reader->SetFileName(options.input.c_str());
@@ -463,11 +471,6 @@ int runAnalyze(const CommonOptions& options, Stage stage)
   vtkNew<vtkMesh2FabPartAnalysis> analysis;
   analysis->SetInputConnection(reader->GetOutputPort());
   const bool analysed = listener.run(analysis, "part analysis", "analyze", report);
-  report["warnings"] = listener.warnings;
-  for (const auto& w : listener.warnings)
-  {
-    std::cerr << "mesh2fab: warning: " << w << "\n";
-  }
   if (!analysed)
   {
     return ExitBadInput;
@@ -492,10 +495,6 @@ int runAnalyze(const CommonOptions& options, Stage stage)
     if (!listener.run(suggestion, "material suggestion", "suggest", report))
     {
       return ExitBadInput;
-    }
-    for (const auto& w : listener.warnings)
-    {
-      report["warnings"].push_back(w);
     }
     model = suggestion->GetOutput();
     graph = vtkPolyData::SafeDownCast(suggestion->GetOutputDataObject(1));

@@ -261,6 +261,74 @@ Eigen::Vector3d nearestFaceNormal(const OrientedBox& box,
   return sign * box.axes.col(best);
 }
 
+// The frame of a joint across the face part's face nearest the contact (for
+// parts that meet side to face, not end to face): a = into the face part along
+// the face's inward normal, w = the end part's long axis laid on the face, the
+// shoulder the middle of where the two parts overlap on the face; the width
+// and thickness are the overlap's sides.
+EndFrame faceFrame(const Model& model, const Contact& contact, int end, int face)
+{
+  const OrientedBox& e = model.parts[static_cast<std::size_t>(end)].box;
+  const OrientedBox& f = model.parts[static_cast<std::size_t>(face)].box;
+  double faceSize = 0.0;
+  const Eigen::Vector3d normal = nearestFaceNormal(f, contact.point, faceSize);
+  EndFrame frame;
+  frame.a = -normal;
+  Eigen::Vector3d w = e.axes.col(0) - e.axes.col(0).dot(frame.a) * frame.a;
+  if (w.norm() < 0.1)
+  {
+    w = e.axes.col(1) - e.axes.col(1).dot(frame.a) * frame.a;
+  }
+  frame.w = w.normalized();
+  frame.n = frame.a.cross(frame.w);
+  // The overlap of the two boxes along w and n.
+  auto overlap = [&](const Eigen::Vector3d& u, double& middle)
+  {
+    const double ec = e.center.dot(u), eh = 0.5 * sizeAlong(e, u);
+    const double fc = f.center.dot(u), fh = 0.5 * sizeAlong(f, u);
+    const double lo = std::max(ec - eh, fc - fh), hi = std::min(ec + eh, fc + fh);
+    middle = 0.5 * (lo + hi);
+    return std::max(0.0, hi - lo);
+  };
+  double mw = 0.0, mn = 0.0;
+  frame.width = overlap(frame.w, mw);
+  frame.thickness = overlap(frame.n, mn);
+  if (frame.width < frame.thickness)
+  {
+    std::swap(frame.width, frame.thickness);
+    std::swap(mw, mn);
+    // w' = n, n' = a x w' = -w: the frame stays right-handed.
+    frame.w = -frame.w;
+    std::swap(frame.w, frame.n);
+    mn = -mn;
+  }
+  const double faceLevel = f.center.dot(normal) + 0.5 * faceSize;
+  frame.shoulder = mw * frame.w + mn * frame.n + faceLevel * normal;
+  frame.length = sizeAlong(e, frame.a);
+  frame.depth = faceSize;
+  frame.through = faceSize;
+  return frame;
+}
+
+// A stock dowel's diameter (model units): the standard size nearest
+// `diameter`, no more than half of `thickness`; `diameter` itself where no
+// standard size fits (a model too small for stock dowels).
+double stockDowelDiameter(double diameter, double thickness, double millimetresPerUnit)
+{
+  static const double standard[] = { 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0, 20.0, 25.0 };
+  const double wanted = diameter * millimetresPerUnit;
+  const double most = 0.5 * thickness * millimetresPerUnit;
+  double best = -1.0;
+  for (double size : standard)
+  {
+    if (size <= most && (best < 0.0 || std::abs(size - wanted) < std::abs(best - wanted)))
+    {
+      best = size;
+    }
+  }
+  return best > 0.0 ? best / millimetresPerUnit : diameter;
+}
+
 // Loops (or open chains) where the plane (point, normal) cuts a part's
 // triangles.
 std::vector<std::vector<Eigen::Vector3d>> sectionChains(const Part& part,
@@ -684,47 +752,57 @@ Status formJoints(Model& model,
       }
       case JointKind::Dowel:
       {
-        const double diameter = options.sizes.tenonThicknessFraction * frame.thickness;
+        // End to face, or (where the end part's end does not meet the face
+        // part) side to face, across the contact.
+        const Part& endPart = model.parts[static_cast<std::size_t>(end)];
+        const EndFrame across = frame.through > 0.0 && endness(endPart, contact.point) >= 0.5
+          ? frame
+          : faceFrame(model, contact, end, face);
+        const double diameter =
+          stockDowelDiameter(options.sizes.tenonThicknessFraction * across.thickness,
+            across.thickness,
+            options.millimetresPerUnit);
         const double intoFace =
-          std::min(options.sizes.tenonDepthFraction * frame.through, 3.0 * diameter);
-        const double intoEnd = std::min(0.4 * frame.length, 3.0 * diameter);
+          std::min(options.sizes.tenonDepthFraction * across.through, 3.0 * diameter);
+        const double intoEnd = std::min(0.4 * across.length, 3.0 * diameter);
         if (!(intoFace > 0.0))
         {
           skip("the dowelled part " + name(end) + " does not reach " + name(face));
           continue;
         }
-        const int count = frame.width < 4.0 * diameter
+        const int count = across.width < 4.0 * diameter
           ? 1
-          : std::clamp(static_cast<int>(std::lround(frame.width / (16.0 * diameter))), 2, 12);
+          : std::clamp(static_cast<int>(std::lround(across.width / (16.0 * diameter))), 2, 12);
         for (int k = 0; k < count; ++k)
         {
-          const double w = frame.width * ((k + 0.5) / count - 0.5);
-          const Eigen::Vector3d base = frame.shoulder + w * frame.w;
-          const Mesh hole = cylinderMesh(base - (intoEnd + clearance) * frame.a,
-            frame.a,
-            frame.w,
+          const double w = across.width * ((k + 0.5) / count - 0.5);
+          const Eigen::Vector3d base = across.shoulder + w * across.w;
+          const Mesh hole = cylinderMesh(base - (intoEnd + clearance) * across.a,
+            across.a,
+            across.w,
             0.5 * diameter + clearance,
             intoEnd + intoFace + 2.0 * clearance);
           cuts.push_back({ end, hole, false });
           cuts.push_back({ face, hole, false });
           Part dowel;
-          toPart(cylinderMesh(
-                   base - intoEnd * frame.a, frame.a, frame.w, 0.5 * diameter, intoEnd + intoFace),
+          toPart(
+            cylinderMesh(
+              base - intoEnd * across.a, across.a, across.w, 0.5 * diameter, intoEnd + intoFace),
             dowel);
           dowel.name = "dowel_" + std::to_string(c) + "_" + std::to_string(k);
           dowel.material = Material::Wood;
           dowel.materialConfidence = 1.0;
-          dowel.box.center = base + 0.5 * (intoFace - intoEnd) * frame.a;
-          dowel.box.axes.col(0) = frame.a;
-          dowel.box.axes.col(1) = frame.w;
-          dowel.box.axes.col(2) = frame.n;
+          dowel.box.center = base + 0.5 * (intoFace - intoEnd) * across.a;
+          dowel.box.axes.col(0) = across.a;
+          dowel.box.axes.col(1) = across.w;
+          dowel.box.axes.col(2) = across.n;
           dowel.box.extent = Eigen::Vector3d(intoEnd + intoFace, diameter, diameter);
           if (dowel.box.extent[0] < diameter)
           {
             // A short dowel: its round sides are its longest.
-            dowel.box.axes.col(0) = frame.w;
-            dowel.box.axes.col(1) = frame.n;
-            dowel.box.axes.col(2) = frame.a;
+            dowel.box.axes.col(0) = across.w;
+            dowel.box.axes.col(1) = across.n;
+            dowel.box.axes.col(2) = across.a;
             dowel.box.extent = Eigen::Vector3d(diameter, diameter, intoEnd + intoFace);
           }
           dowel.area = surfaceArea(dowel.vertices, dowel.faces);

@@ -19,7 +19,8 @@
 //   thickness, cut out of the face part (open along n, the way they go in). Elsewhere
 //   (a shelf in a side) a sliding dovetail: one tongue across the whole width,
 //   flaring 1:6 in the thickness, tenonDepthFraction deep.
-// - dowel: round dowels of tenonThicknessFraction of the end part's thickness,
+// - dowel: round dowels of the stock diameter (4 to 25 mm) nearest
+//   tenonThicknessFraction of the end part's thickness (at most half of it),
 //   one for a narrow part, else one per 16 diameters of width (at least two),
 //   entering each part by up to three diameters; holes (grown by the clearance)
 //   drilled in both parts, and the dowels added to the model as wooden parts.

@@ -9,6 +9,7 @@
 #include "JointForming.h"
 #include "JointInference.h"
 #include "PartAnalysis.h"
+#include "PartRefinement.h"
 #include "Training.h"
 
 #include <algorithm>
@@ -141,16 +142,45 @@ int main(int argc, char* argv[])
     forming = std::min(
       forming, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
-  std::printf("joint forming of its %d mortise-and-tenon joints (%zu triangles): %.4f s (goal: "
-              "under 3 s), %zu left unformed; joint types:",
+  std::printf("joint forming of its %d cut joints and %zu markers (%zu triangles): %.4f s (goal: "
+              "under 3 s; part refinement %.4f s for %d tenon joints, %zu parts resized), %zu "
+              "left unformed, %zu dowels added; joint types:",
     report.formed,
+    report.markers.size(),
     jointed.numberOfTriangles(),
     forming,
-    report.skippedContacts.size());
+    report.refinement.seconds,
+    report.refinement.joints,
+    report.refinement.refinedParts.size(),
+    report.skippedContacts.size(),
+    report.addedParts.size());
   for (const auto& [type, count] : inferred)
   {
     std::printf(" %s %d", type.c_str(), count);
   }
   std::printf("\n");
+
+  // Part refinement where every tenon joint is violated: walls of 45% of the
+  // mortise depth leave the tenons no room unless the parts are resized.
+  PartRefinementOptions tight;
+  tight.wallFraction = 0.45;
+  tight.minimumScale = 0.2;
+  tight.maximumScale = 5.0;
+  PartRefinementReport refined;
+  double refinement = 1e9;
+  for (int run = 0; run < formingRuns; ++run)
+  {
+    Model query = jointed;
+    Warnings refineWarnings;
+    refineParts(query, tight, refined, refineWarnings);
+    refinement = std::min(refinement, refined.seconds);
+  }
+  std::printf("part refinement QP with %d of %d tenon joints violated: %.4f s, %zu parts resized, "
+              "%s\n",
+    refined.violatedBefore,
+    refined.joints,
+    refinement,
+    refined.refinedParts.size(),
+    refined.feasible ? "feasible" : "infeasible");
   return 0;
 }

@@ -176,8 +176,9 @@ void expectSolidsApart(const Model& model)
 
 TEST(JointForming, DowelsAreDrilledIntoBothPartsAndAdded)
 {
-  // An apron 300 x 80 x 20 mm butting into a 40 mm leg: dowels of 20/3 mm,
-  // two across the 80 mm width, 20 mm into each part (three diameters).
+  // An apron 300 x 80 x 20 mm butting into a 40 mm leg: stock dowels of 6 mm
+  // (nearest a third of 20 mm), two across the 80 mm width, three diameters
+  // into the apron and up to three into the leg.
   Model model = joined(boxPart("leg", { 0.0, 0.0, 0.0 }, { 0.04, 0.04, 0.5 }),
     boxPart("apron", { 0.04, 0.01, 0.38 }, { 0.34, 0.03, 0.46 }),
     "dowel");
@@ -189,7 +190,7 @@ TEST(JointForming, DowelsAreDrilledIntoBothPartsAndAdded)
   EXPECT_EQ(report.formedParts, (std::vector<int>{ 0, 1 }));
   ASSERT_EQ(report.addedParts, (std::vector<int>{ 2, 3 }));
   ASSERT_EQ(model.parts.size(), 4u);
-  const double d = 0.02 / 3.0;
+  const double d = 0.006;
   const double length = std::min(2.0 / 3.0 * 0.04, 3.0 * d) + 3.0 * d;
   for (int p : { 2, 3 })
   {
@@ -213,6 +214,33 @@ TEST(JointForming, DowelsAreDrilledIntoBothPartsAndAdded)
   const std::vector<CutListRow> rows = cutList(model);
   ASSERT_EQ(rows.size(), 3u);
   EXPECT_EQ(rows[2].parts.size(), 2u);
+}
+
+TEST(JointForming, DowelsCrossASideToFaceContact)
+{
+  // A 40 x 40 mm rail lying along the edge of an 18 mm board: the dowels go
+  // down through the contact face, two along the rail's 400 mm.
+  Model model = joined(boxPart("board", { 0.0, 0.0, 0.0 }, { 0.4, 0.3, 0.018 }),
+    boxPart("rail", { 0.0, 0.0, 0.018 }, { 0.4, 0.04, 0.058 }),
+    "dowel");
+  JointFormingReport report;
+  Warnings warnings;
+  ASSERT_TRUE(formJoints(model, JointFormingOptions(), report, warnings).ok());
+  ASSERT_EQ(report.formed, 1) << (warnings.empty() ? "" : warnings.back());
+  ASSERT_EQ(report.addedParts.size(), 2u);
+  for (int p : report.addedParts)
+  {
+    const Part& dowel = model.parts[static_cast<std::size_t>(p)];
+    EXPECT_NEAR(std::abs(dowel.box.axes.col(0).z()), 1.0, 1e-12);
+    EXPECT_NEAR(dowel.box.extent[1], 0.014, 1e-12); // stock 14 mm, nearest 40/3
+    EXPECT_NEAR(dowel.box.center.y(), 0.02, 1e-9);  // under the rail's middle
+    // It crosses the contact face at z = 0.018.
+    EXPECT_LT(dowel.vertices.col(2).minCoeff(), 0.018 - 1e-3);
+    EXPECT_GT(dowel.vertices.col(2).maxCoeff(), 0.018 + 1e-3);
+  }
+  EXPECT_NEAR(model.parts[2].box.center.x(), 0.1, 1e-9);
+  EXPECT_NEAR(model.parts[3].box.center.x(), 0.3, 1e-9);
+  expectSolidsApart(model);
 }
 
 TEST(JointForming, DovetailsAtACornerGoThrough)
