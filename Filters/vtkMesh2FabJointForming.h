@@ -64,7 +64,7 @@ public:
   vtkBooleanMacro(RefineParts, bool);
   ///@}
   ///@{
-  /** The wall beside and beyond a tenon, as a fraction of the mortise part's depth (0.15). */
+  /** The wall beside and beyond a tenon, as a fraction of the mortise part's depth (0.1). */
   vtkSetClampMacro(WallFraction, double, 0.0, 0.49);
   vtkGetMacro(WallFraction, double);
   ///@}
@@ -92,7 +92,7 @@ protected:
   double TenonWidthFraction = 2.0 / 3.0;
   double TenonDepthFraction = 2.0 / 3.0;
   bool RefineParts = true;
-  double WallFraction = 0.15;
+  double WallFraction = 0.1;
   int FormedJoints = 0;
   int SkippedJoints = 0;
   int RefinedParts = 0;

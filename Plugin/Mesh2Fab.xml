@@ -540,7 +540,7 @@
         <BooleanDomain name="bool"/>
         <Documentation>Make the parts of tenon joints able to hold them (quadratic programming) before cutting.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="WallFraction" command="SetWallFraction" number_of_elements="1" default_values="0.15">
+      <DoubleVectorProperty name="WallFraction" command="SetWallFraction" number_of_elements="1" default_values="0.1">
         <DoubleRangeDomain name="range" min="0" max="0.49"/>
         <Documentation>The wall left beside and beyond a tenon, as a fraction of the mortise part's depth.</Documentation>
       </DoubleVectorProperty>

@@ -26,6 +26,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <random>
 #include <set>
 
 namespace mesh2fab
@@ -880,27 +881,83 @@ Status formJoints(Model& model,
       }
       case JointKind::Weld:
       {
+        // The seam runs round the smaller member where it meets the other:
+        // across its local direction when its end meets the other part (a
+        // tube on a frame), else parallel to the other part's face.
+        const int small = endBox.volume() <= faceBox.volume() ? end : face;
+        const int large = small == end ? face : end;
+        const Part& member = model.parts[static_cast<std::size_t>(small)];
+        const OrientedBox& other = model.parts[static_cast<std::size_t>(large)].box;
+        const double size = member.box.extent[2];
         double faceSize = 0.0;
-        const Eigen::Vector3d normal = nearestFaceNormal(faceBox, contact.point, faceSize);
-        const Eigen::Vector3d plane = contact.point + 0.1 * endBox.extent[2] * normal;
-        std::vector<bool> closed;
-        const auto chains =
-          sectionChains(model.parts[static_cast<std::size_t>(end)], plane, normal, closed);
-        const double reach = 2.0 * endBox.extent[1] + faceSize;
+        const Eigen::Vector3d faceNormal = nearestFaceNormal(other, contact.point, faceSize);
+        std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> planes; // (point, normal)
+        if (endness(member, contact.point) >= 0.5 || member.shapeClass == ShapeClass::Curvilinear)
+        {
+          std::mt19937_64 generator(7);
+          std::vector<Eigen::Vector3d> near;
+          for (const SurfaceSample& sample :
+            sampleSurfaceBySpacing(member.vertices, member.faces, size / 8.0, 20000, generator))
+          {
+            if ((sample.position - contact.point).norm() <= 2.0 * size)
+            {
+              near.push_back(sample.position);
+            }
+          }
+          // A straight member's own axis; a bent one's, locally.
+          Eigen::Vector3d direction = member.shapeClass == ShapeClass::Curvilinear
+            ? principalDirection(near)
+            : Eigen::Vector3d(member.box.axes.col(0));
+          if (direction.squaredNorm() > 0.5 && !near.empty())
+          {
+            Eigen::Vector3d middle = Eigen::Vector3d::Zero();
+            for (const Eigen::Vector3d& p : near)
+            {
+              middle += p;
+            }
+            middle /= static_cast<double>(near.size());
+            // Pointing from the contact into the member.
+            if ((middle - contact.point).dot(direction) < 0.0)
+            {
+              direction = -direction;
+            }
+            // Just inside where the member begins (its end may stop short
+            // of the contact point, against a round tube).
+            double begins = std::numeric_limits<double>::infinity();
+            for (const Eigen::Vector3d& p : near)
+            {
+              begins = std::min(begins, (p - contact.point).dot(direction));
+            }
+            planes.emplace_back(
+              contact.point + (std::max(0.0, begins) + 0.1 * size) * direction, direction);
+          }
+        }
+        planes.emplace_back(contact.point + 0.1 * size * faceNormal, faceNormal);
         int best = -1;
         double bestLength = 0.0;
-        for (std::size_t k = 0; k < chains.size(); ++k)
+        std::vector<std::vector<Eigen::Vector3d>> chains;
+        std::vector<bool> closed;
+        for (const auto& [point, normal] : planes)
         {
-          const double length = chainLength(chains[k], closed[k]);
-          if (distanceToChain(chains[k], contact.point) <= reach && length > bestLength)
+          chains = sectionChains(member, point, normal, closed);
+          const double reach = 2.0 * member.box.extent[1] + faceSize;
+          for (std::size_t k = 0; k < chains.size(); ++k)
           {
-            best = static_cast<int>(k);
-            bestLength = length;
+            const double length = chainLength(chains[k], closed[k]);
+            if (distanceToChain(chains[k], contact.point) <= reach && length > bestLength)
+            {
+              best = static_cast<int>(k);
+              bestLength = length;
+            }
+          }
+          if (best >= 0)
+          {
+            break;
           }
         }
         if (best < 0)
         {
-          skip("no seam found where " + name(end) + " meets " + name(face));
+          skip("no seam found where " + name(small) + " meets " + name(large));
           continue;
         }
         JointMarker seam;

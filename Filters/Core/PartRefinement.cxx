@@ -189,9 +189,12 @@ Status refineParts(Model& model,
   }
   // Variables: three normalised sides x = e / e0 per part in a tenon joint.
   std::map<int, int> firstVariable;
-  std::vector<Row> rows;
-  for (const Contact& contact : model.contacts)
+  std::vector<std::vector<Row>> jointRowSets;
+  std::vector<int> jointContacts;
+  std::vector<bool> fits;
+  for (std::size_t c = 0; c < model.contacts.size(); ++c)
   {
+    const Contact& contact = model.contacts[c];
     if (!hasTenon(model, contact))
     {
       continue;
@@ -203,7 +206,8 @@ Status refineParts(Model& model,
       continue; // a flat or empty box has no sides to scale
     }
     ++report.joints;
-    if (!jointFits(model, contact, options))
+    fits.push_back(jointFits(model, contact, options));
+    if (!fits.back())
     {
       ++report.violatedBefore;
     }
@@ -215,10 +219,8 @@ Status refineParts(Model& model,
         firstVariable[p] = next;
       }
     }
-    for (Row& row : jointRows(model, contact, options))
-    {
-      rows.push_back(std::move(row));
-    }
+    jointRowSets.push_back(jointRows(model, contact, options));
+    jointContacts.push_back(static_cast<int>(c));
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (report.violatedBefore == 0)
@@ -226,33 +228,9 @@ Status refineParts(Model& model,
     return Status::success(); // every joint fits: the closest dimensions are the current ones
   }
 
-  using ET = CGAL::Gmpzf;
-  CGAL::Quadratic_program<double> qp(
-    CGAL::SMALLER, true, options.minimumScale, true, options.maximumScale);
-  const int variables = static_cast<int>(firstVariable.size()) * 3;
-  for (int j = 0; j < variables; ++j)
-  {
-    qp.set_d(j, j, 2.0); // (x - 1)^2 = x^2 - 2x + 1
-    qp.set_c(j, -2.0);
-  }
-  qp.set_c0(static_cast<double>(variables));
-  int r = 0;
-  auto extentOf = [&](int p, int k)
-  { return model.parts[static_cast<std::size_t>(p)].box.extent[k]; };
-  for (const Row& row : rows)
-  {
-    for (const auto& [index, coefficient] : row.terms)
-    {
-      const int j = firstVariable.at(index.first) + index.second;
-      qp.set_a(j, r, coefficient * extentOf(index.first, index.second));
-    }
-    qp.set_b(r, row.bound);
-    if (row.equal)
-    {
-      qp.set_r(r, CGAL::EQUAL);
-    }
-    ++r;
-  }
+  // Congruent parts' corresponding sides: of the sides of q as long as side k
+  // of p (the sides of a square section tie), the one most nearly parallel.
+  std::vector<std::array<int, 3>> congruent; // (variable of p, variable of q, 0)
   for (const auto& edge : model.repetitions)
   {
     const auto a = firstVariable.find(edge[0]), b = firstVariable.find(edge[1]);
@@ -260,30 +238,116 @@ Status refineParts(Model& model,
     {
       continue;
     }
+    const OrientedBox& pa = model.parts[static_cast<std::size_t>(edge[0])].box;
+    const OrientedBox& pb = model.parts[static_cast<std::size_t>(edge[1])].box;
     for (int k = 0; k < 3; ++k)
     {
-      qp.set_a(a->second + k, r, 1.0);
-      qp.set_a(b->second + k, r, -1.0);
+      int match = k;
+      double best = -1.0;
+      for (int l = 0; l < 3; ++l)
+      {
+        const bool tie =
+          std::abs(pb.extent[l] - pa.extent[k]) <= 1e-6 * std::max(pa.extent[k], 1e-300);
+        const double score = std::abs(pa.axes.col(k).dot(pb.axes.col(l))) + (tie ? 1.0 : 0.0);
+        if ((tie || l == k) && score > best)
+        {
+          best = score;
+          match = l;
+        }
+      }
+      congruent.push_back({ { a->second + k, b->second + match, 0 } });
+    }
+  }
+
+  // The program over the joints marked in `included`; the solution in x.
+  using ET = CGAL::Gmpzf;
+  const int variables = static_cast<int>(firstVariable.size()) * 3;
+  auto extentOf = [&](int p, int k)
+  { return model.parts[static_cast<std::size_t>(p)].box.extent[k]; };
+  std::vector<double> x;
+  auto solve = [&](const std::vector<bool>& included) -> bool
+  {
+    CGAL::Quadratic_program<double> qp(
+      CGAL::SMALLER, true, options.minimumScale, true, options.maximumScale);
+    for (int j = 0; j < variables; ++j)
+    {
+      qp.set_d(j, j, 2.0); // (x - 1)^2 = x^2 - 2x + 1
+      qp.set_c(j, -2.0);
+    }
+    qp.set_c0(static_cast<double>(variables));
+    int r = 0;
+    for (std::size_t joint = 0; joint < jointRowSets.size(); ++joint)
+    {
+      if (!included[joint])
+      {
+        continue;
+      }
+      for (const Row& row : jointRowSets[joint])
+      {
+        for (const auto& [index, coefficient] : row.terms)
+        {
+          const int j = firstVariable.at(index.first) + index.second;
+          qp.set_a(j, r, coefficient * extentOf(index.first, index.second));
+        }
+        qp.set_b(r, row.bound);
+        if (row.equal)
+        {
+          qp.set_r(r, CGAL::EQUAL);
+        }
+        ++r;
+      }
+    }
+    for (const auto& pair : congruent)
+    {
+      qp.set_a(pair[0], r, 1.0);
+      qp.set_a(pair[1], r, -1.0);
       qp.set_r(r, CGAL::EQUAL);
       qp.set_b(r, 0.0);
       ++r;
     }
-  }
-  const CGAL::Quadratic_program_solution<ET> solution = CGAL::solve_quadratic_program(qp, ET());
-  if (solution.is_infeasible() || !solution.is_optimal())
+    const CGAL::Quadratic_program_solution<ET> solution = CGAL::solve_quadratic_program(qp, ET());
+    if (solution.is_infeasible() || !solution.is_optimal())
+    {
+      return false;
+    }
+    report.objective = CGAL::to_double(solution.objective_value());
+    x.clear();
+    for (auto it = solution.variable_values_begin(); it != solution.variable_values_end(); ++it)
+    {
+      x.push_back(CGAL::to_double(*it));
+    }
+    return true;
+  };
+  std::vector<bool> included(jointRowSets.size(), true);
+  if (!solve(included))
   {
+    // The joints that fit hold as they are; the others join one at a time,
+    // those that cannot be made to fit with the rest are left out.
     report.feasible = false;
-    warnings.push_back("part refinement: no part dimensions within the scale bounds hold all " +
-      std::to_string(report.joints) + " tenon joints; the parts were left as they were");
-    report.seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    return Status::success();
-  }
-  report.objective = CGAL::to_double(solution.objective_value());
-  std::vector<double> x;
-  for (auto it = solution.variable_values_begin(); it != solution.variable_values_end(); ++it)
-  {
-    x.push_back(CGAL::to_double(*it));
+    included = fits;
+    std::string names;
+    for (std::size_t joint = 0; joint < included.size(); ++joint)
+    {
+      if (included[joint])
+      {
+        continue;
+      }
+      included[joint] = true;
+      if (!solve(included))
+      {
+        included[joint] = false;
+        const Contact& contact = model.contacts[static_cast<std::size_t>(jointContacts[joint])];
+        report.unfitted.push_back(jointContacts[joint]);
+        names += (names.empty() ? "" : ", ") + std::to_string(jointContacts[joint]) + " ('" +
+          model.parts[static_cast<std::size_t>(contact.tenonPart)].name + "' into '" +
+          model.parts[static_cast<std::size_t>(contact.mortisePart)].name + "')";
+      }
+    }
+    warnings.push_back("part refinement: " + std::to_string(report.unfitted.size()) +
+      " tenon joint(s) cannot be made to fit with the others within the scale bounds, and are "
+      "cut as they are: " +
+      names);
+    solve(included); // feasible: it was when the last joint was kept
   }
   for (const auto& [p, j] : firstVariable)
   {

@@ -35,9 +35,9 @@ namespace mesh2fab
 
 struct PartRefinementOptions
 {
-  FabricationOptions sizes;   // the tenon's proportions (as joint forming cuts it)
-  double wallFraction = 0.15; // of the mortise part's depth along the tenon, each side
-  double minimumScale = 0.5;  // bounds on each side's change
+  FabricationOptions sizes;  // the tenon's proportions (as joint forming cuts it)
+  double wallFraction = 0.1; // of the mortise part's depth along the tenon, each side
+  double minimumScale = 0.5; // bounds on each side's change
   double maximumScale = 2.0;
   double tolerance = 1e-9; // relative change below which a part is left as it is
 };
@@ -48,8 +48,12 @@ struct PartRefinementReport
   int violatedBefore = 0;              // of them, joints whose parts could not hold them
   std::vector<int> refinedParts;       // parts scaled
   std::vector<Eigen::Vector3d> scales; // per refined part, the factor along each OBB axis
-  bool feasible = true;                // false when no dimensions satisfy every constraint
-  double objective = 0.0;              // sum of squared relative changes
+  bool feasible = true;                // false when no dimensions hold every joint at once
+  // Then the joints left out (contacts): the joints that fit hold, the others
+  // join one at a time, and those that cannot be made to fit with the rest
+  // are left out (and cut as they are).
+  std::vector<int> unfitted;
+  double objective = 0.0; // sum of squared relative changes
   double seconds = 0.0;
 };
 
@@ -58,8 +62,9 @@ struct PartRefinementReport
 bool jointFits(const Model& model, const Contact& contact, const PartRefinementOptions& options);
 
 // Solves the program above for the tenon joints of `model` (joints inferred or
-// tagged; tenon and mortise parts set) and scales the parts. An infeasible
-// program leaves the model unchanged, with a warning. Updates each scaled
+// tagged; tenon and mortise parts set) and scales the parts. Where no
+// dimensions hold every joint, the joints that cannot be made to fit are left
+// out (report.unfitted), with a warning naming them. Updates each scaled
 // part's mesh, box, area and thickness.
 Status refineParts(Model& model,
   const PartRefinementOptions& options,

@@ -136,7 +136,7 @@ forming.TenonThicknessFraction = 1.0 / 3.0
 forming.TenonWidthFraction = 2.0 / 3.0
 forming.TenonDepthFraction = 2.0 / 3.0
 forming.RefineParts = 1
-forming.WallFraction = 0.15
+forming.WallFraction = 0.1
 forming.UpdatePipeline()
 formed = sm.Fetch(forming)
 formed_parts = formed.GetFieldData().GetAbstractArray("PartName").GetNumberOfTuples()

@@ -66,7 +66,7 @@ TEST(PartRefinement, JointsThatFitAreLeftAsTheyAre)
 TEST(PartRefinement, AThickTenonPartAndAThinMortisePartMeetHalfWay)
 {
   // The apron is 100 mm thick: its 33 mm tenon cannot stand in the 40 mm leg
-  // with walls of 15% (6 mm) on both sides.
+  // with walls of 10% of the leg's depth (4 mm) on both sides.
   Model model = legAndApron(0.1);
   const PartRefinementOptions options;
   ASSERT_FALSE(jointFits(model, model.contacts[0], options));
@@ -77,7 +77,7 @@ TEST(PartRefinement, AThickTenonPartAndAThinMortisePartMeetHalfWay)
   EXPECT_TRUE(report.feasible);
   EXPECT_EQ(report.violatedBefore, 1);
   EXPECT_TRUE(jointFits(model, model.contacts[0], options));
-  // The closest sides make the constraint tight: t/6 = L/2 - 6 mm for the
+  // The closest sides make the constraint tight: t/6 = L/2 - 4 mm for the
   // apron's thickness t and the leg's side L across it (y); the leg's side
   // along the tenon (x) is kept.
   const Part& leg = model.parts[0];
@@ -85,9 +85,9 @@ TEST(PartRefinement, AThickTenonPartAndAThinMortisePartMeetHalfWay)
   const AlignedBox legBounds = boundingBox(leg.vertices);
   const double legAcross = legBounds.max.y() - legBounds.min.y();
   EXPECT_NEAR(legBounds.max.x() - legBounds.min.x(), 0.04, 1e-9);
-  EXPECT_LT(apron.box.extent[2], 0.1 - 1e-3);
-  EXPECT_GT(legAcross, 0.04 + 1e-3);
-  EXPECT_NEAR(apron.box.extent[2] / 6.0, 0.5 * legAcross - 0.006, 1e-9);
+  EXPECT_LT(apron.box.extent[2], 0.1 - 1e-4);
+  EXPECT_GT(legAcross, 0.04 + 1e-4);
+  EXPECT_NEAR(apron.box.extent[2] / 6.0, 0.5 * legAcross - 0.004, 1e-9);
   // Each scaled about its centre: the mesh's bounding box is the new box.
   for (int p : { 0, 1 })
   {
@@ -157,12 +157,47 @@ TEST(PartRefinement, ImpossibleJointsLeaveTheModelWithAWarning)
   Warnings warnings;
   ASSERT_TRUE(refineParts(model, options, report, warnings).ok());
   EXPECT_FALSE(report.feasible);
+  EXPECT_EQ(report.unfitted, (std::vector<int>{ 0 }));
   EXPECT_TRUE(report.refinedParts.empty());
   ASSERT_EQ(warnings.size(), 1u);
-  EXPECT_NE(warnings[0].find("no part dimensions"), std::string::npos);
+  EXPECT_NE(warnings[0].find("0 ('apron' into 'leg')"), std::string::npos) << warnings[0];
   EXPECT_EQ(model.parts[1].vertices, before.parts[1].vertices);
   options.wallFraction = 0.5; // out of range
   EXPECT_FALSE(refineParts(model, options, report, warnings).ok());
+}
+
+TEST(PartRefinement, JointsThatCannotFitWithTheOthersAreLeftOut)
+{
+  // Two aprons into one leg: each keeps the leg's depth along it, so the
+  // leg cannot grow across either; the thin apron's tenon fits, the 120 mm
+  // one's would need it 96 mm thick (it may shrink to 90%): it is left out,
+  // alone named.
+  Model model;
+  model.parts.push_back(boxPart("leg", { 0.0, 0.0, 0.0 }, { 0.04, 0.04, 0.5 }));
+  model.parts.push_back(boxPart("thick", { 0.04, -0.04, 0.35 }, { 0.34, 0.08, 0.49 }));
+  model.parts.push_back(boxPart("thin", { 0.01, 0.04, 0.36 }, { 0.03, 0.34, 0.48 }));
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  for (Contact& contact : model.contacts)
+  {
+    if (contact.parts[0] == 0 || contact.parts[1] == 0)
+    {
+      contact.jointType = "mortise_and_tenon";
+      contact.tenonPart = contact.parts[0] == 0 ? contact.parts[1] : contact.parts[0];
+      contact.mortisePart = 0;
+    }
+  }
+  PartRefinementOptions options;
+  options.minimumScale = 0.9;
+  PartRefinementReport report;
+  warnings.clear();
+  ASSERT_TRUE(refineParts(model, options, report, warnings).ok());
+  EXPECT_FALSE(report.feasible);
+  ASSERT_EQ(report.unfitted.size(), 1u);
+  const Contact& left = model.contacts[static_cast<std::size_t>(report.unfitted[0])];
+  EXPECT_EQ(left.tenonPart, 1);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("'thick' into 'leg'"), std::string::npos) << warnings[0];
 }
 
 TEST(PartRefinement, CongruentPartsStayCongruent)
