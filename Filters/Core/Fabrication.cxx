@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 
@@ -76,7 +77,7 @@ bool tenonBlock(const Model& model,
   const OrientedBox& mortise = model.parts[static_cast<std::size_t>(contact.mortisePart)].box;
   const double side = (contact.point - tenon.center).dot(tenon.axes.col(0)) >= 0.0 ? 1.0 : -1.0;
   const Eigen::Vector3d along = side * tenon.axes.col(0);
-  const double depth = sizeAlong(mortise, along); // of the mortise part along the tenon
+  const double depth = chordAlong(mortise, along); // of the mortise part along the tenon
   block.extent = Eigen::Vector3d(sizes.tenonDepthFraction * depth,
     sizes.tenonWidthFraction * tenon.extent[1],
     sizes.tenonThicknessFraction * tenon.extent[2]);
@@ -123,6 +124,26 @@ double sizeAlong(const OrientedBox& box, const Eigen::Vector3d& u)
     size += box.extent[k] * std::abs(box.axes.col(k).dot(u));
   }
   return size;
+}
+
+double chordAlong(const OrientedBox& box, const Eigen::Vector3d& u, int* axis)
+{
+  double chord = std::numeric_limits<double>::infinity();
+  int bound = 0;
+  for (int k = 0; k < 3; ++k)
+  {
+    const double c = std::abs(box.axes.col(k).dot(u));
+    if (c > 1e-12 && box.extent[k] / c < chord)
+    {
+      chord = box.extent[k] / c;
+      bound = k;
+    }
+  }
+  if (axis)
+  {
+    *axis = bound;
+  }
+  return std::isfinite(chord) ? chord : 0.0;
 }
 
 bool validFabricationOptions(const FabricationOptions& options)

@@ -27,7 +27,7 @@ struct FabricationOptions
   double tenonThicknessFraction = 1.0 / 3.0;
   double tenonWidthFraction = 2.0 / 3.0;
   // ...and enters the mortise part this fraction of the mortise part's depth
-  // along the tenon's axis.
+  // along the tenon's axis (chordAlong).
   double tenonDepthFraction = 2.0 / 3.0;
 };
 
@@ -79,8 +79,14 @@ double endness(const Part& part, const Eigen::Vector3d& point);
 // tenon part where one is set) and the part it meets.
 void endAndFaceParts(const Model& model, const Contact& contact, int& end, int& face);
 
-// The size of a box along a unit direction: sum_k |axis_k . u| extent_k.
+// The size of a box along a unit direction: sum_k |axis_k . u| extent_k (the
+// extent of its shadow on the line).
 double sizeAlong(const OrientedBox& box, const Eigen::Vector3d& u);
+
+// The length inside a box of the line through its centre along unit u:
+// min_k extent_k / |axis_k . u|, the depth a tenon entering along u finds;
+// `axis`, where given, receives the side k that bounds it.
+double chordAlong(const OrientedBox& box, const Eigen::Vector3d& u, int* axis = nullptr);
 
 // The joint list of an analysed model (with joints inferred or tagged).
 std::vector<JointListRow> jointList(const Model& model, const FabricationOptions& options);

@@ -233,7 +233,7 @@ EndFrame endFrame(const Model& model, const Contact& contact, int end, int face)
   frame.width = e.extent[1];
   frame.thickness = e.extent[2];
   frame.shoulder = e.center + 0.5 * e.extent[0] * frame.a;
-  frame.depth = sizeAlong(f, frame.a);
+  frame.depth = chordAlong(f, frame.a);
   frame.through = (f.center - frame.shoulder).dot(frame.a) + 0.5 * frame.depth;
   return frame;
 }

@@ -15,6 +15,8 @@
 #include <chrono>
 #include <cmath>
 #include <map>
+#include <numeric>
+#include <set>
 #include <utility>
 
 namespace mesh2fab
@@ -42,23 +44,24 @@ bool hasTenon(const Model& model, const Contact& contact)
     contact.tenonPart != contact.mortisePart;
 }
 
-// The size of part `m` along unit `u` as terms on its sides, times `factor`.
-void addSizeAlong(Row& row, const Model& model, int m, const Eigen::Vector3d& u, double factor)
+// The depth of part `m` along unit `u` (chordAlong, Fabrication.h) as a term
+// on the side that bounds it, times `factor`.
+void addChordAlong(Row& row, const Model& model, int m, const Eigen::Vector3d& u, double factor)
 {
   const OrientedBox& box = model.parts[static_cast<std::size_t>(m)].box;
-  // The terms of sizeAlong (Fabrication.h), one per side.
-  for (int k = 0; k < 3; ++k)
+  int k = 0;
+  if (chordAlong(box, u, &k) > 0.0)
   {
-    const double c = std::abs(box.axes.col(k).dot(u));
-    if (c > 1e-12)
-    {
-      row.terms.push_back({ { m, k }, factor * c });
-    }
+    row.terms.push_back({ { m, k }, factor / std::abs(box.axes.col(k).dot(u)) });
   }
 }
 
-// The compatibility rows of a tenon joint (header): across the width and the
-// thickness, along the tenon, and the mortise part's depth kept.
+// The compatibility rows of a tenon joint (header): the tenon block (its
+// centre c_T + (e_T,0 / 2 + f_d D / 2) a, its half sides f_d D / 2 along a,
+// f_w e_T,1 / 2 along T's width w and f_t e_T,2 / 2 along n) inside M's box
+// less the wall, side by side of M: on the side k* the tenon enters through
+// (the one that bounds the chord D) only at the far face, on the others at
+// both; and M's depth D kept.
 std::vector<Row> jointRows(const Model& model,
   const Contact& contact,
   const PartRefinementOptions& options)
@@ -68,33 +71,44 @@ std::vector<Row> jointRows(const Model& model,
   const OrientedBox& mb = model.parts[static_cast<std::size_t>(m)].box;
   const double side = (contact.point - tb.center).dot(tb.axes.col(0)) >= 0.0 ? 1.0 : -1.0;
   const Eigen::Vector3d a = side * tb.axes.col(0);
-  const double depth = sizeAlong(mb, a);
+  const Eigen::Vector3d w = tb.axes.col(1);
+  const Eigen::Vector3d n = a.cross(w);
+  int entry = 0;
+  const double depth = chordAlong(mb, a, &entry);
   const double wall = options.wallFraction * depth;
+  const double fd = options.sizes.tenonDepthFraction;
+  const double fw = options.sizes.tenonWidthFraction;
+  const double ft = options.sizes.tenonThicknessFraction;
+  const double entryCosine = std::abs(mb.axes.col(entry).dot(a));
   std::vector<Row> rows;
-  const double fractions[3] = {
-    0.0, options.sizes.tenonWidthFraction, options.sizes.tenonThicknessFraction
-  };
-  for (int k = 1; k <= 2; ++k)
+  for (int k = 0; k < 3; ++k)
   {
-    // f/2 e_T,k - D_M(u) / 2 <= -|(c_T - c_M) . u| - wall
-    const Eigen::Vector3d u = tb.axes.col(k);
-    Row row;
-    row.terms.push_back({ { t, k }, 0.5 * fractions[k] });
-    addSizeAlong(row, model, m, u, -0.5);
-    row.bound = -std::abs((tb.center - mb.center).dot(u)) - wall;
-    rows.push_back(std::move(row));
+    const Eigen::Vector3d u = mb.axes.col(k);
+    const double au = a.dot(u);
+    const double offset = (tb.center - mb.center).dot(u);
+    // Along u, the block reaches s (centre - c_M) . u + its half shadow.
+    // Rows for s = +1 and -1; on the entry side only the far one.
+    for (double s : { 1.0, -1.0 })
+    {
+      if (k == entry && s * au < 0.0)
+      {
+        continue;
+      }
+      const double alongA = k == entry ? fd * std::abs(au) : 0.5 * fd * (s * au + std::abs(au));
+      Row row;
+      row.terms.push_back({ { t, 0 }, 0.5 * s * au });
+      row.terms.push_back({ { t, 1 }, 0.5 * fw * std::abs(u.dot(w)) });
+      row.terms.push_back({ { t, 2 }, 0.5 * ft * std::abs(u.dot(n)) });
+      row.terms.push_back({ { m, k }, -0.5 });
+      row.terms.push_back({ { m, entry }, alongA / entryCosine });
+      row.bound = -wall - s * offset;
+      rows.push_back(std::move(row));
+    }
   }
-  // The tenon's end a wall short of the far side:
-  // e_T,0 / 2 + f_d D_M(a) <= (c_M - c_T) . a + D_M(a) / 2 - wall, with D_M(a) kept.
-  Row row;
-  row.terms.push_back({ { t, 0 }, 0.5 });
-  row.bound =
-    (mb.center - tb.center).dot(a) + (0.5 - options.sizes.tenonDepthFraction) * depth - wall;
-  rows.push_back(std::move(row));
   // The mortise part keeps its depth along the tenon: grown about its centre
   // it would push into the tenon part's shoulder.
   Row keep;
-  addSizeAlong(keep, model, m, a, 1.0);
+  addChordAlong(keep, model, m, a, 1.0);
   keep.bound = depth;
   keep.equal = true;
   rows.push_back(std::move(keep));
@@ -228,9 +242,21 @@ Status refineParts(Model& model,
     return Status::success(); // every joint fits: the closest dimensions are the current ones
   }
 
-  // Congruent parts' corresponding sides: of the sides of q as long as side k
-  // of p (the sides of a square section tie), the one most nearly parallel.
-  std::vector<std::array<int, 3>> congruent; // (variable of p, variable of q, 0)
+  // Congruent parts share their corresponding sides' variables (of the sides
+  // of q as long as side k of p, the sides of a square section tie, the one
+  // most nearly parallel): union-find over the sides.
+  const int sides = static_cast<int>(firstVariable.size()) * 3;
+  std::vector<int> parent(static_cast<std::size_t>(sides));
+  std::iota(parent.begin(), parent.end(), 0);
+  auto find = [&](int v)
+  {
+    while (parent[static_cast<std::size_t>(v)] != v)
+    {
+      v = parent[static_cast<std::size_t>(v)] =
+        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
+    }
+    return v;
+  };
   for (const auto& edge : model.repetitions)
   {
     const auto a = firstVariable.find(edge[0]), b = firstVariable.find(edge[1]);
@@ -255,18 +281,33 @@ Status refineParts(Model& model,
           match = l;
         }
       }
-      congruent.push_back({ { a->second + k, b->second + match, 0 } });
+      parent[static_cast<std::size_t>(find(a->second + k))] = find(b->second + match);
     }
   }
-
-  // The program over the joints marked in `included`; the solution in x.
-  using ET = CGAL::Gmpzf;
-  const int variables = static_cast<int>(firstVariable.size()) * 3;
+  std::vector<int> variableOf(static_cast<std::size_t>(sides), -1);
+  int variables = 0;
+  for (int v = 0; v < sides; ++v)
+  {
+    const int root = find(v);
+    if (variableOf[static_cast<std::size_t>(root)] < 0)
+    {
+      variableOf[static_cast<std::size_t>(root)] = variables++;
+    }
+    variableOf[static_cast<std::size_t>(v)] = variableOf[static_cast<std::size_t>(root)];
+  }
   auto extentOf = [&](int p, int k)
   { return model.parts[static_cast<std::size_t>(p)].box.extent[k]; };
+
+  // The program over the joints marked in `included`; the solution, per
+  // side, in x. A kept size along one side is a fixed variable; rows that
+  // repeat another (the same side kept by two joints) are dropped, so that
+  // the program has no redundant equalities (on which the simplex could stall).
+  using ET = CGAL::Gmpzf;
   std::vector<double> x;
   auto solve = [&](const std::vector<bool>& included) -> bool
   {
+    CGAL::Quadratic_program_options settings;
+    settings.set_pricing_strategy(CGAL::QP_BLAND); // no cycling on degenerate programs
     CGAL::Quadratic_program<double> qp(
       CGAL::SMALLER, true, options.minimumScale, true, options.maximumScale);
     for (int j = 0; j < variables; ++j)
@@ -275,6 +316,7 @@ Status refineParts(Model& model,
       qp.set_c(j, -2.0);
     }
     qp.set_c0(static_cast<double>(variables));
+    std::set<std::vector<std::pair<int, long long>>> seen;
     int r = 0;
     for (std::size_t joint = 0; joint < jointRowSets.size(); ++joint)
     {
@@ -284,10 +326,33 @@ Status refineParts(Model& model,
       }
       for (const Row& row : jointRowSets[joint])
       {
+        std::map<int, double> terms; // on the shared variables
         for (const auto& [index, coefficient] : row.terms)
         {
-          const int j = firstVariable.at(index.first) + index.second;
-          qp.set_a(j, r, coefficient * extentOf(index.first, index.second));
+          terms[variableOf[static_cast<std::size_t>(firstVariable.at(index.first) +
+            index.second)]] += coefficient * extentOf(index.first, index.second);
+        }
+        if (row.equal && terms.size() == 1)
+        {
+          const auto& [j, a] = *terms.begin();
+          qp.set_l(j, true, row.bound / a);
+          qp.set_u(j, true, row.bound / a);
+          continue;
+        }
+        std::vector<std::pair<int, long long>> key;
+        const double unit = 1e-12 * std::max(std::abs(row.bound), 1e-300);
+        for (const auto& [j, a] : terms)
+        {
+          key.emplace_back(j, std::llround(a / unit));
+        }
+        key.emplace_back(row.equal ? -1 : -2, std::llround(row.bound / unit));
+        if (!seen.insert(key).second)
+        {
+          continue;
+        }
+        for (const auto& [j, a] : terms)
+        {
+          qp.set_a(j, r, a);
         }
         qp.set_b(r, row.bound);
         if (row.equal)
@@ -297,24 +362,23 @@ Status refineParts(Model& model,
         ++r;
       }
     }
-    for (const auto& pair : congruent)
-    {
-      qp.set_a(pair[0], r, 1.0);
-      qp.set_a(pair[1], r, -1.0);
-      qp.set_r(r, CGAL::EQUAL);
-      qp.set_b(r, 0.0);
-      ++r;
-    }
-    const CGAL::Quadratic_program_solution<ET> solution = CGAL::solve_quadratic_program(qp, ET());
+    const CGAL::Quadratic_program_solution<ET> solution =
+      CGAL::solve_quadratic_program(qp, ET(), settings);
     if (solution.is_infeasible() || !solution.is_optimal())
     {
       return false;
     }
     report.objective = CGAL::to_double(solution.objective_value());
-    x.clear();
+    std::vector<double> values;
     for (auto it = solution.variable_values_begin(); it != solution.variable_values_end(); ++it)
     {
-      x.push_back(CGAL::to_double(*it));
+      values.push_back(CGAL::to_double(*it));
+    }
+    x.assign(static_cast<std::size_t>(sides), 1.0);
+    for (int v = 0; v < sides; ++v)
+    {
+      x[static_cast<std::size_t>(v)] =
+        values[static_cast<std::size_t>(variableOf[static_cast<std::size_t>(v)])];
     }
     return true;
   };

@@ -17,7 +17,8 @@
 // with the wall wallFraction of M's size along a; and, for every part, each
 // side within [minimumScale, maximumScale] of its old value, and congruent
 // parts (the repetition graph) kept congruent. M's size along a direction u is
-// sum_k |axis_k . u| e_k, so every constraint is linear in e: a convex
+// the chord through its centre, e_k / |axis_k . u| for the side k that bounds
+// it (chosen on the current box), so every constraint is linear in e: a convex
 // quadratic program, solved exactly by CGAL's QP solver. Each part whose sides
 // change is scaled about its centre along its OBB axes.
 #pragma once
