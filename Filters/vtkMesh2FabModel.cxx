@@ -2,6 +2,7 @@
 
 #include "vtkMesh2FabArrayNames.h"
 
+#include "DisjointSets.h"
 #include "PartAnalysis.h"
 
 #include "vtkCellArray.h"
@@ -76,28 +77,6 @@ vtkDataArray* partArray(vtkFieldData* fd,
   }
   return array;
 }
-
-// Union-find over triangles, for parts by face connectivity.
-struct DisjointSets
-{
-  std::vector<int> parent;
-  explicit DisjointSets(std::size_t n)
-    : parent(n)
-  {
-    std::iota(parent.begin(), parent.end(), 0);
-  }
-  int find(int x)
-  {
-    while (parent[static_cast<std::size_t>(x)] != x)
-    {
-      parent[static_cast<std::size_t>(x)] =
-        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-      x = parent[static_cast<std::size_t>(x)];
-    }
-    return x;
-  }
-  void unite(int a, int b) { parent[static_cast<std::size_t>(find(a))] = find(b); }
-};
 
 struct PointKey
 {

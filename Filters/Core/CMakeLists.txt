@@ -26,6 +26,7 @@ set(mesh2fab_core_sources
 set(mesh2fab_core_headers
   AngleOptimization.h
   BeliefPropagation.h
+  DisjointSets.h
   Fabrication.h
   Furniture.h
   Geometry.h

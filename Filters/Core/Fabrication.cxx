@@ -1,5 +1,6 @@
 #include "Fabrication.h"
 
+#include "DisjointSets.h"
 #include "Joints.h"
 
 #include <Eigen/Geometry>
@@ -16,31 +17,21 @@ namespace mesh2fab
 std::vector<CutListRow> cutList(const Model& model)
 {
   const int n = model.numberOfParts();
-  // Classes of the repetition graph (union-find), split by material.
-  std::vector<int> parent(static_cast<std::size_t>(n));
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int x)
-  {
-    while (parent[static_cast<std::size_t>(x)] != x)
-    {
-      x = parent[static_cast<std::size_t>(x)] =
-        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-    }
-    return x;
-  };
+  // Classes of the repetition graph, split by material.
+  DisjointSets classes(static_cast<std::size_t>(n));
   for (const auto& r : model.repetitions)
   {
     if (model.parts[static_cast<std::size_t>(r[0])].material ==
       model.parts[static_cast<std::size_t>(r[1])].material)
     {
-      parent[static_cast<std::size_t>(find(r[0]))] = find(r[1]);
+      classes.unite(r[0], r[1]);
     }
   }
   std::map<int, std::size_t> rowOf;
   std::vector<CutListRow> rows;
   for (int p = 0; p < n; ++p)
   {
-    const int root = find(p);
+    const int root = classes.find(p);
     auto it = rowOf.find(root);
     if (it == rowOf.end())
     {

@@ -1,6 +1,7 @@
 // The one translation unit of CGAL's quadratic programming solver.
 #include "PartRefinement.h"
 
+#include "DisjointSets.h"
 #include "Geometry.h"
 #include "Joints.h"
 
@@ -246,17 +247,7 @@ Status refineParts(Model& model,
   // of q as long as side k of p, the sides of a square section tie, the one
   // most nearly parallel): union-find over the sides.
   const int sides = static_cast<int>(firstVariable.size()) * 3;
-  std::vector<int> parent(static_cast<std::size_t>(sides));
-  std::iota(parent.begin(), parent.end(), 0);
-  auto find = [&](int v)
-  {
-    while (parent[static_cast<std::size_t>(v)] != v)
-    {
-      v = parent[static_cast<std::size_t>(v)] =
-        parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(v)])];
-    }
-    return v;
-  };
+  DisjointSets shared(static_cast<std::size_t>(sides));
   for (const auto& edge : model.repetitions)
   {
     const auto a = firstVariable.find(edge[0]), b = firstVariable.find(edge[1]);
@@ -281,14 +272,14 @@ Status refineParts(Model& model,
           match = l;
         }
       }
-      parent[static_cast<std::size_t>(find(a->second + k))] = find(b->second + match);
+      shared.unite(a->second + k, b->second + match);
     }
   }
   std::vector<int> variableOf(static_cast<std::size_t>(sides), -1);
   int variables = 0;
   for (int v = 0; v < sides; ++v)
   {
-    const int root = find(v);
+    const int root = shared.find(v);
     if (variableOf[static_cast<std::size_t>(root)] < 0)
     {
       variableOf[static_cast<std::size_t>(root)] = variables++;
