@@ -127,6 +127,20 @@ vtkSmartPointer<vtkRenderWindow> RenderModel(vtkPolyData* model,
     renderer->AddActor(graphActor(graph, 0, 0.004 * diagonal, red));
     renderer->AddActor(graphActor(graph, 1, 0.0025 * diagonal, blue));
   }
+  if (options.markers && options.markers->GetNumberOfLines() > 0)
+  {
+    vtkNew<vtkTubeFilter> tubes;
+    tubes->SetInputData(options.markers);
+    tubes->SetRadius(0.003 * diagonal);
+    tubes->SetNumberOfSides(8);
+    vtkNew<vtkPolyDataMapper> markerMapper;
+    markerMapper->SetInputConnection(tubes->GetOutputPort());
+    markerMapper->ScalarVisibilityOff();
+    vtkNew<vtkActor> markerActor;
+    markerActor->SetMapper(markerMapper);
+    markerActor->GetProperty()->SetColor(0.9, 0.45, 0.0);
+    renderer->AddActor(markerActor);
+  }
 
   // A three-quarter view from the front, right and above.
   const int up = options.upAxis;

@@ -27,6 +27,9 @@ struct PictureOptions
   bool drawGraph = true;  // contact edges red, repetition edges blue
   double zoom = 1.0;      // camera zoom after fitting the model
   bool frontView = false; // nearly from the front (for rows of models) instead of three-quarter
+  // Joint markers (joint forming's output 2: weld seams, fastener axes), drawn
+  // as dark orange tubes when given.
+  vtkPolyData* markers = nullptr;
 };
 
 // A render window (offscreen) showing the model and, when given, its graph.

@@ -649,6 +649,10 @@ int runAnalyze(const CommonOptions& options, Stage stage)
     { "seed", analysis->GetSeed() } };
   mesh2fab::PictureOptions picture;
   picture.upAxis = upAxisFor(options.up, options.input);
+  if (stage == Stage::Reform && options.forming)
+  {
+    picture.markers = vtkPolyData::SafeDownCast(forming->GetOutputDataObject(2));
+  }
   if (suggest)
   {
     picture.colorBy = mesh2fab::ColorBy::Material;

@@ -955,16 +955,32 @@ Status formJoints(Model& model,
             break;
           }
         }
-        if (best < 0)
-        {
-          skip("no seam found where " + name(small) + " meets " + name(large));
-          continue;
-        }
         JointMarker seam;
         seam.contact = static_cast<int>(c);
         seam.type = contact.jointType;
-        seam.points = chains[static_cast<std::size_t>(best)];
-        seam.closed = closed[static_cast<std::size_t>(best)];
+        if (best >= 0)
+        {
+          seam.points = chains[static_cast<std::size_t>(best)];
+          seam.closed = closed[static_cast<std::size_t>(best)];
+        }
+        else
+        {
+          // No loop round the member near the contact (members side by
+          // side, a sheet on a frame): a bead along the member through the
+          // contact point, where both parts' shadows on that line overlap.
+          const Eigen::Vector3d d = member.box.axes.col(0);
+          const double lo = std::max(member.box.center.dot(d) - 0.5 * sizeAlong(member.box, d),
+            other.center.dot(d) - 0.5 * sizeAlong(other, d));
+          const double hi = std::min(member.box.center.dot(d) + 0.5 * sizeAlong(member.box, d),
+            other.center.dot(d) + 0.5 * sizeAlong(other, d));
+          if (!(hi > lo))
+          {
+            skip("no seam found where " + name(small) + " meets " + name(large));
+            continue;
+          }
+          const double at = contact.point.dot(d);
+          seam.points = { contact.point + (lo - at) * d, contact.point + (hi - at) * d };
+        }
         report.markers.push_back(std::move(seam));
         marked = true;
         break;

@@ -27,8 +27,11 @@
 // - half_lap: where the two parts overlap as they cross, each loses the half
 //   of the crossing on the other's side of the mid-plane (normal to both parts'
 //   long axes), grown by the clearance across.
-// - weld: no cut; a marker, the seam: the loop where a plane just inside the
-//   end part, parallel to the face part's face at the contact, cuts it.
+// - weld: no cut; a marker, the seam round the smaller member: the loop where
+//   a plane just inside it, across its own axis (where its end meets the other
+//   part) or parallel to the other part's face, cuts it; where neither cuts a
+//   loop near the contact (members side by side), a bead along the member
+//   through the contact point, as long as the two parts overlap along it.
 // - bolt, screw, rivet: no cut; a marker, the fastener's axis through the face
 //   part (normal to its face at the contact) into the end part, and a ring of
 //   its diameter where it enters.
