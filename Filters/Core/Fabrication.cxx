@@ -137,6 +137,26 @@ double chordAlong(const OrientedBox& box, const Eigen::Vector3d& u, int* axis)
   return std::isfinite(chord) ? chord : 0.0;
 }
 
+bool insideBox(const OrientedBox& box, const Eigen::Vector3d& point, double margin)
+{
+  const Eigen::Vector3d local = box.axes.transpose() * (point - box.center);
+  return (local.array().abs() <= 0.5 * box.extent.array() + margin).all();
+}
+
+bool tenonInMortise(const Model& model, const Contact& contact, const FabricationOptions& sizes)
+{
+  OrientedBox block;
+  if (!tenonBlock(model, contact, sizes, block))
+  {
+    return false;
+  }
+  // The shoulder (the tenon part's end face centre) in or at the mortise part.
+  const Eigen::Vector3d shoulder = block.center - 0.5 * block.extent[0] * block.axes.col(0);
+  return insideBox(model.parts[static_cast<std::size_t>(contact.mortisePart)].box,
+    shoulder,
+    0.25 * block.extent[2] + 1e-9 * model.scale);
+}
+
 bool validFabricationOptions(const FabricationOptions& options)
 {
   auto fraction = [](double f) { return f > 0.0 && f <= 1.0; };

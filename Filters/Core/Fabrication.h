@@ -88,6 +88,15 @@ double sizeAlong(const OrientedBox& box, const Eigen::Vector3d& u);
 // `axis`, where given, receives the side k that bounds it.
 double chordAlong(const OrientedBox& box, const Eigen::Vector3d& u, int* axis = nullptr);
 
+// Whether a point lies in a box (grown by `margin` on every side).
+bool insideBox(const OrientedBox& box, const Eigen::Vector3d& point, double margin = 0.0);
+
+// Whether a tenon joint's tenon (tenonBlock) stands in its mortise part: its
+// shoulder, the tenon part's end face centre, in the mortise part's box or
+// within a quarter of the tenon's thickness of it. A tenon part whose end face
+// is off the mortise part (a diagonal brace touching it with a corner) has none.
+bool tenonInMortise(const Model& model, const Contact& contact, const FabricationOptions& sizes);
+
 // The joint list of an analysed model (with joints inferred or tagged).
 std::vector<JointListRow> jointList(const Model& model, const FabricationOptions& options);
 

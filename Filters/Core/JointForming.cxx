@@ -645,6 +645,12 @@ Status formJoints(Model& model,
           skip("it has no tenon and mortise parts");
           continue;
         }
+        if (!tenonInMortise(model, contact, options.sizes))
+        {
+          skip("the end of " + name(end) + " does not meet " + name(face) +
+            ": the tenon would stand outside it");
+          continue;
+        }
         // The tenon reaches a little back into its part so that the union has
         // no coplanar shoulder; the mortise is the tenon grown by the
         // clearance on its sides and at its end.
@@ -680,7 +686,8 @@ Status formJoints(Model& model,
         {
           // Through dovetails at a corner.
           const double d = frame.through;
-          if (!(d > 0.0))
+          if (!(d > 0.0) ||
+            !insideBox(faceBox, frame.shoulder + 0.5 * d * frame.a, 1e-9 * model.scale))
           {
             skip("the tail part " + name(end) + " does not reach the pin part " + name(face));
             continue;
@@ -756,7 +763,10 @@ Status formJoints(Model& model,
         // End to face, or (where the end part's end does not meet the face
         // part) side to face, across the contact.
         const Part& endPart = model.parts[static_cast<std::size_t>(end)];
-        const EndFrame across = frame.through > 0.0 && endness(endPart, contact.point) >= 0.5
+        const EndFrame across = frame.through > 0.0 && endness(endPart, contact.point) >= 0.5 &&
+            insideBox(faceBox,
+              frame.shoulder + 0.5 * std::min(frame.through, frame.depth) * frame.a,
+              1e-9 * model.scale)
           ? frame
           : faceFrame(model, contact, end, face);
         const double diameter =
@@ -766,9 +776,11 @@ Status formJoints(Model& model,
         const double intoFace =
           std::min(options.sizes.tenonDepthFraction * across.through, 3.0 * diameter);
         const double intoEnd = std::min(0.4 * across.length, 3.0 * diameter);
-        if (!(intoFace > 0.0))
+        // Where the parts barely overlap on the face, no dowel fits.
+        if (!(intoFace > 0.0) || across.thickness < 0.25 * endBox.extent[2])
         {
-          skip("the dowelled part " + name(end) + " does not reach " + name(face));
+          skip(name(end) + " and " + name(face) +
+            " share no face that dowels could cross (they meet at an edge or a corner)");
           continue;
         }
         const int count = across.width < 4.0 * diameter

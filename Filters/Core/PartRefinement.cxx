@@ -106,6 +106,18 @@ std::vector<Row> jointRows(const Model& model,
       rows.push_back(std::move(row));
     }
   }
+  // The shoulder stays in the mortise part (shortened about its centre, the
+  // tenon part would pull its end out): on the entry side k*, with
+  // sigma = sign(a . u), -(e_T,0 / 2) |a . u| - e_M,k* / 2 <= sigma (c_T - c_M) . u.
+  {
+    const Eigen::Vector3d u = mb.axes.col(entry);
+    const double au = a.dot(u);
+    Row row;
+    row.terms.push_back({ { t, 0 }, -0.5 * std::abs(au) });
+    row.terms.push_back({ { m, entry }, -0.5 });
+    row.bound = (au >= 0.0 ? 1.0 : -1.0) * (tb.center - mb.center).dot(u);
+    rows.push_back(std::move(row));
+  }
   // The mortise part keeps its depth along the tenon: grown about its centre
   // it would push into the tenon part's shoulder.
   Row keep;
@@ -219,6 +231,10 @@ Status refineParts(Model& model,
     if (!(tenon.box.extent.minCoeff() > 0.0) || !(mortise.box.extent.minCoeff() > 0.0))
     {
       continue; // a flat or empty box has no sides to scale
+    }
+    if (!tenonInMortise(model, contact, options.sizes))
+    {
+      continue; // no tenon will be cut (joint forming says why)
     }
     ++report.joints;
     fits.push_back(jointFits(model, contact, options));

@@ -12,8 +12,9 @@
 //     inside M with a wall on both sides;
 //   - along the tenon (axis a, from T into M), the tenon's end stays a wall
 //     short of M's far face;
-//   - M keeps its size along a (grown about its centre, it would push into
-//     T's shoulder);
+//   - T's shoulder stays in M (shortened about its centre, T would pull its
+//     end out), and M keeps its size along a (grown about its centre, it
+//     would push into T's shoulder);
 // with the wall wallFraction of M's size along a; and, for every part, each
 // side within [minimumScale, maximumScale] of its old value, and congruent
 // parts (the repetition graph) kept congruent. M's size along a direction u is

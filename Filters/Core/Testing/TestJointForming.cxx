@@ -241,6 +241,26 @@ TEST(JointForming, DowelsCrossASideToFaceContact)
   EXPECT_NEAR(model.parts[2].box.center.x(), 0.1, 1e-9);
   EXPECT_NEAR(model.parts[3].box.center.x(), 0.3, 1e-9);
   expectSolidsApart(model);
+
+  // Boards that meet at an edge only share no face for dowels, nor does a
+  // tenon on one stand in the other.
+  for (const char* type : { "dowel", "mortise_and_tenon" })
+  {
+    Model corner = joined(boxPart("a", { 0.0, 0.0, 0.0 }, { 0.3, 0.2, 0.018 }),
+      boxPart("b", { 0.3, 0.2, 0.0 }, { 0.6, 0.4, 0.018 }),
+      type);
+    corner.contacts[0].tenonPart = 0;
+    corner.contacts[0].mortisePart = 1;
+    const Model before = corner;
+    ASSERT_TRUE(formJoints(corner, JointFormingOptions(), report, warnings).ok());
+    EXPECT_EQ(report.formed, 0) << type;
+    EXPECT_TRUE(report.addedParts.empty());
+    ASSERT_EQ(report.skippedReasons.size(), 1u) << type;
+    EXPECT_NE(report.skippedReasons[0].find(type[0] == 'd' ? "share no face" : "does not meet"),
+      std::string::npos)
+      << report.skippedReasons[0];
+    EXPECT_EQ(corner.parts[1].vertices, before.parts[1].vertices);
+  }
 }
 
 TEST(JointForming, DovetailsAtACornerGoThrough)

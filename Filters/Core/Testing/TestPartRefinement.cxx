@@ -202,10 +202,22 @@ TEST(PartRefinement, JointsThatCannotFitWithTheOthersAreLeftOut)
 
 TEST(PartRefinement, CongruentPartsStayCongruent)
 {
+  // The legs reach 20 mm into the 30 mm top.
   Model table = testing::makeFiveBoxTable();
   for (Part& part : table.parts)
   {
     part.material = Material::Wood;
+  }
+  for (int leg = 0; leg < 4; ++leg)
+  {
+    Part& part = table.parts[static_cast<std::size_t>(leg)];
+    for (Eigen::Index v = 0; v < part.vertices.rows(); ++v)
+    {
+      if (part.vertices(v, 2) > 0.69)
+      {
+        part.vertices(v, 2) = 0.72;
+      }
+    }
   }
   Warnings warnings;
   ASSERT_TRUE(analyzeModel(table, PartAnalysisOptions(), warnings).ok());
@@ -216,10 +228,12 @@ TEST(PartRefinement, CongruentPartsStayCongruent)
     contact.tenonPart = std::min(contact.parts[0], contact.parts[1]);
     contact.mortisePart = 4;
   }
-  // Tenons 2/3 of the top's depth and walls of 40% of it: the legs must
-  // shorten (the top keeps its thickness, the depth of the mortises).
+  // Tenons 2/3 of the top's depth and walls of 20% of it: the tenons would
+  // end 10 mm above the top's upper face less the wall, so the legs shorten
+  // (the top keeps its thickness, the depth of the mortises), all alike, and
+  // their ends stay in the top.
   PartRefinementOptions options;
-  options.wallFraction = 0.4;
+  options.wallFraction = 0.2;
   PartRefinementReport report;
   ASSERT_TRUE(refineParts(table, options, report, warnings).ok());
   ASSERT_TRUE(report.feasible);
@@ -227,10 +241,13 @@ TEST(PartRefinement, CongruentPartsStayCongruent)
   {
     EXPECT_TRUE(jointFits(table, contact, options));
   }
-  for (int leg = 1; leg < 4; ++leg)
+  EXPECT_EQ(report.refinedParts, (std::vector<int>{ 0, 1, 2, 3 }));
+  EXPECT_LT(table.parts[0].box.extent[0], 0.72 - 1e-3);
+  for (int leg = 0; leg < 4; ++leg)
   {
-    EXPECT_TRUE(table.parts[static_cast<std::size_t>(leg)].box.extent.isApprox(
-      table.parts[0].box.extent, 1e-9));
+    const Part& part = table.parts[static_cast<std::size_t>(leg)];
+    EXPECT_TRUE(part.box.extent.isApprox(table.parts[0].box.extent, 1e-9));
+    EXPECT_GE(part.vertices.col(2).maxCoeff(), 0.7 - 1e-9); // still in the top
   }
 }
 
