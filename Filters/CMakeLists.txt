@@ -5,6 +5,7 @@ set(classes
   vtkMesh2FabAngleOptimization
   vtkMesh2FabDatabaseReader
   vtkMesh2FabDatabaseStage
+  vtkMesh2FabDesignCheck
   vtkMesh2FabFabricationSpecification
   vtkMesh2FabFurnitureSource
   vtkMesh2FabJointForming

@@ -91,6 +91,25 @@ constexpr const char* RepetitionPair = "RepetitionPair";
 constexpr const char* ModelScale = "ModelScale";
 constexpr const char* ModelCategory = "ModelCategory";
 constexpr const char* ModelUpAxis = "ModelUpAxis";
+// Design check (vtkMesh2FabDesignCheck): per model.
+constexpr const char* DesignHD95 = "DesignHD95";
+constexpr const char* DesignBoxRatio = "DesignBoxRatio";
+constexpr const char* DesignFloorDepth = "DesignFloorDepth";
+constexpr const char* DesignFloatingParts = "DesignFloatingParts";
+constexpr const char* DesignInputFloatingParts = "DesignInputFloatingParts";
+constexpr const char* DesignMaxInterference = "DesignMaxInterference";
+constexpr const char* DesignOpenParts = "DesignOpenParts";
+constexpr const char* DesignOffStockParts = "DesignOffStockParts";
+constexpr const char* DesignChecks = "DesignChecks";       // names of the checks
+constexpr const char* DesignCheckPassed = "DesignCheckPassed"; // 1/0 per check
+constexpr const char* DesignPassed = "DesignPassed";
+constexpr const char* DesignMillimetresPerUnit = "DesignMillimetresPerUnit";
+// Design check: per part and per contact.
+constexpr const char* PartSectionMm = "PartSectionMm";
+constexpr const char* PartStockForm = "PartStockForm";
+constexpr const char* PartClosed = "PartClosed";
+constexpr const char* PartFloating = "PartFloating";
+constexpr const char* ContactInterference = "ContactInterference";
 // Graph output.
 constexpr const char* GraphEdgeKind = "GraphEdgeKind";
 } // namespace arrays

@@ -20,6 +20,7 @@ vtkMesh2FabReform::~vtkMesh2FabReform()
 {
   this->SetPartTargets(nullptr);
   this->SetCategories(nullptr);
+  this->SetStockFile(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -104,6 +105,19 @@ int vtkMesh2FabReform::RequestData(vtkInformation* vtkNotUsed(request),
   options.stretchToContacts = this->StretchToContacts;
   options.propagation.maxIterations = this->MaxIterations;
   options.propagation.damping = this->Damping;
+  options.fit = this->Fit == FIT_PAPER ? mesh2fab::ReformFit::Paper : mesh2fab::ReformFit::Design;
+  options.millimetresPerUnit = this->MillimetresPerUnit;
+  options.splitMembers = this->SplitMembers;
+  mesh2fab::StockTable stock;
+  if (this->StockFile && *this->StockFile)
+  {
+    const mesh2fab::Status read = mesh2fab::readStockTable(this->StockFile, stock);
+    if (!read)
+    {
+      return run.fail("StockFile: " + read.message());
+    }
+    options.stock = &stock;
+  }
   mesh2fab::ReformReport report;
   const mesh2fab::Status status = mesh2fab::reformModel(model,
     targets,
@@ -119,6 +133,9 @@ int vtkMesh2FabReform::RequestData(vtkInformation* vtkNotUsed(request),
   {
     return result;
   }
+  this->SplitParts = report.splitParts;
+  this->KeptSections = report.keptSections;
+  this->UsedMillimetresPerUnit = report.millimetresPerUnit;
   // New geometry: the output is built from the reformed model (the input's own
   // point and cell arrays belonged to the old parts).
   output->ShallowCopy(mesh2fab::ToPolyData(model));
@@ -131,6 +148,10 @@ void vtkMesh2FabReform::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Target: " << this->Target << "\n";
+  os << indent << "Fit: " << (this->Fit == FIT_PAPER ? "paper" : "design") << "\n";
+  os << indent << "MillimetresPerUnit: " << this->MillimetresPerUnit << "\n";
+  os << indent << "SplitMembers: " << this->SplitMembers << "\n";
+  os << indent << "StockFile: " << (this->StockFile ? this->StockFile : "") << "\n";
   os << indent << "PartTargets: " << (this->PartTargets ? this->PartTargets : "") << "\n";
   os << indent << "UseAllParts: " << this->UseAllParts << "\n";
   os << indent << "Compact: " << this->Compact << "\n";

@@ -6,10 +6,15 @@
  * to wood or to metal, FLIP wood to metal and metal to wood, or per part by
  * PartTargets) and is replaced by the database part that sum-product loopy
  * belief propagation chooses for it (shape, target material, the database's
- * contact pairs, one choice for congruent parts). The replacements are aligned
- * to the original parts' boxes, scaled along their longest axis only, and moved
- * back into contact by least squares (equ:contact), the part with most contacts
- * fixed.
+ * contact pairs, one choice for congruent parts). By default (Fit = DESIGN)
+ * each replacement is fitted to the original part's box in every dimension its
+ * material does not define (a board's thickness, a bar's or tube's section:
+ * the original's where the target material's stock has it, else the
+ * replacement's in real size), in the axis map that lies closest to the
+ * original surface, and parts of several members in one mesh are reformed
+ * member by member. Fit = PAPER aligns and scales along the longest axis only
+ * (section 4.3). The parts are then moved back into contact by least squares
+ * (equ:contact), the part with most contacts fixed.
  *
  * Input 0: an analysed model with materials (tagged, or from
  * vtkMesh2FabMaterialSuggestion). Input 1 (optional): a database; the default
@@ -42,6 +47,38 @@ public:
   /** The target for the whole model: AS_LISTED, TO_WOOD, TO_METAL or FLIP (default). */
   vtkSetClampMacro(Target, int, AS_LISTED, FLIP);
   vtkGetMacro(Target, int);
+  ///@}
+  enum Fits
+  {
+    FIT_PAPER = 0, // section 4.3: scaled along the longest axis only
+    FIT_DESIGN = 1 // fitted to the original's box, the material's section kept (default)
+  };
+  ///@{
+  /** How replacements are sized and oriented: FIT_PAPER or FIT_DESIGN (default). */
+  vtkSetClampMacro(Fit, int, FIT_PAPER, FIT_DESIGN);
+  vtkGetMacro(Fit, int);
+  ///@}
+  ///@{
+  /** Millimetres per model unit (1000 for metres); 0 (default) detects it from the size. */
+  vtkSetClampMacro(MillimetresPerUnit, double, 0.0, 1e9);
+  vtkGetMacro(MillimetresPerUnit, double);
+  ///@}
+  ///@{
+  /** With FIT_DESIGN, reform parts of several members member by member (default on). */
+  vtkSetMacro(SplitMembers, bool);
+  vtkGetMacro(SplitMembers, bool);
+  vtkBooleanMacro(SplitMembers, bool);
+  ///@}
+  ///@{
+  /** A stock table (the form of Data/stock.json); empty: the project's. */
+  vtkSetStringMacro(StockFile);
+  vtkGetStringMacro(StockFile);
+  ///@}
+  ///@{
+  /** After an update: parts split into members, and the parts that kept their own section. */
+  vtkGetMacro(SplitParts, int);
+  vtkGetMacro(KeptSections, int);
+  vtkGetMacro(UsedMillimetresPerUnit, double);
   ///@}
   ///@{
   /** Per-part targets that override Target: "seat=wood,leg_0=metal" (names or ids). */
@@ -123,6 +160,13 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   int Target = FLIP;
+  int Fit = FIT_DESIGN;
+  double MillimetresPerUnit = 0.0;
+  bool SplitMembers = true;
+  char* StockFile = nullptr;
+  int SplitParts = 0;
+  int KeptSections = 0;
+  double UsedMillimetresPerUnit = 1000.0;
   char* PartTargets = nullptr;
   bool UseAllParts = false;
   bool Compact = false;

@@ -256,8 +256,12 @@
       <Documentation long_help="Stage 3: every part replaced from the database for its target material, contacts restored." short_help="Reform for a target material.">
         Section 4.3 of Mesh2Fab: each part is replaced by the database part that loopy
         belief propagation chooses for its target material (shape, the database's contact
-        pairs, one choice for congruent parts); the replacements are aligned to the
-        original boxes, scaled along their longest axis, and moved back into contact by
+        pairs, one choice for congruent parts). With Fit "Design" (the default) each
+        replacement takes the original part's size in every dimension its material does not
+        define (a board's thickness, a tube's or bar's section stay the material's), in the
+        orientation closest to the original surface, and parts of several members in one mesh
+        are reformed member by member; Fit "Paper" aligns the boxes and scales along the
+        longest axis only, as section 4.3 does. The parts are then moved back into contact by
         least squares. Output 0 is the reformed model, analysed anew, with PartSourceModel
         and PartSourcePart; output 1 its graphs. The default database is used when none is
         connected.
@@ -294,6 +298,25 @@
         </EnumerationDomain>
         <Documentation>The target material of the whole model: wood, metal, flip (wood to metal and metal to wood), or only the parts listed in PartTargets.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="Fit" command="SetFit" number_of_elements="1" default_values="1">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Paper"/>
+          <Entry value="1" text="Design"/>
+        </EnumerationDomain>
+        <Documentation>Design: replacements fitted to the original parts, the material's sections kept. Paper: scaled along the longest axis only (section 4.3).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MillimetresPerUnit" command="SetMillimetresPerUnit" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>Millimetres per model unit (1000 for metres, 10 for centimetres, 25.4 for inches); 0 detects it from the model's size.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="SplitMembers" command="SetSplitMembers" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>With Design fitting, reform a part made of several members in one mesh (a side frame, a back of posts and slats) member by member.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="StockFile" command="SetStockFile" number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>A stock table (JSON, the form of Data/stock.json); empty: the project's.</Documentation>
+      </StringVectorProperty>
       <StringVectorProperty name="PartTargets" command="SetPartTargets" number_of_elements="1" default_values="">
         <Documentation>Per-part targets that override Target, as part=material pairs separated by commas (part names or ids; wood or metal).</Documentation>
       </StringVectorProperty>
@@ -588,6 +611,71 @@
       </DoubleVectorProperty>
       <OutputPort name="CutList" index="0"/>
       <OutputPort name="JointList" index="1"/>
+      <Hints>
+        <ShowInMenu category="Mesh2Fab"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="Mesh2FabDesignCheck" class="vtkMesh2FabDesignCheck" label="Mesh2Fab Design Check">
+      <Documentation long_help="Does a stage's result keep the design of the original model, and can it be built?" short_help="Check a result against the original.">
+        Measures a stage's output against the original model: the two-sided 95th-percentile
+        surface distance over the model's size (hd95), the bounding box per axis, how far it
+        reaches below the floor, parts that touch nothing, the exact overlap volume of touching
+        parts, parts that are not closed solids, and sections that no stock of their material
+        has. The figures are field data (Design*, PartSectionMm, PartStockForm, PartClosed,
+        PartFloating, ContactInterference); each failed check is a warning.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A stage's output (Reform, Angle Optimization, Joint Forming...).</Documentation>
+      </InputProperty>
+      <InputProperty name="Original" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>The original model, analysed (the output of Mesh2Fab Part Analysis).</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="HD95Limit" command="SetHD95Limit" number_of_elements="1" default_values="0.05">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Largest hd95, as a fraction of the original model's size.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="BoxTolerance" command="SetBoxTolerance" number_of_elements="1" default_values="0.1">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Largest change of the bounding box on any axis, as a fraction.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="FloorTolerance" command="SetFloorTolerance" number_of_elements="1" default_values="0.01">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Largest depth below the original's floor, as a fraction of its height.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="InterferenceLimit" command="SetInterferenceLimit" number_of_elements="1" default_values="0.01">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Largest overlap of two touching parts, as a fraction of the smaller one's volume.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Interference" command="SetInterference" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Compute the exact overlap volumes (CGAL; the slowest check).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Samples" command="SetSamples" number_of_elements="1" default_values="4000">
+        <IntRangeDomain name="range" min="10" max="1000000"/>
+        <Documentation>Surface samples on each model for hd95.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MillimetresPerUnit" command="SetMillimetresPerUnit" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>Millimetres per model unit for the stock check; 0 detects it from the size.</Documentation>
+      </DoubleVectorProperty>
+      <StringVectorProperty name="StockFile" command="SetStockFile" number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>A stock table (JSON, the form of Data/stock.json); empty: the project's.</Documentation>
+      </StringVectorProperty>
       <Hints>
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>

@@ -14,6 +14,7 @@
 #include "vtkMesh2FabArrayNames.h"
 #include "vtkMesh2FabDatabase.h"
 #include "vtkMesh2FabDatabaseReader.h"
+#include "vtkMesh2FabDesignCheck.h"
 #include "vtkMesh2FabFabricationSpecification.h"
 #include "vtkMesh2FabFurnitureSource.h"
 #include "vtkMesh2FabJointForming.h"
@@ -40,6 +41,7 @@
 #include "Joints.h"
 #include "ObjParts.h"
 #include "PartAnalysis.h"
+#include "Stock.h"
 #include "TagFile.h"
 #include "Training.h"
 
@@ -372,6 +374,37 @@ bool writeMeshes(vtkPolyData* data, const std::string& folder, std::string& erro
   return status.ok();
 }
 
+// The design check's figures and verdicts for report.json.
+nlohmann::json designCheckSummary(vtkMesh2FabDesignCheck* check)
+{
+  nlohmann::json checks;
+  vtkPolyData* out = check->GetOutput();
+  vtkFieldData* fd = out->GetFieldData();
+  const double* box = check->GetBoxRatio();
+  checks["hd95"] = check->GetHD95();
+  checks["box_ratio"] = { box[0], box[1], box[2] };
+  checks["floor_depth"] = check->GetFloorDepth();
+  checks["floating_parts"] = check->GetFloatingParts();
+  checks["input_floating_parts"] =
+    fd->GetArray(mesh2fab::arrays::DesignInputFloatingParts)->GetComponent(0, 0);
+  checks["max_interference"] = check->GetMaxInterference();
+  checks["open_parts"] = check->GetOpenParts();
+  checks["off_stock_parts"] = check->GetOffStockParts();
+  auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray(mesh2fab::arrays::DesignChecks));
+  vtkDataArray* passed = fd->GetArray(mesh2fab::arrays::DesignCheckPassed);
+  nlohmann::json verdicts = nlohmann::json::object();
+  for (vtkIdType k = 0; names && passed && k < names->GetNumberOfValues(); ++k)
+  {
+    verdicts[names->GetValue(k)] = passed->GetComponent(k, 0) != 0.0;
+  }
+  checks["passed"] = verdicts;
+  checks["all_passed"] = check->GetPassed();
+  checks["thresholds"] = { { "hd95", check->GetHD95Limit() },
+    { "box", check->GetBoxTolerance() }, { "floor", check->GetFloorTolerance() },
+    { "interference", check->GetInterferenceLimit() } };
+  return checks;
+}
+
 struct CommonOptions
 {
   std::string input;
@@ -385,7 +418,11 @@ struct CommonOptions
   bool picture = true;
   bool angles = true;
   double angleThreshold = 0.2;
-  double millimetresPerUnit = 1000.0;
+  double millimetresPerUnit = 0.0; // 0: from --units
+  std::string units = "auto";
+  std::string fit = "design";
+  bool check = true;
+  std::string stock;
   bool forming = true;
   bool refine = true;
   double clearanceMm = 0.2;
@@ -478,6 +515,18 @@ int runAnalyze(const CommonOptions& options, Stage stage)
 
   vtkPolyData* model = analysis->GetOutput();
   vtkPolyData* graph = vtkPolyData::SafeDownCast(analysis->GetOutputDataObject(1));
+  // Millimetres per unit: given, or from --units, or detected from the model's size.
+  double millimetresPerUnit = options.millimetresPerUnit;
+  if (!(millimetresPerUnit > 0.0))
+  {
+    mesh2fab::parseUnits(options.units, millimetresPerUnit);
+  }
+  if (!(millimetresPerUnit > 0.0))
+  {
+    millimetresPerUnit = mesh2fab::detectMillimetresPerUnit(
+      model->GetFieldData()->GetArray(mesh2fab::arrays::ModelScale)->GetComponent(0, 0));
+  }
+  report["millimetres_per_unit"] = millimetresPerUnit;
   vtkNew<vtkMesh2FabMaterialSuggestion> suggestion;
   vtkNew<vtkMesh2FabDatabaseReader> database;
   if (suggest)
@@ -511,10 +560,17 @@ int runAnalyze(const CommonOptions& options, Stage stage)
         : options.to == "metal"            ? vtkMesh2FabReform::TO_METAL
                                            : vtkMesh2FabReform::FLIP);
     reform->SetPartTargets(options.partTargets.c_str());
+    reform->SetFit(options.fit == "paper" ? vtkMesh2FabReform::FIT_PAPER : vtkMesh2FabReform::FIT_DESIGN);
+    reform->SetMillimetresPerUnit(millimetresPerUnit);
+    reform->SetStockFile(options.stock.c_str());
     if (!listener.run(reform, "reform", "reform", report))
     {
       return ExitBadInput;
     }
+    millimetresPerUnit = reform->GetUsedMillimetresPerUnit();
+    report["fit"] = options.fit;
+    report["split_parts"] = reform->GetSplitParts();
+    report["kept_sections"] = reform->GetKeptSections();
     report["target"] = options.to;
     model = reform->GetOutput();
     graph = vtkPolyData::SafeDownCast(reform->GetOutputDataObject(1));
@@ -591,7 +647,7 @@ int runAnalyze(const CommonOptions& options, Stage stage)
     {
       forming->SetInputConnection(joints->GetOutputPort());
       forming->SetClearance(options.clearanceMm);
-      forming->SetMillimetresPerUnit(options.millimetresPerUnit);
+      forming->SetMillimetresPerUnit(millimetresPerUnit);
       forming->SetRefineParts(options.refine);
       if (!listener.run(forming, "joint forming", "forming", report))
       {
@@ -615,7 +671,7 @@ int runAnalyze(const CommonOptions& options, Stage stage)
     }
     vtkNew<vtkMesh2FabFabricationSpecification> specification;
     specification->SetInputConnection(designed->GetOutputPort());
-    specification->SetMillimetresPerUnit(options.millimetresPerUnit);
+    specification->SetMillimetresPerUnit(millimetresPerUnit);
     if (!listener.run(specification, "fabrication specification", "specification", report))
     {
       return ExitInternal;
@@ -625,7 +681,6 @@ int runAnalyze(const CommonOptions& options, Stage stage)
     writeTableCsv(
       vtkTable::SafeDownCast(specification->GetOutputDataObject(1)), options.out + "/joints.csv");
     report["cut_list_rows"] = cuts->GetNumberOfRows();
-    report["millimetres_per_unit"] = options.millimetresPerUnit;
     extraOutputs.push_back("cutlist.csv");
     extraOutputs.push_back("joints.csv");
     std::string meshError;
@@ -641,6 +696,20 @@ int runAnalyze(const CommonOptions& options, Stage stage)
     }
     report["database"] =
       options.database.empty() ? mesh2fab::DefaultDatabasePath() : options.database;
+    // The design check: the result against the model given.
+    if (options.check)
+    {
+      vtkNew<vtkMesh2FabDesignCheck> check;
+      check->SetInputData(0, model);
+      check->SetInputConnection(1, analysis->GetOutputPort());
+      check->SetMillimetresPerUnit(millimetresPerUnit);
+      check->SetStockFile(options.stock.c_str());
+      if (!listener.run(check, "design check", "check", report))
+      {
+        return ExitInternal;
+      }
+      report["checks"] = designCheckSummary(check);
+    }
   }
   report["parameters"] = { { "contact_distance", analysis->GetContactDistance() },
     { "thickness_samples", analysis->GetThicknessSamples() },
@@ -1041,8 +1110,23 @@ int main(int argc, char* argv[])
   reformCommand
     ->add_option("--mm-per-unit",
       options.millimetresPerUnit,
-      "millimetres per model unit for the cut list (1000: metres, 10: centimetres, 25.4: inches)")
+      "millimetres per model unit (1000: metres, 10: centimetres, 25.4: inches); overrides --units")
     ->check(CLI::PositiveNumber);
+  reformCommand
+    ->add_option("--units", options.units, "the model's units: m, cm, mm, in, or auto (from its size)")
+    ->check(CLI::IsMember({ "auto", "m", "cm", "mm", "in" }))
+    ->capture_default_str();
+  reformCommand
+    ->add_option("--fit",
+      options.fit,
+      "design: replacements fitted to the original parts (the material's sections kept); paper: "
+      "scaled along the longest axis only, as the paper's section 4.3")
+    ->check(CLI::IsMember({ "design", "paper" }))
+    ->capture_default_str();
+  reformCommand->add_option(
+    "--stock", options.stock, "a stock table (JSON, the form of Data/stock.json) for fit and check");
+  reformCommand->add_flag(
+    "!--no-check", options.check, "skip the design check of the result against the input");
   reformCommand->add_flag(
     "!--no-forming", options.forming, "do not cut or mark the joints in the meshes");
   reformCommand->add_flag("!--no-refine",

@@ -22,6 +22,8 @@ set(mesh2fab_core_sources
   Reform.cxx
   Similarity.cxx
   TagFile.cxx
+  Stock.cxx
+  DesignCheck.cxx
   Training.cxx)
 set(mesh2fab_core_headers
   AngleOptimization.h
@@ -45,14 +47,23 @@ set(mesh2fab_core_headers
   Reform.h
   Similarity.h
   TagFile.h
+  Stock.h
+  DesignCheck.h
   Training.h
   Status.h)
+
+# The project's stock table, compiled in (Stock.cxx); a user may give their own file.
+set(mesh2fab_stock_file "${PROJECT_SOURCE_DIR}/Data/stock.json")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${mesh2fab_stock_file}")
+file(READ "${mesh2fab_stock_file}" MESH2FAB_STOCK_JSON)
+configure_file(StockDefault.h.in "${CMAKE_CURRENT_BINARY_DIR}/StockDefault.h" @ONLY)
 
 add_library(Mesh2FabCore STATIC ${mesh2fab_core_sources} ${mesh2fab_core_headers})
 add_library(Mesh2Fab::Core ALIAS Mesh2FabCore)
 set_target_properties(Mesh2FabCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(Mesh2FabCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/mesh2fab/Core>")
 find_package(Threads REQUIRED)
 # Ceres: Debian's CMake package points at its static, non position-independent

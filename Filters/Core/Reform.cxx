@@ -1,5 +1,6 @@
 #include "Reform.h"
 
+#include "DisjointSets.h"
 #include "Geometry.h"
 #include "MeshIndex.h"
 
@@ -12,6 +13,7 @@
 #include <limits>
 #include <map>
 #include <numeric>
+#include <random>
 
 namespace mesh2fab
 {
@@ -138,6 +140,460 @@ OrientedBox skewOrientedBox(const Part& part)
   }
   box.axes.col(2) = box.axes.col(0).cross(box.axes.col(1)).normalized();
   return box;
+}
+
+namespace
+{
+// The 48 signed permutations: column j of the matrix is the original-box
+// coordinate that replacement-box axis j goes to.
+std::vector<Eigen::Matrix3d> signedPermutations()
+{
+  std::vector<Eigen::Matrix3d> maps;
+  int perm[3] = { 0, 1, 2 };
+  do
+  {
+    for (int signs = 0; signs < 8; ++signs)
+    {
+      Eigen::Matrix3d m = Eigen::Matrix3d::Zero();
+      for (int j = 0; j < 3; ++j)
+      {
+        m(perm[j], j) = (signs >> j) & 1 ? -1.0 : 1.0;
+      }
+      maps.push_back(m);
+    }
+  } while (std::next_permutation(perm, perm + 3));
+  return maps;
+}
+
+// The cross-sections of a member along its box's longest axis: the median
+// section (t <= w) and the centre of each slice, as an offset from the box's
+// axis that interpolates linearly between slice centres.
+struct MemberProfile
+{
+  Eigen::Vector2d section = Eigen::Vector2d::Zero();
+  std::vector<double> positions;         // slice centres along axis 0
+  std::vector<Eigen::Vector3d> offsets;  // slice centre minus axis point, world
+  Eigen::Vector3d offset(double s) const
+  {
+    if (positions.empty())
+    {
+      return Eigen::Vector3d::Zero();
+    }
+    if (s <= positions.front())
+    {
+      return offsets.front();
+    }
+    for (std::size_t k = 1; k < positions.size(); ++k)
+    {
+      if (s <= positions[k])
+      {
+        const double f = (s - positions[k - 1]) / std::max(1e-300, positions[k] - positions[k - 1]);
+        return (1.0 - f) * offsets[k - 1] + f * offsets[k];
+      }
+    }
+    return offsets.back();
+  }
+};
+
+MemberProfile memberProfile(const Eigen::MatrixX3d& samples, const OrientedBox& box)
+{
+  MemberProfile profile;
+  profile.section = Eigen::Vector2d(box.extent[2], box.extent[1]);
+  const int slices = 12;
+  const double length = box.extent[0];
+  if (!(length > 0.0) || samples.rows() < 4 * slices)
+  {
+    return profile;
+  }
+  const Eigen::MatrixX3d local = (samples.rowwise() - box.center.transpose()) * box.axes;
+  std::vector<Eigen::Vector2d> lo(slices, Eigen::Vector2d::Constant(1e300)),
+    hi(slices, Eigen::Vector2d::Constant(-1e300));
+  std::vector<int> count(slices, 0);
+  for (Eigen::Index r = 0; r < local.rows(); ++r)
+  {
+    const int k = std::min(slices - 1,
+      std::max(0, static_cast<int>(std::floor((local(r, 0) / length + 0.5) * slices))));
+    const Eigen::Vector2d yz(local(r, 1), local(r, 2));
+    lo[static_cast<std::size_t>(k)] = lo[static_cast<std::size_t>(k)].cwiseMin(yz);
+    hi[static_cast<std::size_t>(k)] = hi[static_cast<std::size_t>(k)].cwiseMax(yz);
+    ++count[static_cast<std::size_t>(k)];
+  }
+  std::vector<double> w1, w2;
+  for (int k = 0; k < slices; ++k)
+  {
+    if (count[static_cast<std::size_t>(k)] < 3)
+    {
+      continue;
+    }
+    const Eigen::Vector2d size = hi[static_cast<std::size_t>(k)] - lo[static_cast<std::size_t>(k)];
+    const Eigen::Vector2d mid = 0.5 * (hi[static_cast<std::size_t>(k)] + lo[static_cast<std::size_t>(k)]);
+    w1.push_back(size[0]);
+    w2.push_back(size[1]);
+    profile.positions.push_back((k + 0.5) / slices * length - 0.5 * length);
+    profile.offsets.push_back(box.axes.col(1) * mid[0] + box.axes.col(2) * mid[1]);
+  }
+  if (w1.size() < 3)
+  {
+    profile.positions.clear();
+    profile.offsets.clear();
+    return profile;
+  }
+  auto median = [](std::vector<double> v)
+  {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  const double a = std::min(median(w1), box.extent[1]), b = std::min(median(w2), box.extent[2]);
+  profile.section = Eigen::Vector2d(std::min(a, b), std::max(a, b));
+  // The centre line matters only where it leaves the section's own width.
+  double largest = 0.0;
+  for (const auto& o : profile.offsets)
+  {
+    largest = std::max(largest, o.norm());
+  }
+  if (largest < 0.1 * profile.section[1])
+  {
+    profile.positions.clear();
+    profile.offsets.clear();
+  }
+  return profile;
+}
+
+// Samples of a mesh, as rows.
+Eigen::MatrixX3d samplePoints(const Eigen::MatrixX3d& v, const Eigen::MatrixX3i& f, int count)
+{
+  std::mt19937_64 generator(12345);
+  const auto samples = sampleSurface(v, f, static_cast<std::size_t>(count), generator);
+  Eigen::MatrixX3d points(static_cast<Eigen::Index>(samples.size()), 3);
+  for (std::size_t k = 0; k < samples.size(); ++k)
+  {
+    points.row(static_cast<Eigen::Index>(k)) = samples[k].position.transpose();
+  }
+  return points;
+}
+} // namespace
+
+bool placeReplacement(const Part& replacement,
+  const Part& original,
+  Material target,
+  double databaseScale,
+  double modelScale,
+  const ReformOptions& options,
+  double millimetresPerUnit,
+  Eigen::MatrixX3d& vertices,
+  Eigen::MatrixX3i& faces)
+{
+  const OrientedBox from = skewOrientedBox(replacement);
+  const OrientedBox to = skewOrientedBox(original);
+  faces = replacement.faces;
+  auto apply = [&](const Eigen::Matrix3d& linear)
+  {
+    vertices = ((replacement.vertices.rowwise() - from.center.transpose()) * linear.transpose())
+                 .rowwise() +
+      to.center.transpose();
+    if (linear.determinant() < 0.0)
+    {
+      faces.col(1).swap(faces.col(2));
+    }
+  };
+  if (options.fit == ReformFit::Paper)
+  {
+    // Dominant axis to the original length; the others as in the database
+    // part's model, relative to its size (the paper's uniform scaling).
+    const double relative = databaseScale > 0.0 ? modelScale / databaseScale : 1.0;
+    const double stretch = from.extent[0] > 0.0 ? to.extent[0] / from.extent[0] : 1.0;
+    const Eigen::Matrix3d scale = Eigen::Vector3d(stretch, relative, relative).asDiagonal();
+    apply(to.axes * scale * from.axes.transpose());
+    return false;
+  }
+  // The material's section: the original's where stock has it, else the
+  // replacement's in real size, moved into stock.
+  const StockTable& stock = options.stock ? *options.stock : defaultStockTable();
+  const double toMm = millimetresPerUnit;
+  const double dbToModel = options.databaseMillimetresPerUnit / millimetresPerUnit;
+  const Eigen::MatrixX3d targetSamples =
+    samplePoints(original.vertices, original.faces, 4 * options.orientationSamples);
+  // A bar follows the original member: its section is the original's median
+  // cross-section (not the box, which a raked or bent member widens), and its
+  // centre line the original's, slice by slice along the length.
+  const bool bar = replacement.shapeClass == ShapeClass::Linear;
+  MemberProfile profile;
+  if (bar)
+  {
+    profile = memberProfile(targetSamples, to);
+  }
+  double t = bar ? profile.section[0] : to.extent[2], w = bar ? profile.section[1] : to.extent[1];
+  const bool keep = stock.formFor(target, t * toMm, w * toMm) != nullptr;
+  if (!keep)
+  {
+    double nt = 0.0, nw = 0.0;
+    const double rt = from.extent[2] * dbToModel * toMm, rw = from.extent[1] * dbToModel * toMm;
+    // A board or sheet is only defined by its thickness: its width is the original's.
+    stock.nearest(target, rt, replacement.shapeClass == ShapeClass::Linear ? rw : w * toMm, nt, nw);
+    t = nt / toMm;
+    w = nw / toMm;
+  }
+  // Which of the replacement's sides are the material's, and their sizes.
+  Eigen::Vector3d defined = Eigen::Vector3d::Constant(-1.0);
+  defined[2] = t;
+  if (replacement.shapeClass == ShapeClass::Linear)
+  {
+    defined[1] = w;
+  }
+  // Each signed map: sizes per replacement axis, then the score.
+  const Eigen::MatrixX3d local = (replacement.vertices.rowwise() - from.center.transpose()) * from.axes;
+  const Eigen::MatrixX3d localSamples =
+    (samplePoints(replacement.vertices, replacement.faces, options.orientationSamples).rowwise() -
+      from.center.transpose()) *
+    from.axes;
+  const MeshIndex originalIndex(original.vertices, original.faces);
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Matrix3d bestLinear = to.axes * from.axes.transpose();
+  for (const Eigen::Matrix3d& map : signedPermutations())
+  {
+    Eigen::Vector3d scale;
+    for (int j = 0; j < 3; ++j)
+    {
+      int k = 0;
+      map.col(j).cwiseAbs().maxCoeff(&k);
+      const double size = defined[j] >= 0.0 ? defined[j] : to.extent[k];
+      scale[j] = from.extent[j] > 0.0 ? size / from.extent[j] : 1.0;
+    }
+    // Replacement-box coordinates to world: scale, map into the original box, rotate.
+    const Eigen::Matrix3d linear = to.axes * map * scale.asDiagonal();
+    Eigen::MatrixX3d placed =
+      (localSamples * linear.transpose()).rowwise() + to.center.transpose();
+    if (bar && std::abs(map(0, 0)) > 0.5)
+    {
+      for (Eigen::Index r = 0; r < placed.rows(); ++r)
+      {
+        const double s = (placed.row(r).transpose() - to.center).dot(to.axes.col(0));
+        placed.row(r) += profile.offset(s).transpose();
+      }
+    }
+    double score = 0.0;
+    for (Eigen::Index r = 0; r < placed.rows(); ++r)
+    {
+      score += std::sqrt(originalIndex.squaredDistance(placed.row(r).transpose()));
+    }
+    for (Eigen::Index r = 0; r < targetSamples.rows(); ++r)
+    {
+      score += std::sqrt((placed.rowwise() - targetSamples.row(r)).rowwise().squaredNorm().minCoeff());
+    }
+    score /= static_cast<double>(placed.rows() + targetSamples.rows());
+    // Ties (symmetric parts) go to the map nearest the sorted alignment, proper before mirrored.
+    score += 1e-9 * to.extent.norm() * ((map - Eigen::Matrix3d::Identity()).cwiseAbs().sum() +
+                                         (map.determinant() < 0.0 ? 10.0 : 0.0));
+    if (score < best)
+    {
+      best = score;
+      bestLinear = linear;
+    }
+  }
+  faces = replacement.faces;
+  vertices = (local * bestLinear.transpose()).rowwise() + to.center.transpose();
+  // A bar along the original's length follows its centre line.
+  if (bar && std::abs((to.axes.transpose() * bestLinear * Eigen::Vector3d::UnitX()).normalized()[0]) > 0.99)
+  {
+    for (Eigen::Index r = 0; r < vertices.rows(); ++r)
+    {
+      const double s = (vertices.row(r).transpose() - to.center).dot(to.axes.col(0));
+      vertices.row(r) += profile.offset(s).transpose();
+    }
+  }
+  if (bestLinear.determinant() < 0.0)
+  {
+    faces.col(1).swap(faces.col(2));
+  }
+  return keep;
+}
+
+std::vector<std::vector<int>> partMembers(const Part& part)
+{
+  const int nf = static_cast<int>(part.faces.rows());
+  std::vector<std::vector<int>> whole(1);
+  whole[0].resize(static_cast<std::size_t>(nf));
+  std::iota(whole[0].begin(), whole[0].end(), 0);
+  if (nf < 2)
+  {
+    return whole;
+  }
+  // Weld vertices by position, then join faces through shared vertices.
+  std::map<std::array<double, 3>, int> welded;
+  std::vector<int> vertexId(static_cast<std::size_t>(part.vertices.rows()));
+  for (Eigen::Index v = 0; v < part.vertices.rows(); ++v)
+  {
+    const std::array<double, 3> key{ { part.vertices(v, 0), part.vertices(v, 1), part.vertices(v, 2) } };
+    vertexId[static_cast<std::size_t>(v)] =
+      welded.emplace(key, static_cast<int>(welded.size())).first->second;
+  }
+  DisjointSets vertices(welded.size());
+  for (int f = 0; f < nf; ++f)
+  {
+    vertices.unite(vertexId[static_cast<std::size_t>(part.faces(f, 0))],
+      vertexId[static_cast<std::size_t>(part.faces(f, 1))]);
+    vertices.unite(vertexId[static_cast<std::size_t>(part.faces(f, 0))],
+      vertexId[static_cast<std::size_t>(part.faces(f, 2))]);
+  }
+  std::map<int, int> pieceOf;
+  std::vector<std::vector<int>> pieces;
+  for (int f = 0; f < nf; ++f)
+  {
+    const int root = vertices.find(vertexId[static_cast<std::size_t>(part.faces(f, 0))]);
+    const auto it = pieceOf.emplace(root, static_cast<int>(pieces.size())).first;
+    if (it->second == static_cast<int>(pieces.size()))
+    {
+      pieces.emplace_back();
+    }
+    pieces[static_cast<std::size_t>(it->second)].push_back(f);
+  }
+  if (pieces.size() < 2)
+  {
+    return whole;
+  }
+  const std::size_t np = pieces.size();
+  std::vector<double> area(np, 0.0);
+  std::vector<AlignedBox> box(np);
+  double total = 0.0;
+  AlignedBox all;
+  for (std::size_t k = 0; k < np; ++k)
+  {
+    for (int f : pieces[k])
+    {
+      area[k] += triangleArea(part.vertices, part.faces, f);
+      const AlignedBox b = triangleBox(part.vertices, part.faces, f);
+      box[k].extend(b.min);
+      box[k].extend(b.max);
+    }
+    total += area[k];
+    all.extend(box[k].min);
+    all.extend(box[k].max);
+  }
+  const double diagonal = (all.max - all.min).norm();
+  if (!(total > 0.0) || !(diagonal > 0.0))
+  {
+    return whole;
+  }
+  auto volume = [](const AlignedBox& b)
+  { return b.empty() ? 0.0 : (b.max - b.min).prod(); };
+  // Pieces that mostly overlap are one member.
+  DisjointSets members(np);
+  std::vector<AlignedBox> grown(np);
+  for (std::size_t k = 0; k < np; ++k)
+  {
+    grown[k] = box[k].inflated(0.05 * (box[k].max - box[k].min).norm() + 1e-12 * diagonal);
+  }
+  for (std::size_t a = 0; a < np; ++a)
+  {
+    for (std::size_t b = a + 1; b < np; ++b)
+    {
+      const double shared = volume(grown[a].intersection(grown[b]));
+      if (shared > 0.5 * std::min(volume(grown[a]), volume(grown[b])))
+      {
+        members.unite(static_cast<int>(a), static_cast<int>(b));
+      }
+    }
+  }
+  // Substantial groups; the others join the nearest.
+  std::map<int, double> groupArea;
+  std::map<int, AlignedBox> groupBox;
+  for (std::size_t k = 0; k < np; ++k)
+  {
+    const int g = members.find(static_cast<int>(k));
+    groupArea[g] += area[k];
+    groupBox[g].extend(box[k].min);
+    groupBox[g].extend(box[k].max);
+  }
+  std::vector<int> big;
+  for (const auto& [g, a] : groupArea)
+  {
+    if (a >= 0.02 * total && (groupBox[g].max - groupBox[g].min).norm() >= 0.1 * diagonal)
+    {
+      big.push_back(g);
+    }
+  }
+  if (big.size() < 2)
+  {
+    return whole;
+  }
+  std::vector<std::vector<int>> result(big.size());
+  for (std::size_t k = 0; k < np; ++k)
+  {
+    const int g = members.find(static_cast<int>(k));
+    std::size_t into = 0;
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t m = 0; m < big.size(); ++m)
+    {
+      if (big[m] == g)
+      {
+        into = m;
+        break;
+      }
+      const AlignedBox& b = groupBox[big[m]];
+      const Eigen::Vector3d c = 0.5 * (box[k].min + box[k].max);
+      const double d = (c.cwiseMax(b.min).cwiseMin(b.max) - c).norm();
+      if (d < nearest)
+      {
+        nearest = d;
+        into = m;
+      }
+    }
+    result[into].insert(result[into].end(), pieces[k].begin(), pieces[k].end());
+  }
+  return result;
+}
+
+int splitMembers(Model& model, std::vector<int>& origin)
+{
+  std::vector<Part> parts;
+  origin.clear();
+  int split = 0;
+  for (std::size_t i = 0; i < model.parts.size(); ++i)
+  {
+    const Part& part = model.parts[i];
+    const auto groups = partMembers(part);
+    if (groups.size() < 2)
+    {
+      parts.push_back(part);
+      origin.push_back(static_cast<int>(i));
+      continue;
+    }
+    ++split;
+    for (std::size_t m = 0; m < groups.size(); ++m)
+    {
+      Part member;
+      member.name = part.name + "." + std::to_string(m + 1);
+      member.material = part.material;
+      member.materialConfidence = part.materialConfidence;
+      std::map<int, int> vertexOf;
+      member.faces.resize(static_cast<Eigen::Index>(groups[m].size()), 3);
+      for (std::size_t f = 0; f < groups[m].size(); ++f)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          const int v = part.faces(groups[m][f], c);
+          member.faces(static_cast<Eigen::Index>(f), c) =
+            vertexOf.emplace(v, static_cast<int>(vertexOf.size())).first->second;
+        }
+      }
+      member.vertices.resize(static_cast<Eigen::Index>(vertexOf.size()), 3);
+      for (const auto& [v, id] : vertexOf)
+      {
+        member.vertices.row(id) = part.vertices.row(v);
+      }
+      parts.push_back(std::move(member));
+      origin.push_back(static_cast<int>(i));
+    }
+  }
+  if (split > 0)
+  {
+    model.parts = std::move(parts);
+    model.contacts.clear();
+    model.repetitions.clear();
+    model.brokenContacts.clear();
+    model.analysed = model.jointsInferred = model.anglesOptimized = false;
+  }
+  return split;
 }
 
 Status solveContactTranslations(int parts,
@@ -357,7 +813,9 @@ Status solveContactMotions(int parts,
   return Status::success();
 }
 
-Status reformModel(Model& model,
+namespace
+{
+Status reformParts(Model& model,
   const std::vector<Material>& targets,
   const std::vector<Model>& databaseModels,
   const TrainedDatabase& database,
@@ -419,6 +877,14 @@ Status reformModel(Model& model,
         " part to take: use a database with " + materialName(m) + " models");
     }
   }
+  if (!(options.millimetresPerUnit >= 0.0) || !(options.databaseMillimetresPerUnit > 0.0) ||
+    !(options.shapeClassMismatch > 0.0) || options.orientationSamples < 1)
+  {
+    return Status::error("reform: units, the shape-class factor and the samples must be positive");
+  }
+  report.millimetresPerUnit = options.millimetresPerUnit > 0.0
+    ? options.millimetresPerUnit
+    : detectMillimetresPerUnit(model.scale);
   const ProgressRange range(progress);
   const Eigen::Index k = static_cast<Eigen::Index>(labels.size());
 
@@ -439,7 +905,11 @@ Status reformModel(Model& model,
         unary[l] = logZero;
         continue;
       }
-      unary[l] =
+      const double classTerm = options.fit == ReformFit::Design &&
+          candidate.shapeClass != model.parts[static_cast<std::size_t>(i)].shapeClass
+        ? std::log(std::max(options.shapeClassMismatch, 1e-300))
+        : 0.0;
+      unary[l] = classTerm +
         logObb(features[static_cast<std::size_t>(i)], candidate.features, options.similarity) +
         (options.compact
             ? logArea(features[static_cast<std::size_t>(i)], candidate.features, options.similarity)
@@ -514,21 +984,20 @@ Status reformModel(Model& model,
     const Part& replacement = databaseModels[static_cast<std::size_t>(source.model)]
                                 .parts[static_cast<std::size_t>(source.part)];
     const Part& original = model.parts[static_cast<std::size_t>(i)];
-    const OrientedBox from = skewOrientedBox(replacement);
-    const OrientedBox to = skewOrientedBox(original);
-    const double stretch = from.extent[0] > 0.0 ? to.extent[0] / from.extent[0] : 1.0;
-    const Eigen::Matrix3d scale = Eigen::Vector3d(stretch, 1.0, 1.0).asDiagonal();
-    const Eigen::Matrix3d map = to.axes * scale * from.axes.transpose();
     Part& part = reformed.parts[static_cast<std::size_t>(i)];
-    part.vertices =
-      ((replacement.vertices.rowwise() - from.center.transpose()) * map.transpose()).rowwise() +
-      to.center.transpose();
-    part.faces = replacement.faces;
-    if (map.determinant() < 0.0)
+    const Model& sourceModel = databaseModels[static_cast<std::size_t>(source.model)];
+    if (placeReplacement(replacement,
+          original,
+          target[static_cast<std::size_t>(i)],
+          sourceModel.scale,
+          model.scale,
+          options,
+          report.millimetresPerUnit,
+          part.vertices,
+          part.faces))
     {
-      part.faces.col(1).swap(part.faces.col(2));
+      ++report.keptSections;
     }
-    part.thickness = replacement.thickness; // scaling along the longest axis keeps it
     part.material = target[static_cast<std::size_t>(i)];
     part.materialConfidence = 1.0;
     part.sourceModel = source.model;
@@ -715,6 +1184,72 @@ Status reformModel(Model& model,
     return status;
   }
   model = std::move(reformed);
+  return Status::success();
+}
+
+} // namespace
+
+Status reformModel(Model& model,
+  const std::vector<Material>& targets,
+  const std::vector<Model>& databaseModels,
+  const TrainedDatabase& database,
+  const ReformOptions& options,
+  ReformReport& report,
+  Warnings& warnings,
+  const ProgressCallback& progress)
+{
+  report = ReformReport();
+  if (!model.analysed || !(model.scale > 0.0))
+  {
+    return Status::error("the model is not analysed: run part analysis first");
+  }
+  if (static_cast<int>(targets.size()) != model.numberOfParts())
+  {
+    return Status::error("the target materials must list every part");
+  }
+  if (options.fit != ReformFit::Design || !options.splitMembers)
+  {
+    return reformParts(model, targets, databaseModels, database, options, report, warnings, progress);
+  }
+  // Parts of several members: each member reformed as a part of its own.
+  Model members = model;
+  std::vector<int> origin;
+  const int split = splitMembers(members, origin);
+  if (split == 0)
+  {
+    return reformParts(model, targets, databaseModels, database, options, report, warnings, progress);
+  }
+  const ProgressRange range(progress);
+  Status status = analyzeModel(members,
+    options.analysis,
+    warnings,
+    [sub = range.sub(0.0, 0.15)](double f) { return sub.report(f); });
+  if (!status)
+  {
+    return status;
+  }
+  std::vector<Material> memberTargets;
+  for (int o : origin)
+  {
+    memberTargets.push_back(targets[static_cast<std::size_t>(o)]);
+  }
+  members.up = model.up;
+  members.category = model.category;
+  status = reformParts(members,
+    memberTargets,
+    databaseModels,
+    database,
+    options,
+    report,
+    warnings,
+    [sub = range.sub(0.15, 1.0)](double f) { return sub.report(f); });
+  if (!status)
+  {
+    return status;
+  }
+  report.splitParts = split;
+  report.members = static_cast<int>(origin.size()) - (model.numberOfParts() - split);
+  model = std::move(members);
   return Status::success();
 }
 

@@ -12,10 +12,31 @@
 // psibar_r = delta forcing congruent parts to take one candidate
 // (equ:reform_congurent); by sum-product loopy belief propagation.
 //
-// Contact restoration: each replacement's OBB is aligned to the original part's
-// (axis signs fixed by the third moments of both parts, so that asymmetric
-// shapes such as a bent frame keep their way round), scaled along its longest
-// axis only to the original length (its thickness is kept), then the parts are
+// Placing a replacement (ReformFit):
+// - Paper (section 4.3): the replacement's OBB is aligned to the original
+//   part's (axes sorted by extent, signs fixed by the third moments of both
+//   parts, so that asymmetric shapes such as a bent frame keep their way round)
+//   and scaled along its longest axis only to the original length; its other
+//   sides keep the database part's size relative to its model (the paper
+//   normalises every model by its OBB diagonal, so a model in millimetres and
+//   the same in metres reform alike).
+// - Design (default): the replacement takes the original's size in every
+//   dimension its material does not define. Its section is the material's:
+//   a board's thickness, a bar's or tube's two section sides, a bent frame's
+//   depth. That section is the original's where the target material's stock
+//   (Stock.h) has it (a 36 mm square leg stays 36 mm square, in wood or in
+//   steel tube), else the replacement's own, in real size (the model's units
+//   detected or given), moved into stock. Of the 48 signed axis maps between
+//   the two boxes, the one that puts the replacement closest to the original
+//   surface (mean two-way distance of samples) is taken. Candidates of the
+//   original's shape class are preferred (a seat board stays a sheet or a
+//   board, not a tube ring), by a factor on the unary term.
+// Parts made of several members in one mesh (a side frame of two legs and
+// stretchers, a back of posts and slats: several connected pieces) are split
+// into their members first (splitMembers, Design fitting only), and each
+// member is reformed as a part of its own.
+//
+// Contact restoration: the placed replacements are
 // translated by the least-squares solution of equ:contact, the part with most
 // contacts fixed, by a sparse Cholesky solve. The paper solves once; the foot
 // points can be recomputed and the solve repeated (`restoreIterations`).
@@ -26,6 +47,7 @@
 #include "PartAnalysis.h"
 #include "Similarity.h"
 #include "Status.h"
+#include "Stock.h"
 #include "Training.h"
 
 #include <Eigen/Core>
@@ -36,8 +58,29 @@
 namespace mesh2fab
 {
 
+// How a replacement is sized and oriented (see above).
+enum class ReformFit
+{
+  Paper = 0,  // section 4.3: aligned by sorted axes, scaled along the longest only
+  Design = 1, // fitted to the original's box; the material's section kept
+};
+
 struct ReformOptions
 {
+  ReformFit fit = ReformFit::Design;
+  // Millimetres per unit of the model (0: detected from its size) and of the
+  // database's models (the generated database is in metres).
+  double millimetresPerUnit = 0.0;
+  double databaseMillimetresPerUnit = 1000.0;
+  // The stock table for Design fitting; the project's when null.
+  const StockTable* stock = nullptr;
+  // Design fitting: a candidate of another shape class than the original's
+  // has its unary term multiplied by this factor.
+  double shapeClassMismatch = 1e-3;
+  // Samples per part for choosing the axis map (Design fitting).
+  int orientationSamples = 200;
+  // Design fitting: split parts that are several members in one mesh.
+  bool splitMembers = true;
   double alpha = 0.1; // exponent of the contact term (equ:reform_all)
   double beta = 20.0; // exponent of the repetition term (equ:reform_all)
   SimilarityOptions similarity;
@@ -72,7 +115,41 @@ struct ReformReport
   int fixedPart = -1;         // the part with most contacts, not translated
   double largestGap = 0.0;    // after restoration, over the original contacts
   int solves = 0;
+  double millimetresPerUnit = 1000.0; // of the model, as used
+  int keptSections = 0;               // Design: parts that kept their own section
+  int splitParts = 0;                 // parts split into members
+  int members = 0;                    // the members they became
 };
+
+// The members of a part: its connected pieces (vertices welded by position),
+// where at least two are substantial (each at least 2% of the part's area and
+// a tenth of its box diagonal). Pieces whose boxes, grown by 5% of their
+// diagonal, mostly overlap (the two skins of an open board, a shell inside
+// another) stay one member; small pieces (a screw head, a plug) join the
+// nearest member. Returns the members' face lists, or one list (the whole part)
+// when the part is one member.
+std::vector<std::vector<int>> partMembers(const Part& part);
+
+// Splits every part of several members into parts of their own, named
+// "<part>.<k>" (k from 1), keeping the material; `origin` gives, per new part,
+// the index of the part it came from. Returns the number of parts split. The
+// model must be analysed again afterwards.
+int splitMembers(Model& model, std::vector<int>& origin);
+
+// Places `replacement` (a database part, in database units) on `original`
+// (model units) by `options.fit`, for the target material; `databaseScale` is
+// the ModelScale of the replacement's model and `modelScale` the original's.
+// Returns the placed vertices and faces (faces reversed under a reflection)
+// and whether the original's section was kept.
+bool placeReplacement(const Part& replacement,
+  const Part& original,
+  Material target,
+  double databaseScale,
+  double modelScale,
+  const ReformOptions& options,
+  double millimetresPerUnit,
+  Eigen::MatrixX3d& vertices,
+  Eigen::MatrixX3i& faces);
 
 // Reforms `model` (analysed, every part with a known material or a target) for
 // `targets` (one per part; Material::Unknown keeps the part's own material),

@@ -1,0 +1,333 @@
+#include "DesignCheck.h"
+
+#include "AngleOptimization.h"
+#include "DisjointSets.h"
+#include "Geometry.h"
+#include "JointForming.h"
+#include "MeshIndex.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+namespace mesh2fab
+{
+
+namespace
+{
+// Every part's triangles as one mesh.
+void wholeMesh(const Model& model, Eigen::MatrixX3d& vertices, Eigen::MatrixX3i& faces)
+{
+  Eigen::Index nv = 0, nf = 0;
+  for (const Part& p : model.parts)
+  {
+    nv += p.vertices.rows();
+    nf += p.faces.rows();
+  }
+  vertices.resize(nv, 3);
+  faces.resize(nf, 3);
+  Eigen::Index v = 0, f = 0;
+  for (const Part& p : model.parts)
+  {
+    vertices.middleRows(v, p.vertices.rows()) = p.vertices;
+    faces.middleRows(f, p.faces.rows()) = p.faces.array() + static_cast<int>(v);
+    v += p.vertices.rows();
+    f += p.faces.rows();
+  }
+}
+
+double percentile95(std::vector<double>& values)
+{
+  if (values.empty())
+  {
+    return 0.0;
+  }
+  const std::size_t k = static_cast<std::size_t>(std::ceil(0.95 * values.size())) - 1;
+  std::nth_element(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(k), values.end());
+  return values[k];
+}
+
+// The 95th percentile of the distances from samples of `from` to `to`.
+double oneSided95(const Eigen::MatrixX3d& fv,
+  const Eigen::MatrixX3i& ff,
+  const MeshIndex& to,
+  int samples,
+  unsigned seed)
+{
+  std::mt19937_64 generator(seed);
+  const auto points = sampleSurface(fv, ff, static_cast<std::size_t>(std::max(1, samples)), generator);
+  std::vector<double> d;
+  d.reserve(points.size());
+  for (const auto& s : points)
+  {
+    d.push_back(std::sqrt(to.squaredDistance(s.position)));
+  }
+  return percentile95(d);
+}
+
+std::string fixed(double v, int digits)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.*f", digits, v);
+  return text;
+}
+
+std::string partList(const Model& model, const std::vector<int>& parts, std::size_t most = 6)
+{
+  std::string s;
+  for (std::size_t k = 0; k < parts.size() && k < most; ++k)
+  {
+    s += (k ? ", '" : "'") + model.parts[static_cast<std::size_t>(parts[k])].name + "'";
+  }
+  if (parts.size() > most)
+  {
+    s += " and " + std::to_string(parts.size() - most) + " more";
+  }
+  return s;
+}
+} // namespace
+
+double surfaceDistance95(const Model& a, const Model& b, int samples, unsigned seed)
+{
+  Eigen::MatrixX3d av, bv;
+  Eigen::MatrixX3i af, bf;
+  wholeMesh(a, av, af);
+  wholeMesh(b, bv, bf);
+  const MeshIndex ai(av, af), bi(bv, bf);
+  if (!ai.valid() || !bi.valid())
+  {
+    return std::numeric_limits<double>::infinity();
+  }
+  return std::max(oneSided95(av, af, bi, samples, seed), oneSided95(bv, bf, ai, samples, seed + 1));
+}
+
+std::vector<int> floatingParts(const Model& model)
+{
+  const int n = model.numberOfParts();
+  DisjointSets sets(static_cast<std::size_t>(n));
+  for (const Contact& c : model.contacts)
+  {
+    if (c.parts[0] >= 0 && c.parts[1] >= 0 && c.parts[0] < n && c.parts[1] < n)
+    {
+      sets.unite(c.parts[0], c.parts[1]);
+    }
+  }
+  // The largest group by surface area: a model's main structure, not a heap of screws.
+  std::vector<double> weight(static_cast<std::size_t>(n), 0.0);
+  for (int p = 0; p < n; ++p)
+  {
+    const Part& part = model.parts[static_cast<std::size_t>(p)];
+    weight[static_cast<std::size_t>(sets.find(p))] +=
+      part.area > 0.0 ? part.area : surfaceArea(part.vertices, part.faces);
+  }
+  const int main = static_cast<int>(
+    std::max_element(weight.begin(), weight.end()) - weight.begin());
+  std::vector<int> floating;
+  for (int p = 0; p < n; ++p)
+  {
+    if (sets.find(p) != sets.find(main))
+    {
+      floating.push_back(p);
+    }
+  }
+  return floating;
+}
+
+Status checkDesign(const Model& input,
+  const Model& output,
+  const DesignCheckOptions& options,
+  DesignCheckResult& result,
+  Warnings& warnings,
+  const ProgressCallback& progress)
+{
+  result = DesignCheckResult();
+  if (input.parts.empty() || output.parts.empty())
+  {
+    return Status::error("the design check needs the input model and a stage's output, both with parts");
+  }
+  if (!input.analysed || !output.analysed || !(input.scale > 0.0))
+  {
+    return Status::error("the design check needs analysed models: run part analysis first");
+  }
+  if (options.samples < 1 || !(options.hd95Limit >= 0.0) || !(options.boxTolerance >= 0.0) ||
+    !(options.floorTolerance >= 0.0) || !(options.interferenceLimit >= 0.0) ||
+    !(options.millimetresPerUnit >= 0.0))
+  {
+    return Status::error("the design check's samples and thresholds must be positive");
+  }
+  const StockTable& stock = options.stock ? *options.stock : defaultStockTable();
+  const ProgressRange range(progress);
+
+  // Shape kept.
+  result.hd95 = surfaceDistance95(input, output, options.samples, options.seed) / input.scale;
+  if (!range.report(0.3))
+  {
+    return Status::aborted();
+  }
+  Eigen::MatrixX3d iv, ov;
+  Eigen::MatrixX3i unused;
+  wholeMesh(input, iv, unused);
+  wholeMesh(output, ov, unused);
+  const AlignedBox ib = boundingBox(iv), ob = boundingBox(ov);
+  for (int k = 0; k < 3; ++k)
+  {
+    const double a = ib.max[k] - ib.min[k], b = ob.max[k] - ob.min[k];
+    result.boxRatio[k] = a > 0.0 ? b / a : (b > 0.0 ? std::numeric_limits<double>::infinity() : 1.0);
+  }
+
+  // The floor.
+  result.up = input.up.squaredNorm() > 0.0 ? Eigen::Vector3d(input.up.normalized())
+                                           : detectUpDirection(input);
+  const Eigen::VectorXd ih = iv * result.up, oh = ov * result.up;
+  const double height = ih.maxCoeff() - ih.minCoeff();
+  result.floorDepth =
+    height > 0.0 ? std::max(0.0, ih.minCoeff() - oh.minCoeff()) / height : 0.0;
+
+  // Floating parts.
+  result.floatingInput = static_cast<int>(floatingParts(input).size());
+  result.floating = floatingParts(output);
+
+  // Closed parts and stock.
+  result.millimetresPerUnit = options.millimetresPerUnit > 0.0
+    ? options.millimetresPerUnit
+    : detectMillimetresPerUnit(input.scale);
+  const int n = output.numberOfParts();
+  std::vector<char> solid(static_cast<std::size_t>(n), 0);
+  std::vector<double> volume(static_cast<std::size_t>(n), 0.0);
+  for (int p = 0; p < n; ++p)
+  {
+    const Part& part = output.parts[static_cast<std::size_t>(p)];
+    std::string reason;
+    solid[static_cast<std::size_t>(p)] = isSolid(part, reason) ? 1 : 0;
+    if (solid[static_cast<std::size_t>(p)])
+    {
+      volume[static_cast<std::size_t>(p)] = solidVolume(part);
+    }
+    else
+    {
+      result.open.push_back(p);
+      result.openReasons.push_back(reason);
+    }
+    double t = 0.0, w = 0.0;
+    partSection(part, result.millimetresPerUnit, t, w);
+    result.sections.push_back({ { t, w } });
+    const StockForm* form = stock.formFor(part.material, t, w);
+    result.stockForms.push_back(form ? form->name : std::string());
+    if (!form && part.material != Material::Unknown)
+    {
+      result.offStock.push_back(p);
+    }
+    if (!range.report(0.3 + 0.2 * (p + 1) / n))
+    {
+      return Status::aborted();
+    }
+  }
+
+  // Interference between touching solids.
+  if (options.interference)
+  {
+    std::vector<AlignedBox> boxes;
+    for (const Part& part : output.parts)
+    {
+      boxes.push_back(boundingBox(part.vertices));
+    }
+    for (std::size_t c = 0; c < output.contacts.size(); ++c)
+    {
+      const auto& pair = output.contacts[c].parts;
+      if (pair[0] < 0 || pair[1] < 0 || pair[0] >= n || pair[1] >= n ||
+        !solid[static_cast<std::size_t>(pair[0])] || !solid[static_cast<std::size_t>(pair[1])])
+      {
+        continue;
+      }
+      InterferenceFigure figure;
+      figure.parts = pair;
+      if (boxes[static_cast<std::size_t>(pair[0])].intersects(boxes[static_cast<std::size_t>(pair[1])]))
+      {
+        figure.volume = intersectionVolume(
+          output.parts[static_cast<std::size_t>(pair[0])], output.parts[static_cast<std::size_t>(pair[1])]);
+      }
+      const double smaller =
+        std::min(volume[static_cast<std::size_t>(pair[0])], volume[static_cast<std::size_t>(pair[1])]);
+      figure.ratio = smaller > 0.0 ? figure.volume / smaller : 0.0;
+      result.maxInterference = std::max(result.maxInterference, figure.ratio);
+      result.interference.push_back(figure);
+      if (!range.report(0.5 + 0.5 * static_cast<double>(c + 1) / output.contacts.size()))
+      {
+        return Status::aborted();
+      }
+    }
+  }
+
+  // The verdicts, a warning per failed check.
+  result.shapeKept = result.hd95 <= options.hd95Limit;
+  if (!result.shapeKept)
+  {
+    warnings.push_back("design check: the shape is not kept: hd95 " + fixed(result.hd95, 3) +
+      " of the model's size (at most " + fixed(options.hd95Limit, 3) + ")");
+  }
+  result.boxKept = ((result.boxRatio.array() - 1.0).abs() <= options.boxTolerance).all();
+  if (!result.boxKept)
+  {
+    warnings.push_back("design check: the bounding box changed: " + fixed(result.boxRatio[0], 2) +
+      " x " + fixed(result.boxRatio[1], 2) + " x " + fixed(result.boxRatio[2], 2) +
+      " of the input's (within " + fixed(100.0 * options.boxTolerance, 0) + "% wanted)");
+  }
+  result.floorKept = result.floorDepth <= options.floorTolerance;
+  if (!result.floorKept)
+  {
+    warnings.push_back("design check: parts reach " + fixed(100.0 * result.floorDepth, 1) +
+      "% of the height below the floor");
+  }
+  result.noFloating = static_cast<int>(result.floating.size()) <= result.floatingInput;
+  if (!result.noFloating)
+  {
+    warnings.push_back("design check: " + std::to_string(result.floating.size()) +
+      " parts touch nothing of the main structure (the input had " +
+      std::to_string(result.floatingInput) + "): " + partList(output, result.floating));
+  }
+  std::vector<std::string> overlapping;
+  for (const auto& f : result.interference)
+  {
+    if (f.ratio > options.interferenceLimit)
+    {
+      overlapping.push_back("'" + output.parts[static_cast<std::size_t>(f.parts[0])].name + "' and '" +
+        output.parts[static_cast<std::size_t>(f.parts[1])].name + "' (" +
+        fixed(100.0 * f.ratio, 1) + "%)");
+    }
+  }
+  result.noInterference = overlapping.empty();
+  if (!result.noInterference)
+  {
+    std::string list;
+    for (std::size_t k = 0; k < overlapping.size() && k < 6; ++k)
+    {
+      list += (k ? ", " : "") + overlapping[k];
+    }
+    warnings.push_back("design check: " + std::to_string(overlapping.size()) +
+      " touching pairs overlap by more than " + fixed(100.0 * options.interferenceLimit, 1) +
+      "% of the smaller part: " + list);
+  }
+  result.closed = result.open.empty();
+  if (!result.closed)
+  {
+    warnings.push_back("design check: " + std::to_string(result.open.size()) +
+      " parts are not closed solids: " + partList(output, result.open) + " (first: " +
+      result.openReasons.front() + ")");
+  }
+  result.inStock = result.offStock.empty();
+  if (!result.inStock)
+  {
+    const int p = result.offStock.front();
+    warnings.push_back("design check: " + std::to_string(result.offStock.size()) +
+      " parts have a section no stock form of their material admits: " +
+      partList(output, result.offStock) + " (first: " +
+      fixed(result.sections[static_cast<std::size_t>(p)][0], 1) + " x " +
+      fixed(result.sections[static_cast<std::size_t>(p)][1], 1) + " mm of " +
+      materialName(output.parts[static_cast<std::size_t>(p)].material) + ")");
+  }
+  range.report(1.0);
+  return Status::success();
+}
+
+} // namespace mesh2fab

@@ -1,0 +1,67 @@
+// Stock: the sections of wood and metal a maker can buy, and the units a
+// model is drawn in.
+//
+// A stock table lists, per material, forms (board, post, rail; sheet, flat bar,
+// tube or rod, rectangular tube) each with a range of thickness t and width w
+// in millimetres. A part's section is (t, w): the two smaller sides of its box,
+// t <= w (for a tube bent in one plane, t = w = the depth of its box, the
+// tube's diameter; bent in space, its voted thickness).
+// A section is within stock when some form of the material admits it. The
+// project's table is Data/stock.json (compiled in as the default); a user may
+// give their own file of the same form.
+#pragma once
+
+#include "Model.h"
+#include "Status.h"
+
+#include <string>
+#include <vector>
+
+namespace mesh2fab
+{
+
+struct StockForm
+{
+  Material material = Material::Unknown;
+  std::string name;
+  double thickness[2] = { 0.0, 0.0 }; // mm, [min, max]
+  double width[2] = { 0.0, 0.0 };     // mm, [min, max]
+
+  bool admits(double t, double w) const
+  {
+    return t >= this->thickness[0] && t <= this->thickness[1] && w >= this->width[0] &&
+      w <= this->width[1];
+  }
+};
+
+struct StockTable
+{
+  std::vector<StockForm> forms;
+
+  // The first form of `material` that admits the section (t <= w, mm), or null.
+  const StockForm* formFor(Material material, double t, double w) const;
+  // The admissible section of `material` closest to (t, w) in relative terms
+  // (log ratios), with its form; (t, w) itself when it is within stock.
+  void nearest(Material material, double t, double w, double& nt, double& nw,
+    const StockForm** form = nullptr) const;
+};
+
+// Parses a stock table (the form of Data/stock.json); `fileName` names it in errors.
+Status parseStockTable(const std::string& jsonText, const std::string& fileName, StockTable& table);
+// Reads a stock table file.
+Status readStockTable(const std::string& path, StockTable& table);
+// The project's table (Data/stock.json, compiled in).
+const StockTable& defaultStockTable();
+
+// A part's section in millimetres (t <= w), as defined above.
+void partSection(const Part& part, double millimetresPerUnit, double& t, double& w);
+
+// Millimetres per model unit guessed from the size of a furniture model: its
+// box diagonal (in model units) is some 0.3 to 4 m, so a diagonal up to 15 is
+// taken for metres (1000), up to 600 for centimetres (10), beyond for
+// millimetres (1). Inches cannot be told from centimetres by size: give them.
+double detectMillimetresPerUnit(double modelDiagonal);
+// Parses "m", "cm", "mm", "in" or "auto" (0: detect) into millimetres per unit.
+bool parseUnits(const std::string& text, double& millimetresPerUnit);
+
+} // namespace mesh2fab

@@ -1,0 +1,142 @@
+#!/usr/bin/env python3
+"""The design check over real models: every model of a folder of part folders
+(the IKEA-Manuals-at-Work layout, CATEGORY/MODEL/NN.obj) reformed to wood and
+to metal through the whole pipeline (`mesh2fab reform`), for each fitting
+(design, the default, and paper), with the figures of the design check
+(report.json, section "checks") as a table, then their distribution and the
+goals:
+
+  hd95 <= 0.05 in at least 90% of runs; the box within 10% on every axis in at
+  least 90%; nothing below the floor by more than 1% of the height; no
+  floating part (beyond the input's own); every part closed; every section
+  within stock.
+
+    Scripts/quality_report.py [DATA] [--fit design paper] [--models chair/stefan ...]
+        [--jobs 2] [--gate] [--json out.json] [--keep DIR]
+
+--gate exits 1 when a goal of the first fitting is missed (the CTest gate runs
+it on a subset with --models); otherwise the exit status is 1 only when a run
+failed.
+"""
+import argparse
+import concurrent.futures
+import glob
+import json
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+parser.add_argument("data", nargs="?", default=os.path.join(here, "..", "shared", "data", "ikea-manuals-at-work"))
+parser.add_argument("--mesh2fab", default=os.path.join(here, "build", "bin", "mesh2fab"))
+parser.add_argument("--fit", nargs="+", default=["design", "paper"], choices=["design", "paper"])
+parser.add_argument("--to", nargs="+", default=["wood", "metal"], choices=["wood", "metal"])
+parser.add_argument("--models", nargs="*", help="CATEGORY/MODEL folders (case-insensitive); default: all")
+parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+parser.add_argument("--timeout", type=float, default=600.0)
+parser.add_argument("--gate", action="store_true", help="exit 1 when the first fitting misses a goal")
+parser.add_argument("--json", help="write every run's figures to this file")
+parser.add_argument("--keep", help="keep the outputs in this folder (one per run)")
+parser.add_argument("--extra", nargs=argparse.REMAINDER, default=[], help="more arguments for mesh2fab reform")
+arguments = parser.parse_args()
+
+folders = sorted(d for d in glob.glob(os.path.join(arguments.data, "*", "*")) if os.path.isdir(d))
+if arguments.models:
+    wanted = {m.lower().strip("/") for m in arguments.models}
+    folders = [f for f in folders if os.path.relpath(f, arguments.data).lower() in wanted]
+    missing = wanted - {os.path.relpath(f, arguments.data).lower() for f in folders}
+    if missing:
+        sys.exit("no such model folders under %s: %s" % (arguments.data, ", ".join(sorted(missing))))
+if not folders:
+    sys.exit("no model folders under %s" % arguments.data)
+work = arguments.keep or tempfile.mkdtemp(prefix="mesh2fab-quality-")
+os.makedirs(work, exist_ok=True)
+
+GOALS = [
+    ("hd95 <= 0.05", lambda c: c["hd95"] <= 0.05, 0.90),
+    ("box within 10%", lambda c: max(abs(r - 1.0) for r in c["box_ratio"]) <= 0.10, 0.90),
+    ("floor within 1%", lambda c: c["floor_depth"] <= 0.01, 1.0),
+    ("no floating part", lambda c: c["floating_parts"] <= c["input_floating_parts"], 1.0),
+    ("every part closed", lambda c: c["open_parts"] == 0, 1.0),
+    ("every section in stock", lambda c: c["off_stock_parts"] == 0, 1.0),
+]
+
+
+def run(job):
+    folder, target, fit = job
+    name = os.path.relpath(folder, arguments.data)
+    out = os.path.join(work, "%s-%s-%s" % (name.replace(os.sep, "-"), target, fit))
+    command = [arguments.mesh2fab, "reform", folder, "--to", target, "--fit", fit, "--out", out,
+               "--overwrite"] + (["--no-picture"] if not arguments.keep else []) + arguments.extra
+    try:
+        result = subprocess.run(command, capture_output=True, text=True, timeout=arguments.timeout)
+        code = result.returncode
+        stderr = result.stderr
+    except subprocess.TimeoutExpired:
+        code, stderr = "timeout", ""
+    report = {}
+    try:
+        with open(os.path.join(out, "report.json")) as f:
+            report = json.load(f)
+    except (OSError, ValueError):
+        pass
+    if not arguments.keep:
+        shutil.rmtree(out, ignore_errors=True)
+    return {"model": name, "to": target, "fit": fit, "code": code, "checks": report.get("checks"),
+            "parts": report.get("parts"), "split": report.get("split_parts"),
+            "error": stderr.strip().splitlines()[-1] if code != 0 and stderr.strip() else ""}
+
+
+jobs = [(f, t, fit) for fit in arguments.fit for f in folders for t in arguments.to]
+results = []
+with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, arguments.jobs)) as pool:
+    for r in pool.map(run, jobs):
+        results.append(r)
+
+failed_runs = [r for r in results if r["code"] != 0 or not r["checks"]]
+exit_code = 0
+for fit in arguments.fit:
+    rows = [r for r in results if r["fit"] == fit]
+    print("\n== fit %s: %d runs ==" % (fit, len(rows)))
+    print("%-26s %-5s %5s %6s %17s %6s %5s %6s %5s %5s %s" % (
+        "model", "to", "parts", "hd95", "box x/y/z", "floor", "float", "inter", "open", "stock", "failed"))
+    for r in rows:
+        c = r["checks"]
+        if not c:
+            print("%-26s %-5s  run failed (%s) %s" % (r["model"], r["to"], r["code"], r["error"]))
+            continue
+        failed = [k for k, v in c["passed"].items() if not v]
+        print("%-26s %-5s %5s %6.3f %17s %6.3f %5d %6.3f %5d %5d %s" % (
+            r["model"], r["to"], r["parts"], c["hd95"], "/".join("%.2f" % b for b in c["box_ratio"]),
+            c["floor_depth"], c["floating_parts"], c["max_interference"], c["open_parts"],
+            c["off_stock_parts"], ",".join(failed)))
+    good = [r["checks"] for r in rows if r["checks"]]
+    if not good:
+        continue
+    hd = sorted(c["hd95"] for c in good)
+    q = lambda p: hd[min(len(hd) - 1, int(p * (len(hd) - 1) + 0.5))]
+    print("hd95 over %d runs: min %.3f, 25%% %.3f, median %.3f, 75%% %.3f, 90%% %.3f, max %.3f" % (
+        len(hd), hd[0], q(0.25), q(0.5), q(0.75), q(0.9), hd[-1]))
+    worst_box = sorted(max(abs(b - 1.0) for b in c["box_ratio"]) for c in good)
+    print("largest box change: median %.1f%%, 90%% %.1f%%, max %.1f%%" % (
+        100 * worst_box[len(worst_box) // 2], 100 * worst_box[int(0.9 * (len(worst_box) - 1))],
+        100 * worst_box[-1]))
+    for label, test, share in GOALS:
+        passing = sum(1 for c in good if test(c))
+        ok = passing >= share * len(rows)
+        print("goal %-24s %3d of %3d runs (%5.1f%%; wanted %3.0f%%) %s" % (
+            label, passing, len(rows), 100.0 * passing / len(rows), 100 * share, "met" if ok else "MISSED"))
+        if not ok and arguments.gate and fit == arguments.fit[0]:
+            exit_code = 1
+    print("runs failed: %d" % sum(1 for r in rows if r["code"] != 0 or not r["checks"]))
+if arguments.json:
+    with open(arguments.json, "w") as f:
+        json.dump(results, f, indent=1)
+for r in failed_runs:
+    print("FAIL %s to %s (%s): %s %s" % (r["model"], r["to"], r["fit"], r["code"], r["error"]))
+if failed_runs:
+    exit_code = 1
+sys.exit(exit_code)
