@@ -38,10 +38,17 @@ parser.add_argument("--models", nargs="*", help="CATEGORY/MODEL folders (case-in
 parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
 parser.add_argument("--timeout", type=float, default=600.0)
 parser.add_argument("--gate", action="store_true", help="exit 1 when the first fitting misses a goal")
+parser.add_argument("--strict", action="store_true",
+                    help="with --gate: every run must meet every goal (for one model)")
 parser.add_argument("--json", help="write every run's figures to this file")
 parser.add_argument("--keep", help="keep the outputs in this folder (one per run)")
 parser.add_argument("--extra", nargs=argparse.REMAINDER, default=[], help="more arguments for mesh2fab reform")
+parser.add_argument("--skip-missing", action="store_true",
+                    help="exit 77 (a skipped test) when the data folder does not exist")
 arguments = parser.parse_args()
+if arguments.skip_missing and not os.path.isdir(arguments.data):
+    print("no data folder at %s: skipped" % arguments.data)
+    sys.exit(77)
 
 folders = sorted(d for d in glob.glob(os.path.join(arguments.data, "*", "*")) if os.path.isdir(d))
 if arguments.models:
@@ -77,6 +84,8 @@ def run(job):
         stderr = result.stderr
     except subprocess.TimeoutExpired:
         code, stderr = "timeout", ""
+    except OSError as e:
+        code, stderr = "cannot run", str(e)
     report = {}
     try:
         with open(os.path.join(out, "report.json")) as f:
@@ -126,7 +135,7 @@ for fit in arguments.fit:
         100 * worst_box[-1]))
     for label, test, share in GOALS:
         passing = sum(1 for c in good if test(c))
-        ok = passing >= share * len(rows)
+        ok = passing >= (1.0 if arguments.strict else share) * len(rows)
         print("goal %-24s %3d of %3d runs (%5.1f%%; wanted %3.0f%%) %s" % (
             label, passing, len(rows), 100.0 * passing / len(rows), 100 * share, "met" if ok else "MISSED"))
         if not ok and arguments.gate and fit == arguments.fit[0]:

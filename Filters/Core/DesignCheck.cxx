@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <random>
 
 namespace mesh2fab
@@ -102,7 +103,7 @@ double surfaceDistance95(const Model& a, const Model& b, int samples, unsigned s
   return std::max(oneSided95(av, af, bi, samples, seed), oneSided95(bv, bf, ai, samples, seed + 1));
 }
 
-std::vector<int> floatingParts(const Model& model)
+std::vector<int> floatingParts(const Model& model, double touchFraction)
 {
   const int n = model.numberOfParts();
   DisjointSets sets(static_cast<std::size_t>(n));
@@ -111,6 +112,42 @@ std::vector<int> floatingParts(const Model& model)
     if (c.parts[0] >= 0 && c.parts[1] >= 0 && c.parts[0] < n && c.parts[1] < n)
     {
       sets.unite(c.parts[0], c.parts[1]);
+    }
+  }
+  // Parts a stage added without contacts (dowels) or moved into touch: by
+  // distance, for the pairs not yet joined whose boxes come near.
+  const double reach = touchFraction * model.scale;
+  std::vector<AlignedBox> boxes;
+  for (const Part& part : model.parts)
+  {
+    boxes.push_back(boundingBox(part.vertices).inflated(0.5 * reach));
+  }
+  std::vector<std::unique_ptr<MeshIndex>> indices(static_cast<std::size_t>(n));
+  for (int a = 0; a < n; ++a)
+  {
+    for (int b = a + 1; b < n; ++b)
+    {
+      if (sets.find(a) == sets.find(b) ||
+        !boxes[static_cast<std::size_t>(a)].intersects(boxes[static_cast<std::size_t>(b)]))
+      {
+        continue;
+      }
+      const Part& pa = model.parts[static_cast<std::size_t>(a)];
+      auto& index = indices[static_cast<std::size_t>(b)];
+      if (!index)
+      {
+        const Part& pb = model.parts[static_cast<std::size_t>(b)];
+        index = std::make_unique<MeshIndex>(pb.vertices, pb.faces);
+      }
+      std::mt19937_64 generator(static_cast<std::uint64_t>(a) * 7919u + static_cast<std::uint64_t>(b));
+      for (const auto& s : sampleSurface(pa.vertices, pa.faces, 200, generator))
+      {
+        if (index->squaredDistance(s.position) <= reach * reach)
+        {
+          sets.unite(a, b);
+          break;
+        }
+      }
     }
   }
   // The largest group by surface area: a model's main structure, not a heap of screws.
@@ -185,8 +222,8 @@ Status checkDesign(const Model& input,
     height > 0.0 ? std::max(0.0, ih.minCoeff() - oh.minCoeff()) / height : 0.0;
 
   // Floating parts.
-  result.floatingInput = static_cast<int>(floatingParts(input).size());
-  result.floating = floatingParts(output);
+  result.floatingInput = static_cast<int>(floatingParts(input, options.touchFraction).size());
+  result.floating = floatingParts(output, options.touchFraction);
 
   // Closed parts and stock.
   result.millimetresPerUnit = options.millimetresPerUnit > 0.0

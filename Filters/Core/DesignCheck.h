@@ -10,9 +10,10 @@
 // - boxRatio: the output's axis-aligned box over the input's, per world axis;
 // - floorDepth: how far the output reaches below the input's lowest point
 //   along the up direction, over the input's height (0 when it does not);
-// - floating: parts of the output not joined to its largest group of touching
-//   parts (by the output's contacts); the input's own count beside it, since a
-//   model may come with loose parts;
+// - floating: parts of the output not joined to its main group of touching
+//   parts (by the output's contacts, and by distance for parts a stage added
+//   without contacts, such as dowels); the input's own count beside it, since
+//   a model may come with loose parts;
 // - interference: for every contact of the output whose parts are both
 //   closed solids, the exact volume of their intersection (CGAL corefinement)
 //   over the smaller part's volume;
@@ -46,6 +47,9 @@ struct DesignCheckOptions
   double boxTolerance = 0.10;       // |ratio - 1| on every axis
   double floorTolerance = 0.01;     // of the input's height
   double interferenceLimit = 0.01;  // of the smaller part's volume
+  // Parts this close (a fraction of ModelScale) touch, for the floating
+  // check, whether or not a stage recorded their contact (the analysis's d_c).
+  double touchFraction = 0.01;
   // Compute the interference volumes (CGAL corefinement per touching pair).
   bool interference = true;
   // Millimetres per model unit for the stock check; 0: detected from the size.
@@ -101,7 +105,8 @@ Status checkDesign(const Model& input,
 // units), from `samples` samples of each.
 double surfaceDistance95(const Model& a, const Model& b, int samples, unsigned seed);
 
-// Parts not in the largest group of parts joined by the contacts.
-std::vector<int> floatingParts(const Model& model);
+// Parts not in the main group (by surface area) of parts joined by the
+// contacts or lying within touchFraction of ModelScale of each other.
+std::vector<int> floatingParts(const Model& model, double touchFraction = 0.01);
 
 } // namespace mesh2fab

@@ -3,6 +3,7 @@
 #include "DisjointSets.h"
 #include "Geometry.h"
 #include "MeshIndex.h"
+#include "OrientedBoxFit.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/SparseCholesky>
@@ -281,8 +282,13 @@ bool placeReplacement(const Part& replacement,
   const ReformOptions& options,
   double millimetresPerUnit,
   Eigen::MatrixX3d& vertices,
-  Eigen::MatrixX3i& faces)
+  Eigen::MatrixX3i& faces,
+  double* fitDistance)
 {
+  if (fitDistance)
+  {
+    *fitDistance = std::numeric_limits<double>::infinity();
+  }
   const OrientedBox from = skewOrientedBox(replacement);
   const OrientedBox to = skewOrientedBox(original);
   faces = replacement.faces;
@@ -323,7 +329,13 @@ bool placeReplacement(const Part& replacement,
     profile = memberProfile(targetSamples, to);
   }
   double t = bar ? profile.section[0] : to.extent[2], w = bar ? profile.section[1] : to.extent[1];
-  const bool keep = stock.formFor(target, t * toMm, w * toMm) != nullptr;
+  // The material defines a section only where the original is thin: a bar's
+  // two sides across an elongated original, a board's or frame's depth across
+  // a flat one. A bulky original (a top and its aprons in one mesh) is filled
+  // in all three dimensions.
+  constexpr double thin = 0.35;
+  const bool thinOriginal = bar ? to.extent[1] <= thin * to.extent[0] : to.extent[2] <= thin * to.extent[1];
+  const bool keep = !thinOriginal || stock.formFor(target, t * toMm, w * toMm, true) != nullptr;
   if (!keep)
   {
     double nt = 0.0, nw = 0.0;
@@ -335,10 +347,13 @@ bool placeReplacement(const Part& replacement,
   }
   // Which of the replacement's sides are the material's, and their sizes.
   Eigen::Vector3d defined = Eigen::Vector3d::Constant(-1.0);
-  defined[2] = t;
-  if (replacement.shapeClass == ShapeClass::Linear)
+  if (thinOriginal)
   {
-    defined[1] = w;
+    defined[2] = t;
+    if (bar)
+    {
+      defined[1] = w;
+    }
   }
   // Each signed map: sizes per replacement axis, then the score.
   const Eigen::MatrixX3d local = (replacement.vertices.rowwise() - from.center.transpose()) * from.axes;
@@ -371,16 +386,26 @@ bool placeReplacement(const Part& replacement,
         placed.row(r) += profile.offset(s).transpose();
       }
     }
-    double score = 0.0;
+    // The larger of the two one-sided 90th-percentile distances: a candidate
+    // must cover the original (not only lie on it) and lie on it.
+    std::vector<double> there, back;
+    there.reserve(static_cast<std::size_t>(placed.rows()));
     for (Eigen::Index r = 0; r < placed.rows(); ++r)
     {
-      score += std::sqrt(originalIndex.squaredDistance(placed.row(r).transpose()));
+      there.push_back(originalIndex.squaredDistance(placed.row(r).transpose()));
     }
-    for (Eigen::Index r = 0; r < targetSamples.rows(); ++r)
+    const Eigen::Index stride = std::max<Eigen::Index>(1, targetSamples.rows() / options.orientationSamples);
+    for (Eigen::Index r = 0; r < targetSamples.rows(); r += stride)
     {
-      score += std::sqrt((placed.rowwise() - targetSamples.row(r)).rowwise().squaredNorm().minCoeff());
+      back.push_back((placed.rowwise() - targetSamples.row(r)).rowwise().squaredNorm().minCoeff());
     }
-    score /= static_cast<double>(placed.rows() + targetSamples.rows());
+    auto p90 = [](std::vector<double>& d)
+    {
+      const std::size_t k = (9 * d.size()) / 10;
+      std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(k), d.end());
+      return std::sqrt(d[k]);
+    };
+    double score = std::max(p90(there), p90(back));
     // Ties (symmetric parts) go to the map nearest the sorted alignment, proper before mirrored.
     score += 1e-9 * to.extent.norm() * ((map - Eigen::Matrix3d::Identity()).cwiseAbs().sum() +
                                          (map.determinant() < 0.0 ? 10.0 : 0.0));
@@ -389,6 +414,10 @@ bool placeReplacement(const Part& replacement,
       best = score;
       bestLinear = linear;
     }
+  }
+  if (fitDistance)
+  {
+    *fitDistance = best;
   }
   faces = replacement.faces;
   vertices = (local * bestLinear.transpose()).rowwise() + to.center.transpose();
@@ -408,7 +437,269 @@ bool placeReplacement(const Part& replacement,
   return keep;
 }
 
-std::vector<std::vector<int>> partMembers(const Part& part)
+namespace
+{
+// The members of a flat frame drawn as one connected mesh (a front leg and
+// its stretchers): its surface projected on the frame's plane, rasterised,
+// and covered greedily by the largest all-filled rectangles that are
+// elongated (members), until they cover nearly all of it. Empty when the part
+// is not a flat frame of straight members (a board fills its box; a frame of
+// slanted members is not covered by a few rectangles).
+std::vector<std::vector<int>> frameMembers(const Part& part)
+{
+  std::vector<std::vector<int>> none;
+  const int nf = static_cast<int>(part.faces.rows());
+  if (nf < 12)
+  {
+    return none;
+  }
+  // The box of the vertices the faces use (a piece may carry its whole part's vertices).
+  std::vector<char> used(static_cast<std::size_t>(part.vertices.rows()), 0);
+  for (int f = 0; f < nf; ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      used[static_cast<std::size_t>(part.faces(f, c))] = 1;
+    }
+  }
+  Eigen::MatrixX3d points(std::count(used.begin(), used.end(), 1), 3);
+  for (Eigen::Index v = 0, r = 0; v < part.vertices.rows(); ++v)
+  {
+    if (used[static_cast<std::size_t>(v)])
+    {
+      points.row(r++) = part.vertices.row(v);
+    }
+  }
+  const OrientedBox box = fitOrientedBox(points, OrientedBoxOptions());
+  if (!(box.extent[1] > 0.0) || box.extent[2] > 0.35 * box.extent[1])
+  {
+    return none;
+  }
+  const int cellsU = 64;
+  const double h = box.extent[0] / cellsU;
+  const int cellsV = std::max(1, static_cast<int>(std::ceil(box.extent[1] / h)));
+  if (cellsV < 4 || cellsV > 256)
+  {
+    return none;
+  }
+  auto cellOf = [&](const Eigen::Vector3d& p, int& u, int& v)
+  {
+    const Eigen::Vector3d l = box.axes.transpose() * (p - box.center);
+    u = std::min(cellsU - 1, std::max(0, static_cast<int>(std::floor((l[0] + 0.5 * box.extent[0]) / h))));
+    v = std::min(cellsV - 1, std::max(0, static_cast<int>(std::floor((l[1] + 0.5 * box.extent[1]) / h))));
+  };
+  std::vector<char> filled(static_cast<std::size_t>(cellsU * cellsV), 0);
+  auto at = [&](std::vector<char>& g, int u, int v) -> char& { return g[static_cast<std::size_t>(v * cellsU + u)]; };
+  std::mt19937_64 generator(99);
+  const std::size_t count = static_cast<std::size_t>(8 * cellsU * cellsV);
+  for (const auto& sample : sampleSurface(part.vertices, part.faces, count, generator))
+  {
+    int u = 0, v = 0;
+    cellOf(sample.position, u, v);
+    at(filled, u, v) = 1;
+  }
+  // Close pinholes: a cell with three or four filled neighbours is filled.
+  std::vector<char> closed = filled;
+  for (int v = 0; v < cellsV; ++v)
+  {
+    for (int u = 0; u < cellsU; ++u)
+    {
+      int n = 0;
+      n += u > 0 && at(filled, u - 1, v);
+      n += u + 1 < cellsU && at(filled, u + 1, v);
+      n += v > 0 && at(filled, u, v - 1);
+      n += v + 1 < cellsV && at(filled, u, v + 1);
+      if (n >= 3)
+      {
+        at(closed, u, v) = 1;
+      }
+    }
+  }
+  const int total = static_cast<int>(std::count(closed.begin(), closed.end(), 1));
+  if (total == 0 || total > 0.6 * cellsU * cellsV)
+  {
+    return none; // a board, not a frame
+  }
+  struct Rect
+  {
+    int u0, v0, u1, v1; // inclusive cells
+  };
+  std::vector<Rect> rects;
+  std::vector<char> free = closed;
+  int covered = 0;
+  while (rects.size() < 8)
+  {
+    // The largest rectangle of free cells (histogram method, row by row).
+    std::vector<int> heights(static_cast<std::size_t>(cellsU), 0);
+    Rect best{ 0, 0, -1, -1 };
+    int bestArea = 0;
+    for (int v = 0; v < cellsV; ++v)
+    {
+      for (int u = 0; u < cellsU; ++u)
+      {
+        heights[static_cast<std::size_t>(u)] = at(free, u, v) ? heights[static_cast<std::size_t>(u)] + 1 : 0;
+      }
+      for (int u = 0; u < cellsU; ++u)
+      {
+        int minHeight = heights[static_cast<std::size_t>(u)];
+        for (int w = u; w < cellsU && minHeight > 0; ++w)
+        {
+          minHeight = std::min(minHeight, heights[static_cast<std::size_t>(w)]);
+          const int width = w - u + 1;
+          // Members are elongated: at least 2.5 times longer than wide.
+          const int longSide = std::max(width, minHeight), shortSide = std::min(width, minHeight);
+          if (longSide < 2.5 * shortSide)
+          {
+            // A shorter height may still make an elongated rectangle: try it.
+            const int height = std::min(minHeight, std::max(1, static_cast<int>(width / 2.5)));
+            if (width >= 2.5 * height && width * height > bestArea)
+            {
+              bestArea = width * height;
+              best = { u, v - height + 1, w, v };
+            }
+            continue;
+          }
+          if (width * minHeight > bestArea)
+          {
+            bestArea = width * minHeight;
+            best = { u, v - minHeight + 1, w, v };
+          }
+        }
+      }
+    }
+    if (bestArea < std::max(4, total / 25))
+    {
+      break;
+    }
+    rects.push_back(best);
+    for (int v = best.v0; v <= best.v1; ++v)
+    {
+      for (int u = best.u0; u <= best.u1; ++u)
+      {
+        at(free, u, v) = 0;
+      }
+    }
+    covered += bestArea;
+    if (covered >= 0.9 * total)
+    {
+      break;
+    }
+  }
+  if (rects.size() < 2 || covered < 0.85 * total)
+  {
+    return none;
+  }
+  // Strips of one member side by side (the greedy cover may cut a wide
+  // member lengthwise) are one member; pieces shorter than a fifth of the
+  // frame (a corner block) join the member nearest them.
+  auto along = [](const Rect& r) { return r.u1 - r.u0 >= r.v1 - r.v0; };
+  for (bool merged = true; merged;)
+  {
+    merged = false;
+    for (std::size_t a = 0; a < rects.size() && !merged; ++a)
+    {
+      for (std::size_t b = a + 1; b < rects.size() && !merged; ++b)
+      {
+        Rect& x = rects[a];
+        const Rect& y = rects[b];
+        if (along(x) != along(y))
+        {
+          continue;
+        }
+        const bool horizontal = along(x);
+        const int lo = horizontal ? std::max(x.u0, y.u0) : std::max(x.v0, y.v0);
+        const int hi = horizontal ? std::min(x.u1, y.u1) : std::min(x.v1, y.v1);
+        const int shorter = horizontal ? std::min(x.u1 - x.u0, y.u1 - y.u0) : std::min(x.v1 - x.v0, y.v1 - y.v0);
+        const bool adjacent = horizontal ? (y.v0 == x.v1 + 1 || x.v0 == y.v1 + 1)
+                                         : (y.u0 == x.u1 + 1 || x.u0 == y.u1 + 1);
+        const Rect joined{ std::min(x.u0, y.u0), std::min(x.v0, y.v0), std::max(x.u1, y.u1),
+          std::max(x.v1, y.v1) };
+        int inside = 0;
+        for (int v = joined.v0; v <= joined.v1; ++v)
+        {
+          for (int u = joined.u0; u <= joined.u1; ++u)
+          {
+            inside += at(closed, u, v) ? 1 : 0;
+          }
+        }
+        const int area = (joined.u1 - joined.u0 + 1) * (joined.v1 - joined.v0 + 1);
+        if (adjacent && hi - lo >= 0.8 * shorter && inside >= 0.9 * area)
+        {
+          x = { std::min(x.u0, y.u0), std::min(x.v0, y.v0), std::max(x.u1, y.u1), std::max(x.v1, y.v1) };
+          rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(b));
+          merged = true;
+        }
+      }
+    }
+  }
+  // Parallel rectangles end to end and side by side are the steps of one
+  // curved or slanted member: not a frame of straight members.
+  for (std::size_t a = 0; a < rects.size(); ++a)
+  {
+    for (std::size_t b = a + 1; b < rects.size(); ++b)
+    {
+      const Rect& x = rects[a];
+      const Rect& y = rects[b];
+      if (along(x) != along(y))
+      {
+        continue;
+      }
+      const bool horizontal = along(x);
+      const int gapAlong = horizontal ? std::max(x.u0, y.u0) - std::min(x.u1, y.u1)
+                                      : std::max(x.v0, y.v0) - std::min(x.v1, y.v1);
+      const int gapAcross = horizontal ? std::max(x.v0, y.v0) - std::min(x.v1, y.v1)
+                                       : std::max(x.u0, y.u0) - std::min(x.u1, y.u1);
+      if (gapAlong <= 1 && gapAcross <= 1)
+      {
+        return none;
+      }
+    }
+  }
+  const int longest = std::max(cellsU, cellsV);
+  rects.erase(std::remove_if(rects.begin(), rects.end(),
+                [&](const Rect& r) { return std::max(r.u1 - r.u0, r.v1 - r.v0) + 1 < longest / 5; }),
+    rects.end());
+  if (rects.size() < 2)
+  {
+    return none;
+  }
+  // Each face to the rectangle nearest its centroid.
+  std::vector<std::vector<int>> members(rects.size());
+  for (int f = 0; f < nf; ++f)
+  {
+    const Eigen::Vector3d c = (part.vertices.row(part.faces(f, 0)) + part.vertices.row(part.faces(f, 1)) +
+                                part.vertices.row(part.faces(f, 2)))
+                                .transpose() /
+      3.0;
+    const Eigen::Vector3d l = box.axes.transpose() * (c - box.center);
+    const double cu = (l[0] + 0.5 * box.extent[0]) / h, cv = (l[1] + 0.5 * box.extent[1]) / h;
+    std::size_t nearest = 0;
+    double d = std::numeric_limits<double>::infinity();
+    for (std::size_t r = 0; r < rects.size(); ++r)
+    {
+      const double du = std::max({ rects[r].u0 - cu, 0.0, cu - (rects[r].u1 + 1) });
+      const double dv = std::max({ rects[r].v0 - cv, 0.0, cv - (rects[r].v1 + 1) });
+      const double e = du * du + dv * dv;
+      if (e < d)
+      {
+        d = e;
+        nearest = r;
+      }
+    }
+    members[nearest].push_back(f);
+  }
+  members.erase(std::remove_if(members.begin(), members.end(),
+                  [](const std::vector<int>& m) { return m.size() < 4; }),
+    members.end());
+  if (members.size() < 2)
+  {
+    return none;
+  }
+  return members;
+}
+} // namespace
+
+std::vector<std::vector<int>> partMembers(const Part& part, bool frames)
 {
   const int nf = static_cast<int>(part.faces.rows());
   std::vector<std::vector<int>> whole(1);
@@ -418,12 +709,16 @@ std::vector<std::vector<int>> partMembers(const Part& part)
   {
     return whole;
   }
-  // Weld vertices by position, then join faces through shared vertices.
-  std::map<std::array<double, 3>, int> welded;
+  // Weld vertices by position (to a millionth of the part's size: modellers'
+  // seams are rarely exact), then join faces through shared vertices.
+  const AlignedBox extent = boundingBox(part.vertices);
+  const double quantum = std::max(1e-6 * (extent.max - extent.min).norm(), 1e-300);
+  std::map<std::array<long long, 3>, int> welded;
   std::vector<int> vertexId(static_cast<std::size_t>(part.vertices.rows()));
   for (Eigen::Index v = 0; v < part.vertices.rows(); ++v)
   {
-    const std::array<double, 3> key{ { part.vertices(v, 0), part.vertices(v, 1), part.vertices(v, 2) } };
+    const std::array<long long, 3> key{ { std::llround(part.vertices(v, 0) / quantum),
+      std::llround(part.vertices(v, 1) / quantum), std::llround(part.vertices(v, 2) / quantum) } };
     vertexId[static_cast<std::size_t>(v)] =
       welded.emplace(key, static_cast<int>(welded.size())).first->second;
   }
@@ -449,7 +744,8 @@ std::vector<std::vector<int>> partMembers(const Part& part)
   }
   if (pieces.size() < 2)
   {
-    return whole;
+    const auto frame = frames ? frameMembers(part) : std::vector<std::vector<int>>();
+    return frame.empty() ? whole : frame;
   }
   const std::size_t np = pieces.size();
   std::vector<double> area(np, 0.0);
@@ -514,7 +810,8 @@ std::vector<std::vector<int>> partMembers(const Part& part)
   }
   if (big.size() < 2)
   {
-    return whole;
+    const auto frame = frames ? frameMembers(part) : std::vector<std::vector<int>>();
+    return frame.empty() ? whole : frame;
   }
   std::vector<std::vector<int>> result(big.size());
   for (std::size_t k = 0; k < np; ++k)
@@ -540,10 +837,37 @@ std::vector<std::vector<int>> partMembers(const Part& part)
     }
     result[into].insert(result[into].end(), pieces[k].begin(), pieces[k].end());
   }
-  return result;
+  // A member that is itself a flat frame of straight members is split again.
+  std::vector<std::vector<int>> split;
+  for (const auto& member : result)
+  {
+    Part piece;
+    piece.vertices = part.vertices;
+    piece.faces.resize(static_cast<Eigen::Index>(member.size()), 3);
+    for (std::size_t f = 0; f < member.size(); ++f)
+    {
+      piece.faces.row(static_cast<Eigen::Index>(f)) = part.faces.row(member[f]);
+    }
+    const auto frame = frames ? frameMembers(piece) : std::vector<std::vector<int>>();
+    if (frame.empty())
+    {
+      split.push_back(member);
+      continue;
+    }
+    for (const auto& sub : frame)
+    {
+      std::vector<int> faces;
+      for (int f : sub)
+      {
+        faces.push_back(member[static_cast<std::size_t>(f)]);
+      }
+      split.push_back(std::move(faces));
+    }
+  }
+  return split;
 }
 
-int splitMembers(Model& model, std::vector<int>& origin)
+int splitMembers(Model& model, std::vector<int>& origin, const std::vector<Material>& targets)
 {
   std::vector<Part> parts;
   origin.clear();
@@ -551,7 +875,11 @@ int splitMembers(Model& model, std::vector<int>& origin)
   for (std::size_t i = 0; i < model.parts.size(); ++i)
   {
     const Part& part = model.parts[i];
-    const auto groups = partMembers(part);
+    // A metal part staying metal keeps its bends: only its pieces are split.
+    const bool staysMetal = part.material == Material::Metal &&
+      (i >= targets.size() || targets[i] == Material::Metal ||
+        (targets[i] == Material::Unknown));
+    const auto groups = partMembers(part, !staysMetal);
     if (groups.size() < 2)
     {
       parts.push_back(part);
@@ -878,7 +1206,7 @@ Status reformParts(Model& model,
     }
   }
   if (!(options.millimetresPerUnit >= 0.0) || !(options.databaseMillimetresPerUnit > 0.0) ||
-    !(options.shapeClassMismatch > 0.0) || options.orientationSamples < 1)
+    !(options.shapeClassMismatch > 0.0) || options.orientationSamples < 1 || options.fitCandidates < 1)
   {
     return Status::error("reform: units, the shape-class factor and the samples must be positive");
   }
@@ -970,7 +1298,102 @@ Status reformParts(Model& model,
       std::to_string(options.propagation.maxIterations) + " iterations");
   }
 
-  // Replace: align each candidate's OBB to the part's, scaled along the longest axis.
+  // Design fitting: among the labels belief propagation ranks highest and the
+  // closest boxes of the target material, each congruence class takes the one
+  // that, fitted, lies closest to the original surface (the paper's choice
+  // unless another fits clearly better).
+  if (options.fit == ReformFit::Design && options.fitCandidates > 1)
+  {
+    DisjointSets classes(static_cast<std::size_t>(n));
+    for (const auto& r : model.repetitions)
+    {
+      classes.unite(r[0], r[1]);
+    }
+    std::vector<int> done(static_cast<std::size_t>(n), -1);
+    for (int i = 0; i < n; ++i)
+    {
+      const int root = classes.find(i);
+      if (done[static_cast<std::size_t>(root)] >= 0)
+      {
+        result.labels[static_cast<std::size_t>(i)] = done[static_cast<std::size_t>(root)];
+        continue;
+      }
+      const Material m = target[static_cast<std::size_t>(i)];
+      std::vector<std::pair<double, int>> byBelief, byBox;
+      for (Eigen::Index l = 0; l < k; ++l)
+      {
+        const DatabasePart& candidate =
+          database.parts[static_cast<std::size_t>(labels[static_cast<std::size_t>(l)])];
+        if (candidate.material != m)
+        {
+          continue;
+        }
+        byBelief.emplace_back(-result.beliefs[static_cast<std::size_t>(i)][l], static_cast<int>(l));
+        byBox.emplace_back(
+          -logObb(features[static_cast<std::size_t>(i)], candidate.features, options.similarity),
+          static_cast<int>(l));
+      }
+      const std::size_t keep = static_cast<std::size_t>(options.fitCandidates);
+      std::sort(byBelief.begin(), byBelief.end());
+      std::sort(byBox.begin(), byBox.end());
+      std::vector<int> tried;
+      for (const auto* list : { &byBelief, &byBox })
+      {
+        for (std::size_t c = 0; c < std::min(keep, list->size()); ++c)
+        {
+          if (std::find(tried.begin(), tried.end(), (*list)[c].second) == tried.end())
+          {
+            tried.push_back((*list)[c].second);
+          }
+        }
+      }
+      const int first = result.labels[static_cast<std::size_t>(i)];
+      if (std::find(tried.begin(), tried.end(), first) == tried.end())
+      {
+        tried.insert(tried.begin(), first);
+      }
+      const Part& original = model.parts[static_cast<std::size_t>(i)];
+      double bestScore = std::numeric_limits<double>::infinity(), firstScore = bestScore;
+      int bestLabel = first;
+      for (int l : tried)
+      {
+        const DatabasePart& source =
+          database.parts[static_cast<std::size_t>(labels[static_cast<std::size_t>(l)])];
+        const Model& sourceModel = databaseModels[static_cast<std::size_t>(source.model)];
+        Eigen::MatrixX3d v;
+        Eigen::MatrixX3i f;
+        double score = 0.0;
+        placeReplacement(sourceModel.parts[static_cast<std::size_t>(source.part)],
+          original,
+          m,
+          sourceModel.scale,
+          model.scale,
+          options,
+          report.millimetresPerUnit,
+          v,
+          f,
+          &score);
+        if (l == first)
+        {
+          firstScore = score;
+        }
+        if (score < bestScore)
+        {
+          bestScore = score;
+          bestLabel = l;
+        }
+      }
+      const int chosenLabel = firstScore <= 1.1 * bestScore ? first : bestLabel;
+      result.labels[static_cast<std::size_t>(i)] = chosenLabel;
+      done[static_cast<std::size_t>(root)] = chosenLabel;
+      if (!range.report(0.5 + 0.1 * (i + 1) / n))
+      {
+        return Status::aborted();
+      }
+    }
+  }
+
+  // Replace: place each chosen database part on its original (ReformFit).
   Model reformed = model;
   report.chosen.resize(static_cast<std::size_t>(n));
   report.belief.resize(static_cast<std::size_t>(n));
@@ -1214,7 +1637,7 @@ Status reformModel(Model& model,
   // Parts of several members: each member reformed as a part of its own.
   Model members = model;
   std::vector<int> origin;
-  const int split = splitMembers(members, origin);
+  const int split = splitMembers(members, origin, targets);
   if (split == 0)
   {
     return reformParts(model, targets, databaseModels, database, options, report, warnings, progress);

@@ -81,6 +81,11 @@ struct ReformOptions
   int orientationSamples = 200;
   // Design fitting: split parts that are several members in one mesh.
   bool splitMembers = true;
+  // Design fitting: the labels belief propagation ranks highest and the
+  // closest boxes, this many of each, are fitted and the closest to the
+  // original surface taken (belief propagation's own choice unless another
+  // lies more than 10% closer); 1 keeps belief propagation's choice.
+  int fitCandidates = 8;
   double alpha = 0.1; // exponent of the contact term (equ:reform_all)
   double beta = 20.0; // exponent of the repetition term (equ:reform_all)
   SimilarityOptions similarity;
@@ -126,21 +131,29 @@ struct ReformReport
 // a tenth of its box diagonal). Pieces whose boxes, grown by 5% of their
 // diagonal, mostly overlap (the two skins of an open board, a shell inside
 // another) stay one member; small pieces (a screw head, a plug) join the
-// nearest member. Returns the members' face lists, or one list (the whole part)
-// when the part is one member.
-std::vector<std::vector<int>> partMembers(const Part& part);
+// nearest member. With `frames`, a flat piece that is a frame of straight
+// members (a front leg and its stretchers drawn as one mesh) is split too:
+// its surface, projected on its plane and rasterised, is covered by a few
+// elongated rectangles (curved or slanted members are not, and stay whole).
+// Returns the members' face lists, or one list (the whole part) when the part
+// is one member.
+std::vector<std::vector<int>> partMembers(const Part& part, bool frames = true);
 
 // Splits every part of several members into parts of their own, named
 // "<part>.<k>" (k from 1), keeping the material; `origin` gives, per new part,
-// the index of the part it came from. Returns the number of parts split. The
-// model must be analysed again afterwards.
-int splitMembers(Model& model, std::vector<int>& origin);
+// the index of the part it came from. Frames are split except in metal parts
+// whose target (`targets`, per part; Unknown keeps the material) is metal, so
+// that a bent tube stays bent. Returns the number of parts split. The model
+// must be analysed again afterwards.
+int splitMembers(Model& model, std::vector<int>& origin, const std::vector<Material>& targets = {});
 
 // Places `replacement` (a database part, in database units) on `original`
 // (model units) by `options.fit`, for the target material; `databaseScale` is
 // the ModelScale of the replacement's model and `modelScale` the original's.
 // Returns the placed vertices and faces (faces reversed under a reflection)
-// and whether the original's section was kept.
+// and whether the original's section was kept; `fitDistance`, where given,
+// gets the mean two-way distance of the placed part to the original surface
+// (Design; infinity for Paper).
 bool placeReplacement(const Part& replacement,
   const Part& original,
   Material target,
@@ -149,7 +162,8 @@ bool placeReplacement(const Part& replacement,
   const ReformOptions& options,
   double millimetresPerUnit,
   Eigen::MatrixX3d& vertices,
-  Eigen::MatrixX3i& faces);
+  Eigen::MatrixX3i& faces,
+  double* fitDistance = nullptr);
 
 // Reforms `model` (analysed, every part with a known material or a target) for
 // `targets` (one per part; Material::Unknown keeps the part's own material),

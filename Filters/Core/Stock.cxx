@@ -14,11 +14,11 @@
 namespace mesh2fab
 {
 
-const StockForm* StockTable::formFor(Material material, double t, double w) const
+const StockForm* StockTable::formFor(Material material, double t, double w, bool structural) const
 {
   for (const StockForm& form : this->forms)
   {
-    if (form.material == material && form.admits(t, w))
+    if (form.material == material && (form.structural || !structural) && form.admits(t, w))
     {
       return &form;
     }
@@ -40,7 +40,7 @@ void StockTable::nearest(
   { return std::max(range[0], std::min(range[1], v)); };
   for (const StockForm& form : this->forms)
   {
-    if (form.material != material)
+    if (form.material != material || !form.structural)
     {
       continue;
     }
@@ -121,6 +121,14 @@ Status parseStockTable(const std::string& jsonText, const std::string& fileName,
           return fail(where + " ('" + form.name + "'): \"" + key +
             "\" must be 0 < min <= max, finite");
         }
+      }
+      if (f.contains("structural"))
+      {
+        if (!f["structural"].is_boolean())
+        {
+          return fail(where + " ('" + form.name + "'): \"structural\" must be true or false");
+        }
+        form.structural = f["structural"].get<bool>();
       }
       table.forms.push_back(form);
     }

@@ -26,11 +26,16 @@ struct StockForm
   std::string name;
   double thickness[2] = { 0.0, 0.0 }; // mm, [min, max]
   double width[2] = { 0.0, 0.0 };     // mm, [min, max]
+  // False for stock that holds parts together but carries no load as a
+  // member (dowels): reform does not give a replaced member its section.
+  bool structural = true;
 
   bool admits(double t, double w) const
   {
-    return t >= this->thickness[0] && t <= this->thickness[1] && w >= this->width[0] &&
-      w <= this->width[1];
+    // A part placed at a range's end measures it within rounding.
+    constexpr double slack = 1e-9;
+    return t >= this->thickness[0] * (1.0 - slack) && t <= this->thickness[1] * (1.0 + slack) &&
+      w >= this->width[0] * (1.0 - slack) && w <= this->width[1] * (1.0 + slack);
   }
 };
 
@@ -38,10 +43,12 @@ struct StockTable
 {
   std::vector<StockForm> forms;
 
-  // The first form of `material` that admits the section (t <= w, mm), or null.
-  const StockForm* formFor(Material material, double t, double w) const;
-  // The admissible section of `material` closest to (t, w) in relative terms
-  // (log ratios), with its form; (t, w) itself when it is within stock.
+  // The first form of `material` that admits the section (t <= w, mm), or
+  // null; only structural forms when asked.
+  const StockForm* formFor(Material material, double t, double w, bool structural = false) const;
+  // The admissible section of a structural form of `material` closest to
+  // (t, w) in relative terms (log ratios), with its form; (t, w) itself when
+  // it is within stock.
   void nearest(Material material, double t, double w, double& nt, double& nw,
     const StockForm** form = nullptr) const;
 };

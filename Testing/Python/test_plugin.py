@@ -94,6 +94,10 @@ reform.RestoreIterations = 5
 reform.StretchToContacts = 1
 reform.MaxIterations = 200
 reform.Damping = 0.5
+reform.Fit = "Design"
+reform.MillimetresPerUnit = 0.0
+reform.SplitMembers = 1
+reform.StockFile = ""
 reform.CacheDirectory = ""
 reform.UpdatePipeline()
 reformed = sm.Fetch(reform)
@@ -159,4 +163,21 @@ joint_list = sm.Fetch(spec, idx=1)
 assert cuts.GetNumberOfRows() > 0
 assert sum(cuts.GetValueByName(r, "Count").ToInt() for r in range(cuts.GetNumberOfRows())) == formed_parts
 assert joint_list.GetNumberOfRows() == jointed.GetFieldData().GetArray("ContactPair").GetNumberOfTuples()
-print("furniture source, database, material suggestion, reform, angles, joints, forming and specification ok")
+check = Mesh2FabDesignCheck(Input=forming, Original=source)
+check.HD95Limit = 0.05
+check.BoxTolerance = 0.1
+check.FloorTolerance = 0.01
+check.InterferenceLimit = 0.01
+check.Interference = 1
+check.Samples = 2000
+check.MillimetresPerUnit = 0.0
+check.StockFile = ""
+check.UpdatePipeline()
+checked = sm.Fetch(check)
+names = checked.GetFieldData().GetAbstractArray("DesignChecks")
+assert [names.GetValue(k) for k in range(names.GetNumberOfValues())] == [
+    "shape", "box", "floor", "floating", "interference", "closed", "stock"]
+assert checked.GetFieldData().GetArray("DesignHD95").GetValue(0) >= 0.0
+assert checked.GetFieldData().GetArray("PartSectionMm").GetNumberOfTuples() == formed_parts
+print("furniture source, database, material suggestion, reform, angles, joints, forming, "
+      "specification and design check ok")

@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 add_executable(Mesh2FabCoreTests
   TestAngleOptimization.cxx
   TestBeliefPropagation.cxx
+  TestDesignCheck.cxx
   TestFabrication.cxx
   TestFurniture.cxx
   TestJointForming.cxx

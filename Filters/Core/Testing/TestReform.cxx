@@ -1,5 +1,7 @@
 // Reform: the contact solve against a dense reference, and wood to metal and
 // metal to wood on generated models left out of the database.
+#include "DesignCheck.h"
+#include "PartAnalysis.h"
 #include "Reform.h"
 #include "TestShapes.h"
 #include "Training.h"
@@ -130,9 +132,12 @@ void checkReform(FurnitureCategory category, FurnitureStyle style, Material to, 
   Warnings warnings;
   const std::string label =
     std::string(categoryName(category)) + "/" + styleName(style) + " to " + materialName(to);
-  ASSERT_TRUE(reformModel(
-    model, targets, fixture().models, fixture().trained, ReformOptions(), report, warnings)
-                .ok())
+  // Part for part (members are split in the test below).
+  ReformOptions options;
+  options.splitMembers = false;
+  ASSERT_TRUE(
+    reformModel(model, targets, fixture().models, fixture().trained, options, report, warnings)
+      .ok())
     << label;
   ASSERT_EQ(model.parts.size(), original.parts.size());
   EXPECT_TRUE(model.analysed);
@@ -185,6 +190,130 @@ TEST(Reform, MetalChairToWood)
 TEST(Reform, WoodenTableToMetal)
 {
   checkReform(FurnitureCategory::Table, FurnitureStyle::Wood, Material::Metal, 779);
+}
+
+// The five-box table (50 mm square legs, a 30 mm top) reformed with the
+// design fitting keeps its sizes: to wood every section is wooden stock and
+// stays; to metal the legs become 50 mm tube and the top, too thick for any
+// steel, takes a stock section. Drawn in millimetres, the same design.
+Model woodenTable(double unitsPerMetre)
+{
+  Model model = testing::makeFiveBoxTable();
+  for (auto& part : model.parts)
+  {
+    part.material = Material::Wood;
+    part.vertices *= unitsPerMetre;
+  }
+  model.up = Eigen::Vector3d::UnitZ();
+  Warnings warnings;
+  EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  return model;
+}
+
+DesignCheckResult reformAndCheck(const Model& input, Material to, ReformFit fit, Model& output)
+{
+  output = input;
+  ReformOptions options;
+  options.fit = fit;
+  ReformReport report;
+  Warnings warnings;
+  EXPECT_TRUE(reformModel(output,
+    std::vector<Material>(input.parts.size(), to),
+    fixture().models,
+    fixture().trained,
+    options,
+    report,
+    warnings)
+                .ok());
+  DesignCheckResult result;
+  DesignCheckOptions checkOptions;
+  checkOptions.interference = false;
+  EXPECT_TRUE(checkDesign(input, output, checkOptions, result, warnings).ok());
+  return result;
+}
+
+TEST(ReformFit, TheTableKeepsItsSizesInWood)
+{
+  for (double unitsPerMetre : { 1.0, 1000.0 })
+  {
+    const Model table = woodenTable(unitsPerMetre);
+    Model out;
+    const DesignCheckResult r = reformAndCheck(table, Material::Wood, ReformFit::Design, out);
+    const std::string label = unitsPerMetre == 1.0 ? "metres" : "millimetres";
+    EXPECT_DOUBLE_EQ(r.millimetresPerUnit, 1000.0 / unitsPerMetre) << label;
+    EXPECT_TRUE(r.shapeKept) << label << " hd95 " << r.hd95;
+    EXPECT_TRUE(r.boxKept) << label << " " << r.boxRatio.transpose();
+    EXPECT_TRUE(r.floorKept) << label;
+    EXPECT_TRUE(r.noFloating) << label;
+    EXPECT_TRUE(r.inStock) << label;
+    ASSERT_EQ(out.parts.size(), 5u);
+    for (int leg = 0; leg < 4; ++leg)
+    {
+      EXPECT_NEAR(r.sections[static_cast<std::size_t>(leg)][0], 50.0, 1.0) << label;
+      EXPECT_NEAR(r.sections[static_cast<std::size_t>(leg)][1], 50.0, 1.0) << label;
+    }
+    EXPECT_NEAR(r.sections[4][0], 30.0, 1.0) << label;
+    EXPECT_NEAR(out.parts[4].box.extent[0], 1.0 * unitsPerMetre, 0.05 * unitsPerMetre) << label;
+    EXPECT_NEAR(out.parts[4].box.extent[1], 0.6 * unitsPerMetre, 0.05 * unitsPerMetre) << label;
+  }
+}
+
+TEST(ReformFit, TheTableToMetal)
+{
+  const Model table = woodenTable(1.0);
+  Model out;
+  const DesignCheckResult r = reformAndCheck(table, Material::Metal, ReformFit::Design, out);
+  EXPECT_TRUE(r.shapeKept) << r.hd95;
+  EXPECT_TRUE(r.boxKept) << r.boxRatio.transpose();
+  EXPECT_TRUE(r.inStock) << "top " << r.sections[4][0] << " x " << r.sections[4][1] << " mm, "
+                         << shapeClassName(out.parts[4].shapeClass);
+  for (int leg = 0; leg < 4; ++leg)
+  {
+    EXPECT_NEAR(r.sections[static_cast<std::size_t>(leg)][1], 50.0, 1.0);
+    EXPECT_EQ(out.parts[static_cast<std::size_t>(leg)].material, Material::Metal);
+  }
+  // No steel stock is a 30 mm slab 600 mm wide: the top takes a metal section.
+  EXPECT_LE(r.sections[4][0], 12.0);
+}
+
+TEST(ReformFit, ThePaperFittingScalesTheLengthOnly)
+{
+  const Model table = woodenTable(1.0);
+  Model out;
+  reformAndCheck(table, Material::Metal, ReformFit::Paper, out);
+  ASSERT_EQ(out.parts.size(), 5u);
+  // Each leg is scaled to the 0.7 m length (within the contact solve's stretch);
+  // its section is the database part's, relative to its model's size.
+  for (int leg = 0; leg < 4; ++leg)
+  {
+    const Part& part = out.parts[static_cast<std::size_t>(leg)];
+    EXPECT_NEAR(part.box.extent[0], 0.7, 0.7 * 0.2);
+    const Model& sourceModel = fixture().models[static_cast<std::size_t>(part.sourceModel)];
+    const Part& source = sourceModel.parts[static_cast<std::size_t>(part.sourcePart)];
+    const double relative = table.scale / sourceModel.scale;
+    EXPECT_NEAR(part.box.extent[2], source.box.extent[2] * relative, 0.05 * source.box.extent[2] * relative);
+  }
+}
+
+// A metal chair's bent tube frames, reformed to wood, become straight wooden
+// members that follow the tubes; reformed to metal they stay bent.
+TEST(ReformFit, BentFramesBecomeWoodenMembers)
+{
+  const Model chair =
+    testing::generatedModels(778, 1, { FurnitureCategory::Chair }, { FurnitureStyle::Metal })[0];
+  Model wood;
+  const DesignCheckResult r = reformAndCheck(chair, Material::Wood, ReformFit::Design, wood);
+  EXPECT_GT(wood.parts.size(), chair.parts.size());
+  for (const auto& part : wood.parts)
+  {
+    EXPECT_EQ(part.material, Material::Wood);
+    EXPECT_NE(part.shapeClass, ShapeClass::Curvilinear) << part.name;
+  }
+  EXPECT_TRUE(r.shapeKept) << r.hd95;
+  EXPECT_TRUE(r.boxKept) << r.boxRatio.transpose();
+  Model metal;
+  reformAndCheck(chair, Material::Metal, ReformFit::Design, metal);
+  EXPECT_EQ(metal.parts.size(), chair.parts.size());
 }
 
 TEST(Reform, BadInput)

@@ -2,6 +2,7 @@ vtk_add_test_cxx(mesh2fabFiltersCxxTests tests
   NO_DATA NO_VALID NO_OUTPUT
   TestMesh2FabAngleOptimization.cxx
   TestMesh2FabDatabase.cxx
+  TestMesh2FabDesignCheck.cxx
   TestMesh2FabFabricationSpecification.cxx
   TestMesh2FabJointForming.cxx
   TestMesh2FabMaterialSuggestion.cxx

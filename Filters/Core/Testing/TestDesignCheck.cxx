@@ -1,0 +1,266 @@
+// The design check on a table built for the test: the same model passes
+// every check, and each way of breaking it (a part moved into another, one
+// moved away, one scaled up, one sunk below the floor, a board too thin for
+// any stock, a part with a hole) fails the right check with the right figure.
+// The stock table, unit detection and the split of parts into members.
+#include "DesignCheck.h"
+#include "PartAnalysis.h"
+#include "Reform.h"
+#include "Stock.h"
+#include "TestShapes.h"
+
+#include <gtest/gtest.h>
+
+namespace mesh2fab
+{
+namespace
+{
+
+Model analysedTable()
+{
+  Model model = testing::makeFiveBoxTable();
+  for (auto& part : model.parts)
+  {
+    part.material = Material::Wood;
+  }
+  model.up = Eigen::Vector3d::UnitZ();
+  Warnings warnings;
+  EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  return model;
+}
+
+DesignCheckResult check(const Model& input, Model output)
+{
+  Warnings warnings;
+  EXPECT_TRUE(analyzeModel(output, PartAnalysisOptions(), warnings).ok());
+  DesignCheckResult result;
+  EXPECT_TRUE(checkDesign(input, output, DesignCheckOptions(), result, warnings).ok());
+  // One warning per failed check.
+  const int failed = !result.shapeKept + !result.boxKept + !result.floorKept + !result.noFloating +
+    !result.noInterference + !result.closed + !result.inStock;
+  int checkWarnings = 0;
+  for (const auto& w : warnings)
+  {
+    checkWarnings += w.rfind("design check:", 0) == 0 ? 1 : 0;
+  }
+  EXPECT_EQ(checkWarnings, failed);
+  return result;
+}
+
+void move(Part& part, const Eigen::Vector3d& by)
+{
+  part.vertices.rowwise() += by.transpose();
+}
+
+TEST(DesignCheck, TheSameModelPassesEveryCheck)
+{
+  const Model table = analysedTable();
+  ASSERT_EQ(table.contacts.size(), 4u);
+  const DesignCheckResult r = check(table, table);
+  EXPECT_LT(r.hd95, 1e-9);
+  EXPECT_NEAR(r.boxRatio[0], 1.0, 1e-12);
+  EXPECT_NEAR(r.boxRatio[1], 1.0, 1e-12);
+  EXPECT_NEAR(r.boxRatio[2], 1.0, 1e-12);
+  EXPECT_DOUBLE_EQ(r.floorDepth, 0.0);
+  EXPECT_TRUE(r.floating.empty());
+  EXPECT_EQ(r.floatingInput, 0);
+  ASSERT_EQ(r.interference.size(), 4u);
+  EXPECT_LT(r.maxInterference, 1e-9); // legs stand on the top's underside, face to face
+  EXPECT_TRUE(r.open.empty());
+  EXPECT_TRUE(r.offStock.empty());
+  EXPECT_DOUBLE_EQ(r.millimetresPerUnit, 1000.0); // a 1.2 m table is in metres
+  // Sections in millimetres, with the stock forms that admit them.
+  EXPECT_NEAR(r.sections[0][0], 50.0, 1e-6);
+  EXPECT_NEAR(r.sections[0][1], 50.0, 1e-6);
+  EXPECT_EQ(r.stockForms[0], "post");
+  EXPECT_NEAR(r.sections[4][0], 30.0, 1e-6);
+  EXPECT_EQ(r.stockForms[4], "board");
+  EXPECT_TRUE(r.passed());
+}
+
+TEST(DesignCheck, ALegPushedIntoTheTopInterferes)
+{
+  const Model table = analysedTable();
+  Model broken = table;
+  move(broken.parts[0], Eigen::Vector3d(0.0, 0.0, 0.02)); // 20 mm into the 30 mm top
+  const DesignCheckResult r = check(table, broken);
+  EXPECT_FALSE(r.noInterference);
+  // 0.05 x 0.05 x 0.02 of a 0.05 x 0.05 x 0.7 leg.
+  EXPECT_NEAR(r.maxInterference, 0.02 / 0.7, 1e-6);
+  EXPECT_TRUE(r.closed);
+  EXPECT_TRUE(r.noFloating);
+  EXPECT_TRUE(r.floorKept);
+  EXPECT_FALSE(r.passed());
+}
+
+TEST(DesignCheck, ALegMovedAwayFloats)
+{
+  const Model table = analysedTable();
+  Model broken = table;
+  move(broken.parts[2], Eigen::Vector3d(0.8, 0.0, 0.0));
+  const DesignCheckResult r = check(table, broken);
+  EXPECT_FALSE(r.noFloating);
+  ASSERT_EQ(r.floating.size(), 1u);
+  EXPECT_EQ(r.floating[0], 2);
+  EXPECT_FALSE(r.boxKept);
+  EXPECT_NEAR(r.boxRatio[0], 1.75, 1e-9); // x from [-0.5, 0.5] to [-0.5, 1.25]
+  EXPECT_TRUE(r.noInterference);
+}
+
+TEST(DesignCheck, AScaledUpTopLosesTheShape)
+{
+  const Model table = analysedTable();
+  Model broken = table;
+  Part& top = broken.parts[4];
+  const Eigen::RowVector3d c = top.vertices.colwise().mean();
+  top.vertices = ((top.vertices.rowwise() - c) * 1.5).rowwise() + c;
+  const DesignCheckResult r = check(table, broken);
+  EXPECT_FALSE(r.boxKept);
+  EXPECT_NEAR(r.boxRatio[0], 1.5, 1e-9);
+  EXPECT_NEAR(r.boxRatio[1], 1.5, 1e-9);
+  EXPECT_FALSE(r.shapeKept);
+  EXPECT_GT(r.hd95, 0.05);
+  EXPECT_TRUE(r.floorKept);
+}
+
+TEST(DesignCheck, ALegThroughTheFloor)
+{
+  const Model table = analysedTable();
+  Model broken = table;
+  Part& leg = broken.parts[1];
+  // Stretch the leg 73 mm down from its top end (10% of the 0.73 m height).
+  for (Eigen::Index v = 0; v < leg.vertices.rows(); ++v)
+  {
+    if (leg.vertices(v, 2) < 0.35)
+    {
+      leg.vertices(v, 2) -= 0.073;
+    }
+  }
+  const DesignCheckResult r = check(table, broken);
+  EXPECT_FALSE(r.floorKept);
+  EXPECT_NEAR(r.floorDepth, 0.1, 1e-9);
+  EXPECT_NEAR(r.up.z(), 1.0, 1e-12);
+}
+
+TEST(DesignCheck, AThinBoardAndAnOpenPart)
+{
+  const Model table = analysedTable();
+  Model broken = table;
+  // A 2 mm top: no wooden board is that thin.
+  Part& top = broken.parts[4];
+  const double z0 = top.vertices.col(2).minCoeff();
+  for (Eigen::Index v = 0; v < top.vertices.rows(); ++v)
+  {
+    top.vertices(v, 2) = z0 + (top.vertices(v, 2) - z0) * (0.002 / 0.03);
+  }
+  // A leg with a face missing.
+  Part& leg = broken.parts[3];
+  leg.faces.conservativeResize(leg.faces.rows() - 1, 3);
+  const DesignCheckResult r = check(table, broken);
+  EXPECT_FALSE(r.inStock);
+  ASSERT_EQ(r.offStock.size(), 1u);
+  EXPECT_EQ(r.offStock[0], 4);
+  EXPECT_NEAR(r.sections[4][0], 2.0, 1e-6);
+  EXPECT_FALSE(r.closed);
+  ASSERT_EQ(r.open.size(), 1u);
+  EXPECT_EQ(r.open[0], 3);
+  // The same thin top in steel is sheet.
+  broken.parts[4].material = Material::Metal;
+  const DesignCheckResult metal = check(table, broken);
+  EXPECT_TRUE(metal.inStock);
+  EXPECT_EQ(metal.stockForms[4], "sheet");
+}
+
+TEST(DesignCheck, BadInput)
+{
+  const Model table = analysedTable();
+  DesignCheckResult r;
+  Warnings warnings;
+  EXPECT_FALSE(checkDesign(Model(), table, DesignCheckOptions(), r, warnings).ok());
+  EXPECT_FALSE(checkDesign(table, Model(), DesignCheckOptions(), r, warnings).ok());
+  Model unanalysed = testing::makeFiveBoxTable();
+  EXPECT_FALSE(checkDesign(table, unanalysed, DesignCheckOptions(), r, warnings).ok());
+  DesignCheckOptions negative;
+  negative.hd95Limit = -1.0;
+  EXPECT_FALSE(checkDesign(table, table, negative, r, warnings).ok());
+}
+
+TEST(Stock, TheProjectTableAndBadTables)
+{
+  const StockTable& table = defaultStockTable();
+  ASSERT_GE(table.forms.size(), 6u);
+  EXPECT_NE(table.formFor(Material::Wood, 18.0, 400.0), nullptr);   // a shelf
+  EXPECT_NE(table.formFor(Material::Wood, 36.0, 36.0), nullptr);    // a leg
+  EXPECT_EQ(table.formFor(Material::Wood, 1.0, 400.0), nullptr);    // foil
+  EXPECT_NE(table.formFor(Material::Metal, 1.2, 400.0), nullptr);   // sheet
+  EXPECT_NE(table.formFor(Material::Metal, 20.0, 20.0), nullptr);   // tube
+  EXPECT_EQ(table.formFor(Material::Metal, 20.0, 400.0), nullptr);  // a 20 mm steel slab
+  double t = 0.0, w = 0.0;
+  table.nearest(Material::Metal, 20.0, 400.0, t, w);
+  EXPECT_TRUE(table.formFor(Material::Metal, t, w) != nullptr);
+  table.nearest(Material::Wood, 36.0, 36.0, t, w);
+  EXPECT_DOUBLE_EQ(t, 36.0);
+  EXPECT_DOUBLE_EQ(w, 36.0);
+  StockTable parsed;
+  EXPECT_FALSE(parseStockTable("{", "x.json", parsed).ok());
+  EXPECT_FALSE(parseStockTable("{\"materials\": {\"gold\": []}}", "x.json", parsed).ok());
+  EXPECT_FALSE(parseStockTable(
+    "{\"materials\": {\"wood\": [{\"form\": \"b\", \"thickness\": [5, 1], \"width\": [1, 2]}],"
+    " \"metal\": [{\"form\": \"s\", \"thickness\": [1, 2], \"width\": [1, 2]}]}}",
+    "x.json",
+    parsed)
+                 .ok());
+  const Status noMetal = parseStockTable(
+    "{\"materials\": {\"wood\": [{\"form\": \"b\", \"thickness\": [1, 5], \"width\": [1, 2]}]}}",
+    "x.json",
+    parsed);
+  EXPECT_FALSE(noMetal.ok());
+  EXPECT_NE(noMetal.message().find("x.json"), std::string::npos);
+  EXPECT_FALSE(readStockTable("/nonexistent/stock.json", parsed).ok());
+}
+
+TEST(Stock, Units)
+{
+  EXPECT_DOUBLE_EQ(detectMillimetresPerUnit(1.3), 1000.0);   // a chair in metres
+  EXPECT_DOUBLE_EQ(detectMillimetresPerUnit(130.0), 10.0);   // in centimetres
+  EXPECT_DOUBLE_EQ(detectMillimetresPerUnit(1300.0), 1.0);   // in millimetres
+  double mm = -1.0;
+  EXPECT_TRUE(parseUnits("in", mm));
+  EXPECT_DOUBLE_EQ(mm, 25.4);
+  EXPECT_TRUE(parseUnits("auto", mm));
+  EXPECT_DOUBLE_EQ(mm, 0.0);
+  EXPECT_FALSE(parseUnits("furlong", mm));
+}
+
+TEST(Members, PiecesOfOnePart)
+{
+  // Two legs in one mesh are two members.
+  const TriangleMesh a = transformed(
+    makeBox(Eigen::Vector3d(0.04, 0.04, 0.5)), Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, 0.0)));
+  const TriangleMesh b = transformed(
+    makeBox(Eigen::Vector3d(0.04, 0.04, 0.5)), Eigen::Affine3d(Eigen::Translation3d(0.4, 0.0, 0.0)));
+  EXPECT_EQ(partMembers(testing::makePart("frame", merged(a, b))).size(), 2u);
+  // A leg with a screw head beside it is one member.
+  const TriangleMesh screw = transformed(
+    makeBox(Eigen::Vector3d(0.01, 0.01, 0.01)), Eigen::Affine3d(Eigen::Translation3d(0.03, 0.0, 0.0)));
+  EXPECT_EQ(partMembers(testing::makePart("leg", merged(a, screw))).size(), 1u);
+  // A shell inside another (a hollow box drawn as two surfaces) is one member.
+  const TriangleMesh inner = makeBox(Eigen::Vector3d(0.036, 0.036, 0.49));
+  EXPECT_EQ(partMembers(testing::makePart("hollow", merged(a, inner))).size(), 1u);
+  // Splitting names the members and keeps the material.
+  Model model;
+  model.parts.push_back(testing::makePart("frame", merged(a, b)));
+  model.parts[0].material = Material::Wood;
+  model.parts.push_back(testing::makePart("leg", a));
+  std::vector<int> origin;
+  EXPECT_EQ(splitMembers(model, origin), 1);
+  ASSERT_EQ(model.parts.size(), 3u);
+  EXPECT_EQ(model.parts[0].name, "frame.1");
+  EXPECT_EQ(model.parts[1].name, "frame.2");
+  EXPECT_EQ(model.parts[1].material, Material::Wood);
+  EXPECT_EQ(model.parts[1].faces.rows(), 12);
+  EXPECT_EQ(origin, (std::vector<int>{ 0, 0, 1 }));
+}
+
+} // namespace
+} // namespace mesh2fab
