@@ -38,6 +38,9 @@ parser.add_argument("--models", nargs="*", help="CATEGORY/MODEL folders (case-in
 parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
 parser.add_argument("--timeout", type=float, default=600.0)
 parser.add_argument("--gate", action="store_true", help="exit 1 when the first fitting misses a goal")
+parser.add_argument("--shares", help="with --gate: the share of runs each goal needs, as "
+                    "shape=0.5,box=0.7,... (goals: shape, box, floor, floating, closed, stock); "
+                    "the others keep the report's goals")
 parser.add_argument("--strict", action="store_true",
                     help="with --gate: every run must meet every goal (for one model)")
 parser.add_argument("--json", help="write every run's figures to this file")
@@ -63,13 +66,19 @@ work = arguments.keep or tempfile.mkdtemp(prefix="mesh2fab-quality-")
 os.makedirs(work, exist_ok=True)
 
 GOALS = [
-    ("hd95 <= 0.05", lambda c: c["hd95"] <= 0.05, 0.90),
-    ("box within 10%", lambda c: max(abs(r - 1.0) for r in c["box_ratio"]) <= 0.10, 0.90),
-    ("floor within 1%", lambda c: c["floor_depth"] <= 0.01, 1.0),
-    ("no floating part", lambda c: c["floating_parts"] <= c["input_floating_parts"], 1.0),
-    ("every part closed", lambda c: c["open_parts"] == 0, 1.0),
-    ("every section in stock", lambda c: c["off_stock_parts"] == 0, 1.0),
+    ("shape", "hd95 <= 0.05", lambda c: c["hd95"] <= 0.05, 0.90),
+    ("box", "box within 10%", lambda c: max(abs(r - 1.0) for r in c["box_ratio"]) <= 0.10, 0.90),
+    ("floor", "floor within 1%", lambda c: c["floor_depth"] <= 0.01, 1.0),
+    ("floating", "no floating part", lambda c: c["floating_parts"] <= c["input_floating_parts"], 1.0),
+    ("closed", "every part closed", lambda c: c["open_parts"] == 0, 1.0),
+    ("stock", "every section in stock", lambda c: c["off_stock_parts"] == 0, 1.0),
 ]
+if arguments.shares:
+    shares = dict(item.split("=") for item in arguments.shares.split(","))
+    unknown = set(shares) - {g[0] for g in GOALS}
+    if unknown:
+        sys.exit("unknown goals in --shares: %s" % ", ".join(sorted(unknown)))
+    GOALS = [(key, label, test, float(shares.get(key, share))) for key, label, test, share in GOALS]
 
 
 def run(job):
@@ -133,7 +142,7 @@ for fit in arguments.fit:
     print("largest box change: median %.1f%%, 90%% %.1f%%, max %.1f%%" % (
         100 * worst_box[len(worst_box) // 2], 100 * worst_box[int(0.9 * (len(worst_box) - 1))],
         100 * worst_box[-1]))
-    for label, test, share in GOALS:
+    for key, label, test, share in GOALS:
         passing = sum(1 for c in good if test(c))
         ok = passing >= (1.0 if arguments.strict else share) * len(rows)
         print("goal %-24s %3d of %3d runs (%5.1f%%; wanted %3.0f%%) %s" % (

@@ -726,6 +726,9 @@ int runAnalyze(const CommonOptions& options, Stage stage)
   {
     picture.colorBy = mesh2fab::ColorBy::Material;
   }
+  // The reformed model as a maker sees it: parts and joint markers; its graph
+  // is in graph.vtp.
+  picture.drawGraph = stage != Stage::Reform;
   const int code = writeModelOutputs(model, graph, options, picture, report, extraOutputs);
   if (code == ExitSuccess)
   {

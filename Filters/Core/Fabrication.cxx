@@ -69,7 +69,8 @@ bool tenonBlock(const Model& model,
   const double side = (contact.point - tenon.center).dot(tenon.axes.col(0)) >= 0.0 ? 1.0 : -1.0;
   const Eigen::Vector3d along = side * tenon.axes.col(0);
   const double depth = chordAlong(mortise, along); // of the mortise part along the tenon
-  block.extent = Eigen::Vector3d(sizes.tenonDepthFraction * depth,
+  block.extent = Eigen::Vector3d(
+    std::min(sizes.tenonDepthFraction * depth, sizes.tenonLengthLimit * tenon.extent[1]),
     sizes.tenonWidthFraction * tenon.extent[1],
     sizes.tenonThicknessFraction * tenon.extent[2]);
   block.axes.col(0) = along;

@@ -29,6 +29,9 @@ struct FabricationOptions
   // ...and enters the mortise part this fraction of the mortise part's depth
   // along the tenon's axis (chordAlong).
   double tenonDepthFraction = 2.0 / 3.0;
+  // ...but no longer than this many times its part's width: a bulky mortise
+  // part (a frame drawn as one block) does not take a tenon half a metre long.
+  double tenonLengthLimit = 1.5;
 };
 
 struct CutListRow

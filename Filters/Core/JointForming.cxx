@@ -786,6 +786,20 @@ Status formJoints(Model& model,
         const int count = across.width < 4.0 * diameter
           ? 1
           : std::clamp(static_cast<int>(std::lround(across.width / (16.0 * diameter))), 2, 12);
+        // Each dowel's two halves must lie in their parts (a contact whose
+        // frame misreads the parts would put dowels in the air).
+        bool inside = true;
+        for (int k = 0; k < count && inside; ++k)
+        {
+          const Eigen::Vector3d base = across.shoulder + across.width * ((k + 0.5) / count - 0.5) * across.w;
+          inside = insideBox(endBox, base - 0.5 * intoEnd * across.a, 0.01 * model.scale) &&
+            insideBox(faceBox, base + 0.5 * intoFace * across.a, 0.01 * model.scale);
+        }
+        if (!inside)
+        {
+          skip(name(end) + " and " + name(face) + ": dowels across their contact would leave the parts");
+          continue;
+        }
         for (int k = 0; k < count; ++k)
         {
           const double w = across.width * ((k + 0.5) / count - 0.5);

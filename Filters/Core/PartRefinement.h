@@ -39,8 +39,12 @@ struct PartRefinementOptions
 {
   FabricationOptions sizes;  // the tenon's proportions (as joint forming cuts it)
   double wallFraction = 0.1; // of the mortise part's depth along the tenon, each side
-  double minimumScale = 0.5; // bounds on each side's change
-  double maximumScale = 2.0;
+  // Bounds on each side's change: a part grows or shrinks by a quarter at
+  // most, so that refinement keeps the design (the design check's box
+  // tolerance is a tenth of the whole model); a joint that needs more is left
+  // unformed, with its reason.
+  double minimumScale = 0.8;
+  double maximumScale = 1.25;
   double tolerance = 1e-9; // relative change below which a part is left as it is
 };
 

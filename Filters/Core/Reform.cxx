@@ -290,7 +290,24 @@ bool placeReplacement(const Part& replacement,
     *fitDistance = std::numeric_limits<double>::infinity();
   }
   const OrientedBox from = skewOrientedBox(replacement);
-  const OrientedBox to = skewOrientedBox(original);
+  OrientedBox to = skewOrientedBox(original);
+  if (options.fit == ReformFit::Design && to.extent[1] > 0.9 * to.extent[0] && original.vertices.rows() > 0)
+  {
+    // A round or square part's box turns freely in its plane: square it with
+    // the world axis nearest that plane, so that a replacement of another
+    // outline (a square board for a round top) keeps the part's footprint.
+    const Eigen::Vector3d normal = to.axes.col(2);
+    int k = 0;
+    (Eigen::Vector3d::Ones() - normal.cwiseAbs2()).maxCoeff(&k);
+    const Eigen::Vector3d world = Eigen::Vector3d::Unit(k);
+    const Eigen::Vector3d a0 = (world - world.dot(normal) * normal).normalized();
+    to.axes.col(0) = a0;
+    to.axes.col(1) = normal.cross(a0);
+    const Eigen::MatrixX3d local = (original.vertices.rowwise() - to.center.transpose()) * to.axes;
+    const Eigen::RowVector3d lo = local.colwise().minCoeff(), hi = local.colwise().maxCoeff();
+    to.center += to.axes * (0.5 * (lo + hi)).transpose();
+    to.extent = (hi - lo).transpose();
+  }
   faces = replacement.faces;
   auto apply = [&](const Eigen::Matrix3d& linear)
   {

@@ -88,8 +88,13 @@ for folder in folders:
         reform.AddObserver("ErrorEvent", on_error)
         reform.Update()
         reformed = mesh2fab.part_table(reform.GetOutput())
-        if len(reformed) != len(parts) or any(p["PartMaterial"] != target for p in reformed):
-            failures.append("%s: reform to %s gave %s" % (folder, target, [p.get("PartMaterial") for p in reformed]))
+        # Every part reformed, or split into members named part.1, part.2, ...
+        names = {p["PartName"] for p in parts}
+        if any(p["PartMaterial"] != target for p in reformed) or any(
+                r["PartName"] not in names and r["PartName"].rsplit(".", 1)[0] not in names for r in reformed) or len(
+                reformed) < len(parts):
+            failures.append("%s: reform to %s gave %s" % (folder, target, [
+                (p.get("PartName"), p.get("PartMaterial")) for p in reformed]))
         if any(p.get("PartSourceModel", -1) < 0 for p in reformed):
             failures.append("%s: reform to %s left a part without a source" % (folder, target))
         reformed_to[target] = len(mesh2fab.contact_table(reform.GetOutput()))
@@ -109,8 +114,8 @@ for folder in folders:
         up = optimized.GetFieldData().GetArray("ModelUpAxis")
         if up is None or tuple(up.GetTuple3(0)) != (0.0, 1.0, 0.0):
             failures.append("%s: the angle stage did not take +Y up" % folder)
-        if components(len(parts), [c["ContactPair"] for c in after]) > components(
-                len(parts), [c["ContactPair"] for c in mesh2fab.contact_table(reform.GetOutput())]):
+        if components(len(reformed), [c["ContactPair"] for c in after]) > components(
+                len(reformed), [c["ContactPair"] for c in mesh2fab.contact_table(reform.GetOutput())]):
             failures.append("%s: the angle stage split the model (%s)" % (folder, target))
         # Joints for the reformed model: one per contact, of the vocabulary.
         joints = mesh2fab.vtkMesh2FabJointInference()

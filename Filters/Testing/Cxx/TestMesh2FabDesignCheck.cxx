@@ -32,7 +32,9 @@ int TestMesh2FabDesignCheck(int, char*[])
   vtkFieldData* fd = check->GetOutput()->GetFieldData();
   M2F_CHECK(fd->GetArray(a::DesignPassed) && fd->GetArray(a::DesignPassed)->GetComponent(0, 0) == 1);
   M2F_CHECK(fd->GetArray(a::PartSectionMm) && fd->GetArray(a::PartSectionMm)->GetNumberOfTuples() == 5);
-  M2F_CHECK(std::abs(fd->GetArray(a::PartSectionMm)->GetComponent(4, 0) - 30.0) < 1e-6);
+  // 30 x 600 mm, within the single precision of the cube source's points.
+  M2F_CHECK(std::abs(fd->GetArray(a::PartSectionMm)->GetComponent(4, 0) - 30.0) < 1e-3);
+  M2F_CHECK(std::abs(fd->GetArray(a::PartSectionMm)->GetComponent(4, 1) - 600.0) < 1e-3);
   M2F_CHECK(fd->GetArray(a::ContactInterference) &&
     fd->GetArray(a::ContactInterference)->GetNumberOfTuples() == 4);
   // The input's own arrays are kept.
