@@ -79,14 +79,9 @@ int vtkMesh2FabDesignCheck::RequestData(vtkInformation* vtkNotUsed(request),
   options.interference = this->Interference;
   options.millimetresPerUnit = this->MillimetresPerUnit;
   mesh2fab::StockTable stock;
-  if (this->StockFile && *this->StockFile)
+  if (!run.stockTable(this->StockFile, stock, options.stock))
   {
-    const mesh2fab::Status read = mesh2fab::readStockTable(this->StockFile, stock);
-    if (!read)
-    {
-      return run.fail("StockFile: " + read.message());
-    }
-    options.stock = &stock;
+    return 0;
   }
   mesh2fab::DesignCheckResult figures;
   mesh2fab::Warnings warnings;

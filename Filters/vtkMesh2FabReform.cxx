@@ -109,14 +109,9 @@ int vtkMesh2FabReform::RequestData(vtkInformation* vtkNotUsed(request),
   options.millimetresPerUnit = this->MillimetresPerUnit;
   options.splitMembers = this->SplitMembers;
   mesh2fab::StockTable stock;
-  if (this->StockFile && *this->StockFile)
+  if (!run.stockTable(this->StockFile, stock, options.stock))
   {
-    const mesh2fab::Status read = mesh2fab::readStockTable(this->StockFile, stock);
-    if (!read)
-    {
-      return run.fail("StockFile: " + read.message());
-    }
-    options.stock = &stock;
+    return 0;
   }
   mesh2fab::ReformReport report;
   const mesh2fab::Status status = mesh2fab::reformModel(model,

@@ -72,6 +72,23 @@ int StageRun::finish(const Status& status,
   return 1;
 }
 
+bool StageRun::stockTable(const char* file, StockTable& table, const StockTable*& use)
+{
+  use = nullptr;
+  if (!file || !*file)
+  {
+    return true;
+  }
+  const Status read = readStockTable(file, table);
+  if (!read)
+  {
+    vtkErrorWithObjectMacro(this->Filter, << "Cannot " << this->Action << ": StockFile: " << read.message() << ".");
+    return false;
+  }
+  use = &table;
+  return true;
+}
+
 int StageRun::fail(const std::string& message)
 {
   vtkErrorWithObjectMacro(this->Filter, << message << ".");

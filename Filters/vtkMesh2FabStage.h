@@ -9,6 +9,7 @@
 #include "vtkMesh2FabModel.h"
 
 #include "Status.h"
+#include "Stock.h"
 
 #include "vtkAlgorithm.h"
 
@@ -45,6 +46,10 @@ public:
   // `write` false) or success with its warnings (returns 1, `write` true).
   int finish(const Status& status, const char* failure, const Warnings& warnings, bool& write);
 
+  // The stock table of a filter's StockFile property: `table` read from
+  // `file` and `use` pointing at it, or `use` null (the project's) when the
+  // property is empty; reports an error and returns false when it cannot be read.
+  bool stockTable(const char* file, StockTable& table, const StockTable*& use);
   // Reports an error of the filter's own ("PartTargets: ...") and returns 0.
   int fail(const std::string& message);
 

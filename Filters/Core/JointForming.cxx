@@ -312,8 +312,8 @@ EndFrame faceFrame(const Model& model, const Contact& contact, int end, int face
 }
 
 // A stock dowel's diameter (model units): the standard size nearest
-// `diameter`, no more than half of `thickness`; `diameter` itself where no
-// standard size fits (a model too small for stock dowels).
+// `diameter`, no more than half of `thickness`; 0 where no standard size
+// fits (parts too thin for stock dowels).
 double stockDowelDiameter(double diameter, double thickness, double millimetresPerUnit)
 {
   static const double standard[] = { 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 14.0, 16.0, 20.0, 25.0 };
@@ -327,7 +327,7 @@ double stockDowelDiameter(double diameter, double thickness, double millimetresP
       best = size;
     }
   }
-  return best > 0.0 ? best / millimetresPerUnit : diameter;
+  return best > 0.0 ? best / millimetresPerUnit : 0.0;
 }
 
 // Loops (or open chains) where the plane (point, normal) cuts a part's
@@ -769,18 +769,27 @@ Status formJoints(Model& model,
               1e-9 * model.scale)
           ? frame
           : faceFrame(model, contact, end, face);
+        const double wanted = options.sizes.tenonThicknessFraction * across.thickness;
         const double diameter =
-          stockDowelDiameter(options.sizes.tenonThicknessFraction * across.thickness,
-            across.thickness,
-            options.millimetresPerUnit);
-        const double intoFace =
-          std::min(options.sizes.tenonDepthFraction * across.through, 3.0 * diameter);
-        const double intoEnd = std::min(0.4 * across.length, 3.0 * diameter);
+          stockDowelDiameter(wanted, across.thickness, options.millimetresPerUnit);
+        const double d = diameter > 0.0 ? diameter : wanted; // for the fit below
+        const double intoFace = std::min(options.sizes.tenonDepthFraction * across.through, 3.0 * d);
+        const double intoEnd = std::min(0.4 * across.length, 3.0 * d);
         // Where the parts barely overlap on the face, no dowel fits.
         if (!(intoFace > 0.0) || across.thickness < 0.25 * endBox.extent[2])
         {
           skip(name(end) + " and " + name(face) +
             " share no face that dowels could cross (they meet at an edge or a corner)");
+          continue;
+        }
+        if (!(diameter > 0.0))
+        {
+          skip(name(end) + " and " + name(face) + " are too thin for a stock dowel (4 mm at least)");
+          continue;
+        }
+        if (intoEnd + intoFace < 2.0 * diameter)
+        {
+          skip(name(end) + " and " + name(face) + " overlap too little for a dowel twice as long as it is wide");
           continue;
         }
         const int count = across.width < 4.0 * diameter

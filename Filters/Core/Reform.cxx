@@ -291,11 +291,12 @@ bool placeReplacement(const Part& replacement,
   }
   const OrientedBox from = skewOrientedBox(replacement);
   OrientedBox to = skewOrientedBox(original);
-  if (options.fit == ReformFit::Design && to.extent[1] > 0.9 * to.extent[0] && original.vertices.rows() > 0)
+  if (options.fit == ReformFit::Design && to.extent[1] > 0.9 * to.extent[0] &&
+    original.vertices.rows() > 0)
   {
-    // A round or square part's box turns freely in its plane: square it with
-    // the world axis nearest that plane, so that a replacement of another
-    // outline (a square board for a round top) keeps the part's footprint.
+    // A round part's box turns freely in its plane: square it with the world
+    // axis nearest that plane, so that a replacement of another outline (a
+    // square board for a round top) keeps the part's footprint.
     const Eigen::Vector3d normal = to.axes.col(2);
     int k = 0;
     (Eigen::Vector3d::Ones() - normal.cwiseAbs2()).maxCoeff(&k);
@@ -884,7 +885,7 @@ std::vector<std::vector<int>> partMembers(const Part& part, bool frames)
   return split;
 }
 
-int splitMembers(Model& model, std::vector<int>& origin, const std::vector<Material>& targets)
+int splitMembers(Model& model, std::vector<int>& origin)
 {
   std::vector<Part> parts;
   origin.clear();
@@ -892,11 +893,7 @@ int splitMembers(Model& model, std::vector<int>& origin, const std::vector<Mater
   for (std::size_t i = 0; i < model.parts.size(); ++i)
   {
     const Part& part = model.parts[i];
-    // A metal part staying metal keeps its bends: only its pieces are split.
-    const bool staysMetal = part.material == Material::Metal &&
-      (i >= targets.size() || targets[i] == Material::Metal ||
-        (targets[i] == Material::Unknown));
-    const auto groups = partMembers(part, !staysMetal);
+    const auto groups = partMembers(part, true);
     if (groups.size() < 2)
     {
       parts.push_back(part);
@@ -1169,16 +1166,9 @@ Status reformParts(Model& model,
   Warnings& warnings,
   const ProgressCallback& progress)
 {
+  // reformModel has checked the model and the targets.
   report = ReformReport();
-  if (!model.analysed || !(model.scale > 0.0))
-  {
-    return Status::error("the model is not analysed: run part analysis first");
-  }
   const int n = model.numberOfParts();
-  if (static_cast<int>(targets.size()) != n)
-  {
-    return Status::error("the target materials must list every part");
-  }
   if (static_cast<int>(databaseModels.size()) != database.numberOfModels)
   {
     return Status::error("the database's models do not match its training");
@@ -1654,7 +1644,7 @@ Status reformModel(Model& model,
   // Parts of several members: each member reformed as a part of its own.
   Model members = model;
   std::vector<int> origin;
-  const int split = splitMembers(members, origin, targets);
+  const int split = splitMembers(members, origin);
   if (split == 0)
   {
     return reformParts(model, targets, databaseModels, database, options, report, warnings, progress);

@@ -141,11 +141,11 @@ std::vector<std::vector<int>> partMembers(const Part& part, bool frames = true);
 
 // Splits every part of several members into parts of their own, named
 // "<part>.<k>" (k from 1), keeping the material; `origin` gives, per new part,
-// the index of the part it came from. Frames are split except in metal parts
-// whose target (`targets`, per part; Unknown keeps the material) is metal, so
-// that a bent tube stays bent. Returns the number of parts split. The model
-// must be analysed again afterwards.
-int splitMembers(Model& model, std::vector<int>& origin, const std::vector<Material>& targets = {});
+// the index of the part it came from (a bent tube frame, too, becomes
+// straight members, to be welded; ReformOptions::splitMembers off keeps parts
+// whole). Returns the number of parts split. The model must be analysed
+// again afterwards.
+int splitMembers(Model& model, std::vector<int>& origin);
 
 // Places `replacement` (a database part, in database units) on `original`
 // (model units) by `options.fit`, for the target material; `databaseScale` is

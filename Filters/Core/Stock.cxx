@@ -180,7 +180,11 @@ void partSection(const Part& part, double millimetresPerUnit, double& t, double&
     t = w = d * millimetresPerUnit;
     return;
   }
-  t = part.box.extent[2] * millimetresPerUnit;
+  // A shell (a moulded seat, a bent plywood back) or a frame that is not
+  // flat: its box is deep, the stock it is made of is as thick as its wall.
+  const bool shell = part.shapeClass != ShapeClass::Linear && part.thickness > 0.0 &&
+    part.thickness < 0.5 * part.box.extent[2];
+  t = (shell ? part.thickness : part.box.extent[2]) * millimetresPerUnit;
   w = part.box.extent[1] * millimetresPerUnit;
 }
 

@@ -79,3 +79,32 @@ def contact_table(model):
         row["ContactPair"] = tuple(int(v) for v in row["ContactPair"])
         rows.append(row)
     return rows
+
+
+def design_checks(model):
+    """The design check's figures of a model (the output of
+    vtkMesh2FabDesignCheck) as a dict: hd95, box_ratio, floor_depth,
+    floating_parts, max_interference, open_parts, off_stock_parts, and
+    passed (check name to bool) and all_passed; None when the model was not
+    checked."""
+    fd = model.GetFieldData()
+    if fd.GetArray("DesignHD95") is None:
+        return None
+
+    def scalar(name):
+        return fd.GetArray(name).GetValue(0)
+
+    names = fd.GetAbstractArray("DesignChecks")
+    passed = fd.GetArray("DesignCheckPassed")
+    return {
+        "hd95": scalar("DesignHD95"),
+        "box_ratio": fd.GetArray("DesignBoxRatio").GetTuple3(0),
+        "floor_depth": scalar("DesignFloorDepth"),
+        "floating_parts": int(scalar("DesignFloatingParts")),
+        "input_floating_parts": int(scalar("DesignInputFloatingParts")),
+        "max_interference": scalar("DesignMaxInterference"),
+        "open_parts": int(scalar("DesignOpenParts")),
+        "off_stock_parts": int(scalar("DesignOffStockParts")),
+        "passed": {names.GetValue(k): bool(passed.GetValue(k)) for k in range(names.GetNumberOfValues())},
+        "all_passed": bool(fd.GetArray("DesignPassed").GetValue(0)),
+    }

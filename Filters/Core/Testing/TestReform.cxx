@@ -296,7 +296,7 @@ TEST(ReformFit, ThePaperFittingScalesTheLengthOnly)
 }
 
 // A metal chair's bent tube frames, reformed to wood, become straight wooden
-// members that follow the tubes; reformed to metal they stay bent.
+// members that follow the tubes; kept whole (SplitMembers off), one part each.
 TEST(ReformFit, BentFramesBecomeWoodenMembers)
 {
   const Model chair =
@@ -311,9 +311,16 @@ TEST(ReformFit, BentFramesBecomeWoodenMembers)
   }
   EXPECT_TRUE(r.shapeKept) << r.hd95;
   EXPECT_TRUE(r.boxKept) << r.boxRatio.transpose();
-  Model metal;
-  reformAndCheck(chair, Material::Metal, ReformFit::Design, metal);
-  EXPECT_EQ(metal.parts.size(), chair.parts.size());
+  Model whole = chair;
+  ReformOptions options;
+  options.splitMembers = false;
+  ReformReport report;
+  Warnings warnings;
+  ASSERT_TRUE(reformModel(whole, std::vector<Material>(chair.parts.size(), Material::Wood),
+    fixture().models, fixture().trained, options, report, warnings)
+                .ok());
+  EXPECT_EQ(whole.parts.size(), chair.parts.size());
+  EXPECT_EQ(report.splitParts, 0);
 }
 
 TEST(Reform, BadInput)
