@@ -316,6 +316,28 @@ reform.SetPartTargets("no_such_part=wood")
 errors, _ = run(reform, [analysed.GetOutput()])
 if not errors or "no_such_part" not in errors[0]:
     failures.append("unknown part name: %s" % errors)
+# The design check: an original without analysis, an empty stage output, a
+# malformed stock table; the model against itself passes.
+check = mesh2fab.vtkMesh2FabDesignCheck()
+errors, _ = run(check, [analysed.GetOutput(), table()])
+if not errors or "analysis" not in errors[0]:
+    failures.append("design check, original not analysed: %s" % errors)
+check = mesh2fab.vtkMesh2FabDesignCheck()
+errors, _ = run(check, [empty(), analysed.GetOutput()])
+if not errors:
+    failures.append("design check, empty stage output: no error")
+bad_stock = os.path.join(work, "stock.json")
+with open(bad_stock, "w") as f:
+    f.write('{"materials": {"wood": [{"form": "board", "thickness": [50, 3], "width": [1, 2]}]}}')
+check = mesh2fab.vtkMesh2FabDesignCheck()
+check.SetStockFile(bad_stock)
+errors, _ = run(check, [analysed.GetOutput(), analysed.GetOutput()])
+if not errors or "stock.json" not in errors[0]:
+    failures.append("design check, malformed stock table: %s" % errors)
+check = mesh2fab.vtkMesh2FabDesignCheck()
+errors, warnings = run(check, [analysed.GetOutput(), analysed.GetOutput()])
+if errors or not check.GetPassed():
+    failures.append("design check of a model against itself: %s %s" % (errors, warnings))
 # A file that does not exist, and one that is not a mesh.
 reader = mesh2fab.vtkMesh2FabPartReader()
 reader.SetFileName(os.path.join(work, "nothing.obj"))
@@ -332,5 +354,5 @@ if not errors:
 
 for f in failures:
     print("FAIL", f)
-print("bad input: %d cases, %d failures" % (len(cases) + 8, len(failures)))
+print("bad input: %d cases, %d failures" % (len(cases) + 12, len(failures)))
 sys.exit(1 if failures else 0)
