@@ -590,13 +590,6 @@ Status formJoints(Model& model,
         failure = "the CSG on part " + name(cut.part) + " failed";
         return false;
       }
-      // A joint that would leave a part self-intersecting (a tool grazing a
-      // face) is not cut: the parts stay as they were, with the reason.
-      if (PMP::does_self_intersect(out))
-      {
-        failure = "cutting it would leave part " + name(cut.part) + " intersecting itself";
-        return false;
-      }
       result[cut.part] = std::move(out);
     }
     for (auto& [p, mesh] : result)
