@@ -55,6 +55,7 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <iomanip>
 #include <iostream>
 #include <iterator>
@@ -363,12 +364,27 @@ bool writeMeshes(vtkPolyData* data, const std::string& folder, std::string& erro
   mesh2fab::Status status = mesh2fab::writeObjParts(folder + "/model.obj", read.model.parts);
   const std::string parts = folder + "/parts";
   vtksys::SystemTools::MakeDirectory(parts);
+  std::set<std::string> written;
   for (std::size_t p = 0; p < read.model.parts.size() && status; ++p)
   {
     const std::string prefix = (p < 10 ? "0" : "") + std::to_string(p) + "_";
-    status = mesh2fab::writeStlPart(
-      parts + "/" + prefix + mesh2fab::fileSafeName(read.model.parts[p].name) + ".stl",
-      read.model.parts[p]);
+    const std::string file = prefix + mesh2fab::fileSafeName(read.model.parts[p].name) + ".stl";
+    status = mesh2fab::writeStlPart(parts + "/" + file, read.model.parts[p]);
+    written.insert(file);
+  }
+  // Part files of an earlier run into the same folder (--overwrite) that this
+  // run did not write would pass for parts of this model: they go.
+  vtksys::Directory listing;
+  if (status && listing.Load(parts))
+  {
+    for (unsigned long k = 0; k < listing.GetNumberOfFiles(); ++k)
+    {
+      const std::string file = listing.GetFile(k);
+      if (file.size() > 4 && file.compare(file.size() - 4, 4, ".stl") == 0 && !written.count(file))
+      {
+        vtksys::SystemTools::RemoveFile(parts + "/" + file);
+      }
+    }
   }
   error = status.message();
   return status.ok();

@@ -155,6 +155,17 @@ stls = sorted(os.listdir(os.path.join(work, "r1", "parts")))
 check(len(stls) == report["parts"] and all(s.endswith(".stl") for s in stls), "parts/: %s" % stls)
 check(all(o in report["outputs"] for o in ("cutlist.csv", "joints.csv", "model.obj", "parts/")),
       "outputs: %s" % report["outputs"])
+# The design check's section of the report, with one verdict per check.
+check(set(report["checks"]["passed"]) == {"shape", "box", "floor", "floating", "interference", "closed", "stock"}
+      and 0.0 <= report["checks"]["hd95"] < 1.0 and report["fit"] == "design", "checks: %s" % report.get("checks"))
+# Reformed again into the same folder: part files of the earlier run that this
+# one does not write are removed, not left to pass for parts.
+stale = os.path.join(work, "r1", "parts", "99_from_an_earlier_run.stl")
+open(stale, "w").close()
+code, text = run("reform", os.path.join(work, "wchair", "model.vtp"), "--to", "metal", "--up", "z",
+                 "--out", os.path.join(work, "r1"), "--overwrite", "--no-picture")
+check(code == 0 and not os.path.exists(stale), "stale part file after --overwrite: %d %s" % (code, text))
+check(len(os.listdir(os.path.join(work, "r1", "parts"))) == report["parts"], "parts/ after --overwrite")
 check("angles" in report and report["angles"]["infeasible_after"] <= report["angles"]["infeasible_before"] + 0,
       "angles report: %s" % report.get("angles"))
 code, text = run("reform", os.path.join(data, "ikea", "chair_skogsta_2"), "--out", os.path.join(work, "r2"))
