@@ -13,6 +13,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <random>
 
@@ -274,23 +275,24 @@ Eigen::MatrixX3d samplePoints(const Eigen::MatrixX3d& v, const Eigen::MatrixX3i&
 }
 } // namespace
 
-bool placeReplacement(const Part& replacement,
-  const Part& original,
-  Material target,
-  double databaseScale,
-  double modelScale,
-  const ReformOptions& options,
-  double millimetresPerUnit,
-  Eigen::MatrixX3d& vertices,
-  Eigen::MatrixX3i& faces,
-  double* fitDistance)
+namespace
 {
-  if (fitDistance)
-  {
-    *fitDistance = std::numeric_limits<double>::infinity();
-  }
-  const OrientedBox from = skewOrientedBox(replacement);
-  OrientedBox to = skewOrientedBox(original);
+// What placing any replacement on one original needs, computed once per
+// original: its box (squared with the world axes when round), surface
+// samples, a search tree and its member profile.
+struct FitTarget
+{
+  OrientedBox to;
+  Eigen::MatrixX3d samples;
+  MemberProfile profile;
+  std::unique_ptr<MeshIndex> index;
+};
+
+FitTarget fitTarget(const Part& original, const ReformOptions& options)
+{
+  FitTarget fit;
+  OrientedBox& to = fit.to;
+  to = skewOrientedBox(original);
   if (options.fit == ReformFit::Design && to.extent[1] > 0.9 * to.extent[0] &&
     original.vertices.rows() > 0)
   {
@@ -309,6 +311,32 @@ bool placeReplacement(const Part& replacement,
     to.center += to.axes * (0.5 * (lo + hi)).transpose();
     to.extent = (hi - lo).transpose();
   }
+  if (options.fit == ReformFit::Design)
+  {
+    fit.samples = samplePoints(original.vertices, original.faces, 4 * options.orientationSamples);
+    fit.profile = memberProfile(fit.samples, to);
+    fit.index = std::make_unique<MeshIndex>(original.vertices, original.faces);
+  }
+  return fit;
+}
+
+bool placeOn(const Part& replacement,
+  const FitTarget& fit,
+  Material target,
+  double databaseScale,
+  double modelScale,
+  const ReformOptions& options,
+  double millimetresPerUnit,
+  Eigen::MatrixX3d& vertices,
+  Eigen::MatrixX3i& faces,
+  double* fitDistance)
+{
+  if (fitDistance)
+  {
+    *fitDistance = std::numeric_limits<double>::infinity();
+  }
+  const OrientedBox from = skewOrientedBox(replacement);
+  const OrientedBox& to = fit.to;
   faces = replacement.faces;
   auto apply = [&](const Eigen::Matrix3d& linear)
   {
@@ -335,17 +363,12 @@ bool placeReplacement(const Part& replacement,
   const StockTable& stock = options.stock ? *options.stock : defaultStockTable();
   const double toMm = millimetresPerUnit;
   const double dbToModel = options.databaseMillimetresPerUnit / millimetresPerUnit;
-  const Eigen::MatrixX3d targetSamples =
-    samplePoints(original.vertices, original.faces, 4 * options.orientationSamples);
+  const Eigen::MatrixX3d& targetSamples = fit.samples;
   // A bar follows the original member: its section is the original's median
   // cross-section (not the box, which a raked or bent member widens), and its
   // centre line the original's, slice by slice along the length.
   const bool bar = replacement.shapeClass == ShapeClass::Linear;
-  MemberProfile profile;
-  if (bar)
-  {
-    profile = memberProfile(targetSamples, to);
-  }
+  const MemberProfile& profile = fit.profile;
   double t = bar ? profile.section[0] : to.extent[2], w = bar ? profile.section[1] : to.extent[1];
   // The material defines a section only where the original is thin: a bar's
   // two sides across an elongated original, a board's or frame's depth across
@@ -379,7 +402,7 @@ bool placeReplacement(const Part& replacement,
     (samplePoints(replacement.vertices, replacement.faces, options.orientationSamples).rowwise() -
       from.center.transpose()) *
     from.axes;
-  const MeshIndex originalIndex(original.vertices, original.faces);
+  const MeshIndex& originalIndex = *fit.index;
   double best = std::numeric_limits<double>::infinity();
   Eigen::Matrix3d bestLinear = to.axes * from.axes.transpose();
   for (const Eigen::Matrix3d& map : signedPermutations())
@@ -453,6 +476,30 @@ bool placeReplacement(const Part& replacement,
     faces.col(1).swap(faces.col(2));
   }
   return keep;
+}
+} // namespace
+
+bool placeReplacement(const Part& replacement,
+  const Part& original,
+  Material target,
+  double databaseScale,
+  double modelScale,
+  const ReformOptions& options,
+  double millimetresPerUnit,
+  Eigen::MatrixX3d& vertices,
+  Eigen::MatrixX3i& faces,
+  double* fitDistance)
+{
+  return placeOn(replacement,
+    fitTarget(original, options),
+    target,
+    databaseScale,
+    modelScale,
+    options,
+    millimetresPerUnit,
+    vertices,
+    faces,
+    fitDistance);
 }
 
 namespace
@@ -1362,6 +1409,7 @@ Status reformParts(Model& model,
       const Part& original = model.parts[static_cast<std::size_t>(i)];
       double bestScore = std::numeric_limits<double>::infinity(), firstScore = bestScore;
       int bestLabel = first;
+      const FitTarget fit = fitTarget(original, options); // once for every candidate
       for (int l : tried)
       {
         const DatabasePart& source =
@@ -1370,8 +1418,8 @@ Status reformParts(Model& model,
         Eigen::MatrixX3d v;
         Eigen::MatrixX3i f;
         double score = 0.0;
-        placeReplacement(sourceModel.parts[static_cast<std::size_t>(source.part)],
-          original,
+        placeOn(sourceModel.parts[static_cast<std::size_t>(source.part)],
+          fit,
           m,
           sourceModel.scale,
           model.scale,
