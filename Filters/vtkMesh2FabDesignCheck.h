@@ -103,7 +103,7 @@ protected:
   double HD95Limit = 0.05;
   double BoxTolerance = 0.1;
   double FloorTolerance = 0.01;
-  double InterferenceLimit = 0.01;
+  double InterferenceLimit = 0.005;
   bool Interference = true;
   int Samples = 4000;
   double MillimetresPerUnit = 0.0;

@@ -1,10 +1,12 @@
 #include "vtkMesh2FabFabricationSpecification.h"
 
+#include "vtkMesh2FabArrayNames.h"
 #include "vtkMesh2FabStage.h"
 
 #include "Fabrication.h"
 
 #include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -127,6 +129,19 @@ int vtkMesh2FabFabricationSpecification::RequestData(vtkInformation* vtkNotUsed(
   auto* tenonThickness = addColumn<vtkDoubleArray>(joints, "TenonThicknessMm");
   auto* tenonWidth = addColumn<vtkDoubleArray>(joints, "TenonWidthMm");
   auto* tenonLength = addColumn<vtkDoubleArray>(joints, "TenonLengthMm");
+  // How joint forming made each joint, where it ran.
+  auto* jointStatus = vtkStringArray::SafeDownCast(
+    input->GetFieldData()->GetAbstractArray(mesh2fab::arrays::JointStatus));
+  auto* jointNote = vtkStringArray::SafeDownCast(
+    input->GetFieldData()->GetAbstractArray(mesh2fab::arrays::JointNote));
+  const auto contacts = static_cast<vtkIdType>(model.contacts.size());
+  if (!jointStatus || !jointNote || jointStatus->GetNumberOfValues() != contacts ||
+    jointNote->GetNumberOfValues() != contacts)
+  {
+    jointStatus = jointNote = nullptr;
+  }
+  vtkStringArray* status = jointStatus ? addColumn<vtkStringArray>(joints, "Status") : nullptr;
+  vtkStringArray* note = jointStatus ? addColumn<vtkStringArray>(joints, "Note") : nullptr;
   for (const mesh2fab::JointListRow& row : mesh2fab::jointList(model, options))
   {
     contact->InsertNextValue(row.contact);
@@ -141,6 +156,11 @@ int vtkMesh2FabFabricationSpecification::RequestData(vtkInformation* vtkNotUsed(
     tenonThickness->InsertNextValue(row.tenonThickness * mm);
     tenonWidth->InsertNextValue(row.tenonWidth * mm);
     tenonLength->InsertNextValue(row.tenonLength * mm);
+    if (status)
+    {
+      status->InsertNextValue(jointStatus->GetValue(row.contact));
+      note->InsertNextValue(jointNote->GetValue(row.contact));
+    }
   }
   if (!model.jointsInferred &&
     std::all_of(model.contacts.begin(),

@@ -31,6 +31,7 @@ int vtkMesh2FabJointForming::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector* outputVector)
 {
   this->FormedJoints = this->SkippedJoints = this->RefinedParts = this->AddedParts = 0;
+  this->TrimmedParts = this->OverlappingPairs = 0;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* graph = vtkPolyData::GetData(outputVector, 1);
@@ -49,6 +50,7 @@ int vtkMesh2FabJointForming::RequestData(vtkInformation* vtkNotUsed(request),
   options.sizes.tenonDepthFraction = this->TenonDepthFraction;
   options.refine = this->RefineParts;
   options.refinement.wallFraction = this->WallFraction;
+  options.trimOverlaps = this->TrimOverlaps;
   mesh2fab::JointFormingReport report;
   mesh2fab::Warnings warnings;
   const mesh2fab::Status status =
@@ -68,6 +70,8 @@ int vtkMesh2FabJointForming::RequestData(vtkInformation* vtkNotUsed(request),
   this->SkippedJoints = static_cast<int>(report.skippedContacts.size());
   this->RefinedParts = static_cast<int>(report.refinement.refinedParts.size());
   this->AddedParts = static_cast<int>(report.addedParts.size());
+  this->TrimmedParts = static_cast<int>(report.trimmedParts.size());
+  this->OverlappingPairs = static_cast<int>(report.overlappingContacts.size());
   if (report.formedParts.empty() && report.addedParts.empty())
   {
     mesh2fab::WriteStageOutputs(read, output, graph);
@@ -90,6 +94,16 @@ int vtkMesh2FabJointForming::RequestData(vtkInformation* vtkNotUsed(request),
     formed->SetValue(p, 2);
   }
   output->GetFieldData()->AddArray(formed);
+  vtkNew<vtkStringArray> jointStatus, jointNote;
+  jointStatus->SetName(mesh2fab::arrays::JointStatus);
+  jointNote->SetName(mesh2fab::arrays::JointNote);
+  for (std::size_t c = 0; c < report.status.size(); ++c)
+  {
+    jointStatus->InsertNextValue(report.status[c]);
+    jointNote->InsertNextValue(report.notes[c]);
+  }
+  output->GetFieldData()->AddArray(jointStatus);
+  output->GetFieldData()->AddArray(jointNote);
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -137,4 +151,5 @@ void vtkMesh2FabJointForming::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TenonDepthFraction: " << this->TenonDepthFraction << "\n";
   os << indent << "RefineParts: " << this->RefineParts << "\n";
   os << indent << "WallFraction: " << this->WallFraction << "\n";
+  os << indent << "TrimOverlaps: " << this->TrimOverlaps << "\n";
 }

@@ -67,6 +67,15 @@ public:
   /** The wall beside and beyond a tenon, as a fraction of the mortise part's depth (0.1). */
   vtkSetClampMacro(WallFraction, double, 0.0, 0.49);
   vtkGetMacro(WallFraction, double);
+
+  /**
+   * Trim touching parts that enter each other before the joints, so that they
+   * butt: the end part minus the face part, or the face part notched where the
+   * end part passes through (default on).
+   */
+  vtkSetMacro(TrimOverlaps, bool);
+  vtkGetMacro(TrimOverlaps, bool);
+  vtkBooleanMacro(TrimOverlaps, bool);
   ///@}
 
   ///@{
@@ -79,6 +88,8 @@ public:
   vtkGetMacro(SkippedJoints, int);
   vtkGetMacro(RefinedParts, int);
   vtkGetMacro(AddedParts, int);
+  vtkGetMacro(TrimmedParts, int);
+  vtkGetMacro(OverlappingPairs, int);
   ///@}
 
 protected:
@@ -97,6 +108,9 @@ protected:
   int SkippedJoints = 0;
   int RefinedParts = 0;
   int AddedParts = 0;
+  bool TrimOverlaps = true;
+  int TrimmedParts = 0;
+  int OverlappingPairs = 0;
 
 private:
   vtkMesh2FabJointForming(const vtkMesh2FabJointForming&) = delete;

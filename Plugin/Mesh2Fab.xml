@@ -656,7 +656,7 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Largest depth below the original's floor, as a fraction of its height.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="InterferenceLimit" command="SetInterferenceLimit" number_of_elements="1" default_values="0.01">
+      <DoubleVectorProperty name="InterferenceLimit" command="SetInterferenceLimit" number_of_elements="1" default_values="0.005">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Largest overlap of two touching parts, as a fraction of the smaller one's volume.</Documentation>
       </DoubleVectorProperty>

@@ -9,7 +9,8 @@ goals:
   hd95 <= 0.05 in at least 90% of runs; the box within 10% on every axis in at
   least 90%; nothing below the floor by more than 1% of the height; no
   floating part (beyond the input's own); every part closed; every section
-  within stock.
+  within stock; no touching pair overlapping by more than 0.5% of the smaller
+  part; every contact joined (no joint left unformed or tagged none).
 
     Scripts/quality_report.py [DATA] [--fit design paper] [--models chair/stefan ...]
         [--jobs 2] [--gate] [--json out.json] [--keep DIR]
@@ -39,7 +40,8 @@ parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
 parser.add_argument("--timeout", type=float, default=600.0)
 parser.add_argument("--gate", action="store_true", help="exit 1 when the first fitting misses a goal")
 parser.add_argument("--shares", help="with --gate: the share of runs each goal needs, as "
-                    "shape=0.5,box=0.7,... (goals: shape, box, floor, floating, closed, stock); "
+                    "shape=0.5,box=0.7,... (goals: shape, box, floor, floating, closed, stock, "
+                    "interference, joined); "
                     "the others keep the report's goals")
 parser.add_argument("--strict", action="store_true",
                     help="with --gate: every run must meet every goal (for one model)")
@@ -72,6 +74,8 @@ GOALS = [
     ("floating", "no floating part", lambda c: c["floating_parts"] <= c["input_floating_parts"], 1.0),
     ("closed", "every part closed", lambda c: c["open_parts"] == 0, 1.0),
     ("stock", "every section in stock", lambda c: c["off_stock_parts"] == 0, 1.0),
+    ("interference", "no pair overlapping > 0.5%", lambda c: c["max_interference"] <= 0.005, 1.0),
+    ("joined", "every contact joined", lambda c: c.get("unjoined", 0) == 0, 1.0),
 ]
 if arguments.shares:
     shares = dict(item.split("=") for item in arguments.shares.split(","))
@@ -103,7 +107,12 @@ def run(job):
         pass
     if not arguments.keep:
         shutil.rmtree(out, ignore_errors=True)
-    return {"model": name, "to": target, "fit": fit, "code": code, "checks": report.get("checks"),
+    checks = report.get("checks")
+    if checks is not None:
+        # Contacts with no joint made: not formed, or tagged none.
+        status = report.get("joint_status", {})
+        checks["unjoined"] = status.get("not formed", 0) + status.get("none", 0)
+    return {"model": name, "to": target, "fit": fit, "code": code, "checks": checks,
             "parts": report.get("parts"), "split": report.get("split_parts"),
             "error": stderr.strip().splitlines()[-1] if code != 0 and stderr.strip() else ""}
 
@@ -119,18 +128,21 @@ exit_code = 0
 for fit in arguments.fit:
     rows = [r for r in results if r["fit"] == fit]
     print("\n== fit %s: %d runs ==" % (fit, len(rows)))
-    print("%-26s %-5s %5s %6s %17s %6s %5s %6s %5s %5s %s" % (
-        "model", "to", "parts", "hd95", "box x/y/z", "floor", "float", "inter", "open", "stock", "failed"))
+    print("%-26s %-5s %5s %6s %17s %6s %5s %6s %5s %5s %5s %s" % (
+        "model", "to", "parts", "hd95", "box x/y/z", "floor", "float", "inter", "open", "stock",
+        "unjn", "failed"))
     for r in rows:
         c = r["checks"]
         if not c:
             print("%-26s %-5s  run failed (%s) %s" % (r["model"], r["to"], r["code"], r["error"]))
             continue
         failed = [k for k, v in c["passed"].items() if not v]
-        print("%-26s %-5s %5s %6.3f %17s %6.3f %5d %6.3f %5d %5d %s" % (
+        if c.get("unjoined", 0):
+            failed.append("joined")
+        print("%-26s %-5s %5s %6.3f %17s %6.3f %5d %6.3f %5d %5d %5d %s" % (
             r["model"], r["to"], r["parts"], c["hd95"], "/".join("%.2f" % b for b in c["box_ratio"]),
             c["floor_depth"], c["floating_parts"], c["max_interference"], c["open_parts"],
-            c["off_stock_parts"], ",".join(failed)))
+            c["off_stock_parts"], c.get("unjoined", 0), ",".join(failed)))
     good = [r["checks"] for r in rows if r["checks"]]
     if not good:
         continue

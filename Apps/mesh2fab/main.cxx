@@ -673,6 +673,20 @@ int runAnalyze(const CommonOptions& options, Stage stage)
       report["unformed_joints"] = forming->GetSkippedJoints();
       report["refined_parts"] = forming->GetRefinedParts();
       report["added_parts"] = forming->GetAddedParts();
+      report["trimmed_parts"] = forming->GetTrimmedParts();
+      report["overlapping_pairs"] = forming->GetOverlappingPairs();
+      // How every contact is joined (cut, marked, fitted), or why it is not.
+      nlohmann::json statuses = nlohmann::json::object();
+      if (auto* status = vtkStringArray::SafeDownCast(
+            forming->GetOutput()->GetFieldData()->GetAbstractArray(mesh2fab::arrays::JointStatus)))
+      {
+        for (vtkIdType c = 0; c < status->GetNumberOfValues(); ++c)
+        {
+          const std::string key = status->GetValue(c);
+          statuses[key] = statuses.value(key, 0) + 1;
+        }
+      }
+      report["joint_status"] = statuses;
       // Weld seams and fastener axes, to draw over the model.
       if (!writeVtp(vtkPolyData::SafeDownCast(forming->GetOutputDataObject(2)),
             options.out + "/markers.vtp"))

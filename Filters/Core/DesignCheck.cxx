@@ -269,6 +269,9 @@ Status checkDesign(const Model& input,
     {
       boxes.push_back(boundingBox(part.vertices));
     }
+    // The touching pairs of closed parts whose boxes meet, measured together
+    // (each part made a solid once).
+    std::vector<std::array<int, 2>> measured;
     for (std::size_t c = 0; c < output.contacts.size(); ++c)
     {
       const auto& pair = output.contacts[c].parts;
@@ -277,22 +280,45 @@ Status checkDesign(const Model& input,
       {
         continue;
       }
-      InterferenceFigure figure;
-      figure.parts = pair;
+      measured.push_back(pair);
+    }
+    if (!range.report(0.55))
+    {
+      return Status::aborted();
+    }
+    std::vector<std::array<int, 2>> meeting;
+    for (const auto& pair : measured)
+    {
       if (boxes[static_cast<std::size_t>(pair[0])].intersects(boxes[static_cast<std::size_t>(pair[1])]))
       {
-        figure.volume = intersectionVolume(
-          output.parts[static_cast<std::size_t>(pair[0])], output.parts[static_cast<std::size_t>(pair[1])]);
+        meeting.push_back(pair);
+      }
+    }
+    const ProgressRange measuring = range.sub(0.55, 1.0);
+    const std::vector<double> volumes = intersectionVolumes(
+      output.parts, meeting, [&measuring](double f) { return measuring.report(f); });
+    if (volumes.size() != meeting.size())
+    {
+      return Status::aborted();
+    }
+    std::size_t next = 0;
+    for (const auto& pair : measured)
+    {
+      InterferenceFigure figure;
+      figure.parts = pair;
+      if (next < meeting.size() && meeting[next] == pair)
+      {
+        figure.volume = volumes[next++];
       }
       const double smaller =
         std::min(volume[static_cast<std::size_t>(pair[0])], volume[static_cast<std::size_t>(pair[1])]);
       figure.ratio = smaller > 0.0 ? figure.volume / smaller : 0.0;
       result.maxInterference = std::max(result.maxInterference, figure.ratio);
       result.interference.push_back(figure);
-      if (!range.report(0.5 + 0.5 * static_cast<double>(c + 1) / output.contacts.size()))
-      {
-        return Status::aborted();
-      }
+    }
+    if (!range.report(1.0))
+    {
+      return Status::aborted();
     }
   }
 

@@ -46,7 +46,7 @@ struct DesignCheckOptions
   double hd95Limit = 0.05;          // of the input's ModelScale
   double boxTolerance = 0.10;       // |ratio - 1| on every axis
   double floorTolerance = 0.01;     // of the input's height
-  double interferenceLimit = 0.01;  // of the smaller part's volume
+  double interferenceLimit = 0.005; // of the smaller part's volume
   // Parts this close (a fraction of ModelScale) touch, for the floating
   // check, whether or not a stage recorded their contact (the analysis's d_c).
   double touchFraction = 0.01;

@@ -3,9 +3,15 @@
 
 #include "Geometry.h"
 #include "Joints.h"
+#include "OrientedBoxFit.h"
 #include "Primitives.h"
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -139,6 +145,129 @@ Mesh boxMesh(const Eigen::Vector3d& center,
 double volumeOf(const Mesh& mesh)
 {
   return std::abs(CGAL::to_double(PMP::volume(mesh)));
+}
+
+// A solid in double precision with a search tree, and points spread over its
+// surface: a quick test of whether two solids overlap (some surface point of
+// one lies inside the other, farther than a margin from its surface), before
+// the exact corefinement. Where two solids' interiors overlap, each one's
+// surface enters the other (or one holds the other whole), so the test misses
+// only overlaps thinner than the margin or smaller than the samples' spacing.
+class Probe
+{
+public:
+  using Fast = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using FastMesh = CGAL::Surface_mesh<Fast::Point_3>;
+  using Tree = CGAL::AABB_tree<
+    CGAL::AABB_traits<Fast, CGAL::AABB_face_graph_triangle_primitive<FastMesh>>>;
+
+  Probe(const Mesh& solid, int samples)
+  {
+    std::map<Mesh::Vertex_index, FastMesh::Vertex_index> map;
+    for (const auto v : solid.vertices())
+    {
+      const Point& p = solid.point(v);
+      map[v] = this->Surface.add_vertex(
+        Fast::Point_3(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
+      this->Samples.push_back(this->Surface.point(map[v]));
+    }
+    std::vector<double> areas;
+    std::vector<std::array<Fast::Point_3, 3>> triangles;
+    for (const auto f : solid.faces())
+    {
+      std::vector<FastMesh::Vertex_index> corners;
+      for (const auto v : CGAL::vertices_around_face(solid.halfedge(f), solid))
+      {
+        corners.push_back(map[v]);
+      }
+      if (corners.size() != 3)
+      {
+        continue;
+      }
+      this->Surface.add_face(corners[0], corners[1], corners[2]);
+      const std::array<Fast::Point_3, 3> t{ this->Surface.point(corners[0]),
+        this->Surface.point(corners[1]), this->Surface.point(corners[2]) };
+      areas.push_back(std::sqrt(CGAL::to_double(CGAL::squared_area(t[0], t[1], t[2]))));
+      triangles.push_back(t);
+      this->Samples.push_back(CGAL::centroid(t[0], t[1], t[2]));
+    }
+    if (!areas.empty() && samples > 0)
+    {
+      std::mt19937 generator(7);
+      std::discrete_distribution<std::size_t> pick(areas.begin(), areas.end());
+      std::uniform_real_distribution<double> unit(0.0, 1.0);
+      for (int k = 0; k < samples; ++k)
+      {
+        const auto& t = triangles[pick(generator)];
+        double u = unit(generator), v = unit(generator);
+        if (u + v > 1.0)
+        {
+          u = 1.0 - u;
+          v = 1.0 - v;
+        }
+        this->Samples.push_back(t[0] + u * (t[1] - t[0]) + v * (t[2] - t[0]));
+      }
+    }
+    this->Search = std::make_unique<Tree>(
+      faces(this->Surface).first, faces(this->Surface).second, this->Surface);
+    this->Search->accelerate_distance_queries();
+  }
+
+  // Whether some surface point of `other` lies inside this solid, more than
+  // `margin` from its surface.
+  bool holdsSomeOf(const Probe& other, double margin) const
+  {
+    const CGAL::Bbox_3 box = this->Search->bbox();
+    for (const auto& p : other.Samples)
+    {
+      if (p.x() <= box.xmin() || p.x() >= box.xmax() || p.y() <= box.ymin() ||
+        p.y() >= box.ymax() || p.z() <= box.zmin() || p.z() >= box.zmax())
+      {
+        continue;
+      }
+      if (this->Search->squared_distance(p) > margin * margin && this->encloses(p))
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+
+private:
+  // Ray parity along three fixed skew directions, by majority: a ray through
+  // an edge or vertex can miscount, three seldom all do (and the time is
+  // bounded, unlike a search for a ray that hits no edge).
+  bool encloses(const Fast::Point_3& p) const
+  {
+    static const std::array<Fast::Vector_3, 3> directions{ Fast::Vector_3(0.5773, 0.6193, 0.5321),
+      Fast::Vector_3(-0.7071, 0.3001, 0.6403), Fast::Vector_3(0.2113, -0.8914, 0.4009) };
+    int odd = 0;
+    for (const auto& d : directions)
+    {
+      odd += this->Search->number_of_intersected_primitives(Fast::Ray_3(p, d)) % 2;
+    }
+    return odd >= 2;
+  }
+
+  FastMesh Surface;
+  std::vector<Fast::Point_3> Samples;
+  std::unique_ptr<Tree> Search;
+};
+
+// The box of `points` along the axes of `box` (its centre and sides refitted),
+// re-ordered by extent.
+OrientedBox refitBox(const OrientedBox& box, const Eigen::MatrixX3d& points)
+{
+  if (points.rows() == 0)
+  {
+    return box;
+  }
+  const Eigen::MatrixX3d local = points * box.axes;
+  const Eigen::RowVector3d lo = local.colwise().minCoeff(), hi = local.colwise().maxCoeff();
+  OrientedBox out = box;
+  out.extent = (hi - lo).transpose();
+  out.center = box.axes * (0.5 * (lo + hi)).transpose();
+  return canonicalBox(out);
 }
 
 // A convex polygon, given in the plane of unit axes (u, v) through `origin`,
@@ -498,6 +627,53 @@ double intersectionVolume(const Part& a, const Part& b)
   return volumeOf(out);
 }
 
+std::vector<double> intersectionVolumes(const std::vector<Part>& parts,
+  const std::vector<std::array<int, 2>>& pairs,
+  const ProgressCallback& progress)
+{
+  std::vector<std::optional<Mesh>> solids(parts.size());
+  std::vector<char> tried(parts.size(), 0);
+  auto solid = [&](int p) -> const Mesh*
+  {
+    if (p < 0 || p >= static_cast<int>(parts.size()))
+    {
+      return nullptr;
+    }
+    const auto i = static_cast<std::size_t>(p);
+    if (!tried[i])
+    {
+      tried[i] = 1;
+      Mesh mesh;
+      std::string reason;
+      if (toSolid(parts[i], mesh, reason))
+      {
+        solids[i] = std::move(mesh);
+      }
+    }
+    return solids[i] ? &*solids[i] : nullptr;
+  };
+  std::vector<double> volumes(pairs.size(), 0.0);
+  for (std::size_t k = 0; k < pairs.size(); ++k)
+  {
+    if (progress && !progress(static_cast<double>(k) / static_cast<double>(pairs.size())))
+    {
+      return {};
+    }
+    const Mesh* a = solid(pairs[k][0]);
+    const Mesh* b = solid(pairs[k][1]);
+    if (!a || !b || pairs[k][0] == pairs[k][1])
+    {
+      continue;
+    }
+    Mesh ca = *a, cb = *b, out;
+    if (PMP::corefine_and_compute_intersection(ca, cb, out) && !out.is_empty())
+    {
+      volumes[k] = volumeOf(out);
+    }
+  }
+  return volumes;
+}
+
 Status formJoints(Model& model,
   const JointFormingOptions& options,
   JointFormingReport& report,
@@ -537,6 +713,8 @@ Status formJoints(Model& model,
     return Status::aborted();
   }
 
+  report.status.assign(model.contacts.size(), std::string());
+  report.notes.assign(model.contacts.size(), std::string());
   std::vector<std::optional<Mesh>> solids(model.parts.size());
   std::vector<std::string> notSolid(model.parts.size());
   std::vector<bool> tried(model.parts.size(), false);
@@ -555,6 +733,118 @@ Status formJoints(Model& model,
     return solids[i] ? &*solids[i] : nullptr;
   };
   auto name = [&](int p) { return "'" + model.parts[static_cast<std::size_t>(p)].name + "'"; };
+
+  // Parts that enter each other are trimmed first, so that they butt (the
+  // paper's first CSG step, the end part minus the face part): where the
+  // contacts were restored, a replacement's end often lies inside the part it
+  // meets. The end part yields; where that would cut it in two (it passes
+  // through) or take most of it, the face part is notched instead; where
+  // neither works, the pair is left and said. Half laps resolve their own
+  // crossing.
+  if (options.trimOverlaps)
+  {
+    std::vector<std::unique_ptr<Probe>> probes(model.parts.size());
+    auto probe = [&](int p) -> const Probe&
+    {
+      auto& slot = probes[static_cast<std::size_t>(p)];
+      if (!slot)
+      {
+        slot = std::make_unique<Probe>(*solid(p), 1000);
+      }
+      return *slot;
+    };
+    const double margin = 1e-6 * model.scale;
+    const std::size_t total = model.contacts.size();
+    for (std::size_t c = 0; c < total; ++c)
+    {
+      if (!range.report(0.05 + 0.25 * static_cast<double>(c) / std::max<std::size_t>(1, total)))
+      {
+        return Status::aborted();
+      }
+      const Contact& contact = model.contacts[c];
+      JointKind kind = JointKind::None;
+      if (!contact.jointType.empty() && parseJointTag(contact.jointType, kind) &&
+        kind == JointKind::HalfLap)
+      {
+        continue;
+      }
+      const int i = contact.parts[0], j = contact.parts[1];
+      Mesh* mi = solid(i);
+      Mesh* mj = solid(j);
+      if (!mi || !mj)
+      {
+        continue; // said by the joint, where one is formed
+      }
+      if (!probe(i).holdsSomeOf(probe(j), margin) && !probe(j).holdsSomeOf(probe(i), margin))
+      {
+        continue; // they only touch
+      }
+      const double smaller = std::min(volumeOf(*mi), volumeOf(*mj));
+      int end = -1, face = -1;
+      endAndFaceParts(model, contact, end, face);
+      bool trimmed = false;
+      double shared = 0.0; // the end part's volume inside the face part
+      for (const auto& [yield, keep] : { std::pair<int, int>{ end, face }, { face, end } })
+      {
+        Mesh a = *solid(yield), b = *solid(keep), out;
+        const double before = volumeOf(a);
+        const bool done = PMP::corefine_and_compute_difference(a, b, out);
+        if (!done || !CGAL::is_closed(out) || out.is_empty())
+        {
+          if (yield == end && done && out.is_empty())
+          {
+            shared = before; // wholly inside
+          }
+          continue;
+        }
+        const double after = volumeOf(out);
+        if (yield == end)
+        {
+          shared = before - after;
+          if (!(shared > options.trimTolerance * smaller))
+          {
+            break; // they only touch
+          }
+        }
+        // What sticks out beyond the other part, if small, goes with the trim;
+        // a large piece there means the part passes through.
+        PMP::keep_largest_connected_components(out, 1);
+        const double kept = volumeOf(out);
+        // A hollow (a part inside the other) is no trim: the overlap must go.
+        if (kept < after - options.maxStubFraction * before ||
+          kept < (1.0 - options.maxTrimmedFraction) * before || before - kept < 0.99 * shared)
+        {
+          continue;
+        }
+        *solids[static_cast<std::size_t>(yield)] = std::move(out);
+        probes[static_cast<std::size_t>(yield)].reset();
+        changed.insert(yield);
+        // Its box shrinks along the same axes, for the joints that follow.
+        Part& part = model.parts[static_cast<std::size_t>(yield)];
+        toPart(*solids[static_cast<std::size_t>(yield)], part);
+        part.box = refitBox(part.box, part.vertices);
+        report.trimmedContacts.push_back(static_cast<int>(c));
+        report.trimmedParts.push_back(yield);
+        report.trimmedVolume += before - kept;
+        report.notes[c] = name(yield) + " trimmed to butt against " + name(keep);
+        trimmed = true;
+        break;
+      }
+      if (!trimmed && !(shared > options.trimTolerance * smaller))
+      {
+        continue;
+      }
+      if (!trimmed)
+      {
+        report.overlappingContacts.push_back(static_cast<int>(c));
+        report.notes[c] = "the parts overlap and neither can be trimmed to the other";
+        warnings.push_back("parts " + name(i) + " and " + name(j) + " overlap by " +
+          std::to_string(static_cast<int>(std::lround(100.0 * shared / smaller))) +
+          "% of the smaller and neither can be trimmed to the other (one passes through or "
+          "lies mostly inside the other)");
+      }
+    }
+  }
 
   // Unions (add) and differences (!add) on the parts' solids, all or none.
   struct Cut
@@ -604,24 +894,44 @@ Status formJoints(Model& model,
   const std::size_t count = model.contacts.size();
   for (std::size_t c = 0; c < count; ++c)
   {
-    if (!range.report(0.05 + 0.95 * static_cast<double>(c) / std::max<std::size_t>(1, count)))
+    if (!range.report(0.3 + 0.7 * static_cast<double>(c) / std::max<std::size_t>(1, count)))
     {
       return Status::aborted();
     }
     const Contact& contact = model.contacts[c];
     JointKind kind;
-    if (contact.jointType.empty() || !parseJointTag(contact.jointType, kind) ||
-      kind == JointKind::None)
+    if (contact.jointType.empty())
     {
+      report.status[c] = "none";
+      report.notes[c] = "no joint type (run joint inference or tag it)";
       continue;
     }
-    auto skip = [&](const std::string& why)
+    if (!parseJointTag(contact.jointType, kind))
     {
-      report.skippedContacts.push_back(static_cast<int>(c));
-      report.skippedReasons.push_back(why);
-      warnings.push_back(
-        "joint " + std::to_string(c) + " (" + contact.jointType + ") not formed: " + why);
-    };
+      report.status[c] = "none";
+      report.notes[c] = "unknown joint type '" + contact.jointType + "'";
+      continue;
+    }
+    if (kind == JointKind::None)
+    {
+      report.status[c] = "none";
+      report.notes[c] = "no joint: the parts rest on each other";
+      continue;
+    }
+    // A joint that cannot be made as inferred is made as a joiner would
+    // instead (a dowel for a tenon that has nowhere to go, a screw where no
+    // dowel fits); the note says why.
+    const std::vector<JointKind> attempts =
+      options.alternatives ? jointAlternatives(kind) : std::vector<JointKind>{ kind };
+    const std::string inferred = contact.jointType;
+    std::vector<std::string> failures;
+    auto skip = [&](const std::string& why)
+    { failures.push_back(std::string(jointTag(kind)) + ": " + why); };
+    bool done = false;
+    for (std::size_t attempt = 0; attempt < attempts.size() && !done; ++attempt)
+    {
+    kind = attempts[attempt];
+    model.contacts[c].jointType = jointTag(kind);
     int end = -1, face = -1;
     endAndFaceParts(model, contact, end, face);
     const OrientedBox& endBox = model.parts[static_cast<std::size_t>(end)].box;
@@ -1049,6 +1359,9 @@ Status formJoints(Model& model,
       }
       default:
         ++report.otherTypes;
+        report.status[c] = "fitted";
+        report.notes[c] = "hardware fitted at assembly, not cut";
+        done = true;
         continue;
     }
     if (!marked)
@@ -1060,7 +1373,31 @@ Status formJoints(Model& model,
       }
       ++report.formed;
     }
-    ++report.formedByType[contact.jointType];
+    done = true;
+    report.status[c] = marked ? "marked" : "cut";
+    ++report.formedByType[jointTag(kind)];
+    }
+    std::string why;
+    for (const std::string& f : failures)
+    {
+      why += (why.empty() ? "" : "; ") + f;
+    }
+    if (!failures.empty())
+    {
+      report.notes[c] = report.notes[c].empty() ? why : report.notes[c] + "; " + why;
+    }
+    if (!done)
+    {
+      model.contacts[c].jointType = inferred;
+      report.status[c] = "not formed";
+      report.skippedContacts.push_back(static_cast<int>(c));
+      report.skippedReasons.push_back(why);
+      warnings.push_back("joint " + std::to_string(c) + " (" + inferred + ") not formed: " + why);
+    }
+    else if (!failures.empty())
+    {
+      report.notes[c] += "; made as " + std::string(jointTag(kind)) + " instead";
+    }
   }
   for (int p : changed)
   {

@@ -3,7 +3,10 @@
 // corefinement, exact constructions).
 //
 // First the parts of tenon joints are made able to hold them (PartRefinement.h,
-// a quadratic program). Then every joint is formed by its type. A joint has an
+// a quadratic program). Then touching parts that enter each other are trimmed
+// to butt: the end part minus the face part (the paper's first CSG step), or
+// the face part notched where the end part passes through. Then every joint
+// is formed by its type. A joint has an
 // end part, whose end meets the other (the tenon part where one is set), and a
 // face part. In the end part's frame, a runs along it into the face part, w
 // along its width and n along its thickness.
@@ -48,6 +51,7 @@
 #include "PartRefinement.h"
 #include "Status.h"
 
+#include <array>
 #include <map>
 #include <string>
 #include <vector>
@@ -62,6 +66,19 @@ struct JointFormingOptions
   // millimetres per unit.
   double clearanceMm = 0.2;
   double millimetresPerUnit = 1000.0;
+  // Parts that enter each other trimmed first so that they butt: pairs whose
+  // intersection exceeds trimTolerance of the smaller part's volume; a part
+  // is not trimmed by more than maxTrimmedFraction of its volume.
+  // A joint that cannot be made as inferred is made as the next joint a
+  // joiner would use (jointAlternatives in Joints.h); off, it is left unformed.
+  bool alternatives = true;
+  bool trimOverlaps = true;
+  double trimTolerance = 1e-4;
+  double maxTrimmedFraction = 0.5;
+  // A piece left beyond the other part larger than this fraction of the
+  // part means it passes through (the other part is notched instead);
+  // smaller pieces are cut off with the trim.
+  double maxStubFraction = 0.1;
   // Part refinement before the cuts (its `sizes` are taken from above).
   bool refine = true;
   PartRefinementOptions refinement;
@@ -80,6 +97,17 @@ struct JointMarker
 struct JointFormingReport
 {
   int formed = 0; // joints cut
+  // Contacts whose parts were trimmed to butt, and the part trimmed; the
+  // volume taken (model units cubed); contacts left overlapping.
+  std::vector<int> trimmedContacts;
+  std::vector<int> trimmedParts;
+  double trimmedVolume = 0.0;
+  std::vector<int> overlappingContacts;
+  // Per contact: "cut", "marked" (welds, fasteners), "fitted" (hardware such
+  // as cam locks and hinges), "not formed" or "none"; and a note (the reason
+  // where not formed, the part trimmed to butt).
+  std::vector<std::string> status;
+  std::vector<std::string> notes;
   // Joints not cut, with the reason ("mortise part 'seat' is not closed").
   std::vector<int> skippedContacts;
   std::vector<std::string> skippedReasons;
@@ -107,5 +135,11 @@ bool isSolid(const Part& part, std::string& reason);
 // intersection of two closed meshes (0 where they do not overlap).
 double solidVolume(const Part& part);
 double intersectionVolume(const Part& a, const Part& b);
+// The intersection volumes of many pairs of parts, each part converted once
+// (0 for a pair with a part that is not a closed solid). Empty when the
+// progress callback asks to stop.
+std::vector<double> intersectionVolumes(const std::vector<Part>& parts,
+  const std::vector<std::array<int, 2>>& pairs,
+  const ProgressCallback& progress = ProgressCallback());
 
 } // namespace mesh2fab

@@ -122,7 +122,14 @@ Status inferJoints(Model& model,
     contact.mortisePart = -1;
     if (scored.empty())
     {
-      contact.jointType = jointTag(JointKind::None);
+      // No database joint joins these materials: the joint a maker would
+      // choose for them without one (glued dowels between wooden parts, a
+      // weld between metal ones, a bolt between wood and metal), marked as a
+      // guess (confidence 0, ambiguous).
+      const JointKind guess = mi == Material::Wood && mj == Material::Wood ? JointKind::Dowel
+        : mi == Material::Metal && mj == Material::Metal                   ? JointKind::Weld
+                                                                           : JointKind::Bolt;
+      contact.jointType = jointTag(guess);
       contact.jointConfidence = 0.0;
       contact.jointAmbiguous = true;
       ++unmatched;
@@ -169,7 +176,8 @@ Status inferJoints(Model& model,
   if (unmatched > 0)
   {
     warnings.push_back(std::to_string(unmatched) +
-      " contacts join materials that no database joint joins: marked 'none' and ambiguous");
+      " contacts join materials that no database joint joins: given the usual joint for their "
+      "materials (dowel, weld or bolt), marked ambiguous with confidence 0");
   }
   model.jointsInferred = true;
   range.report(1.0);

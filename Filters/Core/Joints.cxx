@@ -41,6 +41,23 @@ bool parseJointTag(const std::string& tag, JointKind& kind)
   return false;
 }
 
+std::vector<JointKind> jointAlternatives(JointKind kind)
+{
+  switch (kind)
+  {
+    case JointKind::MortiseAndTenon:
+    case JointKind::Dovetail:
+      return { kind, JointKind::Dowel, JointKind::Screw };
+    case JointKind::Dowel:
+    case JointKind::HalfLap:
+      return { kind, JointKind::Screw };
+    case JointKind::Weld:
+      return { kind, JointKind::Bolt };
+    default:
+      return { kind };
+  }
+}
+
 std::string jointTagList()
 {
   std::string list;

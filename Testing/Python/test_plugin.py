@@ -167,7 +167,7 @@ check = Mesh2FabDesignCheck(Input=forming, Original=source)
 check.HD95Limit = 0.05
 check.BoxTolerance = 0.1
 check.FloorTolerance = 0.01
-check.InterferenceLimit = 0.01
+check.InterferenceLimit = 0.005
 check.Interference = 1
 check.Samples = 2000
 check.MillimetresPerUnit = 0.0

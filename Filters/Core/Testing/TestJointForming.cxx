@@ -72,14 +72,46 @@ TEST(JointForming, OpenPartsAreLeftUnformedWithAReason)
   // Drop two triangles of leg 0: it is open.
   Part& leg = table.parts[0];
   leg.faces.conservativeResize(leg.faces.rows() - 2, 3);
+  const Model before = table;
   JointFormingReport report;
   Warnings warnings;
-  ASSERT_TRUE(formJoints(table, JointFormingOptions(), report, warnings).ok());
+  JointFormingOptions alone;
+  alone.alternatives = false;
+  ASSERT_TRUE(formJoints(table, alone, report, warnings).ok());
   EXPECT_EQ(report.formed, 3);
   ASSERT_EQ(report.skippedReasons.size(), 1u);
   EXPECT_NE(report.skippedReasons[0].find("'leg0' is not closed"), std::string::npos)
     << report.skippedReasons[0];
   EXPECT_EQ(warnings.size(), 1u);
+  ASSERT_EQ(report.status.size(), 4u);
+  EXPECT_EQ(report.status[static_cast<std::size_t>(report.skippedContacts[0])], "not formed");
+
+  // With the joiner's alternatives (the default), the open leg can take no
+  // tenon and no dowel holes: it is screwed, and the note says why.
+  table = before;
+  ASSERT_TRUE(formJoints(table, JointFormingOptions(), report, warnings).ok());
+  EXPECT_EQ(report.formed, 3);
+  EXPECT_TRUE(report.skippedContacts.empty());
+  int screwed = 0;
+  for (std::size_t c = 0; c < table.contacts.size(); ++c)
+  {
+    if (table.contacts[c].jointType == "screw")
+    {
+      ++screwed;
+      EXPECT_EQ(report.status[c], "marked");
+      EXPECT_NE(report.notes[c].find("mortise_and_tenon: part 'leg0' is not closed"),
+        std::string::npos)
+        << report.notes[c];
+      EXPECT_NE(report.notes[c].find("made as screw instead"), std::string::npos);
+    }
+    else
+    {
+      EXPECT_EQ(table.contacts[c].jointType, "mortise_and_tenon");
+      EXPECT_EQ(report.status[c], "cut");
+    }
+  }
+  EXPECT_EQ(screwed, 1);
+  EXPECT_EQ(table.parts[0].vertices, before.parts[0].vertices);
 }
 
 TEST(JointForming, FastenersAreMarkedNotCut)
@@ -252,7 +284,9 @@ TEST(JointForming, DowelsCrossASideToFaceContact)
     corner.contacts[0].tenonPart = 0;
     corner.contacts[0].mortisePart = 1;
     const Model before = corner;
-    ASSERT_TRUE(formJoints(corner, JointFormingOptions(), report, warnings).ok());
+    JointFormingOptions alone;
+    alone.alternatives = false;
+    ASSERT_TRUE(formJoints(corner, alone, report, warnings).ok());
     EXPECT_EQ(report.formed, 0) << type;
     EXPECT_TRUE(report.addedParts.empty());
     ASSERT_EQ(report.skippedReasons.size(), 1u) << type;
@@ -343,7 +377,9 @@ TEST(JointForming, HalfLapsInterlockCrossingParts)
   Model stacked = joined(boxPart("low", { -0.3, -0.02, 0.0 }, { 0.3, 0.02, 0.04 }),
     boxPart("high", { -0.02, -0.3, 0.04 }, { 0.02, 0.3, 0.08 }),
     "half_lap");
-  ASSERT_TRUE(formJoints(stacked, JointFormingOptions(), report, warnings).ok());
+  JointFormingOptions alone;
+  alone.alternatives = false;
+  ASSERT_TRUE(formJoints(stacked, alone, report, warnings).ok());
   EXPECT_EQ(report.formed, 0);
   ASSERT_EQ(report.skippedReasons.size(), 1u);
   EXPECT_NE(report.skippedReasons[0].find("do not overlap"), std::string::npos);
@@ -380,6 +416,86 @@ TEST(JointForming, WeldsAreMarkedByTheirSeam)
     EXPECT_GE(r, 0.01 * std::cos(M_PI / 32.0) - 1e-9);
   }
   EXPECT_EQ(model.parts[1].vertices, before.parts[1].vertices);
+}
+
+TEST(JointForming, PartsThatEnterEachOtherAreTrimmedToButt)
+{
+  // A leg 40 x 40 mm reaching 20 mm into a top 20 mm thick (its top at 720):
+  // screwed, the leg is trimmed to the top's underside.
+  Model model = joined(boxPart("top", { -0.2, -0.2, 0.70 }, { 0.2, 0.2, 0.72 }),
+    boxPart("leg", { -0.02, -0.02, 0.0 }, { 0.02, 0.02, 0.72 }),
+    "screw");
+  const Model before = model;
+  JointFormingReport report;
+  Warnings warnings;
+  ASSERT_TRUE(formJoints(model, JointFormingOptions(), report, warnings).ok());
+  ASSERT_EQ(report.trimmedParts, std::vector<int>{ 1 });
+  EXPECT_NEAR(report.trimmedVolume, 0.04 * 0.04 * 0.02, 1e-12);
+  EXPECT_NEAR(model.parts[1].vertices.col(2).maxCoeff(), 0.70, 1e-12);
+  EXPECT_NEAR(model.parts[1].box.extent[0], 0.70, 1e-12);
+  EXPECT_EQ(model.parts[0].vertices, before.parts[0].vertices);
+  EXPECT_EQ(report.status[0], "marked");
+  EXPECT_NE(report.notes[0].find("'leg' trimmed to butt against 'top'"), std::string::npos)
+    << report.notes[0];
+  expectSolidsApart(model);
+
+  // Off, the overlap stays.
+  Model kept = before;
+  JointFormingOptions untrimmed;
+  untrimmed.trimOverlaps = false;
+  ASSERT_TRUE(formJoints(kept, untrimmed, report, warnings).ok());
+  EXPECT_TRUE(report.trimmedParts.empty());
+  EXPECT_NEAR(intersectionVolume(kept.parts[0], kept.parts[1]), 0.04 * 0.04 * 0.02, 1e-12);
+
+  // A leg through a shelf: trimming the leg would cut it in two, so the
+  // shelf is holed round it instead.
+  Model through = joined(boxPart("shelf", { -0.2, -0.2, 0.30 }, { 0.2, 0.2, 0.32 }),
+    boxPart("leg", { -0.02, -0.02, 0.0 }, { 0.02, 0.02, 0.72 }),
+    "screw");
+  const Model throughBefore = through;
+  ASSERT_TRUE(formJoints(through, JointFormingOptions(), report, warnings).ok());
+  ASSERT_EQ(report.trimmedParts, std::vector<int>{ 0 });
+  EXPECT_EQ(through.parts[1].vertices, throughBefore.parts[1].vertices);
+  EXPECT_NEAR(solidVolume(throughBefore.parts[0]) - solidVolume(through.parts[0]),
+    0.04 * 0.04 * 0.02,
+    1e-12);
+  expectSolidsApart(through);
+
+  // A block wholly inside another cannot be trimmed to butt: it is said.
+  // (Their surfaces do not meet, so the contact is given.)
+  Model inside;
+  inside.parts = { boxPart("big", { 0.0, 0.0, 0.0 }, { 0.3, 0.3, 0.3 }),
+    boxPart("small", { 0.1, 0.1, 0.1 }, { 0.2, 0.2, 0.2 }) };
+  ASSERT_TRUE(analyzeModel(inside, PartAnalysisOptions(), warnings).ok());
+  inside.contacts.resize(1);
+  inside.contacts[0].parts = { { 0, 1 } };
+  inside.contacts[0].point = Eigen::Vector3d(0.15, 0.15, 0.15);
+  inside.contacts[0].jointType = "screw";
+  inside.jointsInferred = true;
+  const Model insideBefore = inside;
+  warnings.clear();
+  ASSERT_TRUE(formJoints(inside, JointFormingOptions(), report, warnings).ok());
+  EXPECT_TRUE(report.trimmedParts.empty());
+  EXPECT_EQ(report.overlappingContacts, std::vector<int>{ 0 });
+  EXPECT_EQ(inside.parts[0].vertices, insideBefore.parts[0].vertices);
+  EXPECT_EQ(inside.parts[1].vertices, insideBefore.parts[1].vertices);
+  ASSERT_FALSE(warnings.empty());
+  EXPECT_NE(warnings[0].find("overlap by 100% of the smaller"), std::string::npos) << warnings[0];
+}
+
+TEST(JointForming, IntersectionVolumesOfManyPairs)
+{
+  Model model;
+  model.parts = { boxPart("a", { 0.0, 0.0, 0.0 }, { 0.2, 0.2, 0.2 }),
+    boxPart("b", { 0.1, 0.0, 0.0 }, { 0.3, 0.2, 0.2 }),
+    boxPart("c", { 0.5, 0.0, 0.0 }, { 0.6, 0.1, 0.1 }) };
+  const std::vector<double> volumes = intersectionVolumes(model.parts, { { 0, 1 }, { 1, 2 }, { 0, 0 } });
+  ASSERT_EQ(volumes.size(), 3u);
+  EXPECT_NEAR(volumes[0], 0.1 * 0.2 * 0.2, 1e-12);
+  EXPECT_EQ(volumes[1], 0.0);
+  EXPECT_EQ(volumes[2], 0.0);
+  // Asked to stop, it returns nothing.
+  EXPECT_TRUE(intersectionVolumes(model.parts, { { 0, 1 } }, [](double) { return false; }).empty());
 }
 
 } // namespace
