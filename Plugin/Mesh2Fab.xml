@@ -567,6 +567,10 @@
         <DoubleRangeDomain name="range" min="0" max="0.49"/>
         <Documentation>The wall left beside and beyond a tenon, as a fraction of the mortise part's depth.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="TrimOverlaps" command="SetTrimOverlaps" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Trim touching parts that enter each other so that they butt before the joints are cut (the end part minus the other; the other notched where the end part passes through). Off: the paper's behaviour, parts left overlapping.</Documentation>
+      </IntVectorProperty>
       <OutputPort name="Model" index="0"/>
       <OutputPort name="Graph" index="1"/>
       <OutputPort name="Markers" index="2"/>

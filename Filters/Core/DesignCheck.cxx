@@ -123,6 +123,11 @@ std::vector<int> floatingParts(const Model& model, double touchFraction)
     boxes.push_back(boundingBox(part.vertices).inflated(0.5 * reach));
   }
   std::vector<std::unique_ptr<MeshIndex>> indices(static_cast<std::size_t>(n));
+  std::vector<double> areas;
+  for (const Part& part : model.parts)
+  {
+    areas.push_back(part.area > 0.0 ? part.area : surfaceArea(part.vertices, part.faces));
+  }
   for (int a = 0; a < n; ++a)
   {
     for (int b = a + 1; b < n; ++b)
@@ -132,11 +137,15 @@ std::vector<int> floatingParts(const Model& model, double touchFraction)
       {
         continue;
       }
-      const Part& pa = model.parts[static_cast<std::size_t>(a)];
-      auto& index = indices[static_cast<std::size_t>(b)];
+      // The smaller part's surface sampled against the larger one's (200
+      // samples on a table top would seldom come near a dowel in it).
+      const bool aSmaller = areas[static_cast<std::size_t>(a)] <= areas[static_cast<std::size_t>(b)];
+      const int small = aSmaller ? a : b, large = aSmaller ? b : a;
+      const Part& pa = model.parts[static_cast<std::size_t>(small)];
+      auto& index = indices[static_cast<std::size_t>(large)];
       if (!index)
       {
-        const Part& pb = model.parts[static_cast<std::size_t>(b)];
+        const Part& pb = model.parts[static_cast<std::size_t>(large)];
         index = std::make_unique<MeshIndex>(pb.vertices, pb.faces);
       }
       std::mt19937_64 generator(static_cast<std::uint64_t>(a) * 7919u + static_cast<std::uint64_t>(b));
@@ -154,9 +163,7 @@ std::vector<int> floatingParts(const Model& model, double touchFraction)
   std::vector<double> weight(static_cast<std::size_t>(n), 0.0);
   for (int p = 0; p < n; ++p)
   {
-    const Part& part = model.parts[static_cast<std::size_t>(p)];
-    weight[static_cast<std::size_t>(sets.find(p))] +=
-      part.area > 0.0 ? part.area : surfaceArea(part.vertices, part.faces);
+    weight[static_cast<std::size_t>(sets.find(p))] += areas[static_cast<std::size_t>(p)];
   }
   const int main = static_cast<int>(
     std::max_element(weight.begin(), weight.end()) - weight.begin());

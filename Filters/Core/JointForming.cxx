@@ -233,6 +233,12 @@ public:
     return false;
   }
 
+  // Whether a point lies inside the solid.
+  bool contains(const Eigen::Vector3d& p) const
+  {
+    return this->encloses(Fast::Point_3(p.x(), p.y(), p.z()));
+  }
+
 private:
   // Ray parity along three fixed skew directions, by majority: a ray through
   // an edge or vertex can miscount, three seldom all do (and the time is
@@ -741,18 +747,20 @@ Status formJoints(Model& model,
   // through) or take most of it, the face part is notched instead; where
   // neither works, the pair is left and said. Half laps resolve their own
   // crossing.
+  // Quick inside tests on the solids (of closed parts only), made again
+  // when a part changes.
+  std::vector<std::unique_ptr<Probe>> probes(model.parts.size());
+  auto probe = [&](int p) -> const Probe&
+  {
+    auto& slot = probes[static_cast<std::size_t>(p)];
+    if (!slot)
+    {
+      slot = std::make_unique<Probe>(*solid(p), 1000);
+    }
+    return *slot;
+  };
   if (options.trimOverlaps)
   {
-    std::vector<std::unique_ptr<Probe>> probes(model.parts.size());
-    auto probe = [&](int p) -> const Probe&
-    {
-      auto& slot = probes[static_cast<std::size_t>(p)];
-      if (!slot)
-      {
-        slot = std::make_unique<Probe>(*solid(p), 1000);
-      }
-      return *slot;
-    };
     const double margin = 1e-6 * model.scale;
     const std::size_t total = model.contacts.size();
     for (std::size_t c = 0; c < total; ++c)
@@ -885,6 +893,7 @@ Status formJoints(Model& model,
     for (auto& [p, mesh] : result)
     {
       *solids[static_cast<std::size_t>(p)] = std::move(mesh);
+      probes[static_cast<std::size_t>(p)].reset();
       changed.insert(p);
     }
     return true;
@@ -1106,13 +1115,25 @@ Status formJoints(Model& model,
           ? 1
           : std::clamp(static_cast<int>(std::lround(across.width / (16.0 * diameter))), 2, 12);
         // Each dowel's two halves must lie in their parts (a contact whose
-        // frame misreads the parts would put dowels in the air).
+        // frame misreads the parts, or a part far from its box, would put
+        // dowels in the air): their axes tested against the solids.
+        Mesh* endSolid = solid(end);
+        Mesh* faceSolid = solid(face);
+        if (!endSolid || !faceSolid)
+        {
+          const int bad = endSolid ? face : end;
+          skip("part " + name(bad) + " " + notSolid[static_cast<std::size_t>(bad)]);
+          continue;
+        }
         bool inside = true;
         for (int k = 0; k < count && inside; ++k)
         {
           const Eigen::Vector3d base = across.shoulder + across.width * ((k + 0.5) / count - 0.5) * across.w;
-          inside = insideBox(endBox, base - 0.5 * intoEnd * across.a, 0.01 * model.scale) &&
-            insideBox(faceBox, base + 0.5 * intoFace * across.a, 0.01 * model.scale);
+          for (const double f : { 0.25, 0.75 })
+          {
+            inside = inside && probe(end).contains(base - f * intoEnd * across.a) &&
+              probe(face).contains(base + f * intoFace * across.a);
+          }
         }
         if (!inside)
         {

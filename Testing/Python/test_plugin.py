@@ -141,6 +141,7 @@ forming.TenonWidthFraction = 2.0 / 3.0
 forming.TenonDepthFraction = 2.0 / 3.0
 forming.RefineParts = 1
 forming.WallFraction = 0.1
+forming.TrimOverlaps = 1
 forming.UpdatePipeline()
 formed = sm.Fetch(forming)
 formed_parts = formed.GetFieldData().GetAbstractArray("PartName").GetNumberOfTuples()
@@ -150,6 +151,12 @@ assert part_formed is not None and part_formed.GetNumberOfTuples() == formed_par
 original = jointed.GetFieldData().GetAbstractArray("PartName").GetNumberOfTuples()
 assert all(part_formed.GetValue(p) == 2 for p in range(original, formed_parts))
 assert all(part_formed.GetValue(p) in (0, 1) for p in range(original))
+# Every contact says how it was joined, or why not.
+status = formed.GetFieldData().GetAbstractArray("JointStatus")
+contacts = formed.GetFieldData().GetArray("ContactPair").GetNumberOfTuples()
+assert status is not None and status.GetNumberOfValues() == contacts
+assert all(status.GetValue(c) in ("cut", "marked", "fitted", "not formed", "none") for c in range(contacts))
+assert formed.GetFieldData().GetAbstractArray("JointNote").GetNumberOfValues() == contacts
 markers = sm.Fetch(forming, idx=2)
 assert markers.GetCellData().GetArray("MarkerContact").GetNumberOfTuples() == markers.GetNumberOfCells()
 spec = Mesh2FabFabricationSpecification(Input=forming)
@@ -163,6 +170,7 @@ joint_list = sm.Fetch(spec, idx=1)
 assert cuts.GetNumberOfRows() > 0
 assert sum(cuts.GetValueByName(r, "Count").ToInt() for r in range(cuts.GetNumberOfRows())) == formed_parts
 assert joint_list.GetNumberOfRows() == jointed.GetFieldData().GetArray("ContactPair").GetNumberOfTuples()
+assert joint_list.GetColumnByName("Status") is not None and joint_list.GetColumnByName("Note") is not None
 check = Mesh2FabDesignCheck(Input=forming, Original=source)
 check.HD95Limit = 0.05
 check.BoxTolerance = 0.1

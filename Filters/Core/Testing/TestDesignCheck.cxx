@@ -107,6 +107,30 @@ TEST(DesignCheck, ALegMovedAwayFloats)
   EXPECT_TRUE(r.noInterference);
 }
 
+TEST(DesignCheck, ADowelInATopWithoutContactsIsHeld)
+{
+  // A small pin 0.2 mm under the table top, with no contact listed (as joint
+  // forming adds dowels): held by the top, not floating, whatever the order
+  // of the parts; 2 m away it floats.
+  Model table = analysedTable();
+  Part pin = testing::makePart("pin", makeBox(Eigen::Vector3d(0.006, 0.006, 0.03)));
+  const double topBottom = table.parts[4].vertices.col(2).minCoeff();
+  move(pin, Eigen::Vector3d(0.1, 0.1, topBottom - 0.0152));
+  table.parts.push_back(pin);
+  EXPECT_TRUE(floatingParts(table).empty());
+  std::swap(table.parts.front(), table.parts.back());
+  for (Contact& contact : table.contacts)
+  {
+    for (int& p : contact.parts)
+    {
+      p = p == 0 ? 5 : (p == 5 ? 0 : p);
+    }
+  }
+  EXPECT_TRUE(floatingParts(table).empty());
+  move(table.parts[0], Eigen::Vector3d(2.0, 0.0, 0.0));
+  EXPECT_EQ(floatingParts(table), std::vector<int>{ 0 });
+}
+
 TEST(DesignCheck, AScaledUpTopLosesTheShape)
 {
   const Model table = analysedTable();
