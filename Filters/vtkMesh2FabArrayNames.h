@@ -103,6 +103,7 @@ constexpr const char* DesignFloorDepth = "DesignFloorDepth";
 constexpr const char* DesignFloatingParts = "DesignFloatingParts";
 constexpr const char* DesignInputFloatingParts = "DesignInputFloatingParts";
 constexpr const char* DesignMaxInterference = "DesignMaxInterference";
+constexpr const char* DesignCollidingPairs = "DesignCollidingPairs";
 constexpr const char* DesignOpenParts = "DesignOpenParts";
 constexpr const char* DesignOffStockParts = "DesignOffStockParts";
 constexpr const char* DesignChecks = "DesignChecks";       // names of the checks

@@ -105,6 +105,7 @@ int vtkMesh2FabDesignCheck::RequestData(vtkInformation* vtkNotUsed(request),
   addScalar(fd, mesh2fab::arrays::DesignFloatingParts, static_cast<double>(figures.floating.size()));
   addScalar(fd, mesh2fab::arrays::DesignInputFloatingParts, figures.floatingInput);
   addScalar(fd, mesh2fab::arrays::DesignMaxInterference, figures.maxInterference);
+  addScalar(fd, mesh2fab::arrays::DesignCollidingPairs, static_cast<double>(figures.collisions.size()));
   addScalar(fd, mesh2fab::arrays::DesignOpenParts, static_cast<double>(figures.open.size()));
   addScalar(fd, mesh2fab::arrays::DesignOffStockParts, static_cast<double>(figures.offStock.size()));
   addScalar(fd, mesh2fab::arrays::DesignMillimetresPerUnit, figures.millimetresPerUnit);
@@ -114,7 +115,8 @@ int vtkMesh2FabDesignCheck::RequestData(vtkInformation* vtkNotUsed(request),
   passed->SetName(mesh2fab::arrays::DesignCheckPassed);
   const std::pair<const char*, bool> checks[] = { { "shape", figures.shapeKept },
     { "box", figures.boxKept }, { "floor", figures.floorKept }, { "floating", figures.noFloating },
-    { "interference", figures.noInterference }, { "closed", figures.closed },
+    { "interference", figures.noInterference }, { "collision", figures.noCollision },
+    { "closed", figures.closed },
     { "stock", figures.inStock } };
   for (const auto& check : checks)
   {
@@ -179,6 +181,7 @@ int vtkMesh2FabDesignCheck::RequestData(vtkInformation* vtkNotUsed(request),
   this->FloorDepth = figures.floorDepth;
   this->FloatingParts = static_cast<int>(figures.floating.size());
   this->MaxInterference = figures.maxInterference;
+  this->CollidingPairs = static_cast<int>(figures.collisions.size());
   this->OpenParts = static_cast<int>(figures.open.size());
   this->OffStockParts = static_cast<int>(figures.offStock.size());
   this->Passed = figures.passed();

@@ -4,7 +4,7 @@
  *
  * Beyond the paper. Measures a Mesh2Fab stage's output (input port 0) against
  * the model given to the pipeline (input port 1, analysed: the output of
- * vtkMesh2FabPartAnalysis) and passes or fails seven checks:
+ * vtkMesh2FabPartAnalysis) and passes or fails eight checks:
  * - shape: the two-sided 95th-percentile surface distance over the input's
  *   ModelScale (DesignHD95) at most HD95Limit;
  * - box: the output's axis-aligned box over the input's per axis
@@ -15,6 +15,9 @@
  * - interference: the exact intersection volume of every pair of touching
  *   closed parts (CGAL) over the smaller part's (ContactInterference) at most
  *   InterferenceLimit;
+ * - collision: no pair of closed parts that do not touch in the design (two
+ *   dowels in one leg, two tenons meeting in it) overlapping by more than
+ *   InterferenceLimit (DesignCollidingPairs);
  * - closed: every part a closed, manifold, non-self-intersecting solid;
  * - stock: every part's section within a form of its material in the stock
  *   table (Data/stock.json, or StockFile).
@@ -88,6 +91,7 @@ public:
   vtkGetMacro(FloorDepth, double);
   vtkGetMacro(FloatingParts, int);
   vtkGetMacro(MaxInterference, double);
+  vtkGetMacro(CollidingPairs, int);
   vtkGetMacro(OpenParts, int);
   vtkGetMacro(OffStockParts, int);
   vtkGetMacro(Passed, bool);
@@ -114,6 +118,7 @@ protected:
   double FloorDepth = 0.0;
   int FloatingParts = 0;
   double MaxInterference = 0.0;
+  int CollidingPairs = 0;
   int OpenParts = 0;
   int OffStockParts = 0;
   bool Passed = false;

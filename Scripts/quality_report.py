@@ -41,7 +41,7 @@ parser.add_argument("--timeout", type=float, default=600.0)
 parser.add_argument("--gate", action="store_true", help="exit 1 when the first fitting misses a goal")
 parser.add_argument("--shares", help="with --gate: the share of runs each goal needs, as "
                     "shape=0.5,box=0.7,... (goals: shape, box, floor, floating, closed, stock, "
-                    "interference, joined); "
+                    "interference, collision, joined); "
                     "the others keep the report's goals")
 parser.add_argument("--strict", action="store_true",
                     help="with --gate: every run must meet every goal (for one model)")
@@ -75,6 +75,7 @@ GOALS = [
     ("closed", "every part closed", lambda c: c["open_parts"] == 0, 1.0),
     ("stock", "every section in stock", lambda c: c["off_stock_parts"] == 0, 1.0),
     ("interference", "no pair overlapping > 0.5%", lambda c: c["max_interference"] <= 0.005, 1.0),
+    ("collision", "no joints colliding", lambda c: c.get("colliding_pairs", 0) == 0, 1.0),
     ("joined", "every contact joined", lambda c: c.get("unjoined", 0) == 0, 1.0),
 ]
 if arguments.shares:

@@ -404,6 +404,7 @@ nlohmann::json designCheckSummary(vtkMesh2FabDesignCheck* check)
   checks["input_floating_parts"] =
     fd->GetArray(mesh2fab::arrays::DesignInputFloatingParts)->GetComponent(0, 0);
   checks["max_interference"] = check->GetMaxInterference();
+  checks["colliding_pairs"] = check->GetCollidingPairs();
   checks["open_parts"] = check->GetOpenParts();
   checks["off_stock_parts"] = check->GetOffStockParts();
   auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray(mesh2fab::arrays::DesignChecks));

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <memory>
 #include <random>
+#include <set>
 
 namespace mesh2fab
 {
@@ -323,9 +324,45 @@ Status checkDesign(const Model& input,
       result.maxInterference = std::max(result.maxInterference, figure.ratio);
       result.interference.push_back(figure);
     }
-    if (!range.report(1.0))
+    if (!range.report(0.9))
     {
       return Status::aborted();
+    }
+    // Collisions: closed parts that do not touch in the design but whose
+    // boxes meet (joints crossing inside a part), tested quickly first.
+    std::set<std::array<int, 2>> touching;
+    for (const auto& pair : measured)
+    {
+      touching.insert({ { std::min(pair[0], pair[1]), std::max(pair[0], pair[1]) } });
+    }
+    std::vector<std::array<int, 2>> near;
+    for (int a = 0; a < n; ++a)
+    {
+      for (int b = a + 1; b < n && solid[static_cast<std::size_t>(a)]; ++b)
+      {
+        if (solid[static_cast<std::size_t>(b)] && !touching.count({ { a, b } }) &&
+          boxes[static_cast<std::size_t>(a)].intersects(boxes[static_cast<std::size_t>(b)]))
+        {
+          near.push_back({ { a, b } });
+        }
+      }
+    }
+    const ProgressRange colliding = range.sub(0.9, 1.0);
+    const std::vector<double> crossing = intersectionVolumes(
+      output.parts, near, [&colliding](double f) { return colliding.report(f); }, true);
+    if (crossing.size() != near.size())
+    {
+      return Status::aborted();
+    }
+    for (std::size_t k = 0; k < near.size(); ++k)
+    {
+      const double smaller = std::min(
+        volume[static_cast<std::size_t>(near[k][0])], volume[static_cast<std::size_t>(near[k][1])]);
+      const double ratio = smaller > 0.0 ? crossing[k] / smaller : 0.0;
+      if (ratio > options.interferenceLimit)
+      {
+        result.collisions.push_back({ near[k], crossing[k], ratio });
+      }
     }
   }
 
@@ -367,6 +404,23 @@ Status checkDesign(const Model& input,
     }
   }
   result.noInterference = overlapping.empty();
+  result.noCollision = result.collisions.empty();
+  if (!result.noCollision)
+  {
+    std::string list;
+    for (std::size_t k = 0; k < result.collisions.size() && k < 6; ++k)
+    {
+      const auto& f = result.collisions[k];
+      list += std::string(k ? ", " : "") + "'" +
+        output.parts[static_cast<std::size_t>(f.parts[0])].name + "' and '" +
+        output.parts[static_cast<std::size_t>(f.parts[1])].name + "' (" + fixed(100.0 * f.ratio, 1) +
+        "%)";
+    }
+    warnings.push_back("design check: " + std::to_string(result.collisions.size()) +
+      " pairs of parts that do not touch in the design cut into each other (joints crossing "
+      "inside a part) by more than " +
+      fixed(100.0 * options.interferenceLimit, 1) + "% of the smaller part: " + list);
+  }
   if (!result.noInterference)
   {
     std::string list;

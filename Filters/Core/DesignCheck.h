@@ -17,6 +17,10 @@
 // - interference: for every contact of the output whose parts are both
 //   closed solids, the exact volume of their intersection (CGAL corefinement)
 //   over the smaller part's volume;
+// - collisions: the same for pairs of closed parts that do not touch in the
+//   design but whose boxes meet (two dowels crossing in a leg, two tenons
+//   meeting in it, a tenon through a third part), after a quick test by
+//   surface samples (JointForming.h) that skips pairs apart;
 // - closed: every output part a closed, manifold, non-self-intersecting solid
 //   bounding a volume;
 // - stock: every output part's section (Stock.h) within a form of its
@@ -83,11 +87,14 @@ struct DesignCheckResult
   std::vector<std::string> stockForms;
   double millimetresPerUnit = 1000.0;
 
+  std::vector<InterferenceFigure> collisions; // pairs not in contact that overlap
+
   bool shapeKept = true, boxKept = true, floorKept = true, noFloating = true,
-       noInterference = true, closed = true, inStock = true;
+       noInterference = true, noCollision = true, closed = true, inStock = true;
   bool passed() const
   {
-    return shapeKept && boxKept && floorKept && noFloating && noInterference && closed && inStock;
+    return shapeKept && boxKept && floorKept && noFloating && noInterference && noCollision &&
+      closed && inStock;
   }
 };
 

@@ -13,6 +13,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/corefinement.h>
+#include <CGAL/Polygon_mesh_processing/intersection.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
@@ -259,6 +260,41 @@ private:
   std::vector<Fast::Point_3> Samples;
   std::unique_ptr<Tree> Search;
 };
+
+// Whether two oriented boxes come closer than `gap` (or overlap), by
+// separating axes.
+bool boxesMeet(const OrientedBox& a, const OrientedBox& b, double gap)
+{
+  std::vector<Eigen::Vector3d> axes;
+  for (int i = 0; i < 3; ++i)
+  {
+    axes.push_back(a.axes.col(i));
+    axes.push_back(b.axes.col(i));
+    for (int j = 0; j < 3; ++j)
+    {
+      const Eigen::Vector3d c = a.axes.col(i).cross(b.axes.col(j));
+      if (c.norm() > 1e-9)
+      {
+        axes.push_back(c.normalized());
+      }
+    }
+  }
+  const Eigen::Vector3d d = b.center - a.center;
+  for (const Eigen::Vector3d& u : axes)
+  {
+    double ra = 0.0, rb = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      ra += 0.5 * a.extent[k] * std::abs(a.axes.col(k).dot(u));
+      rb += 0.5 * b.extent[k] * std::abs(b.axes.col(k).dot(u));
+    }
+    if (std::abs(d.dot(u)) >= ra + rb + gap)
+    {
+      return false;
+    }
+  }
+  return true;
+}
 
 // The box of `points` along the axes of `box` (its centre and sides refitted),
 // re-ordered by extent.
@@ -635,8 +671,10 @@ double intersectionVolume(const Part& a, const Part& b)
 
 std::vector<double> intersectionVolumes(const std::vector<Part>& parts,
   const std::vector<std::array<int, 2>>& pairs,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress,
+  bool probeFirst)
 {
+  std::vector<std::unique_ptr<Probe>> probes(parts.size());
   std::vector<std::optional<Mesh>> solids(parts.size());
   std::vector<char> tried(parts.size(), 0);
   auto solid = [&](int p) -> const Mesh*
@@ -670,6 +708,27 @@ std::vector<double> intersectionVolumes(const std::vector<Part>& parts,
     if (!a || !b || pairs[k][0] == pairs[k][1])
     {
       continue;
+    }
+    if (probeFirst)
+    {
+      for (const int p : pairs[k])
+      {
+        if (!probes[static_cast<std::size_t>(p)])
+        {
+          probes[static_cast<std::size_t>(p)] = std::make_unique<Probe>(*solid(p), 300);
+        }
+      }
+      const Probe& pa = *probes[static_cast<std::size_t>(pairs[k][0])];
+      const Probe& pb = *probes[static_cast<std::size_t>(pairs[k][1])];
+      AlignedBox box = boundingBox(parts[static_cast<std::size_t>(pairs[k][0])].vertices);
+      const AlignedBox other = boundingBox(parts[static_cast<std::size_t>(pairs[k][1])].vertices);
+      box.extend(other.min);
+      box.extend(other.max);
+      const double margin = 1e-6 * (box.max - box.min).norm();
+      if (!pa.holdsSomeOf(pb, margin) && !pb.holdsSomeOf(pa, margin))
+      {
+        continue;
+      }
     }
     Mesh ca = *a, cb = *b, out;
     if (PMP::corefine_and_compute_intersection(ca, cb, out) && !out.is_empty())
@@ -900,6 +959,46 @@ Status formJoints(Model& model,
   };
 
   std::vector<Part> dowels;
+  // What the joints made so far take inside each part (tenons in their
+  // mortise parts, dowels in both), with their contact: a later joint that
+  // would cross one is shortened, or made another way.
+  std::vector<std::vector<std::pair<OrientedBox, int>>> taken(model.parts.size());
+  // Whether a joint's solid (a dowel) enters a part other than its two: an
+  // exact test against the solids whose boxes it meets.
+  std::vector<AlignedBox> partBoxes;
+  for (const Part& part : model.parts)
+  {
+    partBoxes.push_back(boundingBox(part.vertices));
+  }
+  auto entersOther = [&](const Mesh& piece, int a, int b) -> bool
+  {
+    AlignedBox extent;
+    for (const auto v : piece.vertices())
+    {
+      const Point& p = piece.point(v);
+      extent.extend(Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
+    }
+    for (int q = 0; q < model.numberOfParts(); ++q)
+    {
+      if (q != a && q != b && partBoxes[static_cast<std::size_t>(q)].intersects(extent) && solid(q) &&
+        PMP::do_intersect(piece, *solid(q)))
+      {
+        return true;
+      }
+    }
+    return false;
+  };
+  auto collision = [&](int part, const OrientedBox& box) -> int
+  {
+    for (const auto& [other, c] : taken[static_cast<std::size_t>(part)])
+    {
+      if (boxesMeet(box, other, clearance))
+      {
+        return c;
+      }
+    }
+    return -1;
+  };
   const std::size_t count = model.contacts.size();
   for (std::size_t c = 0; c < count; ++c)
   {
@@ -953,6 +1052,8 @@ Status formJoints(Model& model,
     const EndFrame frame = endFrame(model, contact, end, face);
     const double overlap = 0.1 * std::min(frame.thickness, std::max(frame.depth, 1e-300));
     std::vector<Cut> cuts;
+    std::vector<std::pair<int, OrientedBox>> takes; // recorded once the joint is made
+    std::vector<Part> made;                         // dowels, added once it is made
     bool marked = false;
     switch (kind)
     {
@@ -970,6 +1071,32 @@ Status formJoints(Model& model,
             ": the tenon would stand outside it");
           continue;
         }
+        // A tenon that would meet another joint's in the mortise part is
+        // shortened from its end (as a joiner mitres or cuts back tenons
+        // meeting in a leg), down to a third of its length.
+        int blocker = collision(contact.mortisePart, block);
+        if (blocker >= 0)
+        {
+          const Eigen::Vector3d shoulder = block.center - 0.5 * block.extent[0] * block.axes.col(0);
+          const double full = block.extent[0];
+          for (const double f : { 0.75, 0.5, 0.35 })
+          {
+            block.extent[0] = f * full;
+            block.center = shoulder + 0.5 * block.extent[0] * block.axes.col(0);
+            blocker = collision(contact.mortisePart, block);
+            if (blocker < 0)
+            {
+              break;
+            }
+          }
+          if (blocker >= 0)
+          {
+            skip("its tenon would cross the joint of contact " + std::to_string(blocker) + " in " +
+              name(contact.mortisePart));
+            continue;
+          }
+        }
+        takes.push_back({ contact.mortisePart, block });
         // The tenon reaches a little back into its part so that the union has
         // no coplanar shoulder; the mortise is the tenon grown by the
         // clearance on its sides and at its end.
@@ -1092,8 +1219,8 @@ Status formJoints(Model& model,
         const double diameter =
           stockDowelDiameter(wanted, across.thickness, options.millimetresPerUnit);
         const double d = diameter > 0.0 ? diameter : wanted; // for the fit below
-        const double intoFace = std::min(options.sizes.tenonDepthFraction * across.through, 3.0 * d);
-        const double intoEnd = std::min(0.4 * across.length, 3.0 * d);
+        double intoFace = std::min(options.sizes.tenonDepthFraction * across.through, 3.0 * d);
+        double intoEnd = std::min(0.4 * across.length, 3.0 * d);
         // Where the parts barely overlap on the face, no dowel fits.
         if (!(intoFace > 0.0) || across.thickness < 0.25 * endBox.extent[2])
         {
@@ -1140,6 +1267,76 @@ Status formJoints(Model& model,
           skip(name(end) + " and " + name(face) + ": dowels across their contact would leave the parts");
           continue;
         }
+        // Dowels that would cross another joint's in either part are
+        // shortened together (both halves), to no less than twice their
+        // diameter in all.
+        auto dowelBox = [&](int k, double inEnd, double inFace)
+        {
+          OrientedBox box;
+          box.center = across.shoulder + across.width * ((k + 0.5) / count - 0.5) * across.w +
+            0.5 * (inFace - inEnd) * across.a;
+          box.axes.col(0) = across.a;
+          box.axes.col(1) = across.w;
+          box.axes.col(2) = across.n;
+          box.extent = Eigen::Vector3d(inEnd + inFace, diameter, diameter);
+          return box;
+        };
+        int blocker = -1;
+        for (const double f : { 1.0, 0.75, 0.5 })
+        {
+          blocker = -1;
+          const double inEnd = f * intoEnd, inFace = f * intoFace;
+          if (f < 1.0 && inEnd + inFace < 2.0 * diameter)
+          {
+            break;
+          }
+          for (int k = 0; k < count && blocker < 0; ++k)
+          {
+            const OrientedBox box = dowelBox(k, inEnd, inFace);
+            blocker = collision(end, box);
+            blocker = blocker >= 0 ? blocker : collision(face, box);
+            // Its tips stay in their parts (a dowel through a thin rail would
+            // come out into the leg beyond).
+            const Eigen::Vector3d base =
+              across.shoulder + across.width * ((k + 0.5) / count - 0.5) * across.w;
+            if (blocker < 0 &&
+              (!probe(end).contains(base - 0.95 * inEnd * across.a) ||
+                !probe(face).contains(base + 0.95 * inFace * across.a) ||
+                entersOther(cylinderMesh(base - inEnd * across.a,
+                              across.a,
+                              across.w,
+                              0.5 * diameter,
+                              inEnd + inFace),
+                  end,
+                  face)))
+            {
+              blocker = static_cast<int>(c);
+            }
+          }
+          if (blocker < 0)
+          {
+            intoEnd = inEnd;
+            intoFace = inFace;
+            break;
+          }
+        }
+        if (blocker == static_cast<int>(c))
+        {
+          skip("its dowels would come out of " + name(end) + " or " + name(face) +
+            " (or into another part)");
+          continue;
+        }
+        if (blocker >= 0)
+        {
+          skip("its dowels would cross the joint of contact " + std::to_string(blocker));
+          continue;
+        }
+        for (int k = 0; k < count; ++k)
+        {
+          const OrientedBox box = dowelBox(k, intoEnd, intoFace);
+          takes.push_back({ end, box });
+          takes.push_back({ face, box });
+        }
         for (int k = 0; k < count; ++k)
         {
           const double w = across.width * ((k + 0.5) / count - 0.5);
@@ -1176,7 +1373,7 @@ Status formJoints(Model& model,
           dowel.areaRatio = dowel.area / dowel.box.area();
           dowel.thickness = diameter;
           dowel.shapeClass = ShapeClass::Linear;
-          dowels.push_back(std::move(dowel));
+          made.push_back(std::move(dowel));
         }
         break;
       }
@@ -1395,6 +1592,14 @@ Status formJoints(Model& model,
       ++report.formed;
     }
     done = true;
+    for (const auto& [part, box] : takes)
+    {
+      taken[static_cast<std::size_t>(part)].push_back({ box, static_cast<int>(c) });
+    }
+    for (Part& dowel : made)
+    {
+      dowels.push_back(std::move(dowel));
+    }
     report.status[c] = marked ? "marked" : "cut";
     ++report.formedByType[jointTag(kind)];
     }

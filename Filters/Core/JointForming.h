@@ -137,9 +137,13 @@ double solidVolume(const Part& part);
 double intersectionVolume(const Part& a, const Part& b);
 // The intersection volumes of many pairs of parts, each part converted once
 // (0 for a pair with a part that is not a closed solid). Empty when the
-// progress callback asks to stop.
+// progress callback asks to stop. With `probeFirst`, pairs whose surface
+// samples do not enter each other (by more than 1e-6 of their size) are taken
+// as apart without the exact computation: for the many pairs that are
+// expected apart.
 std::vector<double> intersectionVolumes(const std::vector<Part>& parts,
   const std::vector<std::array<int, 2>>& pairs,
-  const ProgressCallback& progress = ProgressCallback());
+  const ProgressCallback& progress = ProgressCallback(),
+  bool probeFirst = false);
 
 } // namespace mesh2fab

@@ -156,7 +156,8 @@ check(len(stls) == report["parts"] and all(s.endswith(".stl") for s in stls), "p
 check(all(o in report["outputs"] for o in ("cutlist.csv", "joints.csv", "model.obj", "parts/")),
       "outputs: %s" % report["outputs"])
 # The design check's section of the report, with one verdict per check.
-check(set(report["checks"]["passed"]) == {"shape", "box", "floor", "floating", "interference", "closed", "stock"}
+check(set(report["checks"]["passed"]) == {"shape", "box", "floor", "floating", "interference", "collision",
+                                          "closed", "stock"}
       and 0.0 <= report["checks"]["hd95"] < 1.0 and report["fit"] == "design", "checks: %s" % report.get("checks"))
 # Reformed again into the same folder: part files of the earlier run that this
 # one does not write are removed, not left to pass for parts.

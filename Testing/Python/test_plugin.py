@@ -184,7 +184,7 @@ check.UpdatePipeline()
 checked = sm.Fetch(check)
 names = checked.GetFieldData().GetAbstractArray("DesignChecks")
 assert [names.GetValue(k) for k in range(names.GetNumberOfValues())] == [
-    "shape", "box", "floor", "floating", "interference", "closed", "stock"]
+    "shape", "box", "floor", "floating", "interference", "collision", "closed", "stock"]
 assert checked.GetFieldData().GetArray("DesignHD95").GetValue(0) >= 0.0
 assert checked.GetFieldData().GetArray("PartSectionMm").GetNumberOfTuples() == formed_parts
 print("furniture source, database, material suggestion, reform, angles, joints, forming, "

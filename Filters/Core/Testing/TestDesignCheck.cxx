@@ -4,6 +4,7 @@
 // any stock, a part with a hole) fails the right check with the right figure.
 // The stock table, unit detection and the split of parts into members.
 #include "DesignCheck.h"
+#include "OrientedBoxFit.h"
 #include "PartAnalysis.h"
 #include "Reform.h"
 #include "Stock.h"
@@ -129,6 +130,45 @@ TEST(DesignCheck, ADowelInATopWithoutContactsIsHeld)
   EXPECT_TRUE(floatingParts(table).empty());
   move(table.parts[0], Eigen::Vector3d(2.0, 0.0, 0.0));
   EXPECT_EQ(floatingParts(table), std::vector<int>{ 0 });
+}
+
+TEST(DesignCheck, DowelsCrossingInALegCollide)
+{
+  // Two pins added without contacts (as joint forming adds dowels) under the
+  // top: apart, they pass; crossing each other, the collision check fails
+  // with their shared volume (a 6 mm cube of 6 x 6 x 30 pins crossing at
+  // right angles: 6^3 of 6 x 6 x 30).
+  const Model table = analysedTable();
+  const double z = table.parts[4].vertices.col(2).minCoeff() - 0.01;
+  auto pins = [&](double offset)
+  {
+    Model output = table;
+    Part a = testing::makePart("pin_a", makeBox(Eigen::Vector3d(0.03, 0.006, 0.006)));
+    Part b = testing::makePart("pin_b", makeBox(Eigen::Vector3d(0.006, 0.03, 0.006)));
+    move(a, Eigen::Vector3d(0.0, 0.0, z));
+    move(b, Eigen::Vector3d(offset, 0.0, z));
+    for (Part* pin : { &a, &b })
+    {
+      pin->material = Material::Wood;
+      pin->box = fitOrientedBox(pin->vertices);
+      output.parts.push_back(*pin);
+    }
+    DesignCheckResult result;
+    Warnings warnings;
+    EXPECT_TRUE(checkDesign(table, output, DesignCheckOptions(), result, warnings).ok());
+    return result;
+  };
+  const DesignCheckResult apart = pins(0.05);
+  EXPECT_TRUE(apart.noCollision);
+  EXPECT_TRUE(apart.collisions.empty());
+  const DesignCheckResult crossing = pins(0.0);
+  EXPECT_FALSE(crossing.noCollision);
+  EXPECT_FALSE(crossing.passed());
+  ASSERT_EQ(crossing.collisions.size(), 1u);
+  EXPECT_EQ(crossing.collisions[0].parts, (std::array<int, 2>{ { 5, 6 } }));
+  EXPECT_NEAR(crossing.collisions[0].volume, 0.006 * 0.006 * 0.006, 1e-12);
+  EXPECT_NEAR(crossing.collisions[0].ratio, 0.2, 1e-9);
+  EXPECT_TRUE(crossing.noInterference); // they are not a contact of the design
 }
 
 TEST(DesignCheck, AScaledUpTopLosesTheShape)

@@ -498,5 +498,45 @@ TEST(JointForming, IntersectionVolumesOfManyPairs)
   EXPECT_TRUE(intersectionVolumes(model.parts, { { 0, 1 } }, [](double) { return false; }).empty());
 }
 
+TEST(JointForming, TenonsMeetingInALegAreShortened)
+{
+  // A leg 40 x 40 x 500 mm and two aprons 20 mm thick, 120 wide, meeting it
+  // from x and from y at the same height: their tenons (26.7 mm into the leg)
+  // would cross; the second is cut back to half (13.3 mm) and they stay apart.
+  Model model;
+  model.parts = { boxPart("leg", { 0.0, 0.0, 0.0 }, { 0.04, 0.04, 0.5 }),
+    boxPart("apron_x", { 0.04, 0.01, 0.35 }, { 0.34, 0.03, 0.47 }),
+    boxPart("apron_y", { 0.01, 0.04, 0.35 }, { 0.03, 0.34, 0.47 }) };
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  ASSERT_EQ(model.contacts.size(), 2u);
+  for (Contact& contact : model.contacts)
+  {
+    contact.jointType = "mortise_and_tenon";
+    contact.tenonPart = std::max(contact.parts[0], contact.parts[1]);
+    contact.mortisePart = 0;
+  }
+  model.jointsInferred = true;
+  const Model before = model;
+  JointFormingOptions options;
+  options.refine = false;
+  JointFormingReport report;
+  ASSERT_TRUE(formJoints(model, options, report, warnings).ok());
+  EXPECT_EQ(report.formed, 2);
+  EXPECT_EQ(report.status, (std::vector<std::string>{ "cut", "cut" }));
+  expectSolidsApart(model);
+  // Each apron grew by its tenon: the first full, the second half as long.
+  const double full = (2.0 / 3.0) * 0.04 * (2.0 / 3.0) * 0.12 * (0.02 / 3.0);
+  const int first = model.contacts[0].tenonPart, second = model.contacts[1].tenonPart;
+  EXPECT_NEAR(solidVolume(model.parts[static_cast<std::size_t>(first)]) -
+      solidVolume(before.parts[static_cast<std::size_t>(first)]),
+    full,
+    1e-9);
+  EXPECT_NEAR(solidVolume(model.parts[static_cast<std::size_t>(second)]) -
+      solidVolume(before.parts[static_cast<std::size_t>(second)]),
+    0.5 * full,
+    1e-9);
+}
+
 } // namespace
 } // namespace mesh2fab

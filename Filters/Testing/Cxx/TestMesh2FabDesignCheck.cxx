@@ -75,7 +75,7 @@ int TestMesh2FabDesignCheck(int, char*[])
   fd = check->GetOutput()->GetFieldData();
   auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray(a::DesignChecks));
   vtkDataArray* passed = fd->GetArray(a::DesignCheckPassed);
-  M2F_CHECK(names && passed && names->GetNumberOfValues() == 7);
+  M2F_CHECK(names && passed && names->GetNumberOfValues() == 8);
   for (vtkIdType k = 0; k < names->GetNumberOfValues(); ++k)
   {
     const bool shouldFail = names->GetValue(k) == "shape" || names->GetValue(k) == "box";
