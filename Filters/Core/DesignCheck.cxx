@@ -304,7 +304,7 @@ Status checkDesign(const Model& input,
     }
     const ProgressRange measuring = range.sub(0.55, 1.0);
     const std::vector<double> volumes = intersectionVolumes(
-      output.parts, meeting, [&measuring](double f) { return measuring.report(f); });
+      output.parts, meeting, [&measuring](double f) { return measuring.report(f); }, true);
     if (volumes.size() != meeting.size())
     {
       return Status::aborted();

@@ -16,7 +16,9 @@
 //   a model may come with loose parts;
 // - interference: for every contact of the output whose parts are both
 //   closed solids, the exact volume of their intersection (CGAL corefinement)
-//   over the smaller part's volume;
+//   over the smaller part's volume; pairs whose surface samples do not enter
+//   each other (intersectionVolumes in JointForming.h) only touch and are not
+//   corefined;
 // - collisions: the same for pairs of closed parts that do not touch in the
 //   design but whose boxes meet (two dowels crossing in a leg, two tenons
 //   meeting in it, a tenon through a third part), after a quick test by

@@ -715,7 +715,7 @@ std::vector<double> intersectionVolumes(const std::vector<Part>& parts,
       {
         if (!probes[static_cast<std::size_t>(p)])
         {
-          probes[static_cast<std::size_t>(p)] = std::make_unique<Probe>(*solid(p), 300);
+          probes[static_cast<std::size_t>(p)] = std::make_unique<Probe>(*solid(p), 1000);
         }
       }
       const Probe& pa = *probes[static_cast<std::size_t>(pairs[k][0])];
