@@ -878,7 +878,7 @@ Status formJoints(Model& model,
         PMP::keep_largest_connected_components(out, 1);
         const double kept = volumeOf(out);
         // A hollow (a part inside the other) is no trim: the overlap must go.
-        if (kept < after - options.maxStubFraction * before ||
+        if (kept < after - options.maxOverhangFraction * before ||
           kept < (1.0 - options.maxTrimmedFraction) * before || before - kept < 0.99 * shared)
         {
           continue;

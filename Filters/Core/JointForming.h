@@ -78,7 +78,7 @@ struct JointFormingOptions
   // A piece left beyond the other part larger than this fraction of the
   // part means it passes through (the other part is notched instead);
   // smaller pieces are cut off with the trim.
-  double maxStubFraction = 0.1;
+  double maxOverhangFraction = 0.1;
   // Part refinement before the cuts (its `sizes` are taken from above).
   bool refine = true;
   PartRefinementOptions refinement;
