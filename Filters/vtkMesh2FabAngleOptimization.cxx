@@ -54,6 +54,7 @@ int vtkMesh2FabAngleOptimization::RequestData(vtkInformation* vtkNotUsed(request
   options.repulsionWeight = this->RepulsionWeight;
   options.repulsionSigma = this->RepulsionSigma;
   options.fixGrounded = this->FixGrounded;
+  options.turnMidSpan = this->TurnMidSpan;
   if (this->UpAxis != UP_AUTOMATIC)
   {
     const int axis = (this->UpAxis - 1) % 3;
@@ -98,4 +99,5 @@ void vtkMesh2FabAngleOptimization::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RepulsionWeight: " << this->RepulsionWeight << "\n";
   os << indent << "RepulsionSigma: " << this->RepulsionSigma << "\n";
   os << indent << "FixGrounded: " << this->FixGrounded << "\n";
+  os << indent << "TurnMidSpan: " << this->TurnMidSpan << "\n";
 }

@@ -75,10 +75,22 @@ public:
   vtkGetMacro(RepulsionSigma, double);
   ///@}
   ///@{
-  /** Keep the parts that stand on the ground where they are (default on). */
+  /**
+   * Keep the parts that stand on the ground where they are (default off: the
+   * ground is one more contact, and a leg may turn on its foot).
+   */
   vtkSetMacro(FixGrounded, bool);
   vtkGetMacro(FixGrounded, bool);
   vtkBooleanMacro(FixGrounded, bool);
+  ///@}
+  ///@{
+  /**
+   * Let a part met by an infeasible contact in the middle of its span turn
+   * about it (default on; off moves only parts met at an end, as the paper).
+   */
+  vtkSetMacro(TurnMidSpan, bool);
+  vtkGetMacro(TurnMidSpan, bool);
+  vtkBooleanMacro(TurnMidSpan, bool);
   ///@}
 
   ///@{
@@ -100,7 +112,8 @@ protected:
   double LengthWeight = 1.0;
   double RepulsionWeight = 0.1;
   double RepulsionSigma = 0.05;
-  bool FixGrounded = true;
+  bool FixGrounded = false;
+  bool TurnMidSpan = true;
   int InfeasibleBefore = 0;
   int InfeasibleAfter = 0;
   int AssignmentsSolved = 0;

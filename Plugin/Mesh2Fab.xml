@@ -444,9 +444,13 @@
         <DoubleRangeDomain name="range" min="0.001" max="1"/>
         <Documentation>sigma of the repulsion, a fraction of the model's size.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="FixGrounded" command="SetFixGrounded" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="FixGrounded" command="SetFixGrounded" number_of_elements="1" default_values="0">
         <BooleanDomain name="bool"/>
-        <Documentation>Keep the parts that stand on the ground where they are.</Documentation>
+        <Documentation>Keep the parts that stand on the ground where they are (off: the ground is one more contact, a leg may turn on its foot).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="TurnMidSpan" command="SetTurnMidSpan" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Let a part met by an infeasible contact in the middle of its span turn about it (off: only parts met at an end move, as in the paper).</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="">
         <Documentation>Folder of the training cache; empty for the default (~/.cache/mesh2fab).</Documentation>

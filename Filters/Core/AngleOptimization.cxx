@@ -26,6 +26,8 @@ const char* angleRelaxationName(AngleRelaxation relaxation)
       return "rotate";
     case AngleRelaxation::Release:
       return "release";
+    case AngleRelaxation::Turn:
+      return "turn";
     case AngleRelaxation::Keep:
       break;
   }
@@ -242,6 +244,31 @@ struct PlaneCost
   }
 };
 
+// weight (b - a) x d0 / |b - a|: a segment that keeps its direction d0 (it may
+// move and stretch, not turn).
+struct DirectionCost
+{
+  Vec3 direction;
+  double weight;
+  template <typename T>
+  bool operator()(const T* a, const T* b, T* r) const
+  {
+    T d[3];
+    T l2 = T(1e-18);
+    for (int k = 0; k < 3; ++k)
+    {
+      d[k] = b[k] - a[k];
+      l2 += d[k] * d[k];
+    }
+    const T l = sqrt(l2);
+    const T u[3] = { T(this->direction[0]), T(this->direction[1]), T(this->direction[2]) };
+    r[0] = T(this->weight) * (d[1] * u[2] - d[2] * u[1]) / l;
+    r[1] = T(this->weight) * (d[2] * u[0] - d[0] * u[2]) / l;
+    r[2] = T(this->weight) * (d[0] * u[1] - d[1] * u[0]) / l;
+    return true;
+  }
+};
+
 // sqrt(w_l) (|a - b|^2 - |a0 - b0|^2).
 struct LengthCost
 {
@@ -394,10 +421,25 @@ public:
       this->B0[p] = c + half * axis;
     }
     this->Ground = ground;
+    // Ends on the ground: of a part that stands on it, the ends of its segment
+    // within its half section of the ground (a leg's foot, both ends of a
+    // runner lying on it).
+    this->GroundEnd.assign(n, { { false, false } });
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      if (!this->IsSegment[p] || this->Lowest[p] - ground > this->ContactDistance)
+      {
+        continue;
+      }
+      const double reach =
+        this->ContactDistance + 0.55 * model.parts[p].box.extent[1] / this->Scale;
+      this->GroundEnd[p][0] = this->A0[p].dot(up) - ground <= reach;
+      this->GroundEnd[p][1] = this->B0[p].dot(up) - ground <= reach;
+    }
 
     // Contacts: where they lie on each segment, and which are infeasible.
     this->Info.resize(model.contacts.size());
-    std::vector<std::array<bool, 2>> hasEnd(n, { { false, false } });
+    std::vector<std::array<bool, 2>> hasEnd = this->GroundEnd;
     for (std::size_t e = 0; e < model.contacts.size(); ++e)
     {
       const Contact& contact = model.contacts[e];
@@ -458,6 +500,7 @@ public:
       }
     }
     this->Movable.assign(n, false);
+    this->CanFollow.assign(n, false);
     for (std::size_t p = 0; p < n; ++p)
     {
       bool partnerFine = false;
@@ -469,6 +512,8 @@ public:
       const bool grounded = this->Lowest[p] - this->Ground <= this->ContactDistance;
       this->Movable[p] = this->IsSegment[p] && hasProblem[p] && hasEnd[p][0] && hasEnd[p][1] &&
         !partnerFine && !(grounded && options.fixGrounded);
+      this->CanFollow[p] = options.followNeighbours && this->IsSegment[p] && hasEnd[p][0] &&
+        hasEnd[p][1] && !(grounded && options.fixGrounded);
     }
 
     // Classes of symmetric infeasible contacts, and their choices.
@@ -484,8 +529,11 @@ public:
       for (int s = 0; s < 2; ++s)
       {
         const auto p = static_cast<std::size_t>(contact.parts[static_cast<std::size_t>(s)]);
-        info.mover[static_cast<std::size_t>(s)] =
-          this->Movable[p] && info.end[static_cast<std::size_t>(s)] >= 0;
+        // A part met at one of its ends slides or rotates; one met mid-span
+        // by another segment turns.
+        info.mover[static_cast<std::size_t>(s)] = this->Movable[p] &&
+          (info.end[static_cast<std::size_t>(s)] >= 0 ||
+            (options.turnMidSpan && info.segment[0] && info.segment[1]));
       }
       const int c0 = this->RepetitionClass[static_cast<std::size_t>(contact.parts[0])];
       const int c1 = this->RepetitionClass[static_cast<std::size_t>(contact.parts[1])];
@@ -498,10 +546,19 @@ public:
         std::vector<Choice> choices;
         for (int side = 0; side < 2; ++side)
         {
-          if (info.mover[static_cast<std::size_t>(side == 0 ? info.side0 : 1 - info.side0)])
+          const int s = side == 0 ? info.side0 : 1 - info.side0;
+          if (!info.mover[static_cast<std::size_t>(s)])
+          {
+            continue;
+          }
+          if (info.end[static_cast<std::size_t>(s)] >= 0)
           {
             choices.push_back({ AngleRelaxation::Slide, side });
             choices.push_back({ AngleRelaxation::Rotate, side });
+          }
+          else
+          {
+            choices.push_back({ AngleRelaxation::Turn, side });
           }
         }
         if (choices.empty())
@@ -625,6 +682,7 @@ public:
     std::vector<bool> moving;    // per part
     std::vector<bool> rotating;  // per part
     std::vector<bool> keptByFit; // per contact: a constraint holds it
+    std::vector<Vec3> carry;     // per part that is not a moving segment: its translation
     double objective = 0.0;      // equ:angle_formulation plus the w_l, w_r terms
     int broken = 0;
     bool hanging = false;
@@ -642,12 +700,19 @@ public:
     solution.rotating.assign(n, false);
     solution.keptByFit.assign(this->M.contacts.size(), false);
     std::vector<std::pair<AngleRelaxation, int>> relaxation(this->M.contacts.size());
+    std::vector<bool> turning(n, false);
     for (std::size_t e = 0; e < this->M.contacts.size(); ++e)
     {
       relaxation[e] = this->relaxationOf(e, assignment);
       if (relaxation[e].second >= 0)
       {
         solution.moving[static_cast<std::size_t>(relaxation[e].second)] = true;
+        // (A part that turns is held at both ends, by its contacts and the
+        // ground, and takes the length they give it; its ends slide over
+        // boards and the ground, so a firmer pull keeps them near.)
+        turning[static_cast<std::size_t>(relaxation[e].second)] =
+          turning[static_cast<std::size_t>(relaxation[e].second)] ||
+          relaxation[e].first == AngleRelaxation::Turn;
         if (relaxation[e].first == AngleRelaxation::Rotate)
         {
           solution.rotating[static_cast<std::size_t>(relaxation[e].second)] = true;
@@ -658,6 +723,33 @@ public:
     {
       this->evaluate(solution);
       return solution;
+    }
+    // Linear parts whose end rests on the middle of a moving part follow it,
+    // keeping their direction (they slide and stretch with it, they do not
+    // turn).
+    std::vector<bool> followers(n, false);
+    {
+      std::vector<bool> follows(n, false);
+      for (std::size_t e = 0; e < this->M.contacts.size(); ++e)
+      {
+        const Contact& contact = this->M.contacts[e];
+        const ContactInfo& info = this->Info[e];
+        for (std::size_t s = 0; s < 2; ++s)
+        {
+          // q's end on the middle of p: kept still, it would pin p's axis
+          // to the point.
+          const auto p = static_cast<std::size_t>(contact.parts[s]);
+          const auto q = static_cast<std::size_t>(contact.parts[1 - s]);
+          follows[q] = follows[q] ||
+            (solution.moving[p] && !solution.moving[q] && this->CanFollow[q] &&
+              info.segment[0] && info.segment[1] && info.end[s] < 0 && info.end[1 - s] >= 0);
+        }
+      }
+      for (std::size_t p = 0; p < n; ++p)
+      {
+        solution.moving[p] = solution.moving[p] || follows[p];
+      }
+      followers = follows;
     }
 
     ceres::Problem::Options problemOptions;
@@ -765,6 +857,7 @@ public:
       }
       if (r == AngleRelaxation::Slide || r == AngleRelaxation::Rotate)
       {
+        // (A part that turns keeps the contact as a kept one, below.)
         const auto m = static_cast<std::size_t>(relaxation[e].second);
         const int s = m == p0 ? 0 : 1;
         const auto host = s == 0 ? p1 : p0;
@@ -853,9 +946,28 @@ public:
       }
       for (int which = 0; which < 2; ++which)
       {
-        auto* anchor = new ceres::AutoDiffCostFunction<PointCost, 3, 3>(
-          new PointCost{ which == 0 ? this->A0[p] : this->B0[p], this->Options.anchorWeight });
+        const Vec3& at = which == 0 ? this->A0[p] : this->B0[p];
+        // A turning part on the ground pivots about its foot, so that the
+        // piece keeps its footprint.
+        const bool foot = turning[p] && this->GroundEnd[p][static_cast<std::size_t>(which)];
+        auto* anchor = new ceres::AutoDiffCostFunction<PointCost, 3, 3>(new PointCost{ at,
+          foot ? this->Options.footAnchorWeight
+               : (followers[p] || turning[p] ? this->Options.followerAnchorWeight
+                                             : this->Options.anchorWeight) });
         problem.AddResidualBlock(anchor, nullptr, block(p, which));
+        // An end on the ground slides over it.
+        if (this->GroundEnd[p][static_cast<std::size_t>(which)])
+        {
+          auto* ground =
+            new ceres::AutoDiffCostFunction<PlaneCost, 1, 3>(new PlaneCost{ at, this->Up, w });
+          problem.AddResidualBlock(ground, nullptr, block(p, which));
+        }
+      }
+      if (followers[p])
+      {
+        auto* cost = new ceres::AutoDiffCostFunction<DirectionCost, 3, 3, 3>(
+          new DirectionCost{ (this->B0[p] - this->A0[p]).normalized(), w });
+        problem.AddResidualBlock(cost, nullptr, block(p, 0), block(p, 1));
       }
       if (solution.rotating[p])
       {
@@ -1003,8 +1115,48 @@ public:
           (solution.a[p] - this->A0[p]).norm() + (solution.b[p] - this->B0[p]).norm();
       }
     }
+    // A part off the ground that is not a moving segment and touches only
+    // moving parts (a shelf on stretchers that follow turning legs) is
+    // carried with them where it would lose them: translated by the mean
+    // motion of its contacts that no constraint held.
+    solution.carry.assign(n, Vec3::Zero());
+    {
+      std::vector<Vec3> sum(n, Vec3::Zero());
+      std::vector<int> loose(n, 0);
+      std::vector<bool> onlyMoving(n, true);
+      for (std::size_t e = 0; e < this->M.contacts.size(); ++e)
+      {
+        const Contact& contact = this->M.contacts[e];
+        for (std::size_t s = 0; s < 2; ++s)
+        {
+          const auto q = static_cast<std::size_t>(contact.parts[s]);
+          const auto p = static_cast<std::size_t>(contact.parts[1 - s]);
+          if (!solution.moving[p])
+          {
+            onlyMoving[q] = false;
+            continue;
+          }
+          const Vec3 c = this->normalise(contact.point);
+          const Vec3 d = motion[p].apply(c) - c;
+          if (!solution.keptByFit[e] && d.norm() > this->ContactDistance)
+          {
+            sum[q] += d;
+            ++loose[q];
+          }
+        }
+      }
+      for (std::size_t q = 0; q < n; ++q)
+      {
+        if (!solution.moving[q] && onlyMoving[q] && loose[q] > 0 &&
+          this->Lowest[q] - this->Ground > this->ContactDistance)
+        {
+          solution.carry[q] = sum[q] / loose[q];
+          solution.movement += 2.0 * solution.carry[q].norm();
+        }
+      }
+    }
     auto moved = [&](std::size_t p, const Vec3& x)
-    { return solution.moving[p] ? motion[p].apply(x) : x; };
+    { return solution.moving[p] ? motion[p].apply(x) : Vec3(x + solution.carry[p]); };
 
     std::vector<std::vector<Vec3>> pointsBefore(n), pointsAfter(n);
     double objective = 0.0;
@@ -1023,8 +1175,32 @@ public:
       {
         c0 = moved(p0, c);
         c1 = moved(p1, c);
-        persists = solution.keptByFit[e] ||
-          (c0 - c1).norm() <= this->ContactDistance + contact.distance / this->Scale;
+        const double reach = this->ContactDistance + contact.distance / this->Scale;
+        persists = solution.keptByFit[e] || (c0 - c1).norm() <= reach;
+        // A segment that moves over a board or block it lay on still lies on
+        // it while the point stays within the part's box.
+        for (std::size_t s = 0; s < 2 && !persists; ++s)
+        {
+          const auto p = s == 0 ? p0 : p1;
+          const auto q = s == 0 ? p1 : p0;
+          if (!solution.moving[p] || this->IsSegment[q])
+          {
+            continue;
+          }
+          const OrientedBox& box = this->M.parts[q].box;
+          const Vec3 local = box.axes.transpose() *
+            ((s == 0 ? c0 : c1) - solution.carry[q] - this->normalise(box.center));
+          bool inside = true;
+          for (int k = 0; k < 3; ++k)
+          {
+            inside = inside && std::abs(local[k]) <= 0.5 * box.extent[k] / this->Scale + reach;
+          }
+          persists = inside;
+          if (inside)
+          {
+            (s == 0 ? c1 : c0) = s == 0 ? c0 : c1; // where it lies now
+          }
+        }
       }
       if (!persists)
       {
@@ -1137,15 +1313,28 @@ public:
     {
       if (!solution.moving[p])
       {
+        if (p < solution.carry.size() && solution.carry[p].squaredNorm() > 0.0)
+        {
+          const Vec3 shift = this->Scale * solution.carry[p];
+          model.parts[p].vertices.rowwise() += shift.transpose();
+        }
         continue;
       }
       const SegmentMotion motion(this->A0[p], this->B0[p], solution.a[p], solution.b[p]);
       Part& part = model.parts[p];
+      double lowest = std::numeric_limits<double>::infinity();
       for (Eigen::Index v = 0; v < part.vertices.rows(); ++v)
       {
-        part.vertices.row(v) =
-          this->denormalise(motion.apply(this->normalise(part.vertices.row(v).transpose())))
-            .transpose();
+        const Vec3 x = motion.apply(this->normalise(part.vertices.row(v).transpose()));
+        lowest = std::min(lowest, x.dot(this->Up));
+        part.vertices.row(v) = this->denormalise(x).transpose();
+      }
+      // A part that stood on the ground stands on it again: a foot turned
+      // about its axis's end dips a corner below the ground or lifts one.
+      if (this->Lowest[p] - this->Ground <= this->ContactDistance)
+      {
+        const Vec3 shift = this->Scale * (this->Lowest[p] - lowest) * this->Up;
+        part.vertices.rowwise() += shift.transpose();
       }
     }
   }
@@ -1159,7 +1348,8 @@ private:
   Vec3 Origin = Vec3::Zero();
   double ContactDistance = 0.01;
   double Ground = 0.0;
-  std::vector<bool> IsSegment, Movable;
+  std::vector<bool> IsSegment, Movable, CanFollow;
+  std::vector<std::array<bool, 2>> GroundEnd; // per segment end: it stands on the ground
   std::vector<Vec3> A0, B0;
   std::vector<double> Lowest;
   std::vector<int> RepetitionClass;
@@ -1420,6 +1610,10 @@ Status optimizeAngles(Model& model,
   if (chosen)
   {
     moving = bestSolution.moving;
+    for (std::size_t p = 0; p < moving.size() && p < bestSolution.carry.size(); ++p)
+    {
+      moving[p] = moving[p] || bestSolution.carry[p].squaredNorm() > 0.0;
+    }
     report.objective = bestSolution.objective;
     for (std::size_t e = 0; e < report.infeasibleContacts.size(); ++e)
     {

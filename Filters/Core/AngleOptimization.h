@@ -11,9 +11,16 @@
 //   - rotate: the moving part turns about the contact point, its length kept by
 //     the w_l term;
 //   - release: delta_ij = 0 in equ:angle_formulation, the contact may break.
+//   - turn (beyond the paper, which moves only a part that meets the contact
+//     at one of its ends): a part met in the middle of its span (a leg that a
+//     rail meets, one of the bars of an X brace) turns about the contact
+//     point, its ends kept on their other contacts and on the ground.
+// Linear parts that touch a moving part follow it (beyond the paper).
 // Every other contact of a moving part is kept: an end on a linear part slides
-// along it, an end on any other part stays where it is, and a part resting on
-// the middle of a moving one keeps lying on its segment. For each assignment
+// along it, an end on a board slides over the board's face, an end on any
+// other part stays where it is, an end on the ground slides over the ground
+// (and the part is set back on it), and a part resting on the middle of a
+// moving one keeps lying on its segment. For each assignment
 // equ:angle_opt is solved with Ceres (bounded t, w_l, the repulsion w_r with
 // sigma between parts that slide on the same pair), the resulting contacts are
 // evaluated on the segments, and the assignment with the lowest value of
@@ -21,11 +28,11 @@
 // two distinct contact points, counting the ground) is applied to the meshes.
 // The model is analysed again, so broken and new contacts appear.
 //
-// As the paper says, parts with no contact at one of their ends are fixed, and
-// so are parts whose symmetric partners (repetition graph) have no angle
-// problem; beyond it, parts that stand on the ground are fixed too. Contacts related by the
-// repetition graph share one assignment, so the enumeration runs over classes of symmetric
-// contacts.
+// As the paper says, parts with no contact at one of their ends are fixed (the
+// ground counts as a contact, as in the paper's hanging test), and so are parts
+// whose symmetric partners (repetition graph) have no angle problem. Contacts
+// related by the repetition graph share one assignment, so the enumeration
+// runs over classes of symmetric contacts.
 #pragma once
 
 #include "Model.h"
@@ -59,6 +66,14 @@ struct AngleOptimizationOptions
   // of every moving end to where it was (so that free directions stay put).
   double constraintWeight = 1000.0;
   double anchorWeight = 1e-3;
+  // The pull of the ends of a following or turning part to where they were:
+  // firmer, so that a follower moves only as far as the part it follows takes
+  // it, and a turning part's ends, free to slide over boards and the ground,
+  // do not drift.
+  double followerAnchorWeight = 0.3;
+  // The pull of a turning part's foot on the ground to where it stood: the
+  // part pivots about its foot, and the piece keeps its footprint.
+  double footAnchorWeight = 10.0;
   // Beyond the paper, which keeps the solution of least angle objective only:
   // solutions are ranked by that objective (radians squared) plus these weights
   // times the contacts they break (leaving the ground counts) and the distance
@@ -66,8 +81,19 @@ struct AngleOptimizationOptions
   // equally good angles the one that changes the model less wins.
   double brokenContactWeight = 1e-4;
   double movementWeight = 1e-3;
-  // Parts that stand on the ground stay: they are the base of the piece.
-  bool fixGrounded = true;
+  // Parts that stand on the ground stay (their feet then never move). Off by
+  // default: the paper counts the ground as one more contact, and a splayed
+  // wooden leg can only be stood upright if it may turn on its foot.
+  bool fixGrounded = false;
+  // Parts met by an infeasible contact in the middle of their span may turn
+  // about it (the relaxation `turn`); off, only a part that meets the contact
+  // at one of its ends moves, as in the paper.
+  bool turnMidSpan = true;
+  // Linear parts that touch a moving part follow it where their contacts would
+  // otherwise hold it still (a stretcher between two legs that turn upright
+  // slides along them), their other contacts kept; off, only the parts of the
+  // infeasible contacts move, as in the paper.
+  bool followNeighbours = true;
   // Assignments solved at most; the rest of the enumeration is reported as cut.
   int maxAssignments = 512;
   int maxSolverIterations = 200;
@@ -82,6 +108,7 @@ enum class AngleRelaxation : int
   Slide = 1,
   Rotate = 2,
   Release = 3,
+  Turn = 4, // the part met mid-span turns about the contact
 };
 const char* angleRelaxationName(AngleRelaxation relaxation);
 

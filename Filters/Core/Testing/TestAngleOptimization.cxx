@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace mesh2fab
 {
@@ -328,6 +330,144 @@ TEST(AngleOptimization, BarAcrossAFrameEndsInOneOfTheTwoFeasibleConfigurations)
   EXPECT_EQ(report.brokenContacts, 2);
 }
 
+// A wooden stool whose four legs splay outwards by `splay` degrees to the left
+// and right, under a square top; two rails, front and back, join the left and
+// right legs halfway down, meeting them in the middle of their span.
+Model makeSplayedStool(double splay)
+{
+  Model model;
+  const double height = 0.5, top = 0.03, leg = 0.04, rail = 0.03, railHeight = 0.2;
+  const double s = std::tan(splay * degree);
+  const double legHeight = height - top;
+  const double length = legHeight / std::cos(splay * degree);
+  model.parts.push_back(box("top",
+    Eigen::Vector3d(0.56, 0.56, top),
+    Eigen::Vector3d(0, 0, height - 0.5 * top)));
+  for (int sx : { -1, 1 })
+  {
+    for (int sy : { -1, 1 })
+    {
+      // The axis from the foot to the top, the top's centre at x = 0.2 sx.
+      const Eigen::Vector3d axis = Eigen::Vector3d(-sx * s, 0, 1).normalized();
+      const Eigen::Vector3d topCentre(0.2 * sx, 0.2 * sy, legHeight);
+      const Eigen::Matrix3d rotation =
+        Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), axis).toRotationMatrix();
+      // Set on the ground: the lowest corner of its foot at z = 0.
+      Eigen::Vector3d centre = topCentre - 0.5 * length * axis;
+      centre.z() += 0.5 * leg * std::sin(splay * degree) - (centre - 0.5 * length * axis).z();
+      const std::string name = std::string(sx < 0 ? "left" : "right") + (sy < 0 ? "_front" : "_back");
+      model.parts.push_back(box(name, Eigen::Vector3d(leg, leg, length), centre, rotation));
+    }
+  }
+  for (int sy : { -1, 1 })
+  {
+    // Between the legs' inner faces at the rail's height.
+    const double axisX = 0.2 + (legHeight - railHeight) * s;
+    const double inner = axisX - 0.5 * leg / std::cos(splay * degree);
+    model.parts.push_back(box(sy < 0 ? "front_rail" : "back_rail",
+      Eigen::Vector3d(2.0 * inner, rail, rail),
+      Eigen::Vector3d(0, 0.2 * sy, railHeight)));
+  }
+  for (Part& part : model.parts)
+  {
+    part.material = Material::Wood;
+  }
+  model.up = Eigen::Vector3d::UnitZ();
+  Warnings warnings;
+  EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  return model;
+}
+
+TEST(AngleOptimization, SplayedWoodenLegsTurnUprightOnTheirFeet)
+{
+  Model model = makeSplayedStool(10.0);
+  const int frontRail = partNamed(model, "front_rail");
+  const int backRail = partNamed(model, "back_rail");
+  const int top = partNamed(model, "top");
+  std::vector<int> legs;
+  for (const char* name : { "left_front", "left_back", "right_front", "right_back" })
+  {
+    legs.push_back(partNamed(model, name));
+    ASSERT_GE(legs.back(), 0);
+    ASSERT_NE(contactBetween(model, legs.back(), top), nullptr) << name;
+  }
+  for (int leg : legs)
+  {
+    const int rail = model.parts[static_cast<std::size_t>(leg)].box.center.y() < 0 ? frontRail : backRail;
+    const Contact* contact = contactBetween(model, leg, rail);
+    ASSERT_NE(contact, nullptr);
+    EXPECT_NEAR(contact->angle, 80.0, 1.0);
+  }
+  const std::vector<int> countsBefore = contactPointCounts(model, 0.05);
+
+  // The paper's movers: the legs are met by the rails mid-span and stand on
+  // the ground, so they stay; the rails cannot be square to both splayed legs.
+  {
+    Model paper = model;
+    AngleOptimizationOptions options;
+    options.fixGrounded = true;
+    options.turnMidSpan = false;
+    AngleOptimizationReport report;
+    Warnings warnings;
+    ASSERT_TRUE(optimizeAngles(paper, histograms(), options, report, warnings).ok());
+    EXPECT_EQ(report.infeasibleBefore, 4);
+    EXPECT_GE(report.infeasibleAfter, 2);
+    for (int leg : legs)
+    {
+      EXPECT_EQ(std::count(report.movedParts.begin(), report.movedParts.end(), leg), 0);
+    }
+  }
+
+  AngleOptimizationReport report;
+  Warnings warnings;
+  ASSERT_TRUE(
+    optimizeAngles(model, histograms(), AngleOptimizationOptions(), report, warnings).ok());
+  EXPECT_EQ(report.infeasibleBefore, 4);
+  EXPECT_EQ(report.infeasibleAfter, 0);
+  ASSERT_EQ(report.relaxations.size(), 4u);
+  for (AngleRelaxation relaxation : report.relaxations)
+  {
+    EXPECT_EQ(relaxation, AngleRelaxation::Turn);
+  }
+  // The legs turn; the rails, whose ends rest on them, follow without turning.
+  for (int leg : legs)
+  {
+    EXPECT_EQ(std::count(report.movedParts.begin(), report.movedParts.end(), leg), 1);
+  }
+  EXPECT_EQ(std::count(report.movedParts.begin(), report.movedParts.end(), top), 0);
+  for (int rail : { frontRail, backRail })
+  {
+    EXPECT_GT(std::abs(model.parts[static_cast<std::size_t>(rail)].box.axes.col(0).x()),
+      std::cos(0.5 * degree));
+  }
+  double ground = std::numeric_limits<double>::infinity();
+  for (const Part& part : model.parts)
+  {
+    ground = std::min(ground, part.vertices.col(2).minCoeff());
+  }
+  EXPECT_NEAR(ground, 0.0, 1e-9);
+  for (int leg : legs)
+  {
+    const Part& part = model.parts[static_cast<std::size_t>(leg)];
+    // Upright, on its foot, under the top and still held by its rail.
+    EXPECT_GT(std::abs(part.box.axes.col(0).z()), std::cos(2 * degree)) << part.name;
+    EXPECT_NEAR(part.vertices.col(2).minCoeff(), 0.0, 1e-9) << part.name;
+    EXPECT_NE(contactBetween(model, leg, top), nullptr) << part.name;
+    const int rail = part.box.center.y() < 0 ? frontRail : backRail;
+    const Contact* contact = contactBetween(model, leg, rail);
+    ASSERT_NE(contact, nullptr) << part.name;
+    EXPECT_NEAR(contact->angle, 90.0, 2.0);
+    EXPECT_NEAR(contact->angleBefore, 80.0, 1.0);
+  }
+  // No part hangs.
+  const std::vector<int> counts = contactPointCounts(model, 0.05);
+  for (std::size_t p = 0; p < counts.size(); ++p)
+  {
+    EXPECT_GE(counts[p], std::min(2, countsBefore[p])) << model.parts[p].name;
+  }
+  EXPECT_TRUE(model.brokenContacts.empty());
+}
+
 TEST(AngleOptimization, TheEnumerationBoundIsReported)
 {
   Model model = makeFrameWithDiagonal();
@@ -340,10 +480,17 @@ TEST(AngleOptimization, TheEnumerationBoundIsReported)
   EXPECT_TRUE(report.truncated);
   EXPECT_EQ(report.assignmentsSolved, 2);
   // With the sides: slide or rotate the bar or a side, or release (5); with the
-  // top and bottom: slide or rotate the bar, or release (3: the bottom stands on
-  // the ground and stays).
-  EXPECT_EQ(report.assignmentsTotal, 15.0);
+  // top and bottom: slide or rotate the bar or the other part, or release (5:
+  // the bottom, held by the ground at both ends, may move over it).
+  EXPECT_EQ(report.assignmentsTotal, 25.0);
   EXPECT_FALSE(warnings.empty());
+
+  // The paper's movers: the bottom stands on the ground and stays (3).
+  options.fixGrounded = true;
+  options.turnMidSpan = false;
+  Model paper = makeFrameWithDiagonal();
+  ASSERT_TRUE(optimizeAngles(paper, histograms(), options, report, warnings).ok());
+  EXPECT_EQ(report.assignmentsTotal, 15.0);
 }
 
 TEST(AngleOptimization, BadInputIsRefused)
