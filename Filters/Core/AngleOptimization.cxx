@@ -686,6 +686,7 @@ public:
     double objective = 0.0;      // equ:angle_formulation plus the w_l, w_r terms
     int broken = 0;
     bool hanging = false;
+    bool stretched = false; // a turning part changed its length beyond the bound
     double movement = 0.0;
   };
 
@@ -1029,6 +1030,17 @@ public:
         {
           solution.hanging = true; // collapsed: reject
           return solution;
+        }
+        // A turning part takes the length its contacts give it, within
+        // bounds: a leg stood upright shortens by a few percent; much more
+        // would change the design, not its angles. (The paper's slides are
+        // not bounded; followers stretch as far as the parts they rest on
+        // take them.)
+        const double stretch =
+          (solution.b[p] - solution.a[p]).norm() / (this->B0[p] - this->A0[p]).norm();
+        if (turning[p] && std::abs(stretch - 1.0) > this->Options.maxTurnStretch)
+        {
+          solution.stretched = true;
         }
       }
     }
@@ -1506,6 +1518,11 @@ Status optimizeAngles(Model& model,
       Problem::Solution solution = problem.solve(assignment);
       ++solved;
       ++report.assignmentsSolved;
+      if (solution.stretched)
+      {
+        ++report.rejectedStretched;
+        continue;
+      }
       if (solution.hanging)
       {
         ++report.rejectedHanging;
@@ -1558,7 +1575,7 @@ Status optimizeAngles(Model& model,
     {
       Problem::Solution solution = problem.solve(trial);
       ++report.assignmentsSolved;
-      if (!solution.hanging && scoreOf(solution) < bestScore)
+      if (!solution.hanging && !solution.stretched && scoreOf(solution) < bestScore)
       {
         best = trial;
         bestScore = scoreOf(solution);

@@ -73,7 +73,11 @@ struct AngleOptimizationOptions
   double followerAnchorWeight = 0.3;
   // The pull of a turning part's foot on the ground to where it stood: the
   // part pivots about its foot, and the piece keeps its footprint.
-  double footAnchorWeight = 10.0;
+  double footAnchorWeight = 1.0;
+  // The most a turning part's length may change, a fraction of it (a leg
+  // stood upright from a 15 degree splay shortens by 3.4%); solutions beyond
+  // it are rejected.
+  double maxTurnStretch = 0.05;
   // Beyond the paper, which keeps the solution of least angle objective only:
   // solutions are ranked by that objective (radians squared) plus these weights
   // times the contacts they break (leaving the ground counts) and the distance
@@ -124,6 +128,7 @@ struct AngleOptimizationReport
   int assignmentsSolved = 0;    // assignments solved
   bool truncated = false;       // the enumeration was cut at maxAssignments
   int rejectedHanging = 0;      // solutions that left a part hanging
+  int rejectedStretched = 0;    // solutions whose turning part changed length beyond maxTurnStretch
   double objectiveBefore = 0.0; // equ:angle_formulation (radians squared) before
   double objective = 0.0;       // of the chosen solution
   std::vector<int> movedParts;
