@@ -113,7 +113,10 @@ def run(job):
         # Contacts with no joint made: not formed, or tagged none.
         status = report.get("joint_status", {})
         checks["unjoined"] = status.get("not formed", 0) + status.get("none", 0)
+    angles = report.get("angles") or {}
     return {"model": name, "to": target, "fit": fit, "code": code, "checks": checks,
+            "infeasible": [angles.get("infeasible_before"), angles.get("infeasible_after")]
+            if "infeasible_before" in angles else None,
             "parts": report.get("parts"), "split": report.get("split_parts"),
             "error": stderr.strip().splitlines()[-1] if code != 0 and stderr.strip() else ""}
 
@@ -162,6 +165,18 @@ for fit in arguments.fit:
             label, passing, len(rows), 100.0 * passing / len(rows), 100 * share, "met" if ok else "MISSED"))
         if not ok and arguments.gate and fit == arguments.fit[0]:
             exit_code = 1
+    # The angle stage: contacts whose angle is infeasible for their material,
+    # before and after it, per category and target.
+    counts = {}
+    for r in rows:
+        if r.get("infeasible"):
+            key = "%s to %s" % (r["model"].split(os.sep)[0], r["to"])
+            before, after = counts.get(key, (0, 0))
+            counts[key] = (before + r["infeasible"][0], after + r["infeasible"][1])
+    if counts:
+        total = [sum(v[0] for v in counts.values()), sum(v[1] for v in counts.values())]
+        print("infeasible contact angles, before / after the angle stage: %d / %d (%s)" % (
+            total[0], total[1], ", ".join("%s %d/%d" % (k, v[0], v[1]) for k, v in sorted(counts.items()) if v[0])))
     print("runs failed: %d" % sum(1 for r in rows if r["code"] != 0 or not r["checks"]))
 if arguments.json:
     with open(arguments.json, "w") as f:
