@@ -6,6 +6,7 @@
 #include "PartAnalysis.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -15,6 +16,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStringArray.h"
 #include "vtkTriangleFilter.h"
 
@@ -190,6 +192,36 @@ bool ReadModel(vtkPolyData* input, PolyDataModel& result, std::string& error)
       out << "point " << i << " has a coordinate beyond 1e100 (rescale the model)";
       error = out.str();
       return false;
+    }
+  }
+  // Every point id of the polygons and strips names a point of the input,
+  // before anything reads the points through them.
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  vtkIdType cellIndex = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  for (vtkCellArray* cells : { input->GetPolys(), input->GetStrips() })
+  {
+    if (!cells)
+    {
+      continue;
+    }
+    auto iterator = vtk::TakeSmartPointer(cells->NewIterator());
+    for (iterator->GoToFirstCell(); !iterator->IsDoneWithTraversal();
+         iterator->GoToNextCell(), ++cellIndex)
+    {
+      vtkIdType npts = 0;
+      const vtkIdType* pts = nullptr;
+      iterator->GetCurrentCell(npts, pts);
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        if (pts[k] < 0 || pts[k] >= numberOfPoints)
+        {
+          std::ostringstream out;
+          out << "cell " << cellIndex << " names point " << pts[k] << ", but the input has "
+              << numberOfPoints << " points (ids 0 to " << numberOfPoints - 1 << ")";
+          error = out.str();
+          return false;
+        }
+      }
     }
   }
   // Check PartId on the input, before any filter copies it.

@@ -20,6 +20,10 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -60,13 +64,242 @@ std::vector<std::string> partFiles(const std::string& folder)
   return files;
 }
 
-// Reads a PLY, STL or VTP file; nullptr when it cannot be read.
-vtkSmartPointer<vtkPolyData> readMeshFile(const std::string& path)
+// What VTK's PLY reader trusts, checked first (it crashes on a face index
+// beyond the vertices, and aborts on a header that declares more than the
+// file holds): the header's counts against the file's size, and every face
+// index against the vertex count. Empty when the file is sound.
+std::string checkPly(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  if (!in)
+  {
+    return "cannot be opened";
+  }
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::uint64_t>(in.tellg());
+  in.seekg(0);
+  struct Property
+  {
+    int size = 0;      // bytes of a scalar, or of a list's items
+    int countSize = 0; // bytes of a list's count, 0 for a scalar
+    bool integral = true;
+    bool indices = false; // a face's vertex indices
+  };
+  struct Element
+  {
+    std::string name;
+    std::uint64_t count = 0;
+    std::vector<Property> properties;
+  };
+  auto typeSize = [](const std::string& t, bool& integral)
+  {
+    integral = !(t == "float" || t == "float32" || t == "double" || t == "float64");
+    if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
+      return 1;
+    if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
+      return 2;
+    if (t == "int" || t == "uint" || t == "float" || t == "int32" || t == "uint32" ||
+      t == "float32")
+      return 4;
+    if (t == "double" || t == "float64")
+      return 8;
+    return 0;
+  };
+  std::vector<Element> elements;
+  std::string line, format;
+  std::getline(in, line);
+  if (line.rfind("ply", 0) != 0)
+  {
+    return "is not a PLY file (no 'ply' first line)";
+  }
+  while (std::getline(in, line))
+  {
+    if (!line.empty() && line.back() == '\r')
+    {
+      line.pop_back();
+    }
+    std::istringstream words(line);
+    std::string word;
+    words >> word;
+    if (word == "end_header")
+    {
+      break;
+    }
+    if (word == "format")
+    {
+      words >> format;
+    }
+    else if (word == "element")
+    {
+      Element element;
+      words >> element.name >> element.count;
+      if (!words)
+      {
+        return "has a malformed element line: '" + line + "'";
+      }
+      elements.push_back(element);
+    }
+    else if (word == "property" && !elements.empty())
+    {
+      std::string type;
+      words >> type;
+      Property property;
+      if (type == "list")
+      {
+        std::string countType, itemType, name;
+        words >> countType >> itemType >> name;
+        bool countIntegral = true;
+        property.countSize = typeSize(countType, countIntegral);
+        property.size = typeSize(itemType, property.integral);
+        property.indices = name == "vertex_indices" || name == "vertex_index";
+        if (property.countSize == 0 || !countIntegral || property.size == 0)
+        {
+          return "has a list property of unknown types: '" + line + "'";
+        }
+      }
+      else
+      {
+        property.size = typeSize(type, property.integral);
+        if (property.size == 0)
+        {
+          return "has a property of unknown type: '" + line + "'";
+        }
+      }
+      elements.back().properties.push_back(property);
+    }
+  }
+  if (!in)
+  {
+    return "has no 'end_header' line";
+  }
+  const bool ascii = format == "ascii";
+  const bool big = format == "binary_big_endian";
+  if (!ascii && !big && format != "binary_little_endian")
+  {
+    return "has an unknown format '" + format + "'";
+  }
+  const auto headerEnd = static_cast<std::uint64_t>(in.tellg());
+  // Every item takes at least a byte per scalar (two in ASCII: a digit and a
+  // separator): a count beyond that is not in the file.
+  std::uint64_t least = 0;
+  for (const Element& element : elements)
+  {
+    std::uint64_t item = 0;
+    for (const Property& property : element.properties)
+    {
+      item += ascii ? 2 : static_cast<std::uint64_t>(property.countSize ? property.countSize : property.size);
+    }
+    if (item > 0 && element.count > (size - headerEnd) / item)
+    {
+      return "declares " + std::to_string(element.count) + " " + element.name +
+        " element(s), more than its " + std::to_string(size) + " bytes can hold";
+    }
+    least += element.count * item;
+  }
+  if (least > size - headerEnd)
+  {
+    return "declares more data than its " + std::to_string(size) + " bytes hold";
+  }
+  std::uint64_t vertices = 0;
+  for (const Element& element : elements)
+  {
+    if (element.name == "vertex")
+    {
+      vertices = element.count;
+    }
+  }
+  // Read the elements in order; check the face indices.
+  auto readValue = [&](int bytes, bool integral, double& value) -> bool
+  {
+    if (ascii)
+    {
+      return static_cast<bool>(in >> value);
+    }
+    unsigned char raw[8] = { 0 };
+    if (!in.read(reinterpret_cast<char*>(raw), bytes))
+    {
+      return false;
+    }
+    if (big)
+    {
+      std::reverse(raw, raw + bytes);
+    }
+    if (!integral)
+    {
+      value = 0.0;
+      return true;
+    }
+    std::int64_t v = 0;
+    if (bytes == 1)
+      v = static_cast<std::int8_t>(raw[0]);
+    else if (bytes == 2)
+    {
+      std::int16_t x;
+      std::memcpy(&x, raw, 2);
+      v = x;
+    }
+    else
+    {
+      std::int32_t x;
+      std::memcpy(&x, raw, 4);
+      v = x;
+    }
+    value = static_cast<double>(v);
+    return true;
+  };
+  for (const Element& element : elements)
+  {
+    for (std::uint64_t i = 0; i < element.count; ++i)
+    {
+      for (const Property& property : element.properties)
+      {
+        double value = 0.0;
+        if (property.countSize == 0)
+        {
+          if (!readValue(property.size, property.integral, value))
+          {
+            return "ends inside its " + element.name + " elements";
+          }
+          continue;
+        }
+        double count = 0.0;
+        if (!readValue(property.countSize, true, count) || count < 0)
+        {
+          return "ends inside its " + element.name + " elements";
+        }
+        for (int k = 0; k < static_cast<int>(count); ++k)
+        {
+          if (!readValue(property.size, property.integral, value))
+          {
+            return "ends inside its " + element.name + " elements";
+          }
+          if (property.indices && element.name == "face" &&
+            (value < 0 || value >= static_cast<double>(vertices)))
+          {
+            return "has face " + std::to_string(i) + " naming vertex " +
+              std::to_string(static_cast<long long>(value)) + " of " + std::to_string(vertices);
+          }
+        }
+      }
+    }
+  }
+  return std::string();
+}
+
+// Reads a PLY, STL or VTP file; nullptr when it cannot be read (with the
+// reason in `error` where it is known).
+vtkSmartPointer<vtkPolyData> readMeshFile(const std::string& path, std::string& error)
 {
   const std::string ext = lowerExtension(path);
   vtkSmartPointer<vtkAlgorithm> reader;
   if (ext == ".ply")
   {
+    error = checkPly(path);
+    if (!error.empty())
+    {
+      error = "'" + path + "' " + error;
+      return nullptr;
+    }
     auto r = vtkSmartPointer<vtkPLYReader>::New();
     r->SetFileName(path.c_str());
     reader = r;
@@ -188,10 +421,11 @@ int vtkMesh2FabPartReader::RequestData(vtkInformation*,
       model.parts.push_back(std::move(part));
       return true;
     }
-    vtkSmartPointer<vtkPolyData> mesh = readMeshFile(file);
+    std::string readError;
+    vtkSmartPointer<vtkPolyData> mesh = readMeshFile(file, readError);
     if (!mesh || mesh->GetNumberOfCells() == 0)
     {
-      error = "'" + file + "' could not be read or has no cells";
+      error = readError.empty() ? "'" + file + "' could not be read or has no cells" : readError;
       return false;
     }
     markOnePart(mesh);
@@ -257,10 +491,18 @@ int vtkMesh2FabPartReader::RequestData(vtkInformation*,
   }
   else if (isPartFile(path))
   {
-    vtkSmartPointer<vtkPolyData> mesh = readMeshFile(path);
+    std::string readError;
+    vtkSmartPointer<vtkPolyData> mesh = readMeshFile(path, readError);
     if (!mesh || mesh->GetNumberOfCells() == 0)
     {
-      vtkErrorMacro(<< "'" << path << "' could not be read or has no cells.");
+      if (readError.empty())
+      {
+        vtkErrorMacro(<< "'" << path << "' could not be read or has no cells.");
+      }
+      else
+      {
+        vtkErrorMacro(<< readError << ".");
+      }
       return 0;
     }
     if (!this->SplitByConnectivity && !mesh->GetCellData()->GetArray(mesh2fab::arrays::PartId))

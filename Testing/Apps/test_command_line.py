@@ -55,7 +55,36 @@ with open(bad, "w") as f:
 nan = os.path.join(work, "nan.obj")
 with open(nan, "w") as f:
     f.write("v 0 0 nan\nv 1 0 0\nv 0 1 0\nf 1 2 3\n")
+# Files that VTK's readers or the conversion would trust: face indices beyond
+# the vertices (ASCII and binary PLY, VTP), a header that declares more than
+# the file holds.
+import struct
+ply_header = "ply\nformat %s 1.0\nelement vertex %d\nproperty float x\nproperty float y\nproperty float z\n" \
+    "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+far_ply = os.path.join(work, "far.ply")
+with open(far_ply, "w") as f:
+    f.write(ply_header % ("ascii", 3) + "0 0 0\n1 0 0\n0 1 0\n3 0 1 100000000\n")
+negative_ply = os.path.join(work, "negative.ply")
+with open(negative_ply, "wb") as f:
+    f.write((ply_header % ("binary_little_endian", 3)).encode())
+    f.write(struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0) + struct.pack("<B3i", 3, 0, 1, -5))
+huge_ply = os.path.join(work, "huge.ply")
+with open(huge_ply, "w") as f:
+    f.write(ply_header % ("ascii", 2000000000) + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+far_vtp = os.path.join(work, "far.vtp")
+with open(far_vtp, "w") as f:
+    f.write('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0" byte_order="LittleEndian" '
+            'header_type="UInt64"><PolyData><Piece NumberOfPoints="4" NumberOfPolys="2">'
+            '<Points><DataArray type="Float32" NumberOfComponents="3" format="ascii">'
+            '0 0 0 1 0 0 0 1 0 0 0 1</DataArray></Points><Polys>'
+            '<DataArray type="Int64" Name="connectivity" format="ascii">0 1 2 0 1 300000000</DataArray>'
+            '<DataArray type="Int64" Name="offsets" format="ascii">3 6</DataArray></Polys>'
+            '</Piece></PolyData></VTKFile>\n')
 for args, words in (
+    (("analyze", far_ply, "--out", os.path.join(work, "p1")), "naming vertex 100000000 of 3"),
+    (("analyze", negative_ply, "--out", os.path.join(work, "p2")), "naming vertex -5 of 3"),
+    (("analyze", huge_ply, "--out", os.path.join(work, "p3")), "declares 2000000000 vertex"),
+    (("analyze", far_vtp, "--out", os.path.join(work, "p4")), "names point 300000000"),
     (("analyze", os.path.join(work, "missing.obj"), "--out", os.path.join(work, "o1")), "does not exist"),
     (("analyze", bad, "--out", os.path.join(work, "o2")), "does not exist"),
     (("analyze", nan, "--out", os.path.join(work, "o3")), "NaN"),

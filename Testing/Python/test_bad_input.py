@@ -148,6 +148,14 @@ def non_manifold():
     return append(box(0, 0, 0, 1, 1, 1, 0), box(1, 1, 0, 2, 2, 1, 0), box(0, 0, 1, 1, 1, 2, 1))
 
 
+def with_point_id(data, value):
+    """`data` and one more triangle whose last corner is point `value`."""
+    out = vtkPolyData()
+    out.DeepCopy(data)
+    out.GetPolys().InsertNextCell(3, [0, 1, value])
+    return out
+
+
 def contradictory_materials():
     data = table()
     materials = vtkIntArray()
@@ -167,6 +175,11 @@ cases = [
     ("infinite coordinate", lambda: with_point(table(), 3, float("inf")), "error"),
     # Squares of such coordinates overflow (the fuzz target found a crash there).
     ("coordinate beyond 1e100", lambda: with_point(table(), 3, 1e200), "error"),
+    # Point ids beyond the points read memory that is not there (a crash, or a
+    # length of 8e15 read from the heap).
+    ("point id 300000000", lambda: with_point_id(table(), 300000000), "error"),
+    ("negative point id", lambda: with_point_id(table(), -7), "error"),
+    ("point id one past the last", lambda: with_point_id(table(), table().GetNumberOfPoints()), "error"),
     ("PartId of floats", float_part_ids, "error"),
     ("PartId of the wrong length", short_part_ids, "error"),
     ("contradictory material tags", contradictory_materials, "error"),
