@@ -17,8 +17,9 @@ Status applyTags(const std::string& jsonText, const std::string& fileName, Model
   {
     tags = nlohmann::json::parse(jsonText);
   }
-  catch (const nlohmann::json::parse_error& e)
+  catch (const nlohmann::json::exception& e)
   {
+    // Syntax errors, and numbers beyond a double (1e400).
     return fail(std::string("not valid JSON: ") + e.what());
   }
   if (!tags.is_object())
@@ -54,8 +55,11 @@ Status applyTags(const std::string& jsonText, const std::string& fileName, Model
     if (!value.is_string() || !parseMaterial(value.get<std::string>(), material) ||
       material == Material::Unknown)
     {
-      return fail(
-        "materials: part '" + name + "' needs \"wood\" or \"metal\", not " + value.dump());
+      // (A string is named; anything else by its kind: dumping a value
+      // nested 100,000 deep would overflow the stack.)
+      return fail("materials: part '" + name + "' needs \"wood\" or \"metal\", not " +
+        (value.is_string() ? "\"" + value.get<std::string>() + "\""
+                           : std::string("a JSON ") + value.type_name()));
     }
     model.parts[static_cast<std::size_t>(it->second)].material = material;
     model.parts[static_cast<std::size_t>(it->second)].materialConfidence = 1.0;

@@ -72,6 +72,11 @@ TEST(TagFile, ErrorsNameTheFileAndTheEntry)
         R"(, "joints": [{"parts": ["leg0", "top"], "type": "dowel"}, {"parts": ["top", "leg0"], "type": "screw"}]})",
       "joints[1]: parts 'top' and 'leg0' are already joined by 'dowel'" },
     { "{" + m + R"(, "joints": [{"parts": ["leg0"], "type": "dowel"}]})", "joints[0]: needs" },
+    // A number beyond a double, and a material nested 100,000 deep (its
+    // description once overflowed the stack).
+    { R"({"materials": {"leg0": 1e400}})", "not valid JSON" },
+    { R"({"materials": {"leg0": )" + std::string(100000, '[') + std::string(100000, ']') + "}}",
+      "part 'leg0' needs \"wood\" or \"metal\", not a JSON array" },
   };
   for (const auto& c : cases)
   {
