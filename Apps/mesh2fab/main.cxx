@@ -54,6 +54,7 @@
 #include <cctype>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 #include <iomanip>
@@ -1067,6 +1068,17 @@ int runDatabaseInfo(const DatabaseOptions& options)
 
 int main(int argc, char* argv[])
 {
+  // CLI11's ranges let NaN through (every comparison with it is false).
+  const CLI::Validator finiteNumber(
+    [](std::string& text)
+    {
+      char* end = nullptr;
+      const double value = std::strtod(text.c_str(), &end);
+      return (end && *end == '\0' && std::isfinite(value))
+        ? std::string()
+        : "must be a finite number, not '" + text + "'";
+    },
+    "FINITE");
   CLI::App app{ "Mesh2Fab: reform multi-part furniture models for wood or metal fabrication" };
   app.require_subcommand(1);
   CommonOptions options;
@@ -1140,11 +1152,13 @@ int main(int argc, char* argv[])
     ->add_option("--angle-threshold",
       options.angleThreshold,
       "contacts whose angle's histogram value is below this are infeasible")
+    ->check(finiteNumber)
     ->check(CLI::Range(0.0, 1.0));
   reformCommand
     ->add_option("--mm-per-unit",
       options.millimetresPerUnit,
       "millimetres per model unit (1000: metres, 10: centimetres, 25.4: inches); overrides --units")
+    ->check(finiteNumber)
     ->check(CLI::PositiveNumber);
   reformCommand
     ->add_option("--units", options.units, "the model's units: m, cm, mm, in, or auto (from its size)")
@@ -1169,6 +1183,7 @@ int main(int argc, char* argv[])
   reformCommand
     ->add_option(
       "--clearance", options.clearanceMm, "fit clearance between tenon and mortise, in millimetres")
+    ->check(finiteNumber)
     ->check(CLI::Range(0.0, 100.0));
 
   GenerateOptions generate;

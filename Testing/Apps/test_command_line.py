@@ -85,6 +85,10 @@ for args, words in (
     (("analyze", negative_ply, "--out", os.path.join(work, "p2")), "naming vertex -5 of 3"),
     (("analyze", huge_ply, "--out", os.path.join(work, "p3")), "declares 2000000000 vertex"),
     (("analyze", far_vtp, "--out", os.path.join(work, "p4")), "names point 300000000"),
+    # Non-finite numbers are refused at parsing (ranges let NaN through).
+    (("reform", chair, "--out", os.path.join(work, "n1"), "--mm-per-unit", "nan"), "finite number"),
+    (("reform", chair, "--out", os.path.join(work, "n2"), "--angle-threshold", "nan"), "finite number"),
+    (("reform", chair, "--out", os.path.join(work, "n3"), "--clearance", "inf"), "finite number"),
     (("analyze", os.path.join(work, "missing.obj"), "--out", os.path.join(work, "o1")), "does not exist"),
     (("analyze", bad, "--out", os.path.join(work, "o2")), "does not exist"),
     (("analyze", nan, "--out", os.path.join(work, "o3")), "NaN"),
