@@ -228,7 +228,7 @@ bool writeVtp(vtkPolyData* data, const std::string& file)
   return writer->Write() == 1;
 }
 
-void writePartsCsv(vtkPolyData* model, const std::string& file)
+bool writePartsCsv(vtkPolyData* model, const std::string& file)
 {
   std::ofstream out(file);
   vtkFieldData* fd = model->GetFieldData();
@@ -251,9 +251,11 @@ void writePartsCsv(vtkPolyData* model, const std::string& file)
         << extent->GetComponent(p, 2) << "," << thickness->GetComponent(p, 0) << ","
         << ratio->GetComponent(p, 0) << "," << shapes[(s >= 0 && s <= 3) ? s : 3] << "\n";
   }
+  out.flush();
+  return static_cast<bool>(out);
 }
 
-void writeContactsCsv(vtkPolyData* model, const std::string& file)
+bool writeContactsCsv(vtkPolyData* model, const std::string& file)
 {
   std::ofstream out(file);
   vtkFieldData* fd = model->GetFieldData();
@@ -295,6 +297,8 @@ void writeContactsCsv(vtkPolyData* model, const std::string& file)
     }
     out << "\n";
   }
+  out.flush();
+  return static_cast<bool>(out);
 }
 
 // "TenonThicknessMm" -> "tenon_thickness_mm", "PartA" -> "part_a".
@@ -321,7 +325,7 @@ std::string snakeCase(const std::string& name)
 }
 
 // A table (cut list, joint list) as CSV, the column names in snake case.
-void writeTableCsv(vtkTable* table, const std::string& file)
+bool writeTableCsv(vtkTable* table, const std::string& file)
 {
   std::ofstream out(file);
   for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
@@ -352,6 +356,8 @@ void writeTableCsv(vtkTable* table, const std::string& file)
     }
     out << "\n";
   }
+  out.flush();
+  return static_cast<bool>(out);
 }
 
 // The model as one OBJ (an object per part) and one STL per part in parts/.
@@ -460,8 +466,16 @@ int writeModelOutputs(vtkPolyData* model,
     std::cerr << "mesh2fab: cannot write the model to '" << options.out << "'\n";
     return ExitInternal;
   }
-  writePartsCsv(model, base + "parts.csv");
-  writeContactsCsv(model, base + "contacts.csv");
+  for (const auto& [file, ok] :
+    { std::pair{ "parts.csv", writePartsCsv(model, base + "parts.csv") },
+      std::pair{ "contacts.csv", writeContactsCsv(model, base + "contacts.csv") } })
+  {
+    if (!ok)
+    {
+      std::cerr << "mesh2fab: cannot write '" << base + file << "'\n";
+      return ExitInternal;
+    }
+  }
   vtkFieldData* fd = model->GetFieldData();
   report["parts"] = fd->GetAbstractArray(mesh2fab::arrays::PartName)->GetNumberOfTuples();
   report["contacts"] = fd->GetArray(mesh2fab::arrays::ContactPair)->GetNumberOfTuples();
@@ -484,7 +498,14 @@ int writeModelOutputs(vtkPolyData* model,
   written.insert(written.end(), alreadyWritten.begin(), alreadyWritten.end());
   written.push_back("report.json");
   report["outputs"] = written;
-  std::ofstream(base + "report.json") << std::setw(2) << report << "\n";
+  std::ofstream out(base + "report.json");
+  out << std::setw(2) << report << "\n";
+  out.flush();
+  if (!out)
+  {
+    std::cerr << "mesh2fab: cannot write '" << base << "report.json'\n";
+    return ExitInternal;
+  }
   return ExitSuccess;
 }
 
@@ -709,9 +730,14 @@ int runAnalyze(const CommonOptions& options, Stage stage)
       return ExitInternal;
     }
     auto* cuts = vtkTable::SafeDownCast(specification->GetOutputDataObject(0));
-    writeTableCsv(cuts, options.out + "/cutlist.csv");
-    writeTableCsv(
-      vtkTable::SafeDownCast(specification->GetOutputDataObject(1)), options.out + "/joints.csv");
+    if (!writeTableCsv(cuts, options.out + "/cutlist.csv") ||
+      !writeTableCsv(vtkTable::SafeDownCast(specification->GetOutputDataObject(1)),
+        options.out + "/joints.csv"))
+    {
+      std::cerr << "mesh2fab: cannot write the cut list or the joint list to '" << options.out
+                << "'\n";
+      return ExitInternal;
+    }
     report["cut_list_rows"] = cuts->GetNumberOfRows();
     extraOutputs.push_back("cutlist.csv");
     extraOutputs.push_back("joints.csv");

@@ -98,6 +98,17 @@ for args, words in (
     code, text = run(*args)
     check(code == 2 and words in text, "%s: exit %d: %s" % (args, code, text))
 
+# A full disk: every output is checked; exit 1 and the file named.
+if os.path.exists("/dev/full"):
+    for command, name in ((("analyze", chair), "parts.csv"),
+                          (("reform", chair, "--to", "metal", "--no-picture"), "cutlist.csv"),
+                          (("reform", chair, "--to", "metal", "--no-picture", "--no-forming"), "report.json")):
+        out = os.path.join(work, "full-" + name)
+        os.makedirs(out)
+        os.symlink("/dev/full", os.path.join(out, name))
+        code, text = run(*command, "--out", out, "--overwrite")
+        check(code == 1 and "cannot write" in text and out in text, "full disk at %s: %d %s" % (name, code, text))
+
 # Without a display: everything but the picture, and a message saying so.
 env = dict(os.environ)
 env.pop("DISPLAY", None)
