@@ -433,6 +433,60 @@ Eigen::Vector3d nearestFaceNormal(const OrientedBox& box,
   return sign * box.axes.col(best);
 }
 
+// The outward normal of the face of `box` that `other` lies against at
+// `point`, and the box's size along it: of `other`'s surface near the point,
+// the samples that touch the box's surface each vote for the face they lie
+// on. The face nearest the point alone is not enough: a stretcher that meets a
+// long leg near its foot is nearer the leg's end face than its side in the
+// box's own proportions, and a fastener there would run the length of the leg.
+Eigen::Vector3d contactFaceNormal(const OrientedBox& box,
+  const Part& other,
+  const Eigen::Vector3d& point,
+  double& size)
+{
+  const double radius = 2.0 * std::max(box.extent[1], other.box.extent[1]);
+  const double band = 0.25 * std::min(box.extent[2], other.box.extent[2]);
+  std::mt19937_64 generator(11);
+  std::array<int, 6> votes{};
+  int count = 0;
+  for (const SurfaceSample& sample : sampleSurfaceBySpacing(other.vertices,
+         other.faces,
+         std::max(band, radius / 40.0),
+         20000,
+         generator))
+  {
+    if ((sample.position - point).norm() > radius)
+    {
+      continue;
+    }
+    const Eigen::Vector3d local = box.axes.transpose() * (sample.position - box.center);
+    int face = 0;
+    double outside = -std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 6; ++k)
+    {
+      const double d = (k % 2 == 0 ? 1.0 : -1.0) * local[k / 2] - 0.5 * box.extent[k / 2];
+      if (d > outside)
+      {
+        outside = d;
+        face = k;
+      }
+    }
+    if (std::abs(outside) <= band)
+    {
+      ++votes[static_cast<std::size_t>(face)];
+      ++count;
+    }
+  }
+  if (count == 0)
+  {
+    return nearestFaceNormal(box, point, size);
+  }
+  const auto best =
+    static_cast<int>(std::max_element(votes.begin(), votes.end()) - votes.begin());
+  size = box.extent[best / 2];
+  return (best % 2 == 0 ? 1.0 : -1.0) * box.axes.col(best / 2);
+}
+
 // The frame of a joint across the face part's face nearest the contact (for
 // parts that meet side to face, not end to face): a = into the face part along
 // the face's inward normal, w = the end part's long axis laid on the face, the
@@ -443,7 +497,8 @@ EndFrame faceFrame(const Model& model, const Contact& contact, int end, int face
   const OrientedBox& e = model.parts[static_cast<std::size_t>(end)].box;
   const OrientedBox& f = model.parts[static_cast<std::size_t>(face)].box;
   double faceSize = 0.0;
-  const Eigen::Vector3d normal = nearestFaceNormal(f, contact.point, faceSize);
+  const Eigen::Vector3d normal =
+    contactFaceNormal(f, model.parts[static_cast<std::size_t>(end)], contact.point, faceSize);
   EndFrame frame;
   frame.a = -normal;
   Eigen::Vector3d w = e.axes.col(0) - e.axes.col(0).dot(frame.a) * frame.a;
@@ -1447,13 +1502,19 @@ Status formJoints(Model& model,
         // The seam runs round the smaller member where it meets the other:
         // across its local direction when its end meets the other part (a
         // tube on a frame), else parallel to the other part's face.
-        const int small = endBox.volume() <= faceBox.volume() ? end : face;
+        // A member (a bar or tube) meeting a sheet or a block is the one the
+        // seam runs round (a leg under a seat sheet is welded round its top,
+        // not along a section of the sheet); else the smaller part.
+        auto isMember = [](const OrientedBox& box) { return box.extent[0] >= 3.0 * box.extent[1]; };
+        const int small = isMember(endBox) != isMember(faceBox)
+          ? (isMember(endBox) ? end : face)
+          : (endBox.volume() <= faceBox.volume() ? end : face);
         const int large = small == end ? face : end;
         const Part& member = model.parts[static_cast<std::size_t>(small)];
         const OrientedBox& other = model.parts[static_cast<std::size_t>(large)].box;
         const double size = member.box.extent[2];
         double faceSize = 0.0;
-        const Eigen::Vector3d faceNormal = nearestFaceNormal(other, contact.point, faceSize);
+        const Eigen::Vector3d faceNormal = contactFaceNormal(other, member, contact.point, faceSize);
         std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> planes; // (point, normal)
         if (endness(member, contact.point) >= 0.5 || member.shapeClass == ShapeClass::Curvilinear)
         {
@@ -1553,7 +1614,8 @@ Status formJoints(Model& model,
       case JointKind::Rivet:
       {
         double faceSize = 0.0;
-        const Eigen::Vector3d normal = nearestFaceNormal(faceBox, contact.point, faceSize);
+        const Eigen::Vector3d normal = contactFaceNormal(
+          faceBox, model.parts[static_cast<std::size_t>(end)], contact.point, faceSize);
         const double intoEnd = std::min(3.0 * faceSize, 0.5 * sizeAlong(endBox, normal));
         const double radius = std::min(faceSize, endBox.extent[2]) / 6.0;
         const Eigen::Vector3d entry = contact.point - faceSize * normal;

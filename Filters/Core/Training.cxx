@@ -11,7 +11,13 @@
 #include <mutex>
 #include <random>
 #include <sstream>
+#include <cerrno>
+#include <ctime>
+#include <functional>
+#include <dirent.h>
 #include <sys/stat.h>
+#include <unistd.h>
+#include <utime.h>
 
 namespace mesh2fab
 {
@@ -64,7 +70,7 @@ struct Hasher
 std::string databaseKey(const std::vector<Model>& models, const TrainingOptions& options)
 {
   Hasher h;
-  h.pod(std::uint32_t(2)); // format of the trained data
+  h.pod(std::uint32_t(3)); // format of the trained data
   h.pod(options.clusters);
   h.pod(options.kmeansIterations);
   h.pod(options.seed);
@@ -386,11 +392,12 @@ Status trainDatabase(const std::vector<Model>& models,
 
 namespace
 {
-constexpr char magic[8] = { 'M', '2', 'F', 'T', 'R', 'N', '0', '1' };
+// Format 02: the payload is followed by its FNV-1a checksum (8 bytes).
+constexpr char magic[8] = { 'M', '2', 'F', 'T', 'R', 'N', '0', '2' };
 
 struct Writer
 {
-  std::ofstream& out;
+  std::ostream& out;
   template <class T>
   void pod(const T& v)
   {
@@ -412,7 +419,7 @@ struct Writer
 
 struct Reader
 {
-  std::ifstream& in;
+  std::istream& in;
   bool ok = true;
   template <class T>
   void pod(T& v)
@@ -451,15 +458,9 @@ struct Reader
 
 Status saveTrainedDatabase(const TrainedDatabase& t, const std::string& fileName)
 {
-  const std::string temporary = fileName + ".part";
+  std::ostringstream out(std::ios::binary);
   {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out)
-    {
-      return Status::error("cannot write '" + temporary + "'");
-    }
     Writer w{ out };
-    out.write(magic, sizeof magic);
     w.text(t.key);
     w.pod(t.numberOfModels);
     w.pod(static_cast<std::uint64_t>(t.categories.size()));
@@ -512,11 +513,33 @@ Status saveTrainedDatabase(const TrainedDatabase& t, const std::string& fileName
         w.matrix(t.compactPairTables[i][j]);
       }
     }
-    if (!out)
+  }
+  const std::string payload = out.str();
+  Hasher h;
+  h.bytes(payload.data(), payload.size());
+  // A temporary name of this writer's own (processes that train the same
+  // database at once each write their own file), moved into place in one step.
+  std::string temporary = fileName + ".XXXXXX";
+  const int descriptor = mkstemp(&temporary[0]);
+  if (descriptor < 0)
+  {
+    return Status::error("cannot write '" + fileName + "': " + std::strerror(errno));
+  }
+  close(descriptor);
+  {
+    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
+    file.write(magic, sizeof magic);
+    file.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+    file.write(reinterpret_cast<const char*>(&h.value), sizeof h.value);
+    file.flush();
+    if (!file)
     {
+      file.close();
+      std::remove(temporary.c_str());
       return Status::error("cannot write '" + temporary + "'");
     }
   }
+  chmod(temporary.c_str(), 0644);
   if (std::rename(temporary.c_str(), fileName.c_str()) != 0)
   {
     std::remove(temporary.c_str());
@@ -527,16 +550,34 @@ Status saveTrainedDatabase(const TrainedDatabase& t, const std::string& fileName
 
 Status loadTrainedDatabase(const std::string& fileName, TrainedDatabase& t)
 {
-  std::ifstream in(fileName, std::ios::binary);
-  if (!in)
+  std::string bytes;
   {
-    return Status::error("cannot open '" + fileName + "'");
+    std::ifstream file(fileName, std::ios::binary);
+    if (!file)
+    {
+      return Status::error("cannot open '" + fileName + "'");
+    }
+    bytes.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
+    if (file.bad())
+    {
+      return Status::error("cannot read '" + fileName + "'");
+    }
   }
-  char header[sizeof magic];
-  if (!in.read(header, sizeof header) || std::memcmp(header, magic, sizeof magic) != 0)
+  std::uint64_t stored = 0;
+  if (bytes.size() < sizeof magic + sizeof stored ||
+    std::memcmp(bytes.data(), magic, sizeof magic) != 0)
   {
-    return Status::error("'" + fileName + "' is not a trained database");
+    return Status::error("'" + fileName + "' is not a trained database of this version");
   }
+  const std::size_t payloadSize = bytes.size() - sizeof magic - sizeof stored;
+  std::memcpy(&stored, bytes.data() + sizeof magic + payloadSize, sizeof stored);
+  Hasher h;
+  h.bytes(bytes.data() + sizeof magic, payloadSize);
+  if (h.value != stored)
+  {
+    return Status::error("'" + fileName + "' fails its checksum (damaged or changed)");
+  }
+  std::istringstream in(bytes.substr(sizeof magic, payloadSize), std::ios::binary);
   t = TrainedDatabase();
   Reader r{ in };
   r.text(t.key);
@@ -612,6 +653,28 @@ Status loadTrainedDatabase(const std::string& fileName, TrainedDatabase& t)
   {
     r.ok = r.ok && c >= 0 && c < partCount;
   }
+  // The shapes the stages index by: a table per material pair over the
+  // candidates, a positive bin width, finite histograms in [0, 1].
+  const Eigen::Index k = static_cast<Eigen::Index>(t.candidates.size());
+  r.ok = r.ok && t.numberOfModels > 0 && partCount > 0 && k > 0 &&
+    std::isfinite(t.angleBinWidth) && t.angleBinWidth > 0.0;
+  for (int i = 0; i < 2; ++i)
+  {
+    for (int j = 0; j < 2; ++j)
+    {
+      for (const Eigen::MatrixXd* m : { &t.pairTables[i][j], &t.compactPairTables[i][j] })
+      {
+        r.ok = r.ok && m->rows() == k && m->cols() == k && m->allFinite();
+      }
+    }
+  }
+  for (const auto& histogram : t.angleHistograms)
+  {
+    for (double v : histogram)
+    {
+      r.ok = r.ok && std::isfinite(v) && v >= 0.0 && v <= 1.0;
+    }
+  }
   if (!r.ok)
   {
     t = TrainedDatabase();
@@ -686,6 +749,49 @@ bool makeDirectories(const std::string& path)
 }
 } // namespace
 
+void pruneTrainingCache(const std::string& cacheDirectory, int keep)
+{
+  DIR* dir = opendir(cacheDirectory.c_str());
+  if (!dir)
+  {
+    return;
+  }
+  // (modification time, name) of the cache's files; a writer's temporary
+  // (trained-KEY.bin.XXXXXX) older than an hour is a crashed writer's.
+  std::vector<std::pair<std::int64_t, std::string>> files;
+  const std::int64_t now = static_cast<std::int64_t>(std::time(nullptr));
+  while (const dirent* entry = readdir(dir))
+  {
+    const std::string name = entry->d_name;
+    if (name.rfind("trained-", 0) != 0)
+    {
+      continue;
+    }
+    const std::string path = cacheDirectory + "/" + name;
+    struct stat info;
+    if (stat(path.c_str(), &info) != 0 || !S_ISREG(info.st_mode))
+    {
+      continue;
+    }
+    const std::int64_t modified = static_cast<std::int64_t>(info.st_mtime);
+    const bool complete = name.size() > 4 && name.compare(name.size() - 4, 4, ".bin") == 0;
+    if (complete)
+    {
+      files.emplace_back(modified, path);
+    }
+    else if (now - modified > 3600)
+    {
+      std::remove(path.c_str());
+    }
+  }
+  closedir(dir);
+  std::sort(files.begin(), files.end(), std::greater<>());
+  for (std::size_t i = static_cast<std::size_t>(std::max(keep, 0)); i < files.size(); ++i)
+  {
+    std::remove(files[i].second.c_str());
+  }
+}
+
 Status cachedTraining(const std::vector<Model>& models,
   const TrainingOptions& options,
   const std::string& cacheDirectory,
@@ -708,9 +814,28 @@ Status cachedTraining(const std::vector<Model>& models,
     cacheDirectory.empty() ? std::string() : cacheDirectory + "/trained-" + key + ".bin";
   auto fresh = std::make_shared<TrainedDatabase>();
   bool loaded = false;
+  std::string refused;
   if (!file.empty())
   {
-    loaded = loadTrainedDatabase(file, *fresh).ok() && fresh->key == key;
+    struct stat info;
+    if (stat(file.c_str(), &info) == 0)
+    {
+      const Status status = loadTrainedDatabase(file, *fresh);
+      loaded = status.ok() && fresh->key == key;
+      if (loaded)
+      {
+        utime(file.c_str(), nullptr); // pruning keeps the most recently used
+      }
+      else
+      {
+        refused = status.ok() ? "'" + file + "' was trained from another database"
+                              : status.message();
+      }
+    }
+  }
+  if (!refused.empty())
+  {
+    warnings.push_back("training cache refused: " + refused + "; trained again and rewritten");
   }
   if (!loaded)
   {
@@ -726,6 +851,10 @@ Status cachedTraining(const std::vector<Model>& models,
       {
         warnings.push_back("cannot write the training cache in '" + cacheDirectory +
           "': the database will be trained again in the next session");
+      }
+      else
+      {
+        pruneTrainingCache(cacheDirectory, maximumCacheFiles);
       }
     }
   }

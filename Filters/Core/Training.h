@@ -95,7 +95,11 @@ Status trainDatabase(const std::vector<Model>& models,
   TrainedDatabase& trained,
   Warnings& warnings);
 
-// Binary form of a trained database, for the disk cache.
+// Binary form of a trained database, for the disk cache: a version tag, the
+// content and its checksum. Loading refuses a file of another version, one
+// whose checksum fails (damaged, or edited by hand) and one whose tables do not
+// fit its candidates. Saving writes a temporary of the writer's own and moves
+// it into place, so processes that train at once never share a file.
 Status saveTrainedDatabase(const TrainedDatabase& trained, const std::string& fileName);
 Status loadTrainedDatabase(const std::string& fileName, TrainedDatabase& trained);
 
@@ -105,13 +109,22 @@ std::string defaultCacheDirectory();
 
 // The trained database for `models`: from the memory cache, else from the disk
 // cache in `cacheDirectory` (empty: no disk cache), else trained now and
-// stored in both. `trainedNow` tells which happened.
+// stored in both. `trainedNow` tells which happened. A disk cache file that
+// cannot be used (damaged, another version, another database under its name)
+// is reported in `warnings`, trained again and rewritten.
 Status cachedTraining(const std::vector<Model>& models,
   const TrainingOptions& options,
   const std::string& cacheDirectory,
   std::shared_ptr<const TrainedDatabase>& trained,
   bool& trainedNow,
   Warnings& warnings);
+
+// The disk cache keeps the `keep` most recently used trained databases
+// (each is a few megabytes) and removes the rest, and writers' temporaries
+// left for over an hour. cachedTraining prunes to maximumCacheFiles after
+// each write.
+constexpr int maximumCacheFiles = 8;
+void pruneTrainingCache(const std::string& cacheDirectory, int keep);
 
 // Empties the memory cache (tests, and long sessions that load many databases).
 void clearTrainingCache();

@@ -248,6 +248,62 @@ TEST(JointForming, DowelsAreDrilledIntoBothPartsAndAdded)
   EXPECT_EQ(rows[2].parts.size(), 2u);
 }
 
+TEST(JointForming, AFastenerNearALegsFootCrossesTheLegNotItsLength)
+{
+  // A 40 mm steel leg 700 mm tall and a stretcher bolted to its side at its
+  // foot, set 4 mm into it (as a reformed model leaves them): the contact is
+  // nearer the leg's end face than its side in the leg's own proportions, but
+  // the bolt goes across the leg, through its 40 mm and into the stretcher,
+  // its axis horizontal.
+  for (const char* type : { "bolt", "screw", "rivet" })
+  {
+    Model model = joined(boxPart("leg", { 0.0, 0.0, 0.0 }, { 0.04, 0.04, 0.7 }, Material::Metal),
+      boxPart("stretcher", { 0.036, 0.01, 0.0 }, { 0.44, 0.03, 0.02 }, Material::Metal),
+      type);
+    JointFormingReport report;
+    Warnings warnings;
+    ASSERT_TRUE(formJoints(model, JointFormingOptions(), report, warnings).ok());
+    ASSERT_EQ(report.markers.size(), 2u) << type;
+    const JointMarker& axis = report.markers[0];
+    ASSERT_EQ(axis.points.size(), 2u);
+    const Eigen::Vector3d direction = (axis.points[1] - axis.points[0]).normalized();
+    EXPECT_NEAR(direction.x(), 1.0, 1e-9) << type;
+    // It enters on the leg's far side and stays within the model's height.
+    EXPECT_NEAR(axis.points[0].x(), 0.0, 4e-3) << type;
+    for (const Eigen::Vector3d& p : axis.points)
+    {
+      EXPECT_NEAR(p.z(), 0.01, 0.005) << type;
+    }
+  }
+}
+
+TEST(JointForming, ALegWeldedUnderASheetIsWeldedRoundItsTop)
+{
+  // A 30 mm tube leg under the corner of a 2 mm steel seat sheet: the sheet
+  // is the smaller part by volume, but the seam runs round the leg's top, not
+  // along a section of the sheet.
+  Model model = joined(boxPart("seat", { 0.0, 0.0, 0.45 }, { 0.4, 0.4, 0.452 }, Material::Metal),
+    boxPart("leg", { 0.0, 0.0, 0.0 }, { 0.03, 0.03, 0.45 }, Material::Metal),
+    "weld");
+  JointFormingReport report;
+  Warnings warnings;
+  ASSERT_TRUE(formJoints(model, JointFormingOptions(), report, warnings).ok());
+  ASSERT_EQ(report.markers.size(), 1u);
+  const JointMarker& seam = report.markers[0];
+  ASSERT_GE(seam.points.size(), 4u);
+  Eigen::Vector3d lo = seam.points[0], hi = seam.points[0];
+  for (const Eigen::Vector3d& p : seam.points)
+  {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  // Within the leg's 30 x 30 mm, just under the sheet.
+  EXPECT_LT((hi - lo).head<2>().maxCoeff(), 0.031);
+  EXPECT_GT((hi - lo).head<2>().maxCoeff(), 0.02);
+  EXPECT_GT(lo.z(), 0.44);
+  EXPECT_LT(hi.z(), 0.452);
+}
+
 TEST(JointForming, DowelsCrossASideToFaceContact)
 {
   // A 40 x 40 mm rail lying along the edge of an 18 mm board: the dowels go

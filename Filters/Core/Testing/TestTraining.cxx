@@ -10,6 +10,11 @@
 #include <cstdio>
 #include <fstream>
 #include <random>
+#include <thread>
+
+#include <dirent.h>
+#include <sys/stat.h>
+#include <utime.h>
 
 namespace mesh2fab
 {
@@ -197,6 +202,161 @@ TEST(Training, CacheTrainsOncePerContent)
   TrainedDatabase damaged;
   EXPECT_FALSE(loadTrainedDatabase(file, damaged).ok());
   clearTrainingCache();
+}
+
+std::string readBytes(const std::string& file)
+{
+  std::ifstream in(file, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+void writeBytes(const std::string& file, const std::string& bytes)
+{
+  std::ofstream(file, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+TEST(Training, ADamagedOrEditedCacheIsRefusedRetrainedAndRepaired)
+{
+  char pattern[] = "/tmp/mesh2fab-cache-XXXXXX";
+  const std::string folder = mkdtemp(pattern);
+  clearTrainingCache();
+  const std::vector<Model> models = smallDatabase(1);
+  TrainingOptions options;
+  options.clusters = 6;
+  std::shared_ptr<const TrainedDatabase> original, again;
+  bool trainedNow = false;
+  Warnings warnings;
+  ASSERT_TRUE(cachedTraining(models, options, folder, original, trainedNow, warnings).ok());
+  const std::string file = folder + "/trained-" + original->key + ".bin";
+  const std::string good = readBytes(file);
+  ASSERT_GT(good.size(), 1000u);
+  const std::size_t keyEnd = 8 + 8 + original->key.size();
+
+  // Of the right size and header, the content after the key zeroed: refused
+  // (it crashed reform when it was read as is), trained again, rewritten.
+  std::string zeroed = good;
+  std::fill(zeroed.begin() + static_cast<std::ptrdiff_t>(keyEnd), zeroed.end(), '\0');
+  writeBytes(file, zeroed);
+  TrainedDatabase probe;
+  const Status refused = loadTrainedDatabase(file, probe);
+  EXPECT_FALSE(refused.ok());
+  EXPECT_NE(refused.message().find("checksum"), std::string::npos) << refused.message();
+  clearTrainingCache();
+  warnings.clear();
+  ASSERT_TRUE(cachedTraining(models, options, folder, again, trainedNow, warnings).ok());
+  EXPECT_TRUE(trainedNow);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("refused"), std::string::npos) << warnings[0];
+  EXPECT_EQ(readBytes(file), good); // repaired
+  EXPECT_TRUE(again->pairTables[0][1].isApprox(original->pairTables[0][1]));
+
+  // One histogram value changed by hand: the checksum fails.
+  std::string edited = good;
+  const double* first = &original->angleHistograms[0][0];
+  const std::string needle(reinterpret_cast<const char*>(first), sizeof(double));
+  const std::size_t at = edited.find(needle, keyEnd);
+  ASSERT_NE(at, std::string::npos);
+  edited[at + 7] = static_cast<char>(edited[at + 7] ^ 0x01);
+  writeBytes(file, edited);
+  EXPECT_FALSE(loadTrainedDatabase(file, probe).ok());
+  clearTrainingCache();
+  warnings.clear();
+  ASSERT_TRUE(cachedTraining(models, options, folder, again, trainedNow, warnings).ok());
+  EXPECT_TRUE(trainedNow);
+  EXPECT_EQ(readBytes(file), good);
+
+  // An empty file, and one of another format version.
+  writeBytes(file, "");
+  EXPECT_FALSE(loadTrainedDatabase(file, probe).ok());
+  std::string older = good;
+  older[7] = '1';
+  writeBytes(file, older);
+  EXPECT_FALSE(loadTrainedDatabase(file, probe).ok());
+  clearTrainingCache();
+}
+
+TEST(Training, WritersOfOneCacheFileAtOnceEachSucceed)
+{
+  char pattern[] = "/tmp/mesh2fab-cache-XXXXXX";
+  const std::string folder = mkdtemp(pattern);
+  clearTrainingCache();
+  TrainingOptions options;
+  options.clusters = 6;
+  TrainedDatabase trained;
+  Warnings warnings;
+  ASSERT_TRUE(trainDatabase(smallDatabase(1), options, trained, warnings).ok());
+  const std::string file = folder + "/trained-" + trained.key + ".bin";
+  // Six writers at once (six processes used to share one temporary name, and
+  // all but one failed to move it into place).
+  std::vector<std::thread> writers;
+  std::vector<int> ok(6, 0);
+  for (int w = 0; w < 6; ++w)
+  {
+    writers.emplace_back([&, w]() {
+      for (int round = 0; round < 5; ++round)
+      {
+        ok[static_cast<std::size_t>(w)] += saveTrainedDatabase(trained, file).ok() ? 1 : 0;
+      }
+    });
+  }
+  for (auto& t : writers)
+  {
+    t.join();
+  }
+  for (int count : ok)
+  {
+    EXPECT_EQ(count, 5);
+  }
+  TrainedDatabase loaded;
+  ASSERT_TRUE(loadTrainedDatabase(file, loaded).ok());
+  EXPECT_EQ(loaded.key, trained.key);
+  // No temporary is left behind.
+  int entries = 0;
+  if (DIR* dir = opendir(folder.c_str()))
+  {
+    while (const dirent* e = readdir(dir))
+    {
+      entries += e->d_name[0] == '.' ? 0 : 1;
+    }
+    closedir(dir);
+  }
+  EXPECT_EQ(entries, 1);
+}
+
+TEST(Training, TheDiskCacheKeepsTheMostRecentlyUsedFiles)
+{
+  char pattern[] = "/tmp/mesh2fab-cache-XXXXXX";
+  const std::string folder = mkdtemp(pattern);
+  // Ten cache files written an hour apart, oldest first, and a writer's
+  // temporary left two hours ago.
+  const std::time_t now = std::time(nullptr);
+  for (int i = 0; i < 10; ++i)
+  {
+    const std::string name = folder + "/trained-" + std::to_string(i) + ".bin";
+    writeBytes(name, "x");
+    utimbuf times{ now - (10 - i) * 3600, now - (10 - i) * 3600 };
+    utime(name.c_str(), &times);
+  }
+  const std::string stale = folder + "/trained-9.bin.Ab12Cd";
+  writeBytes(stale, "x");
+  utimbuf old{ now - 7200, now - 7200 };
+  utime(stale.c_str(), &old);
+  const std::string fresh = folder + "/trained-9.bin.Xy34Zw";
+  writeBytes(fresh, "x");
+  const std::string other = folder + "/notes.txt";
+  writeBytes(other, "x");
+  pruneTrainingCache(folder, 4);
+  auto exists = [](const std::string& path) {
+    struct stat info;
+    return stat(path.c_str(), &info) == 0;
+  };
+  for (int i = 0; i < 10; ++i)
+  {
+    EXPECT_EQ(exists(folder + "/trained-" + std::to_string(i) + ".bin"), i >= 6) << i;
+  }
+  EXPECT_FALSE(exists(stale));
+  EXPECT_TRUE(exists(fresh)); // a writer may be at work on it
+  EXPECT_TRUE(exists(other)); // not the cache's
 }
 
 } // namespace
