@@ -20,6 +20,7 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <dlfcn.h>
+#include <sys/stat.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -113,8 +114,23 @@ bool ReadDatabaseFile(const std::string& fileName,
     return false;
   }
   // Check the index file before VTK parses it, so that a damaged database gets
-  // one clear message: a complete XML file of the right type whose pieces exist.
+  // one clear message: a regular file of bounded size (not a device such as
+  // /dev/zero), a complete XML file of the right type whose pieces exist, and
+  // whose indices count its own entries (VTK allocates up to the largest).
   {
+    struct stat info;
+    constexpr long long largestIndex = 64ll << 20;
+    if (stat(fileName.c_str(), &info) != 0 || !S_ISREG(info.st_mode))
+    {
+      error = "the database '" + fileName + "' is not a regular file";
+      return false;
+    }
+    if (static_cast<long long>(info.st_size) > largestIndex)
+    {
+      error = "the database '" + fileName + "' is " + std::to_string(info.st_size) +
+        " bytes, more than an index file can be (" + std::to_string(largestIndex) + ")";
+      return false;
+    }
     std::ifstream in(fileName);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (text.find("<VTKFile") == std::string::npos ||
@@ -128,7 +144,34 @@ bool ReadDatabaseFile(const std::string& fileName,
       error = "the database '" + fileName + "' is truncated";
       return false;
     }
-    const std::string folder = vtksys::SystemTools::GetFilenamePath(fileName);
+    std::size_t entries = 0;
+    for (std::size_t at = text.find("index=\""); at != std::string::npos;
+         at = text.find("index=\"", at + 1))
+    {
+      ++entries;
+    }
+    for (std::size_t at = text.find("index=\""); at != std::string::npos;
+         at = text.find("index=\"", at + 1))
+    {
+      const std::size_t begin = at + 7;
+      const std::size_t end = text.find('"', begin);
+      const std::string value = text.substr(begin, end == std::string::npos ? 0 : end - begin);
+      char* stop = nullptr;
+      const long long index = std::strtoll(value.c_str(), &stop, 10);
+      if (value.empty() || *stop != '\0' || index < 0 ||
+        static_cast<unsigned long long>(index) >= entries)
+      {
+        error = "the database '" + fileName + "' is damaged: index \"" + value.substr(0, 40) +
+          "\" where it has " + std::to_string(entries) + " entries";
+        return false;
+      }
+    }
+    // The folder of a bare file name is the working folder.
+    std::string folder = vtksys::SystemTools::GetFilenamePath(fileName);
+    if (folder.empty())
+    {
+      folder = ".";
+    }
     for (std::size_t at = text.find("file=\""); at != std::string::npos;
          at = text.find("file=\"", at + 1))
     {

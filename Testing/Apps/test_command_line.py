@@ -155,6 +155,21 @@ code, text = run("database", "build", "--overwrite", "--out", database, folder)
 check(code == 2 and "mesh2fab-tags.json" in text and "joints[2]" in text, "bad tags: %d %s" % (code, text))
 code, text = run("database", "info", os.path.join(work, "missing.vtpc"))
 check(code == 2 and "does not exist" in text, "missing database: %d %s" % (code, text))
+# A database named by its bare file name from its own folder.
+result = subprocess.run([tool, "database", "info", "mine.vtpc"], capture_output=True, text=True,
+                        env=env, timeout=300, cwd=os.path.dirname(database))
+check(result.returncode == 0 and "1 models, 6 parts" in result.stdout,
+      "bare database name: %d %s" % (result.returncode, result.stdout + result.stderr))
+# A device, and an index that names an entry two billion places away.
+code, text = run("database", "info", "/dev/zero")
+check(code == 2 and "not a regular file" in text, "/dev/zero database: %d %s" % (code, text))
+with open(database) as f:
+    index = f.read()
+huge = os.path.join(os.path.dirname(database), "huge.vtpc")
+with open(huge, "w") as f:
+    f.write(index.replace('<Partitions index="0"', '<Partitions index="2000000000"', 1))
+code, text = run("database", "info", huge)
+check(code == 2 and "2000000000" in text and "huge.vtpc" in text, "huge index: %d %s" % (code, text))
 # suggest: materials for a real model against the default database and a user database.
 code, text = run("suggest", os.path.join(data, "ikea", "table_lack"), "--out", os.path.join(work, "s1"))
 check(code == 0 and "suggested materials for 6 parts" in text, "suggest: %d %s" % (code, text))
