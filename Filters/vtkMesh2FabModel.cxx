@@ -1,5 +1,7 @@
 #include "vtkMesh2FabModel.h"
 
+#include "ObjParts.h"
+
 #include "vtkMesh2FabArrayNames.h"
 
 #include "DisjointSets.h"
@@ -385,6 +387,13 @@ bool ReadModel(vtkPolyData* input, PolyDataModel& result, std::string& error)
       error = "the PartName array has fewer names than parts";
       return false;
     }
+  }
+  {
+    // Names as every writer can carry them (no control bytes, bounded,
+    // unique); the part reader reports each change, this conversion of a
+    // pipeline's own data does it quietly.
+    mesh2fab::Warnings quiet;
+    mesh2fab::cleanPartNames(model.parts, quiet);
   }
   auto forEachPart = [&](vtkDataArray* array, auto&& assign)
   {

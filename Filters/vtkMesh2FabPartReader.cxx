@@ -532,6 +532,7 @@ int vtkMesh2FabPartReader::RequestData(vtkInformation*,
       << "' is not a file Mesh2Fab reads (.obj, .ply, .stl, .vtp, or a folder of them).");
     return 0;
   }
+  mesh2fab::cleanPartNames(model.parts, warnings);
   for (const auto& w : warnings)
   {
     vtkWarningMacro(<< "'" << path << "': " << w);

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <unordered_map>
 
@@ -55,6 +56,30 @@ std::string trimmed(const std::string& s)
 }
 } // namespace
 
+namespace
+{
+// `text` cut to at most `size` bytes without splitting a UTF-8 sequence.
+std::string cutAtCharacter(const std::string& text, std::size_t size)
+{
+  if (text.size() <= size)
+  {
+    return text;
+  }
+  std::size_t end = size;
+  while (end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80)
+  {
+    --end;
+  }
+  return text.substr(0, end);
+}
+
+// A name for a warning: printable, and short.
+std::string shown(const std::string& name)
+{
+  return "'" + cutAtCharacter(name, 40) + (name.size() > 40 ? "...'" : "'");
+}
+} // namespace
+
 Status parseObjParts(std::istream& input,
   const std::string& defaultName,
   std::vector<Part>& parts,
@@ -65,6 +90,7 @@ Status parseObjParts(std::istream& input,
   std::map<std::string, std::size_t> groupByName;
   std::size_t current = 0;
   bool haveCurrent = false;
+  std::set<std::string> reopened;
   auto openGroup = [&](const std::string& name)
   {
     auto it = groupByName.find(name);
@@ -72,6 +98,10 @@ Status parseObjParts(std::istream& input,
     {
       it = groupByName.emplace(name, groups.size()).first;
       groups.push_back({ name, {} });
+    }
+    else if (haveCurrent && it->second != current)
+    {
+      reopened.insert(name);
     }
     current = it->second;
     haveCurrent = true;
@@ -163,6 +193,13 @@ Status parseObjParts(std::istream& input,
     warnings.push_back(
       std::to_string(skippedFaces) + " faces with fewer than 3 vertices were skipped");
   }
+  if (!reopened.empty())
+  {
+    warnings.push_back(std::to_string(reopened.size()) +
+      " group names appear more than once with other groups between (" + shown(*reopened.begin()) +
+      (reopened.size() > 1 ? ", ..." : "") +
+      "); as OBJ defines, the faces of each name are read as one part");
+  }
   parts.clear();
   for (const auto& group : groups)
   {
@@ -229,7 +266,79 @@ std::string fileSafeName(const std::string& name)
       std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
     c = keep ? c : '_';
   }
+  if (safe.size() > maximumPartNameLength)
+  {
+    safe.resize(maximumPartNameLength);
+  }
   return safe;
+}
+
+
+void cleanPartNames(std::vector<Part>& parts, Warnings& warnings)
+{
+  std::size_t controlled = 0, cut = 0, renamed = 0;
+  std::string firstRenamed;
+  std::set<std::string> used;
+  for (std::size_t p = 0; p < parts.size(); ++p)
+  {
+    std::string name = parts[p].name;
+    bool control = false;
+    for (char& c : name)
+    {
+      const auto u = static_cast<unsigned char>(c);
+      if (u < 0x20 || u == 0x7F)
+      {
+        c = '_';
+        control = true;
+      }
+    }
+    controlled += control ? 1 : 0;
+    if (name.size() > maximumPartNameLength)
+    {
+      name = cutAtCharacter(name, maximumPartNameLength);
+      ++cut;
+    }
+    if (name.empty())
+    {
+      name = "part_" + std::to_string(p);
+    }
+    if (used.count(name))
+    {
+      const std::string base = cutAtCharacter(name, maximumPartNameLength - 8);
+      std::string unique;
+      for (int k = 2;; ++k)
+      {
+        unique = base + "_" + std::to_string(k);
+        if (!used.count(unique))
+        {
+          break;
+        }
+      }
+      if (renamed == 0)
+      {
+        firstRenamed = shown(name) + " is now " + shown(unique);
+      }
+      ++renamed;
+      name = unique;
+    }
+    used.insert(name);
+    parts[p].name = name;
+  }
+  if (controlled > 0)
+  {
+    warnings.push_back(std::to_string(controlled) +
+      " part names held control or escape characters; they are written as '_'");
+  }
+  if (cut > 0)
+  {
+    warnings.push_back(std::to_string(cut) + " part names were longer than " +
+      std::to_string(maximumPartNameLength) + " bytes and were cut");
+  }
+  if (renamed > 0)
+  {
+    warnings.push_back(std::to_string(renamed) +
+      " parts had the name of an earlier part and were given a number (" + firstRenamed + ")");
+  }
 }
 
 Status writeObjParts(const std::string& fileName, const std::vector<Part>& parts)

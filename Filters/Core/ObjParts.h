@@ -35,7 +35,15 @@ Status writeObjParts(const std::string& fileName, const std::vector<Part>& parts
 Status writeStlPart(const std::string& fileName, const Part& part);
 
 // A part name made safe as a file name: letters, digits, '-', '_' and '.' kept,
-// anything else '_'.
+// anything else '_', and no longer than maximumPartNameLength bytes (a file
+// name may not exceed 255).
 std::string fileSafeName(const std::string& name);
+
+// Part names as the outputs (OBJ groups, CSV files, the terminal) can carry
+// them: control and escape bytes become '_', a name is cut to
+// maximumPartNameLength bytes (at a character boundary), an empty name becomes
+// part_N, and names that repeat get _2, _3... Each change is a warning.
+constexpr std::size_t maximumPartNameLength = 100;
+void cleanPartNames(std::vector<Part>& parts, Warnings& warnings);
 
 } // namespace mesh2fab

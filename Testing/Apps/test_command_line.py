@@ -48,6 +48,30 @@ check(before == {f: os.path.getmtime(os.path.join(out, f)) for f in os.listdir(o
 code, text = run("analyze", chair, "--out", out, "--overwrite")
 check(code == 0, "overwrite: %d %s" % (code, text))
 
+# Part names as a file can give them: escape and control bytes, 300
+# characters, a group that appears twice with another between. Each is
+# written clean, and said.
+box = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1\n"
+faces = "f 1 3 2\nf 1 4 3\nf 5 6 7\nf 5 7 8\nf 1 2 6\nf 1 6 5\nf 2 3 7\nf 2 7 6\nf 3 4 8\nf 3 8 7\nf 4 1 5\nf 4 5 8\n"
+def shifted(x):
+    return "".join("f %s\n" % " ".join(str(int(i) + x) for i in line.split()[1:]) for line in faces.splitlines())
+names_obj = os.path.join(work, "names.obj")
+with open(names_obj, "w") as f:
+    f.write(box + "g seat\x1b[31m\x07\n" + faces)
+    f.write(box.replace("v 0", "v 2").replace("v 1", "v 3") + "g " + "L" * 300 + "\n" + shifted(8))
+    f.write(box.replace("v 0 ", "v 0.2 ") + "g leg\n" + shifted(16))
+    f.write(box.replace("v 0 ", "v 4 ").replace("v 1 ", "v 5 ") + "g rail\n" + shifted(24))
+    f.write("g leg\n" + shifted(16).replace("f ", "f ", 1))
+code, text = run("analyze", names_obj, "--out", os.path.join(work, "names"))
+check(code == 0, "odd part names: exit %d: %s" % (code, text))
+check("control or escape" in text and "were cut" in text and "appear more than once" in text,
+      "odd part names are said: %s" % text)
+with open(os.path.join(work, "names", "parts.csv"), "rb") as f:
+    table = f.read()
+check(b"\x1b" not in table and b"\x07" not in table and b"L" * 101 not in table and b"L" * 100 in table,
+      "odd part names in parts.csv: %r" % table[:300])
+check(not any(c < 0x20 and c not in (0x0a, 0x0d) for c in text.encode()), "control bytes on the terminal")
+
 # Bad input: exit code 2 and a message, no crash.
 bad = os.path.join(work, "bad.obj")
 with open(bad, "w") as f:

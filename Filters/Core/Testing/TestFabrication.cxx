@@ -140,6 +140,37 @@ TEST(Fabrication, StlHasOneFacetPerTriangle)
   std::remove(file.c_str());
   EXPECT_EQ(fileSafeName("back post/left 1"), "back_post_left_1");
   EXPECT_EQ(fileSafeName(""), "part");
+  EXPECT_EQ(fileSafeName(std::string(300, 'x')).size(), maximumPartNameLength);
+}
+
+TEST(Fabrication, PartNamesAreMadePrintableBoundedAndUnique)
+{
+  std::vector<Part> parts(6);
+  parts[0].name = "leg";
+  parts[1].name = "leg";
+  parts[2].name = "leg_2"; // taken by the renaming of parts[1]: becomes leg_2_2
+  parts[3].name = "seat\x1b[2J\t";
+  parts[4].name = "";
+  // 99 bytes then a two-byte character: cut before it, not through it.
+  parts[5].name = std::string(99, 'a') + "\xc3\xa9" + "tail";
+  Warnings warnings;
+  cleanPartNames(parts, warnings);
+  EXPECT_EQ(parts[0].name, "leg");
+  EXPECT_EQ(parts[1].name, "leg_2");
+  EXPECT_EQ(parts[2].name, "leg_2_2");
+  EXPECT_EQ(parts[3].name, "seat_[2J_");
+  EXPECT_EQ(parts[4].name, "part_4");
+  EXPECT_EQ(parts[5].name, std::string(99, 'a'));
+  EXPECT_EQ(warnings.size(), 3u);
+  // Clean names stay as they are, with no warning.
+  warnings.clear();
+  const std::vector<Part> before = parts;
+  cleanPartNames(parts, warnings);
+  for (std::size_t p = 0; p < parts.size(); ++p)
+  {
+    EXPECT_EQ(parts[p].name, before[p].name);
+  }
+  EXPECT_TRUE(warnings.empty());
 }
 
 } // namespace
