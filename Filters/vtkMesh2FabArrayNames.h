@@ -82,7 +82,7 @@ constexpr const char* JointMortisePart = "JointMortisePart";
 constexpr const char* JointConfidence = "JointConfidence";
 constexpr const char* JointAmbiguous = "JointAmbiguous";
 // Filled by joint forming, per contact: how the joint was made ("cut",
-// "marked", "fitted", "not formed", "none") and a note (the reason where it
+// "marked", "fitted", "rests", "not formed", "none") and a note (the reason where it
 // was not formed, the part trimmed to butt).
 constexpr const char* JointStatus = "JointStatus";
 constexpr const char* JointNote = "JointNote";

@@ -10,7 +10,8 @@ goals:
   least 90%; nothing below the floor by more than 1% of the height; no
   floating part (beyond the input's own); every part closed; every section
   within stock; no touching pair overlapping by more than 0.5% of the smaller
-  part; every contact joined (no joint left unformed or tagged none).
+  part; every contact joined or explained (none left unformed or untyped; a
+  pair tagged none counts where other joints hold its parts together).
 
     Scripts/quality_report.py [DATA] [--fit design paper] [--models chair/stefan ...]
         [--jobs 2] [--gate] [--json out.json] [--keep DIR]

@@ -1,6 +1,7 @@
 // The one translation unit of CGAL's corefinement (heavy to compile).
 #include "JointForming.h"
 
+#include "DisjointSets.h"
 #include "Geometry.h"
 #include "Joints.h"
 #include "OrientedBoxFit.h"
@@ -1055,6 +1056,19 @@ Status formJoints(Model& model,
     return -1;
   };
   const std::size_t count = model.contacts.size();
+  // Parts held together by joints (contacts of a joint type other than none):
+  // a pair tagged none may rest on each other only where something else holds
+  // them together; else a joiner would fix them, and so does this stage.
+  DisjointSets held(model.parts.size());
+  int jointsNeeded = 0;
+  for (const Contact& contact : model.contacts)
+  {
+    JointKind kind;
+    if (parseJointTag(contact.jointType, kind) && kind != JointKind::None)
+    {
+      held.unite(contact.parts[0], contact.parts[1]);
+    }
+  }
   for (std::size_t c = 0; c < count; ++c)
   {
     if (!range.report(0.3 + 0.7 * static_cast<double>(c) / std::max<std::size_t>(1, count)))
@@ -1075,11 +1089,27 @@ Status formJoints(Model& model,
       report.notes[c] = "unknown joint type '" + contact.jointType + "'";
       continue;
     }
+    std::string needed;
     if (kind == JointKind::None)
     {
-      report.status[c] = "none";
-      report.notes[c] = "no joint: the parts rest on each other";
-      continue;
+      const int a = contact.parts[0], b = contact.parts[1];
+      if (held.find(a) == held.find(b))
+      {
+        report.status[c] = "rests";
+        report.notes[c] = "no joint needed: " + name(a) + " and " + name(b) +
+          " only touch, and joints elsewhere hold the two together";
+        continue;
+      }
+      // Nothing else holds them: a screw between wooden parts, a bolt where
+      // metal is one of them, a weld between metal parts.
+      const Material ma = model.parts[static_cast<std::size_t>(a)].material;
+      const Material mb = model.parts[static_cast<std::size_t>(b)].material;
+      kind = ma == Material::Metal && mb == Material::Metal
+        ? JointKind::Weld
+        : (ma == Material::Metal || mb == Material::Metal ? JointKind::Bolt : JointKind::Screw);
+      held.unite(a, b);
+      needed = std::string(jointTag(kind)) + " instead of none: nothing else holds " + name(a) +
+        " to " + name(b);
     }
     // A joint that cannot be made as inferred is made as a joiner would
     // instead (a dowel for a tenon that has nowhere to go, a screw where no
@@ -1686,6 +1716,17 @@ Status formJoints(Model& model,
     {
       report.notes[c] += "; made as " + std::string(jointTag(kind)) + " instead";
     }
+    if (done && !needed.empty())
+    {
+      report.notes[c] = report.notes[c].empty() ? needed : needed + "; " + report.notes[c];
+      ++jointsNeeded;
+    }
+  }
+  if (jointsNeeded > 0)
+  {
+    warnings.push_back(std::to_string(jointsNeeded) +
+      " contacts inferred as none were given a joint: nothing else held their parts together "
+      "(the joint list names them)");
   }
   for (int p : changed)
   {

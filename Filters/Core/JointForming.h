@@ -104,8 +104,12 @@ struct JointFormingReport
   double trimmedVolume = 0.0;
   std::vector<int> overlappingContacts;
   // Per contact: "cut", "marked" (welds, fasteners), "fitted" (hardware such
-  // as cam locks and hinges), "not formed" or "none"; and a note (the reason
-  // where not formed, the part trimmed to butt).
+  // as cam locks and hinges), "rests" (tagged none, and the two parts are
+  // held together through other joints), "not formed" or "none" (no joint
+  // type, or one this stage does not know); and a note (the reason where not
+  // formed, the part trimmed to butt). A contact tagged none whose parts
+  // nothing else holds together is given a joint (a screw between wooden
+  // parts, a bolt where one is metal, a weld between metal ones).
   std::vector<std::string> status;
   std::vector<std::string> notes;
   // Joints not cut, with the reason ("mortise part 'seat' is not closed").

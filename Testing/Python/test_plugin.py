@@ -155,7 +155,7 @@ assert all(part_formed.GetValue(p) in (0, 1) for p in range(original))
 status = formed.GetFieldData().GetAbstractArray("JointStatus")
 contacts = formed.GetFieldData().GetArray("ContactPair").GetNumberOfTuples()
 assert status is not None and status.GetNumberOfValues() == contacts
-assert all(status.GetValue(c) in ("cut", "marked", "fitted", "not formed", "none") for c in range(contacts))
+assert all(status.GetValue(c) in ("cut", "marked", "fitted", "rests", "not formed", "none") for c in range(contacts))
 assert formed.GetFieldData().GetAbstractArray("JointNote").GetNumberOfValues() == contacts
 markers = sm.Fetch(forming, idx=2)
 assert markers.GetCellData().GetArray("MarkerContact").GetNumberOfTuples() == markers.GetNumberOfCells()

@@ -304,6 +304,74 @@ TEST(JointForming, ALegWeldedUnderASheetIsWeldedRoundItsTop)
   EXPECT_LT(hi.z(), 0.452);
 }
 
+TEST(JointForming, APairTaggedNoneIsJoinedUnlessOtherJointsHoldIt)
+{
+  // A leg under a top, and an apron joined to both: the leg and the top may
+  // only touch. Without the apron's joints nothing holds the top to the leg,
+  // and the pair gets a screw (wood), a bolt (wood and metal) or a weld
+  // (metal).
+  auto build = [](Material legMaterial, bool apron)
+  {
+    Model model;
+    model.parts = { boxPart("leg", { 0.0, 0.0, 0.0 }, { 0.05, 0.05, 0.7 }, legMaterial),
+      boxPart("top", { 0.0, 0.0, 0.7 }, { 0.6, 0.4, 0.72 }) };
+    if (apron)
+    {
+      model.parts.push_back(boxPart("apron", { 0.05, 0.0, 0.6 }, { 0.55, 0.02, 0.7 }));
+    }
+    Warnings warnings;
+    EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+    EXPECT_EQ(model.contacts.size(), apron ? 3u : 1u);
+    for (Contact& contact : model.contacts)
+    {
+      const bool legAndTop = (contact.parts[0] == 0 && contact.parts[1] == 1) ||
+        (contact.parts[0] == 1 && contact.parts[1] == 0);
+      contact.jointType = legAndTop ? "none" : "screw";
+      contact.tenonPart = contact.mortisePart = -1;
+    }
+    model.jointsInferred = true;
+    return model;
+  };
+  auto legAndTop = [](const Model& model)
+  {
+    for (std::size_t c = 0; c < model.contacts.size(); ++c)
+    {
+      const auto& p = model.contacts[c].parts;
+      if (std::min(p[0], p[1]) == 0 && std::max(p[0], p[1]) == 1)
+      {
+        return c;
+      }
+    }
+    return model.contacts.size();
+  };
+  {
+    Model model = build(Material::Wood, true);
+    JointFormingReport report;
+    Warnings warnings;
+    ASSERT_TRUE(formJoints(model, JointFormingOptions(), report, warnings).ok());
+    const std::size_t c = legAndTop(model);
+    ASSERT_LT(c, model.contacts.size());
+    EXPECT_EQ(report.status[c], "rests");
+    EXPECT_EQ(model.contacts[c].jointType, "none");
+    EXPECT_NE(report.notes[c].find("joints elsewhere"), std::string::npos) << report.notes[c];
+  }
+  for (const auto& [material, expected] : { std::make_pair(Material::Wood, "screw"),
+         std::make_pair(Material::Metal, "bolt") })
+  {
+    Model model = build(material, false);
+    JointFormingReport report;
+    Warnings warnings;
+    ASSERT_TRUE(formJoints(model, JointFormingOptions(), report, warnings).ok());
+    ASSERT_EQ(model.contacts.size(), 1u);
+    EXPECT_EQ(model.contacts[0].jointType, expected);
+    EXPECT_EQ(report.status[0], "marked");
+    EXPECT_NE(report.notes[0].find("instead of none"), std::string::npos) << report.notes[0];
+    EXPECT_EQ(report.formedByType[expected], 1);
+    ASSERT_FALSE(warnings.empty());
+    EXPECT_NE(warnings.back().find("inferred as none"), std::string::npos) << warnings.back();
+  }
+}
+
 TEST(JointForming, DowelsCrossASideToFaceContact)
 {
   // A 40 x 40 mm rail lying along the edge of an 18 mm board: the dowels go
