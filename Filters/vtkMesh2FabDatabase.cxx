@@ -20,6 +20,8 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <dlfcn.h>
+#include <filesystem>
+#include <stdlib.h>
 #include <sys/stat.h>
 
 #include <algorithm>
@@ -207,17 +209,94 @@ bool ReadDatabaseFile(const std::string& fileName,
 
 bool WriteDatabaseFile(vtkPartitionedDataSetCollection* database,
   const std::string& fileName,
-  std::string& error)
+  std::string& error,
+  bool overwrite)
 {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path file = fs::absolute(fileName, ec);
+  const fs::path folder = file.parent_path();
+  const std::string stem = file.stem().string();
+  const fs::path pieces = folder / stem; // where VTK's writer puts the pieces
+  auto present = [&](const fs::path& p) { return fs::exists(fs::symlink_status(p, ec)); };
+  if (!overwrite && (present(file) || present(pieces)))
+  {
+    error = "'" + (present(file) ? file : pieces).string() +
+      "' exists; pass --overwrite to replace the database";
+    return false;
+  }
+  // The pieces folder is replaced as a whole: only when it holds nothing but
+  // pieces of a database of this name.
+  if (present(pieces))
+  {
+    if (fs::is_symlink(fs::symlink_status(pieces, ec)) || !fs::is_directory(pieces, ec))
+    {
+      error = "'" + pieces.string() + "' is a link or a file, not the database's own folder";
+      return false;
+    }
+    for (fs::directory_iterator it(pieces, ec), end; !ec && it != end; it.increment(ec))
+    {
+      const std::string name = it->path().filename().string();
+      if (name.rfind(stem + "_", 0) != 0 || it->path().extension() != ".vtp" ||
+        !it->is_regular_file(ec))
+      {
+        error = "'" + pieces.string() + "' holds '" + name +
+          "', which is not a piece of the database: it is not replaced";
+        return false;
+      }
+    }
+  }
+  fs::create_directories(folder, ec);
+  std::string pattern = (folder / ".mesh2fab-staging-XXXXXX").string();
+  if (!mkdtemp(&pattern[0]))
+  {
+    error = "cannot write in '" + folder.string() + "'";
+    return false;
+  }
+  const fs::path staging(pattern);
+  struct Cleanup
+  {
+    fs::path path;
+    ~Cleanup()
+    {
+      std::error_code ignored;
+      fs::remove_all(path, ignored);
+    }
+  } cleanup{ staging };
+
   vtkNew<vtkXMLPartitionedDataSetCollectionWriter> writer;
   vtkNew<Messages> messages;
   writer->AddObserver(vtkCommand::ErrorEvent, messages);
   writer->SetInputData(database);
-  writer->SetFileName(fileName.c_str());
+  writer->SetFileName((staging / file.filename()).string().c_str());
   if (writer->Write() != 1 || !messages->Text.empty())
   {
     error = "cannot write the database '" + fileName + "'" +
       (messages->Text.empty() ? std::string() : ": " + messages->Text);
+    return false;
+  }
+  // Into place: the old pieces aside, the new pieces and the index moved in
+  // (each a rename within one folder), the old pieces removed with the rest.
+  if (present(pieces))
+  {
+    fs::rename(pieces, staging / ".previous-pieces", ec);
+    if (ec)
+    {
+      error = "cannot replace '" + pieces.string() + "': " + ec.message();
+      return false;
+    }
+  }
+  if (present(staging / stem))
+  {
+    fs::rename(staging / stem, pieces, ec);
+  }
+  if (!ec)
+  {
+    fs::rename(staging / file.filename(), file, ec);
+  }
+  if (ec)
+  {
+    error = "cannot move the database into '" + file.string() + "': " + ec.message();
     return false;
   }
   return true;

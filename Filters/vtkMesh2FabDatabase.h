@@ -39,10 +39,15 @@ bool ReadDatabaseFile(const std::string& fileName,
   vtkSmartPointer<vtkPartitionedDataSetCollection>& database,
   std::string& error);
 
-// Writes a database; false with a message when it cannot.
+// Writes a database (FILE.vtpc and its pieces in FILE/) whole: into a staging
+// folder beside it, then moved into place, replacing the pieces folder as a
+// whole so that no stale piece stays. Without `overwrite` an existing file or
+// pieces folder is refused; a pieces folder holding anything but pieces of
+// that name is never replaced. False with a message when it cannot.
 bool WriteDatabaseFile(vtkPartitionedDataSetCollection* database,
   const std::string& fileName,
-  std::string& error);
+  std::string& error,
+  bool overwrite = false);
 
 // The models of a database (any composite of vtkPolyData models, or one model).
 // Models that are not analysed are analysed here (with a warning).

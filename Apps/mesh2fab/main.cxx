@@ -40,6 +40,7 @@
 #include "Furniture.h"
 #include "Joints.h"
 #include "ObjParts.h"
+#include "StagedFolder.h"
 #include "PartAnalysis.h"
 #include "Stock.h"
 #include "TagFile.h"
@@ -183,15 +184,27 @@ bool prepareOutput(const std::string& folder, bool overwrite, std::string& error
     error = "cannot create the output folder '" + folder + "'";
     return false;
   }
-  const std::string probe = folder + "/.mesh2fab-write-test";
-  std::ofstream test(probe);
-  if (!test)
+  // Whether it can be written is found by making the staging folder of the
+  // package (mesh2fab::StagedFolder), a new name that follows no link.
+  return true;
+}
+
+// Begins the package in the prepared output folder: `staged` is `options`
+// with the staging folder as its output.
+template <class Options>
+bool beginPackage(const Options& options,
+  mesh2fab::StagedFolder& package,
+  Options& staged,
+  std::string& error)
+{
+  const mesh2fab::Status status = package.begin(options.out);
+  if (!status)
   {
-    error = "cannot write in the output folder '" + folder + "'";
+    error = status.message();
     return false;
   }
-  test.close();
-  vtksys::SystemTools::RemoveFile(probe);
+  staged = options;
+  staged.out = package.path();
   return true;
 }
 
@@ -219,13 +232,23 @@ int upAxisFor(const std::string& choice, const std::string& input)
   return 2;
 }
 
+// Written to memory first, then to the file with every write checked: VTK's
+// XML writer crashes when its file stream fails part way (a full disk).
 bool writeVtp(vtkPolyData* data, const std::string& file)
 {
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetInputData(data);
-  writer->SetFileName(file.c_str());
+  writer->WriteToOutputStringOn();
   writer->SetDataModeToBinary();
-  return writer->Write() == 1;
+  if (writer->Write() != 1)
+  {
+    return false;
+  }
+  const std::string text = writer->GetOutputString();
+  std::ofstream out(file, std::ios::binary | std::ios::trunc);
+  out.write(text.data(), static_cast<std::streamsize>(text.size()));
+  out.flush();
+  return static_cast<bool>(out);
 }
 
 bool writePartsCsv(vtkPolyData* model, const std::string& file)
@@ -371,27 +394,13 @@ bool writeMeshes(vtkPolyData* data, const std::string& folder, std::string& erro
   mesh2fab::Status status = mesh2fab::writeObjParts(folder + "/model.obj", read.model.parts);
   const std::string parts = folder + "/parts";
   vtksys::SystemTools::MakeDirectory(parts);
-  std::set<std::string> written;
+  // The folder is the package's own (StagedFolder): the part files of an
+  // earlier run are replaced as a whole when it is committed.
   for (std::size_t p = 0; p < read.model.parts.size() && status; ++p)
   {
     const std::string prefix = (p < 10 ? "0" : "") + std::to_string(p) + "_";
     const std::string file = prefix + mesh2fab::fileSafeName(read.model.parts[p].name) + ".stl";
     status = mesh2fab::writeStlPart(parts + "/" + file, read.model.parts[p]);
-    written.insert(file);
-  }
-  // Part files of an earlier run into the same folder (--overwrite) that this
-  // run did not write would pass for parts of this model: they go.
-  vtksys::Directory listing;
-  if (status && listing.Load(parts))
-  {
-    for (unsigned long k = 0; k < listing.GetNumberOfFiles(); ++k)
-    {
-      const std::string file = listing.GetFile(k);
-      if (file.size() > 4 && file.compare(file.size() - 4, 4, ".stl") == 0 && !written.count(file))
-      {
-        vtksys::SystemTools::RemoveFile(parts + "/" + file);
-      }
-    }
   }
   error = status.message();
   return status.ok();
@@ -516,8 +525,9 @@ enum class Stage
   Reform,
 };
 
-int runAnalyze(const CommonOptions& options, Stage stage)
+int runAnalyze(const CommonOptions& given, Stage stage)
 {
+  CommonOptions options = given;
   const bool suggest = stage != Stage::Analyze;
   nlohmann::json report;
   report["command"] = stage == Stage::Reform ? "reform" : (suggest ? "suggest" : "analyze");
@@ -529,7 +539,11 @@ int runAnalyze(const CommonOptions& options, Stage stage)
     std::cerr << "mesh2fab: '" << options.input << "' does not exist\n";
     return ExitBadInput;
   }
-  if (!prepareOutput(options.out, options.overwrite, error))
+  // Written into a staging folder and moved into place when whole: a run
+  // that fails or is stopped leaves the folder's previous package as it was.
+  mesh2fab::StagedFolder package;
+  if (!prepareOutput(given.out, given.overwrite, error) ||
+    !beginPackage(given, package, options, error))
   {
     std::cerr << "mesh2fab: " << error << "\n";
     return ExitBadInput;
@@ -790,12 +804,17 @@ int runAnalyze(const CommonOptions& options, Stage stage)
   const int code = writeModelOutputs(model, graph, options, picture, report, extraOutputs);
   if (code == ExitSuccess)
   {
+    if (const mesh2fab::Status moved = package.commit(); !moved)
+    {
+      std::cerr << "mesh2fab: " << moved.message() << "\n";
+      return ExitInternal;
+    }
     const char* done = stage == Stage::Reform ? "reformed "
       : suggest                               ? "suggested materials for "
                                               : "analysed ";
     std::cout << "mesh2fab: " << done << report["parts"] << " parts, " << report["contacts"]
               << " contacts, " << report["repetitions"] << " repetitions; wrote "
-              << report["outputs"].size() << " files to " << options.out << "\n";
+              << report["outputs"].size() << " files to " << given.out << "\n";
   }
   return code;
 }
@@ -812,8 +831,9 @@ struct GenerateOptions
   int seed = 1;
 };
 
-int runGenerate(const CommonOptions& options, const GenerateOptions& generate)
+int runGenerate(const CommonOptions& given, const GenerateOptions& generate)
 {
+  CommonOptions options = given;
   mesh2fab::FurnitureCategory category;
   mesh2fab::FurnitureStyle style;
   if (!mesh2fab::parseCategory(generate.category, category) ||
@@ -823,7 +843,9 @@ int runGenerate(const CommonOptions& options, const GenerateOptions& generate)
     return ExitBadInput;
   }
   std::string error;
-  if (!prepareOutput(options.out, options.overwrite, error))
+  mesh2fab::StagedFolder package;
+  if (!prepareOutput(given.out, given.overwrite, error) ||
+    !beginPackage(given, package, options, error))
   {
     std::cerr << "mesh2fab: " << error << "\n";
     return ExitBadInput;
@@ -858,9 +880,14 @@ int runGenerate(const CommonOptions& options, const GenerateOptions& generate)
     report);
   if (code == ExitSuccess)
   {
+    if (const mesh2fab::Status moved = package.commit(); !moved)
+    {
+      std::cerr << "mesh2fab: " << moved.message() << "\n";
+      return ExitInternal;
+    }
     std::cout << "mesh2fab: generated a " << generate.style << " " << generate.category << " of "
               << report["parts"] << " parts and " << report["contacts"] << " tagged contacts in "
-              << options.out << "\n";
+              << given.out << "\n";
   }
   return code;
 }
@@ -928,10 +955,19 @@ int runDatabaseBuild(const DatabaseOptions& options)
     std::cerr << "mesh2fab: nothing to put in the database: give --default and/or model folders\n";
     return ExitBadInput;
   }
-  if (vtksys::SystemTools::FileExists(options.out) && !options.overwrite)
   {
-    std::cerr << "mesh2fab: '" << options.out << "' exists; pass --overwrite to replace it\n";
-    return ExitBadInput;
+    // Refused before any model is made (WriteDatabaseFile checks again).
+    const std::string pieces =
+      vtksys::SystemTools::GetFilenamePath(vtksys::SystemTools::CollapseFullPath(options.out)) + "/" +
+      vtksys::SystemTools::GetFilenameWithoutLastExtension(options.out);
+    for (const std::string& path : { options.out, pieces })
+    {
+      if (vtksys::SystemTools::PathExists(path) && !options.overwrite)
+      {
+        std::cerr << "mesh2fab: '" << path << "' exists; pass --overwrite to replace the database\n";
+        return ExitBadInput;
+      }
+    }
   }
   std::vector<mesh2fab::Model> models;
   std::vector<std::string> names;
@@ -984,13 +1020,9 @@ int runDatabaseBuild(const DatabaseOptions& options)
       vtksys::SystemTools::GetFilenameName(vtksys::SystemTools::CollapseFullPath(folder)));
     models.push_back(std::move(model));
   }
-  const std::string folder = vtksys::SystemTools::GetFilenamePath(options.out);
-  if (!folder.empty())
-  {
-    vtksys::SystemTools::MakeDirectory(folder);
-  }
   std::string error;
-  if (!mesh2fab::WriteDatabaseFile(mesh2fab::DatabaseFromModels(models, names), options.out, error))
+  if (!mesh2fab::WriteDatabaseFile(
+        mesh2fab::DatabaseFromModels(models, names), options.out, error, options.overwrite))
   {
     std::cerr << "mesh2fab: " << error << "\n";
     return ExitBadInput;

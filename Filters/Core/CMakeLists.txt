@@ -24,7 +24,8 @@ set(mesh2fab_core_sources
   TagFile.cxx
   Stock.cxx
   DesignCheck.cxx
-  Training.cxx)
+  Training.cxx
+  StagedFolder.cxx)
 set(mesh2fab_core_headers
   AngleOptimization.h
   BeliefPropagation.h
@@ -50,6 +51,7 @@ set(mesh2fab_core_headers
   Stock.h
   DesignCheck.h
   Training.h
+  StagedFolder.h
   Status.h)
 
 # The project's stock table, compiled in (Stock.cxx); a user may give their own file.

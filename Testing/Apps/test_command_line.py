@@ -48,6 +48,38 @@ check(before == {f: os.path.getmtime(os.path.join(out, f)) for f in os.listdir(o
 code, text = run("analyze", chair, "--out", out, "--overwrite")
 check(code == 0, "overwrite: %d %s" % (code, text))
 
+# The package is written whole or not at all: a run that fails after its
+# first stage (a database that is not one) leaves the previous package as it
+# was, a link in the folder is replaced and its target left alone, and a new
+# package removes its predecessor's files but not the user's.
+def listing(folder):
+    return {os.path.relpath(os.path.join(d, f), folder): open(os.path.join(d, f), "rb").read()
+            for d, _, files in os.walk(folder) for f in files}
+package = os.path.join(work, "package")
+code, text = run("reform", os.path.join(data, "ikea", "table_lack"), "--to", "wood", "--out", package,
+                 "--no-picture")
+check(code == 0 and os.path.isfile(os.path.join(package, "cutlist.csv")), "reform package: %d %s" % (code, text))
+with open(os.path.join(package, "my-notes.txt"), "w") as f:
+    f.write("mine")
+whole = listing(package)
+code, text = run("reform", os.path.join(data, "ikea", "table_lack"), "--to", "metal", "--out", package,
+                 "--overwrite", "--no-picture", "--database", "/dev/zero")
+check(code == 2 and "not a regular file" in text, "failing run: %d %s" % (code, text))
+check(listing(package) == whole, "a failed run changed the package")
+check(not [f for f in os.listdir(package) if f.startswith(".mesh2fab-staging-")], "staging left behind")
+precious = os.path.join(work, "precious.csv")
+with open(precious, "w") as f:
+    f.write("precious")
+os.remove(os.path.join(package, "parts.csv"))
+os.symlink(precious, os.path.join(package, "parts.csv"))
+code, text = run("analyze", chair, "--out", package, "--overwrite", "--no-picture")
+check(code == 0, "analyze over a package: %d %s" % (code, text))
+check(open(precious).read() == "precious" and not os.path.islink(os.path.join(package, "parts.csv")),
+      "a link in the output folder was written through")
+check(not os.path.exists(os.path.join(package, "cutlist.csv")) and not os.path.exists(os.path.join(package, "parts")),
+      "the previous package's files stayed: %s" % sorted(os.listdir(package)))
+check(open(os.path.join(package, "my-notes.txt")).read() == "mine", "a user's file was removed")
+
 # Part names as a file can give them: escape and control bytes, 300
 # characters, a group that appears twice with another between. Each is
 # written clean, and said.
@@ -122,16 +154,31 @@ for args, words in (
     code, text = run(*args)
     check(code == 2 and words in text, "%s: exit %d: %s" % (args, code, text))
 
-# A full disk: every output is checked; exit 1 and the file named.
-if os.path.exists("/dev/full"):
-    for command, name in ((("analyze", chair), "parts.csv"),
-                          (("reform", chair, "--to", "metal", "--no-picture"), "cutlist.csv"),
-                          (("reform", chair, "--to", "metal", "--no-picture", "--no-forming"), "report.json")):
-        out = os.path.join(work, "full-" + name)
-        os.makedirs(out)
-        os.symlink("/dev/full", os.path.join(out, name))
-        code, text = run(*command, "--out", out, "--overwrite")
-        check(code == 1 and "cannot write" in text and out in text, "full disk at %s: %d %s" % (name, code, text))
+# A full disk: every output is checked; exit 1, the file named, and nothing
+# of the failed package in the folder. The disk is made full by a limit on
+# the size of the files the program writes (with SIGXFSZ ignored, a write
+# past it fails as on a full disk); the outputs are never written through a
+# link, so /dev/full in their place would not do.
+import resource
+import signal
+def limited(size):
+    def apply():
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+        resource.setrlimit(resource.RLIMIT_FSIZE, (size, size))
+    return apply
+# (The limit is per file: 2 kB stops model.vtp of analyze and markers.vtp of
+# reform, 100 kB reform's model.obj.)
+for command, size in ((("analyze", chair), 2000),
+                      (("reform", chair, "--to", "metal", "--no-picture"), 2000),
+                      (("reform", chair, "--to", "metal", "--no-picture"), 100000)):
+    out = os.path.join(work, "full-%s-%d" % (command[0], size))
+    os.makedirs(out)
+    result = subprocess.run([tool, *command, "--out", out, "--overwrite"], capture_output=True, text=True,
+                            timeout=300, preexec_fn=limited(size))
+    text = result.stdout + result.stderr
+    check(result.returncode == 1 and "cannot write" in text and out in text,
+          "full disk after %d bytes: %d %s" % (size, result.returncode, text))
+    check(os.listdir(out) == [], "a failed package was left: %s" % os.listdir(out))
 
 # Without a display: everything but the picture, and a message saying so.
 env = dict(os.environ)
@@ -163,6 +210,28 @@ code, text = run("database", "build", "--out", database, folder)
 check(code == 0 and "1 models (6 parts)" in text, "database build: %d %s" % (code, text))
 code, text = run("database", "build", "--out", database, folder)
 check(code == 2 and "--overwrite" in text, "database overwrite: %d %s" % (code, text))
+# The pieces folder is the database's own: a stale piece goes with --overwrite,
+# a folder of that name without the index is not written into, and one that
+# holds a user's file is not replaced.
+pieces = os.path.join(work, "db", "mine")
+first_pieces = sorted(os.listdir(pieces))
+check(first_pieces and all(p.startswith("mine_") and p.endswith(".vtp") for p in first_pieces),
+      "database pieces: %s" % first_pieces)
+with open(os.path.join(pieces, "mine_151_0.vtp"), "w") as f:
+    f.write("stale")
+code, text = run("database", "build", "--overwrite", "--out", database, folder)
+check(code == 0 and sorted(os.listdir(pieces)) == first_pieces, "stale pieces: %d %s %s" % (code, text, os.listdir(pieces)))
+check(not [f for f in os.listdir(os.path.join(work, "db")) if f.startswith(".mesh2fab-staging-")], "database staging left")
+os.rename(database, database + ".aside")
+code, text = run("database", "build", "--out", database, folder)
+check(code == 2 and "--overwrite" in text and "mine" in text, "pieces folder without index: %d %s" % (code, text))
+os.rename(database + ".aside", database)
+with open(os.path.join(pieces, "notes.txt"), "w") as f:
+    f.write("mine")
+code, text = run("database", "build", "--overwrite", "--out", database, folder)
+check(code == 2 and "notes.txt" in text, "a user's file in the pieces folder: %d %s" % (code, text))
+check(open(os.path.join(pieces, "notes.txt")).read() == "mine", "the user's file")
+os.remove(os.path.join(pieces, "notes.txt"))
 env = dict(os.environ)
 env["MESH2FAB_CACHE_DIR"] = os.path.join(work, "cache")
 code, text = run("database", "info", database, env=env)
@@ -242,14 +311,17 @@ check(all(o in report["outputs"] for o in ("cutlist.csv", "joints.csv", "model.o
 check(set(report["checks"]["passed"]) == {"shape", "box", "floor", "floating", "interference", "collision",
                                           "closed", "stock"}
       and 0.0 <= report["checks"]["hd95"] < 1.0 and report["fit"] == "design", "checks: %s" % report.get("checks"))
-# Reformed again into the same folder: part files of the earlier run that this
-# one does not write are removed, not left to pass for parts.
-stale = os.path.join(work, "r1", "parts", "99_from_an_earlier_run.stl")
-open(stale, "w").close()
-code, text = run("reform", os.path.join(work, "wchair", "model.vtp"), "--to", "metal", "--up", "z",
+# Another model reformed into the same folder: the part files of the earlier
+# run that this one does not write are removed, not left to pass for parts;
+# a file the user put there stays.
+earlier = set(os.listdir(os.path.join(work, "r1", "parts")))
+mine = os.path.join(work, "r1", "parts", "my_own_part.stl")
+open(mine, "w").close()
+code, text = run("reform", os.path.join(data, "ikea", "table_lack"), "--to", "metal",
                  "--out", os.path.join(work, "r1"), "--overwrite", "--no-picture")
-check(code == 0 and not os.path.exists(stale), "stale part file after --overwrite: %d %s" % (code, text))
-check(len(os.listdir(os.path.join(work, "r1", "parts"))) == report["parts"], "parts/ after --overwrite")
+now = set(os.listdir(os.path.join(work, "r1", "parts")))
+check(code == 0 and len(now) == 7 and "my_own_part.stl" in now and not (earlier & now),
+      "stale part files after --overwrite: %d %s %s" % (code, text, sorted(now)))
 check("angles" in report and report["angles"]["infeasible_after"] <= report["angles"]["infeasible_before"] + 0,
       "angles report: %s" % report.get("angles"))
 code, text = run("reform", os.path.join(data, "ikea", "chair_skogsta_2"), "--out", os.path.join(work, "r2"))

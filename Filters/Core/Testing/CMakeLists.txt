@@ -13,6 +13,7 @@ add_executable(Mesh2FabCoreTests
   TestPartRefinement.cxx
   TestReform.cxx
   TestShapes.cxx
+  TestStagedFolder.cxx
   TestTagFile.cxx
   TestTraining.cxx
   TestShapes.h)
