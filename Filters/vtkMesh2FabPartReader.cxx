@@ -5,13 +5,14 @@
 
 #include "ObjParts.h"
 
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkPLYReader.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSTLReader.h"
 #include "vtkXMLPolyDataReader.h"
@@ -23,6 +24,9 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -64,26 +68,43 @@ std::vector<std::string> partFiles(const std::string& folder)
   return files;
 }
 
-// What VTK's PLY reader trusts, checked first (it crashes on a face index
-// beyond the vertices, and aborts on a header that declares more than the
-// file holds): the header's counts against the file's size, and every face
-// index against the vertex count. Empty when the file is sound.
-std::string checkPly(const std::string& path)
+// Opens `path` for binary reading at its start, with its size in bytes.
+bool openSized(const std::string& path, std::ifstream& in, std::uint64_t& size)
 {
-  std::ifstream in(path, std::ios::binary);
+  in.open(path, std::ios::binary);
   if (!in)
+  {
+    return false;
+  }
+  in.seekg(0, std::ios::end);
+  size = static_cast<std::uint64_t>(std::max<std::streamoff>(0, in.tellg()));
+  in.seekg(0);
+  return true;
+}
+
+// Reads a PLY file (ASCII, binary little or big endian) into points and
+// polygons: the vertices' x, y and z, the faces' vertex_indices; other
+// properties are read past. Our own reader, strict where VTK's trusts the
+// file (VTK's crashed on a face index beyond the vertices, on a line short of
+// its values, on a face element without vertex_indices, on an empty header
+// line, and aborted on a header declaring more than the file holds). Empty
+// when it was read; else why not.
+std::string readPly(const std::string& path, vtkSmartPointer<vtkPolyData>& mesh)
+{
+  std::ifstream in;
+  std::uint64_t size = 0;
+  if (!openSized(path, in, size))
   {
     return "cannot be opened";
   }
-  in.seekg(0, std::ios::end);
-  const auto size = static_cast<std::uint64_t>(in.tellg());
-  in.seekg(0);
   struct Property
   {
+    std::string name;
     int size = 0;      // bytes of a scalar, or of a list's items
     int countSize = 0; // bytes of a list's count, 0 for a scalar
     bool integral = true;
-    bool indices = false; // a face's vertex indices
+    bool isSigned = true;
+    bool countSigned = false;
   };
   struct Element
   {
@@ -91,9 +112,11 @@ std::string checkPly(const std::string& path)
     std::uint64_t count = 0;
     std::vector<Property> properties;
   };
-  auto typeSize = [](const std::string& t, bool& integral)
+  auto typeSize = [](const std::string& t, bool& integral, bool& isSigned)
   {
     integral = !(t == "float" || t == "float32" || t == "double" || t == "float64");
+    isSigned = !(t == "uchar" || t == "uint8" || t == "ushort" || t == "uint16" || t == "uint" ||
+      t == "uint32");
     if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
       return 1;
     if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
@@ -125,6 +148,15 @@ std::string checkPly(const std::string& path)
     {
       break;
     }
+    auto spare = [&words]()
+    {
+      std::string more;
+      return static_cast<bool>(words >> more);
+    };
+    if (word == "comment" || word == "obj_info")
+    {
+      continue;
+    }
     if (word == "format")
     {
       words >> format;
@@ -133,39 +165,47 @@ std::string checkPly(const std::string& path)
     {
       Element element;
       words >> element.name >> element.count;
-      if (!words)
+      if (!words || spare())
       {
-        return "has a malformed element line: '" + line + "'";
+        return "has a malformed element line: '" + line.substr(0, 60) + "'";
       }
       elements.push_back(element);
     }
-    else if (word == "property" && !elements.empty())
+    else if (word == "property")
     {
+      if (elements.empty())
+      {
+        return "has a property before any element";
+      }
       std::string type;
       words >> type;
       Property property;
       if (type == "list")
       {
-        std::string countType, itemType, name;
-        words >> countType >> itemType >> name;
+        std::string countType, itemType;
+        words >> countType >> itemType >> property.name;
         bool countIntegral = true;
-        property.countSize = typeSize(countType, countIntegral);
-        property.size = typeSize(itemType, property.integral);
-        property.indices = name == "vertex_indices" || name == "vertex_index";
-        if (property.countSize == 0 || !countIntegral || property.size == 0)
+        property.countSize = typeSize(countType, countIntegral, property.countSigned);
+        property.size = typeSize(itemType, property.integral, property.isSigned);
+        if (!words || spare() || property.countSize == 0 || !countIntegral || property.size == 0)
         {
-          return "has a list property of unknown types: '" + line + "'";
+          return "has a malformed list property: '" + line.substr(0, 60) + "'";
         }
       }
       else
       {
-        property.size = typeSize(type, property.integral);
-        if (property.size == 0)
+        property.size = typeSize(type, property.integral, property.isSigned);
+        words >> property.name;
+        if (!words || spare() || property.size == 0)
         {
-          return "has a property of unknown type: '" + line + "'";
+          return "has a malformed property: '" + line.substr(0, 60) + "'";
         }
       }
       elements.back().properties.push_back(property);
+    }
+    else
+    {
+      return "has a header line that is not PLY: '" + line.substr(0, 60) + "'";
     }
   }
   if (!in)
@@ -181,7 +221,6 @@ std::string checkPly(const std::string& path)
   const auto headerEnd = static_cast<std::uint64_t>(in.tellg());
   // Every item takes at least a byte per scalar (two in ASCII: a digit and a
   // separator): a count beyond that is not in the file.
-  std::uint64_t least = 0;
   for (const Element& element : elements)
   {
     std::uint64_t item = 0;
@@ -194,26 +233,45 @@ std::string checkPly(const std::string& path)
       return "declares " + std::to_string(element.count) + " " + element.name +
         " element(s), more than its " + std::to_string(size) + " bytes can hold";
     }
-    least += element.count * item;
   }
-  if (least > size - headerEnd)
-  {
-    return "declares more data than its " + std::to_string(size) + " bytes hold";
-  }
-  std::uint64_t vertices = 0;
+  std::uint64_t vertexCount = 0;
   for (const Element& element : elements)
   {
     if (element.name == "vertex")
     {
-      vertices = element.count;
+      vertexCount = element.count;
+      for (const char* axis : { "x", "y", "z" })
+      {
+        if (std::none_of(element.properties.begin(), element.properties.end(),
+              [&](const Property& p) { return p.name == axis && p.countSize == 0; }))
+        {
+          return "has vertices without an " + std::string(axis) + " property";
+        }
+      }
     }
   }
-  // Read the elements in order; check the face indices.
-  auto readValue = [&](int bytes, bool integral, double& value) -> bool
+  for (const Element& element : elements)
+  {
+    if (element.name == "face" &&
+      std::none_of(element.properties.begin(), element.properties.end(),
+        [](const Property& p) { return p.name == "vertex_indices" && p.countSize != 0; }))
+    {
+      return "has faces without a vertex_indices list";
+    }
+  }
+  std::istringstream words; // the current line, in ASCII
+  auto readValue = [&](int bytes, bool integral, bool isSigned, double& value) -> bool
   {
     if (ascii)
     {
-      return static_cast<bool>(in >> value);
+      std::string word;
+      if (!(words >> word))
+      {
+        return false;
+      }
+      char* end = nullptr;
+      value = std::strtod(word.c_str(), &end);
+      return end != word.c_str() && *end == '\0';
     }
     unsigned char raw[8] = { 0 };
     if (!in.read(reinterpret_cast<char*>(raw), bytes))
@@ -226,62 +284,231 @@ std::string checkPly(const std::string& path)
     }
     if (!integral)
     {
-      value = 0.0;
+      if (bytes == 4)
+      {
+        float f;
+        std::memcpy(&f, raw, 4);
+        value = f;
+      }
+      else
+      {
+        double d;
+        std::memcpy(&d, raw, 8);
+        value = d;
+      }
       return true;
     }
-    std::int64_t v = 0;
-    if (bytes == 1)
-      v = static_cast<std::int8_t>(raw[0]);
-    else if (bytes == 2)
+    std::uint64_t u = 0;
+    std::memcpy(&u, raw, static_cast<std::size_t>(bytes)); // little endian host
+    if (isSigned && bytes < 8 && (u >> (8 * bytes - 1)) != 0)
     {
-      std::int16_t x;
-      std::memcpy(&x, raw, 2);
-      v = x;
+      value = static_cast<double>(static_cast<std::int64_t>(u) - (std::int64_t(1) << (8 * bytes)));
     }
     else
     {
-      std::int32_t x;
-      std::memcpy(&x, raw, 4);
-      v = x;
+      value = static_cast<double>(u);
     }
-    value = static_cast<double>(v);
     return true;
   };
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> polys;
+  std::vector<vtkIdType> polygon;
   for (const Element& element : elements)
   {
+    const bool vertex = element.name == "vertex", face = element.name == "face";
+    if (vertex)
+    {
+      points->SetNumberOfPoints(static_cast<vtkIdType>(element.count));
+    }
     for (std::uint64_t i = 0; i < element.count; ++i)
     {
+      if (ascii)
+      {
+        if (!std::getline(in, line))
+        {
+          return "ends inside its " + element.name + " elements";
+        }
+        words.clear();
+        words.str(line);
+      }
+      double xyz[3] = { 0.0, 0.0, 0.0 };
       for (const Property& property : element.properties)
       {
         double value = 0.0;
         if (property.countSize == 0)
         {
-          if (!readValue(property.size, property.integral, value))
+          if (!readValue(property.size, property.integral, property.isSigned, value))
           {
-            return "ends inside its " + element.name + " elements";
+            return ascii ? "has " + element.name + " " + std::to_string(i) +
+                " on a line without all its values"
+                         : "ends inside its " + element.name + " elements";
+          }
+          if (vertex && property.name.size() == 1 && property.name[0] >= 'x' &&
+            property.name[0] <= 'z')
+          {
+            xyz[property.name[0] - 'x'] = value;
           }
           continue;
         }
         double count = 0.0;
-        if (!readValue(property.countSize, true, count) || count < 0)
+        if (!readValue(property.countSize, true, property.countSigned, count) || !(count >= 0.0) ||
+          count > 1e6)
         {
-          return "ends inside its " + element.name + " elements";
+          return ascii ? "has " + element.name + " " + std::to_string(i) +
+              " on a line without all its values"
+                       : "ends inside its " + element.name + " elements";
         }
+        const bool indices = face && property.name == "vertex_indices";
+        polygon.clear();
         for (int k = 0; k < static_cast<int>(count); ++k)
         {
-          if (!readValue(property.size, property.integral, value))
+          if (!readValue(property.size, property.integral, property.isSigned, value))
           {
-            return "ends inside its " + element.name + " elements";
+            return ascii ? "has " + element.name + " " + std::to_string(i) +
+                " on a line without all its values"
+                         : "ends inside its " + element.name + " elements";
           }
-          if (property.indices && element.name == "face" &&
-            (value < 0 || value >= static_cast<double>(vertices)))
+          if (indices)
           {
-            return "has face " + std::to_string(i) + " naming vertex " +
-              std::to_string(static_cast<long long>(value)) + " of " + std::to_string(vertices);
+            if (!(value >= 0.0 && value < static_cast<double>(vertexCount)))
+            {
+              return "has face " + std::to_string(i) + " naming vertex " +
+                std::to_string(static_cast<long long>(value)) + " of " +
+                std::to_string(vertexCount);
+            }
+            polygon.push_back(static_cast<vtkIdType>(value));
           }
         }
+        if (indices && polygon.size() >= 3)
+        {
+          polys->InsertNextCell(static_cast<vtkIdType>(polygon.size()), polygon.data());
+        }
+      }
+      if (vertex)
+      {
+        points->SetPoint(static_cast<vtkIdType>(i), xyz);
       }
     }
+  }
+  mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(polys);
+  return std::string();
+}
+
+// A binary STL's triangle count against the file's size, before VTK's reader
+// allocates for it (a damaged count aborted it). VTK takes a file for binary
+// when a byte of its first 256 is beyond ASCII. Empty when it may be read.
+std::string checkStl(const std::string& path)
+{
+  std::ifstream in;
+  std::uint64_t size = 0;
+  if (!openSized(path, in, size))
+  {
+    return "cannot be opened";
+  }
+  unsigned char head[256] = { 0 };
+  in.read(reinterpret_cast<char*>(head), sizeof head);
+  const auto got = static_cast<std::size_t>(in.gcount());
+  const bool binary = std::any_of(head, head + got, [](unsigned char c) { return c > 127; });
+  if (!binary)
+  {
+    return std::string();
+  }
+  if (size < 84)
+  {
+    return "is a binary STL of " + std::to_string(size) + " bytes, shorter than its header";
+  }
+  std::uint32_t count = 0;
+  std::memcpy(&count, head + 80, sizeof count);
+  if (84 + 50 * static_cast<std::uint64_t>(count) > size)
+  {
+    return "declares " + std::to_string(count) + " triangles, more than its " +
+      std::to_string(size) + " bytes hold";
+  }
+  return std::string();
+}
+
+// The values of every `key` (an attribute with its '="') in `xml`, each with
+// its number (NaN where it is not one).
+std::vector<std::pair<std::string, long double>> attributeValues(const std::string& xml,
+  const std::string& key)
+{
+  std::vector<std::pair<std::string, long double>> values;
+  for (std::size_t at = xml.find(key); at != std::string::npos; at = xml.find(key, at + 1))
+  {
+    const std::size_t begin = at + key.size();
+    const std::size_t end = xml.find('"', begin);
+    const std::string value = xml.substr(begin, end == std::string::npos ? 0 : end - begin);
+    char* stop = nullptr;
+    const long double number = std::strtold(value.c_str(), &stop);
+    values.emplace_back(value,
+      value.empty() || *stop != '\0' ? std::numeric_limits<long double>::quiet_NaN() : number);
+  }
+  return values;
+}
+
+// What a VTP file's pieces declare, checked against the file's size before
+// VTK's reader allocates for it (a header declaring 2e9 points aborted it):
+// the data declared, at 12 bytes a point and 8 a cell at the least, can be at
+// most twice the file's size, or 1100 times where it is compressed (zlib's
+// limit is about 1032). Empty when it may be read; else why not.
+std::string checkVtp(const std::string& path)
+{
+  std::ifstream in;
+  std::uint64_t size = 0;
+  if (!openSized(path, in, size))
+  {
+    return "cannot be opened";
+  }
+  // The XML before the appended data holds every piece's counts.
+  std::string head(static_cast<std::size_t>(std::min<std::uint64_t>(size, 16u << 20)), '\0');
+  in.read(&head[0], static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<std::size_t>(in.gcount()));
+  const std::size_t appended = head.find("<AppendedData");
+  if (appended != std::string::npos)
+  {
+    head.resize(appended);
+  }
+  const bool compressed = head.find("compressor=\"vtk") != std::string::npos;
+  long double declared = 0.0L;
+  for (const char* attribute : { "NumberOfPoints=\"", "NumberOfVerts=\"", "NumberOfLines=\"",
+         "NumberOfStrips=\"", "NumberOfPolys=\"" })
+  {
+    const std::string key(attribute);
+    for (const auto& [value, count] : attributeValues(head, key))
+    {
+      if (!(count >= 0.0L) || count != std::floor(count))
+      {
+        return "declares " + key.substr(0, key.size() - 2) + " \"" + value.substr(0, 30) + "\"";
+      }
+      declared += count * (key == "NumberOfPoints=\"" ? 12.0L : 8.0L);
+    }
+  }
+  // Each array's components and tuples, as VTK's reader sizes its arrays by
+  // them (NumberOfComponents="-1e300" threw out of it).
+  for (const std::string key : { "NumberOfComponents=\"", "NumberOfTuples=\"" })
+  {
+    for (const auto& [value, count] : attributeValues(head, key))
+    {
+      const bool components = key == "NumberOfComponents=\"";
+      if (count != std::floor(count) || !(count >= (components ? 1.0L : 0.0L)) ||
+        (components && count > 1024.0L))
+      {
+        return "declares " + key.substr(0, key.size() - 2) + " \"" + value.substr(0, 30) + "\"";
+      }
+      if (!components)
+      {
+        declared += count;
+      }
+    }
+  }
+  const long double factor = compressed ? 1100.0L : 2.0L;
+  if (declared > factor * static_cast<long double>(size) + 4096.0L)
+  {
+    return "declares more points and cells than its " + std::to_string(size) +
+      " bytes can hold";
   }
   return std::string();
 }
@@ -294,24 +521,35 @@ vtkSmartPointer<vtkPolyData> readMeshFile(const std::string& path, std::string& 
   vtkSmartPointer<vtkAlgorithm> reader;
   if (ext == ".ply")
   {
-    error = checkPly(path);
+    vtkSmartPointer<vtkPolyData> mesh;
+    error = readPly(path, mesh);
     if (!error.empty())
     {
       error = "'" + path + "' " + error;
       return nullptr;
     }
-    auto r = vtkSmartPointer<vtkPLYReader>::New();
-    r->SetFileName(path.c_str());
-    reader = r;
+    return mesh;
   }
   else if (ext == ".stl")
   {
+    error = checkStl(path);
+    if (!error.empty())
+    {
+      error = "'" + path + "' " + error;
+      return nullptr;
+    }
     auto r = vtkSmartPointer<vtkSTLReader>::New();
     r->SetFileName(path.c_str());
     reader = r;
   }
   else if (ext == ".vtp")
   {
+    error = checkVtp(path);
+    if (!error.empty())
+    {
+      error = "'" + path + "' " + error;
+      return nullptr;
+    }
     auto r = vtkSmartPointer<vtkXMLPolyDataReader>::New();
     r->SetFileName(path.c_str());
     reader = r;

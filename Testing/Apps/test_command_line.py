@@ -136,7 +136,43 @@ with open(far_vtp, "w") as f:
             '<DataArray type="Int64" Name="connectivity" format="ascii">0 1 2 0 1 300000000</DataArray>'
             '<DataArray type="Int64" Name="offsets" format="ascii">3 6</DataArray></Polys>'
             '</Piece></PolyData></VTKFile>\n')
+# Files that crashed or aborted VTK's readers (found by the fuzz targets): a
+# PLY line short of its values, PLY faces without vertex_indices, an empty
+# PLY header line, a binary STL whose count is beyond its size, VTP arrays of
+# -1e300 components and pieces of 2e9 points.
+short_ply = os.path.join(work, "short.ply")
+with open(short_ply, "w") as f:
+    f.write(ply_header % ("ascii", 3) + "0 0 0\n1 0\n0 1 0\n3 0 1 2\n")
+unnamed_ply = os.path.join(work, "unnamed.ply")
+with open(unnamed_ply, "w") as f:
+    f.write((ply_header % ("ascii", 3)).replace("vertex_indices", "vertex_indhces") + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+blank_ply = os.path.join(work, "blank.ply")
+with open(blank_ply, "w") as f:
+    f.write((ply_header % ("ascii", 3)).replace("element face", "\nelement face") + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+huge_stl = os.path.join(work, "huge.stl")
+with open(huge_stl, "wb") as f:
+    f.write(b"\xff" * 80 + struct.pack("<I", 1979711500) + struct.pack("<12fH", *([0.0] * 12), 0))
+def vtp(piece, components):
+    return ('<?xml version="1.0"?>\n<VTKFile type="PolyData" version="1.0" byte_order="LittleEndian" '
+            'header_type="UInt64"><PolyData><Piece NumberOfPoints="%s" NumberOfPolys="1">'
+            '<Points><DataArray type="Float32" NumberOfComponents="%s" format="ascii">'
+            '0 0 0 1 0 0 0 1 0</DataArray></Points><Polys>'
+            '<DataArray type="Int64" Name="connectivity" format="ascii">0 1 2</DataArray>'
+            '<DataArray type="Int64" Name="offsets" format="ascii">3</DataArray></Polys>'
+            '</Piece></PolyData></VTKFile>\n') % (piece, components)
+components_vtp = os.path.join(work, "components.vtp")
+with open(components_vtp, "w") as f:
+    f.write(vtp("3", "-1e300"))
+points_vtp = os.path.join(work, "points.vtp")
+with open(points_vtp, "w") as f:
+    f.write(vtp("2000000000", "3"))
 for args, words in (
+    (("analyze", short_ply, "--out", os.path.join(work, "c1")), "vertex 1 on a line without all its values"),
+    (("analyze", unnamed_ply, "--out", os.path.join(work, "c2")), "faces without a vertex_indices list"),
+    (("analyze", blank_ply, "--out", os.path.join(work, "c3")), "not PLY"),
+    (("analyze", huge_stl, "--out", os.path.join(work, "c4")), "declares 1979711500 triangles"),
+    (("analyze", components_vtp, "--out", os.path.join(work, "c5")), "NumberOfComponents"),
+    (("analyze", points_vtp, "--out", os.path.join(work, "c6")), "more points and cells"),
     (("analyze", far_ply, "--out", os.path.join(work, "p1")), "naming vertex 100000000 of 3"),
     (("analyze", negative_ply, "--out", os.path.join(work, "p2")), "naming vertex -5 of 3"),
     (("analyze", huge_ply, "--out", os.path.join(work, "p3")), "declares 2000000000 vertex"),

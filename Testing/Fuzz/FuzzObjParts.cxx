@@ -1,13 +1,19 @@
-// A fuzz target for the OBJ part reader feeding part analysis: inputs mutated
-// from a seed corpus (byte flips, OBJ tokens and extreme numbers inserted,
-// ranges deleted, lines repeated) are parsed, and those that parse are
-// analysed. Nothing may crash; an analysis that succeeds must give finite
-// results. A failing input is written to crash-<n>.obj and the run fails.
+// A fuzz target for the OBJ part reader feeding part analysis, and for the
+// tag sidecar: inputs mutated from a seed corpus (byte flips, tokens of the
+// format and extreme numbers inserted, ranges deleted, lines repeated). OBJ
+// inputs are parsed, and those that parse are analysed; tag files (.json
+// seeds) are applied to the analysed model of the first OBJ seed. Nothing may
+// crash; an analysis that succeeds must give finite results, tags that apply
+// must name materials and joints of the vocabulary. A failing input is
+// written to crash-<n>.obj (or .json) and the run fails.
 //
 //   FuzzObjParts [--seconds S] [--seed N] CORPUS_FILE_OR_FOLDER...
+#include "Mutate.h"
 #include "ObjParts.h"
 #include "PartAnalysis.h"
+#include "TagFile.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,7 +32,7 @@ using namespace mesh2fab;
 namespace
 {
 
-const char* const tokens[] = { "v ",
+const std::vector<std::string> tokens = { "v ",
   "f ",
   "o ",
   "g ",
@@ -57,58 +63,50 @@ const char* const tokens[] = { "v ",
   "o \n",
   "\\\n" };
 
-std::string mutate(std::string text, std::mt19937_64& random)
+const std::vector<std::string> tagTokens = { "{",
+  "}",
+  "[",
+  "]",
+  "\"",
+  ":",
+  ",",
+  "\"materials\"",
+  "\"joints\"",
+  "\"parts\"",
+  "\"type\"",
+  "\"category\"",
+  "\"wood\"",
+  "\"metal\"",
+  "\"weld\"",
+  "\"none\"",
+  "null",
+  "true",
+  "1e400",
+  "-0",
+  "[[[[[[[[",
+  "\"\\u0000\"",
+  "\\" };
+
+long parsed = 0, analysed = 0, tagged = 0;
+
+// Empty when the tags behave on `model`; what went wrong otherwise.
+std::string checkTags(const std::string& text, const Model& model)
 {
-  std::uniform_int_distribution<int> count(1, 8);
-  const int n = count(random);
-  for (int m = 0; m < n; ++m)
+  Model copy = model;
+  if (!applyTags(text, "fuzz.json", copy).ok())
   {
-    const std::size_t size = text.size();
-    std::uniform_int_distribution<std::size_t> at(0, size);
-    switch (std::uniform_int_distribution<int>(0, 4)(random))
+    return std::string();
+  }
+  ++tagged;
+  for (const Part& part : copy.parts)
+  {
+    if (part.material != Material::Wood && part.material != Material::Metal)
     {
-      case 0: // flip a byte
-        if (size > 0)
-        {
-          text[at(random) % size] ^= static_cast<char>(1 << (random() % 8));
-        }
-        break;
-      case 1: // insert a token
-        text.insert(at(random), tokens[random() % (sizeof tokens / sizeof tokens[0])]);
-        break;
-      case 2: // delete a range
-        if (size > 0)
-        {
-          const std::size_t from = at(random) % size;
-          text.erase(from, std::uniform_int_distribution<std::size_t>(1, 16)(random));
-        }
-        break;
-      case 3: // repeat a line
-      {
-        const std::size_t from = text.rfind('\n', at(random));
-        const std::size_t begin = from == std::string::npos ? 0 : from + 1;
-        const std::size_t end = text.find('\n', begin);
-        const std::string line =
-          text.substr(begin, (end == std::string::npos ? text.size() : end + 1) - begin);
-        text.insert(begin, line);
-        break;
-      }
-      default: // replace a number by an extreme one
-      {
-        const std::size_t digit = text.find_first_of("0123456789", at(random));
-        if (digit != std::string::npos)
-        {
-          const char* extreme[] = { "1e300", "-1e300", "nan", "0", "-0", "4294967297", "1e-300" };
-          text.replace(digit, 1, extreme[random() % 7]);
-        }
-        break;
-      }
+      return "tags applied, but '" + part.name + "' has no material";
     }
   }
-  return text;
+  return std::string();
 }
-
-long parsed = 0, analysed = 0;
 
 // Empty when the input behaves; what went wrong otherwise.
 std::string check(const std::string& text)
@@ -181,39 +179,31 @@ int main(int argc, char* argv[])
 {
   double seconds = 10.0;
   std::uint64_t seed = 1;
-  std::vector<std::string> corpus;
-  for (int a = 1; a < argc; ++a)
-  {
-    if (std::strcmp(argv[a], "--seconds") == 0 && a + 1 < argc)
-    {
-      seconds = std::atof(argv[++a]);
-    }
-    else if (std::strcmp(argv[a], "--seed") == 0 && a + 1 < argc)
-    {
-      seed = std::strtoull(argv[++a], nullptr, 10);
-    }
-    else if (std::filesystem::is_directory(argv[a]))
-    {
-      for (const auto& entry : std::filesystem::directory_iterator(argv[a]))
-      {
-        corpus.push_back(entry.path().string());
-      }
-    }
-    else
-    {
-      corpus.push_back(argv[a]);
-    }
-  }
-  std::vector<std::string> seeds;
+  const std::vector<std::string> corpus = fuzz::arguments(argc, argv, seconds, seed);
+  // (sorted: the first OBJ seed is the tag files' model)
+  std::vector<std::string> seeds, tagSeeds;
   for (const auto& file : corpus)
   {
     std::ifstream in(file, std::ios::binary);
-    seeds.emplace_back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    (std::filesystem::path(file).extension() == ".json" ? tagSeeds : seeds).push_back(std::move(text));
   }
   if (seeds.empty())
   {
     std::fprintf(stderr, "usage: FuzzObjParts [--seconds S] [--seed N] CORPUS...\n");
     return 2;
+  }
+  // The model the tag files are applied to: the first OBJ seed, analysed.
+  Model tagModel;
+  {
+    std::istringstream input(seeds[0]);
+    Warnings warnings;
+    if (!parseObjParts(input, "fuzz", tagModel.parts, warnings).ok() ||
+      !analyzeModel(tagModel, PartAnalysisOptions(), warnings).ok())
+    {
+      std::fprintf(stderr, "the first OBJ seed cannot be analysed\n");
+      return 2;
+    }
   }
   std::mt19937_64 random(seed);
   const auto start = std::chrono::steady_clock::now();
@@ -228,25 +218,39 @@ int main(int argc, char* argv[])
       return 1;
     }
   }
+  for (const auto& text : tagSeeds)
+  {
+    const std::string problem = checkTags(text, tagModel);
+    if (!problem.empty())
+    {
+      std::fprintf(stderr, "a seed tag file fails: %s\n", problem.c_str());
+      return 1;
+    }
+  }
   while (std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < seconds)
   {
-    const std::string text = mutate(seeds[random() % seeds.size()], random);
-    const std::string problem = check(text);
+    // One tag file for every three OBJ inputs, where there are tag seeds.
+    const bool tags = !tagSeeds.empty() && random() % 4 == 0;
+    const std::string text = tags
+      ? fuzz::mutate(tagSeeds[random() % tagSeeds.size()], tagTokens, random)
+      : fuzz::mutate(seeds[random() % seeds.size()], tokens, random);
+    const std::string problem = tags ? checkTags(text, tagModel) : check(text);
     ++runs;
     if (!problem.empty())
     {
-      const std::string file = "crash-" + std::to_string(runs) + ".obj";
+      const std::string file = "crash-" + std::to_string(runs) + (tags ? ".json" : ".obj");
       std::ofstream(file, std::ios::binary) << text;
       std::fprintf(stderr, "input %ld: %s (written to %s)\n", runs, problem.c_str(), file.c_str());
       return 1;
     }
   }
   std::printf("FuzzObjParts: %ld mutated inputs in %.1f s from %zu seeds (%ld parsed, %ld "
-              "analysed), no failure\n",
+              "analysed, %ld tag files applied), no failure\n",
     runs,
     seconds,
-    seeds.size(),
+    seeds.size() + tagSeeds.size(),
     parsed,
-    analysed);
+    analysed,
+    tagged);
   return 0;
 }
