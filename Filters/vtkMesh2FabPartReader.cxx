@@ -228,6 +228,11 @@ std::string readPly(const std::string& path, vtkSmartPointer<vtkPolyData>& mesh)
     {
       item += ascii ? 2 : static_cast<std::uint64_t>(property.countSize ? property.countSize : property.size);
     }
+    if (item == 0 && element.count > 0)
+    {
+      return "declares " + std::to_string(element.count) + " " + element.name +
+        " element(s) with no properties";
+    }
     if (item > 0 && element.count > (size - headerEnd) / item)
     {
       return "declares " + std::to_string(element.count) + " " + element.name +

@@ -149,6 +149,10 @@ with open(unnamed_ply, "w") as f:
 blank_ply = os.path.join(work, "blank.ply")
 with open(blank_ply, "w") as f:
     f.write((ply_header % ("ascii", 3)).replace("element face", "\nelement face") + "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n")
+empty_element_ply = os.path.join(work, "empty_element.ply")
+with open(empty_element_ply, "wb") as f:  # 4e9 elements of nothing: a 4 s loop
+    f.write((ply_header % ("binary_little_endian", 3)).replace("element face", "element junk 4000000000\nelement face").encode())
+    f.write(struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0) + struct.pack("<B3i", 3, 0, 1, 2))
 huge_stl = os.path.join(work, "huge.stl")
 with open(huge_stl, "wb") as f:
     f.write(b"\xff" * 80 + struct.pack("<I", 1979711500) + struct.pack("<12fH", *([0.0] * 12), 0))
@@ -171,6 +175,7 @@ for args, words in (
     (("analyze", unnamed_ply, "--out", os.path.join(work, "c2")), "faces without a vertex_indices list"),
     (("analyze", blank_ply, "--out", os.path.join(work, "c3")), "not PLY"),
     (("analyze", huge_stl, "--out", os.path.join(work, "c4")), "declares 1979711500 triangles"),
+    (("analyze", empty_element_ply, "--out", os.path.join(work, "c7")), "junk element(s) with no properties"),
     (("analyze", components_vtp, "--out", os.path.join(work, "c5")), "NumberOfComponents"),
     (("analyze", points_vtp, "--out", os.path.join(work, "c6")), "more points and cells"),
     (("analyze", far_ply, "--out", os.path.join(work, "p1")), "naming vertex 100000000 of 3"),
