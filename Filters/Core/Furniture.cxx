@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <random>
@@ -88,6 +89,12 @@ public:
       static_cast<std::uint32_t>(options.category),
       static_cast<std::uint32_t>(options.style) };
     random.seed(sequence);
+    std::seed_seq variantSequence{ static_cast<std::uint32_t>(options.seed),
+      static_cast<std::uint32_t>(options.seed >> 32),
+      static_cast<std::uint32_t>(options.category),
+      static_cast<std::uint32_t>(options.style),
+      0x76617269u };
+    variants.seed(variantSequence);
   }
 
   double uniform(double a, double b)
@@ -96,6 +103,14 @@ public:
   }
   int integer(int a, int b) { return std::uniform_int_distribution<int>(a, b)(random); }
   bool chance(double p) { return uniform(0.0, 1.0) < p; }
+  // Draws of a second stream, for the choice among the variants of a design
+  // and their own sizes, so that adding a variant leaves every other design
+  // of a seed as it was.
+  double variantUniform(double a, double b)
+  {
+    return std::uniform_real_distribution<double>(a, b)(variants);
+  }
+  bool variant(double p) { return variantUniform(0.0, 1.0) < p; }
   template <class T>
   T pick(std::initializer_list<T> values)
   {
@@ -152,6 +167,44 @@ public:
       sweptTube(line, radius, wall > 0.0 ? radius - wall : 0.0, options.tubeSegments, closed));
   }
 
+  // A leg, post or spindle that leans: a vertical box of section
+  // 2 half x 2 half or, when `round`, a round of radius `half`, sheared so
+  // that its foot centre lies at `foot` and its head centre at `head`. Its ends
+  // stay level, as a splayed leg is cut to stand on the floor and to meet the
+  // seat or top flat.
+  int leaning(const std::string& name,
+    Material material,
+    const Vec& foot,
+    const Vec& head,
+    double half,
+    bool round)
+  {
+    const double h = head.z() - foot.z();
+    const TriangleMesh upright = round
+      ? sweptTube({ Vec::Zero(), Vec(0.0, 0.0, h) }, half, 0.0, options.tubeSegments)
+      : transformed(makeBox({ 2.0 * half, 2.0 * half, h }),
+          Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, 0.5 * h)));
+    Eigen::Affine3d shear = Eigen::Affine3d::Identity();
+    shear.linear()(0, 2) = (head.x() - foot.x()) / h;
+    shear.linear()(1, 2) = (head.y() - foot.y()) / h;
+    shear.translation() = foot;
+    return this->add(name, material, transformed(upright, shear));
+  }
+
+  // A hexahedron with plane faces whose corner (i, j, k), i, j, k in {0, 1}
+  // for the low or high x, y and z, is corner(i, j, k): a rail whose ends are
+  // cut to the leaning faces it meets.
+  template <class Corner>
+  int hexahedron(const std::string& name, Material material, Corner corner)
+  {
+    TriangleMesh mesh = makeBox(Vec::Ones());
+    for (int v = 0; v < 8; ++v)
+    {
+      mesh.vertices.row(v) = corner(v & 1, (v >> 1) & 1, (v >> 2) & 1).transpose();
+    }
+    return this->add(name, material, mesh);
+  }
+
   void join(int a, int b, JointKind joint)
   {
     Contact contact;
@@ -163,6 +216,7 @@ public:
   Model& model;
   const FurnitureOptions& options;
   std::mt19937_64 random;
+  std::mt19937_64 variants;
 
 private:
   int add(const std::string& name, Material material, const TriangleMesh& mesh)
@@ -192,7 +246,180 @@ Eigen::Matrix3d frame(const Vec& x, const Vec& z)
   return r;
 }
 
+// A leaning leg or post as rails see it: its centre line from foot to head,
+// and the half width of its level section (the radius of a round one, half
+// the side of a square one; a round tube tilted by a has a level section
+// 1 / cos a wider along its lean).
+struct Lean
+{
+  int part = -1;
+  Vec foot, head;
+  double half = 0.0;
+  bool round = false;
+  Vec at(double z) const { return foot + (z - foot.z()) / (head.z() - foot.z()) * (head - foot); }
+};
+
+// A level rung or rail along `axis` (0: x, 1: y) from leg a (the lower
+// coordinate) to leg b at height z, `half` its half section (a square one
+// `width` across, when given), round with the legs or square. A square one is cut to the legs' leaning faces and meets
+// them face to face; a round one ends where the highest or lowest point of
+// its end, whichever comes first, meets the leg, so it touches and does not
+// enter it.
+int rung(Builder& b,
+  const std::string& name,
+  const Lean& la,
+  const Lean& lb,
+  int axis,
+  double z,
+  double half,
+  JointKind joint,
+  double width = 0.0)
+{
+  const int across = 1 - axis;
+  const double acrossHalf = width > 0.0 ? width : half;
+  const double c = 0.5 * (la.at(z)[across] + lb.at(z)[across]);
+  const double z0 = z - half, z1 = z + half;
+  const Material material = b.model.parts[static_cast<std::size_t>(la.part)].material;
+  int id = -1;
+  if (la.round)
+  {
+    const double start = std::max(la.at(z0)[axis], la.at(z1)[axis]) + la.half;
+    const double end = std::min(lb.at(z0)[axis], lb.at(z1)[axis]) - lb.half;
+    Vec from, to;
+    from[axis] = start;
+    to[axis] = end;
+    from[across] = to[across] = c;
+    from.z() = to.z() = z;
+    id = b.rod(name, material, from, to, half, 0.0);
+  }
+  else
+  {
+    id = b.hexahedron(name,
+      material,
+      [&](int i, int j, int k)
+      {
+        const int along = axis == 0 ? i : j;
+        const int side = axis == 0 ? j : i;
+        const double zk = k ? z1 : z0;
+        Vec v;
+        v[axis] = along ? lb.at(zk)[axis] - lb.half : la.at(zk)[axis] + la.half;
+        v[across] = c + (side ? acrossHalf : -acrossHalf);
+        v.z() = zk;
+        return v;
+      });
+  }
+  b.join(id, la.part, joint);
+  b.join(id, lb.part, joint);
+  return id;
+}
+
+// Four splayed legs under a seat or top at height zHead, their heads at
+// (+-xHead, +-yHead), each leaning out by splayX and splayY; 0 front left,
+// 1 front right, 2 back left, 3 back right.
+std::array<Lean, 4> splayedLegs(Builder& b,
+  double xHead,
+  double yHead,
+  double zHead,
+  double splayX,
+  double splayY,
+  double half,
+  bool round)
+{
+  std::array<Lean, 4> legs;
+  for (int k = 0; k < 4; ++k)
+  {
+    const double sx = (k % 2) ? 1.0 : -1.0, sy = k < 2 ? -1.0 : 1.0;
+    Lean& leg = legs[static_cast<std::size_t>(k)];
+    leg.head = Vec(sx * xHead, sy * yHead, zHead);
+    leg.foot = leg.head + Vec(sx * zHead * std::tan(splayX), sy * zHead * std::tan(splayY), -zHead);
+    leg.half = half;
+    leg.round = round;
+    leg.part = b.leaning("leg_" + std::to_string(k), wood, leg.foot, leg.head, half, round);
+  }
+  return legs;
+}
+
+// Rungs between splayed legs: side ones (along y) at zSide, front and back
+// ones (along x) at zEnd.
+void rungs(Builder& b,
+  const std::array<Lean, 4>& legs,
+  double zSide,
+  double zEnd,
+  double half,
+  JointKind joint)
+{
+  rung(b, "left_rung", legs[0], legs[2], 1, zSide, half, joint);
+  rung(b, "right_rung", legs[1], legs[3], 1, zSide, half, joint);
+  rung(b, "front_rung", legs[0], legs[1], 0, zEnd, half, joint);
+  rung(b, "back_rung", legs[2], legs[3], 0, zEnd, half, joint);
+}
+
 // ---------------------------------------------------------------- chairs
+
+// A stick chair: a thick seat on four splayed legs, turned round or square,
+// braced by rungs, and a raked back of two posts, spindles and a crest rail
+// standing in the seat. Legs and posts lean with their ends cut level; the
+// rungs meet the legs at the splay (DESIGN.md: splays of 5-12 degrees are
+// wood's common exception to right angles).
+void stickChair(Builder& b)
+{
+  const double W = b.uniform(0.40, 0.46), D = b.uniform(0.38, 0.44), H = b.uniform(0.43, 0.47);
+  const double seatT = b.uniform(0.03, 0.045);
+  const bool round = b.chance(0.6);
+  const double R = b.uniform(0.015, 0.021);
+  const double splayX = b.uniform(3.0, 14.0) * degree, splayY = b.uniform(3.0, 14.0) * degree;
+  const double inset = b.uniform(0.045, 0.065);
+  const double x0 = 0.5 * W, y0 = 0.5 * D, zHead = H - seatT;
+  const int seat = b.box("seat", wood, { -x0, -y0, zHead }, { x0, y0, H });
+  const auto legs = splayedLegs(b, x0 - inset, y0 - inset, zHead, splayX, splayY, R, round);
+  const JointKind legJoint = b.chance(0.7) ? JointKind::MortiseAndTenon : JointKind::Dowel;
+  for (const Lean& leg : legs)
+  {
+    b.join(leg.part, seat, legJoint);
+  }
+  const double s = b.uniform(0.009, 0.012), zSide = b.uniform(0.14, 0.22);
+  rungs(b, legs, zSide, zSide + 2.0 * s + b.uniform(0.035, 0.05), s, JointKind::MortiseAndTenon);
+
+  // The back: posts and spindles from the seat, raked back, under a crest rail.
+  const double rake = b.uniform(5.0, 16.0) * degree, backH = b.uniform(0.32, 0.42);
+  const double Rp = b.uniform(0.012, 0.016), rs = b.uniform(0.007, 0.009);
+  const double xp = x0 - 0.05, yp = y0 - 0.035;
+  const double reach = backH * std::tan(rake);
+  const double crestH = b.uniform(0.05, 0.08), crestD = 2.0 * Rp + b.uniform(0.008, 0.015);
+  const double zCrest = H + backH;
+  const int crest = b.box("crest_rail",
+    wood,
+    { -xp - Rp - 0.02, yp + reach - 0.5 * crestD, zCrest },
+    { xp + Rp + 0.02, yp + reach + 0.5 * crestD, zCrest + crestH });
+  for (double sx : { -1.0, 1.0 })
+  {
+    const int post = b.leaning(sx < 0 ? "back_post_left" : "back_post_right",
+      wood,
+      { sx * xp, yp, H },
+      { sx * xp, yp + reach, zCrest },
+      Rp,
+      round);
+    b.join(post, seat, JointKind::MortiseAndTenon);
+    b.join(post, crest, JointKind::MortiseAndTenon);
+  }
+  const double span = 2.0 * (xp - Rp);
+  int n = b.integer(3, 6);
+  while (n > 0 && (span - 2.0 * n * rs) / (n + 1) < 0.035)
+  {
+    --n;
+  }
+  const double gap = (span - 2.0 * n * rs) / (n + 1);
+  const JointKind spindleJoint = b.chance(0.6) ? JointKind::Dowel : JointKind::MortiseAndTenon;
+  for (int i = 0; i < n; ++i)
+  {
+    const double x = -(xp - Rp) + gap * (i + 1) + rs * (2 * i + 1);
+    const int spindle = b.leaning(
+      "spindle_" + std::to_string(i), wood, { x, yp, H }, { x, yp + reach, zCrest }, rs, true);
+    b.join(spindle, seat, spindleJoint);
+    b.join(spindle, crest, spindleJoint);
+  }
+}
+
 
 // Four legs (the rear ones rising into the back posts), four aprons, a seat
 // board, stretchers, and a slatted or ladder back.
@@ -358,6 +585,11 @@ void tubeChair(Builder& b, bool mixed)
     4.0 * r,
     true);
   const double inset = 0.06;
+  // Braces from low on each leg up to the seat frame's side, at the angle the
+  // design draws, welded; their lower ends coped onto the leg.
+  const bool braced = b.variant(0.75);
+  const double braceR = b.variantUniform(0.005, 0.007);
+  const double braceAngle = b.variantUniform(6.0, 45.0) * degree;
   int legIndex = 0;
   for (double sx : { -1.0, 1.0 })
   {
@@ -366,8 +598,22 @@ void tubeChair(Builder& b, bool mixed)
       const Vec top(sx * x0, sy * (y0 - inset), zf - 0.95 * r);
       const double reach = top.z() * std::tan(splay);
       const Vec foot(top.x() + sx * reach, top.y() + sy * reach, 0.0);
-      const int leg = b.rod("leg_" + std::to_string(legIndex++), metal, foot, top, r, wall);
+      const int leg = b.rod("leg_" + std::to_string(legIndex), metal, foot, top, r, wall);
       b.join(leg, frameTube, JointKind::Weld);
+      if (braced)
+      {
+        const double run = 0.5 * (y0 - inset);
+        const double drop = std::min(run / std::tan(braceAngle), 0.6 * top.z());
+        const Vec axis = (top - foot).normalized();
+        const Vec low = top + (drop / axis.z()) * -axis;
+        const Vec upper(sx * x0, top.y() - sy * drop * std::tan(braceAngle), zf - r - braceR);
+        const Vec lower = low + r * (upper - low).cwiseProduct(Vec(1.0, 1.0, 0.0)).normalized();
+        const int brace =
+          b.rod("brace_" + std::to_string(legIndex), metal, lower, upper, braceR, 0.0);
+        b.join(brace, leg, JointKind::Weld);
+        b.join(brace, frameTube, JointKind::Weld);
+      }
+      ++legIndex;
     }
   }
   const JointKind fastener = mixed ? JointKind::Screw : JointKind::Rivet;
@@ -465,7 +711,27 @@ void woodTable(Builder& b)
   const double topT = b.uniform(0.02, 0.04), overhang = b.uniform(0.03, 0.10);
   const int top = b.box("top", wood, { -0.5 * W, -0.5 * D, H - topT }, { 0.5 * W, 0.5 * D, H });
   const double zTop = H - topT;
-  if (b.chance(0.65))
+  const bool apronned = b.chance(0.65);
+  if (!apronned && b.variant(0.45))
+  {
+    // Splayed legs, turned round or square, bolted under the top and braced
+    // by rungs.
+    const bool round = b.chance(0.4);
+    const double R = b.uniform(0.02, 0.028);
+    const double splayX = b.uniform(3.0, 10.0) * degree, splayY = b.uniform(3.0, 10.0) * degree;
+    const double inset = b.uniform(0.10, 0.16);
+    const auto legs =
+      splayedLegs(b, 0.5 * W - inset, 0.5 * D - inset, zTop, splayX, splayY, R, round);
+    const JointKind legJoint = b.chance(0.6) ? JointKind::Bolt : JointKind::Screw;
+    for (const Lean& leg : legs)
+    {
+      b.join(leg.part, top, legJoint);
+    }
+    const double s = b.uniform(0.012, 0.016), zSide = b.uniform(0.12, 0.22);
+    rungs(b, legs, zSide, zSide + 2.0 * s + b.uniform(0.05, 0.07), s, JointKind::MortiseAndTenon);
+    return;
+  }
+  if (apronned)
   {
     // Legs and aprons.
     const double L = b.uniform(0.05, 0.07), apronH = b.uniform(0.08, 0.12);
@@ -534,6 +800,60 @@ void woodTable(Builder& b)
   const double footH = b.uniform(0.05, 0.08), bearerH = b.uniform(0.04, 0.06);
   const double zS = b.uniform(0.25, 0.40), stretchH = b.uniform(0.06, 0.10);
   const double stretchT = b.uniform(0.025, 0.035);
+  if (b.variant(0.5))
+  {
+    // A-frame ends: two posts leaning together from the foot to the bearer,
+    // a cross rail between them, a stretcher between the cross rails.
+    const double half = 0.5 * L;
+    const double yFoot = 0.5 * D - 0.05 - half - 0.01;
+    const double rise = zTop - bearerH - footH;
+    const double most = std::atan((yFoot - half - 0.03) / rise) / degree;
+    const double lean = b.uniform(5.0, std::max(5.5, std::min(18.0, most))) * degree;
+    const double yHead = yFoot - rise * std::tan(lean);
+    const double railH = std::min(stretchH, b.uniform(0.05, 0.07));
+    int rails[2];
+    for (int e = 0; e < 2; ++e)
+    {
+      const double xe = (e == 0 ? -1.0 : 1.0) * (0.5 * W - overhang - half - 0.05);
+      const std::string end = e == 0 ? "left" : "right";
+      const int foot = b.box(end + "_foot",
+        wood,
+        { xe - half, -0.5 * D + 0.05, 0.0 },
+        { xe + half, 0.5 * D - 0.05, footH });
+      const int bearer = b.box(end + "_bearer",
+        wood,
+        { xe - half, -std::max(0.5 * D - 0.08, yHead + half), zTop - bearerH },
+        { xe + half, std::max(0.5 * D - 0.08, yHead + half), zTop });
+      b.join(bearer, top, JointKind::Screw);
+      Lean post[2];
+      for (int p = 0; p < 2; ++p)
+      {
+        const double sy = p == 0 ? -1.0 : 1.0;
+        post[p].foot = Vec(xe, sy * yFoot, footH);
+        post[p].head = Vec(xe, sy * yHead, zTop - bearerH);
+        post[p].half = half;
+        post[p].part = b.leaning(
+          end + (p == 0 ? "_front_post" : "_back_post"), wood, post[p].foot, post[p].head, half, false);
+        b.join(foot, post[p].part, JointKind::MortiseAndTenon);
+        b.join(bearer, post[p].part, JointKind::MortiseAndTenon);
+      }
+      rails[e] = rung(b,
+        end + "_cross_rail",
+        post[0],
+        post[1],
+        1,
+        zS,
+        0.5 * railH,
+        JointKind::MortiseAndTenon,
+        half);
+    }
+    const double xi = 0.5 * W - overhang - L - 0.05;
+    const int stretcher = b.box(
+      "stretcher", wood, { -xi, -0.5 * stretchT, zS - 0.5 * railH }, { xi, 0.5 * stretchT, zS + 0.5 * railH });
+    b.join(stretcher, rails[0], JointKind::MortiseAndTenon);
+    b.join(stretcher, rails[1], JointKind::MortiseAndTenon);
+    return;
+  }
   int posts[2];
   for (int e = 0; e < 2; ++e)
   {
@@ -573,7 +893,47 @@ void metalTable(Builder& b, bool mixed)
   const double zTop = H - topT;
   const double overhang = b.uniform(0.04, 0.10);
   const double x0 = 0.5 * W - overhang, y0 = 0.5 * D - overhang;
-  if (b.chance(0.5))
+  const bool framed = b.chance(0.5);
+  if (!framed && b.variant(0.55))
+  {
+    // A-frame ends: two tube legs per end leaning together to meet under the
+    // top, welded to each other, a cross bar between them and a stretcher
+    // between the cross bars.
+    const double r = b.uniform(0.0125, 0.02), wall = b.uniform(0.0015, 0.002);
+    const double apart = r; // the legs' half gap at the top: their tubes touch there
+    const double most = std::atan((0.5 * D - 0.03 - 2.0 * apart) / zTop) / degree;
+    const double lean = b.uniform(5.0, std::max(5.5, std::min(25.0, most))) * degree;
+    const double d = r / std::cos(lean);
+    const double zHead = zTop - r * std::sin(lean);
+    const double yFoot = d + zHead * std::tan(lean);
+    const double xe = x0 - 0.03;
+    const double rc = b.uniform(0.008, 0.011), zc = b.uniform(0.15, 0.30);
+    int bars[2];
+    for (int e = 0; e < 2; ++e)
+    {
+      const double x = e == 0 ? -xe : xe;
+      const std::string end = e == 0 ? "left" : "right";
+      Lean legs[2];
+      for (int p = 0; p < 2; ++p)
+      {
+        const double sy = p == 0 ? -1.0 : 1.0;
+        legs[p].foot = Vec(x, sy * yFoot, 0.0);
+        legs[p].head = Vec(x, sy * d, zHead);
+        legs[p].half = d;
+        legs[p].round = true;
+        legs[p].part = b.rod(
+          end + (p == 0 ? "_front_leg" : "_back_leg"), metal, legs[p].foot, legs[p].head, r, wall);
+        b.join(legs[p].part, top, mixed ? JointKind::Screw : JointKind::Weld);
+      }
+      b.join(legs[0].part, legs[1].part, JointKind::Weld);
+      bars[e] = rung(b, end + "_cross_bar", legs[0], legs[1], 1, zc, rc, JointKind::Weld);
+    }
+    const int stretcher = b.rod("stretcher", metal, { -xe + rc, 0.0, zc }, { xe - rc, 0.0, zc }, rc, 0.0);
+    b.join(stretcher, bars[0], JointKind::Weld);
+    b.join(stretcher, bars[1], JointKind::Weld);
+    return;
+  }
+  if (framed)
   {
     const double r = b.uniform(0.0125, 0.02), wall = b.uniform(0.0015, 0.002);
     const double zf = zTop - r;
@@ -598,7 +958,33 @@ void metalTable(Builder& b, bool mixed)
         ++k;
       }
     }
-    if (b.chance(0.5))
+    const bool crossed = b.chance(0.5);
+    if (!crossed && b.variant(0.75))
+    {
+      // Knee braces from each leg up to the frame, welded, at the angle the
+      // design draws.
+      const double braceR = b.uniform(0.006, 0.009);
+      const double slope = b.uniform(8.0, 55.0) * degree; // from the leg
+      double reach = b.uniform(0.06, 0.16);
+      double drop = reach / std::tan(slope);
+      if (drop > 0.4)
+      {
+        drop = 0.4;
+        reach = drop * std::tan(slope);
+      }
+      for (int k = 0; k < 4; ++k)
+      {
+        const double sx = k < 2 ? -1.0 : 1.0, sy = (k % 2) ? 1.0 : -1.0;
+        const double xl = sx * (x0 - 0.08), y = sy * y0;
+        const Vec lower(xl - sx * (r + braceR * std::cos(slope)), y, zf - r - drop);
+        const Vec upper(xl - sx * (r + reach), y, zf - r - braceR * std::sin(slope));
+        const int knee =
+          b.rod("knee_brace_" + std::to_string(k), metal, lower, upper, braceR, 0.0);
+        b.join(knee, legs[k], JointKind::Weld);
+        b.join(knee, frameTube, JointKind::Weld);
+      }
+    }
+    else if (crossed)
     {
       // X braces between the legs of each long side, welded where they cross.
       const double braceR = b.uniform(0.006, 0.009);
@@ -909,7 +1295,14 @@ Status generateFurniture(const FurnitureOptions& options, Model& model)
     case FurnitureCategory::Chair:
       if (options.style == FurnitureStyle::Wood)
       {
-        woodChair(b);
+        if (b.variant(0.35))
+        {
+          stickChair(b);
+        }
+        else
+        {
+          woodChair(b);
+        }
       }
       else if (b.chance(0.5))
       {

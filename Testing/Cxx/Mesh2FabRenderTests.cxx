@@ -167,7 +167,7 @@ int main(int argc, char* argv[])
     table->SetCategory(vtkMesh2FabFurnitureSource::TABLE);
     table->SetStyle(
       reformed ? vtkMesh2FabFurnitureSource::MIXED : vtkMesh2FabFurnitureSource::WOOD);
-    table->SetSeed(reformed ? 4 : 8101);
+    table->SetSeed(reformed ? 4 : 8127); // a trestle
     vtkNew<vtkMesh2FabReform> toWood;
     toWood->SetInputConnection(table->GetOutputPort());
     toWood->SetTarget(vtkMesh2FabReform::TO_WOOD);

@@ -6,9 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <map>
 #include <set>
 #include <sstream>
+#include <vector>
 
 namespace mesh2fab
 {
@@ -156,6 +158,79 @@ TEST(Furniture, SameSeedSameModelOtherSeedOtherModel)
   ASSERT_EQ(a.parts.size(), b.parts.size());
   EXPECT_EQ(a.parts[0].vertices, b.parts[0].vertices);
   EXPECT_NE(a.parts[0].vertices, c.parts[0].vertices);
+}
+
+// The angles part analysis measures on one generated design, per pair of
+// part names (the first of the pair whose name starts with `a`, the other
+// with `b`).
+std::vector<double> anglesBetween(const Model& model, const std::string& a, const std::string& b)
+{
+  std::vector<double> angles;
+  for (const auto& contact : model.contacts)
+  {
+    const std::string& p = model.parts[static_cast<std::size_t>(contact.parts[0])].name;
+    const std::string& q = model.parts[static_cast<std::size_t>(contact.parts[1])].name;
+    if ((p.rfind(a, 0) == 0 && q.rfind(b, 0) == 0) || (q.rfind(a, 0) == 0 && p.rfind(b, 0) == 0))
+    {
+      angles.push_back(contact.angle);
+    }
+  }
+  return angles;
+}
+
+// Wood is not only right angles: stick chairs and splay-legged tables have
+// legs splayed by 3 to 14 degrees, so their rungs meet the legs at 76 to 88
+// degrees; A-frame trestles lean their posts on the foot. Metal meets at
+// free angles: the legs of an A-frame meet at 10 to 50 degrees, knee braces
+// meet the legs at small angles. Each variant occurs among the first seeds.
+TEST(Furniture, SplaysInWoodAndFreeAnglesInMetal)
+{
+  struct Expect
+  {
+    FurnitureCategory category;
+    FurnitureStyle style;
+    std::string marker, a, b;
+    double lo, hi;
+  };
+  const Expect expectations[] = {
+    { FurnitureCategory::Chair, FurnitureStyle::Wood, "spindle_0", "leg_", "left_rung", 75.0, 88.5 },
+    { FurnitureCategory::Chair, FurnitureStyle::Wood, "spindle_0", "leg_", "front_rung", 75.0, 88.5 },
+    { FurnitureCategory::Table, FurnitureStyle::Wood, "left_rung", "leg_", "left_rung", 79.0, 88.5 },
+    { FurnitureCategory::Table, FurnitureStyle::Wood, "left_front_post", "left_front_post", "left_foot", 71.0, 85.5 },
+    { FurnitureCategory::Table, FurnitureStyle::Metal, "left_front_leg", "left_front_leg", "left_back_leg", 9.0, 51.0 },
+    { FurnitureCategory::Chair, FurnitureStyle::Metal, "brace_0", "leg_0", "brace_0", 2.0, 40.0 },
+  };
+  for (const Expect& e : expectations)
+  {
+    int found = 0;
+    for (std::uint64_t seed = 1; seed <= 40 && found < 3; ++seed)
+    {
+      FurnitureOptions options;
+      options.category = e.category;
+      options.style = e.style;
+      options.seed = seed;
+      Model model;
+      ASSERT_TRUE(generateFurniture(options, model).ok());
+      const bool has = std::any_of(model.parts.begin(),
+        model.parts.end(),
+        [&](const Part& part) { return part.name == e.marker; });
+      if (!has)
+      {
+        continue;
+      }
+      Warnings warnings;
+      ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+      const auto angles = anglesBetween(model, e.a, e.b);
+      ASSERT_FALSE(angles.empty()) << e.marker << " seed " << seed;
+      for (double angle : angles)
+      {
+        EXPECT_GE(angle, e.lo) << e.a << "-" << e.b << " seed " << seed;
+        EXPECT_LE(angle, e.hi) << e.a << "-" << e.b << " seed " << seed;
+      }
+      ++found;
+    }
+    EXPECT_GE(found, 1) << "no " << e.marker << " among the first seeds";
+  }
 }
 
 TEST(Joints, VocabularyRoundTrips)

@@ -38,7 +38,8 @@ int TestMesh2FabAngleOptimization(int, char*[])
   const vtkIdType leftPost = 9, rightPost = 10, leftRail = 4, rightRail = 5, topRail = 11;
 
   // Wood: the posts meet the side rails at 70 degrees; the database's wooden
-  // contacts are orthogonal, so the posts are stood upright.
+  // contacts meet at right angles or at splays of up to 15 degrees (75 to 90),
+  // so the posts are stood up to the nearest angle wood is built at.
   vtkNew<vtkMesh2FabPartAnalysis> analysis;
   analysis->SetInputData(mesh2fab_test::LeaningChair(70.0, 1));
   vtkNew<vtkMesh2FabAngleOptimization> angles;
@@ -57,7 +58,7 @@ int TestMesh2FabAngleOptimization(int, char*[])
   {
     const vtkIdType c = ContactBetween(fd, post, rail);
     M2F_CHECK(c >= 0);
-    M2F_CHECK(std::abs(angle->GetComponent(c, 0) - 90.0) < 3.0);
+    M2F_CHECK(angle->GetComponent(c, 0) >= 75.0 && angle->GetComponent(c, 0) <= 80.0);
     M2F_CHECK(std::abs(before->GetComponent(c, 0) - 70.0) < 1.0);
     M2F_CHECK(feasibility->GetComponent(c, 0) >= 0.2);
     M2F_CHECK(isNew->GetComponent(c, 0) == 0);

@@ -16,6 +16,9 @@
 #include "vtkThreshold.h"
 
 #include <cstdlib>
+#include <map>
+#include <set>
+#include <string>
 
 namespace
 {
@@ -48,7 +51,7 @@ int TestMesh2FabJointForming(int, char*[])
   vtkNew<vtkMesh2FabFurnitureSource> table;
   table->SetCategory(vtkMesh2FabFurnitureSource::TABLE);
   table->SetStyle(vtkMesh2FabFurnitureSource::WOOD);
-  table->SetSeed(8101);
+  table->SetSeed(8102);
   vtkNew<vtkMesh2FabJointInference> inference;
   inference->SetInputConnection(table->GetOutputPort());
   vtkNew<vtkMesh2FabJointForming> forming;
@@ -56,34 +59,47 @@ int TestMesh2FabJointForming(int, char*[])
   std::size_t warnings = 0;
   M2F_CHECK(Run(forming, &warnings) == 0);
   M2F_CHECK(warnings == 0);
-  // The trestle table of seed 8101: four mortise-and-tenon joints (posts into
-  // bearers and stretcher), two dowelled feet (two dowels each), two screwed
-  // bearers (marked).
+  // The trestle table of seed 8102 (feet, posts, bearers, a stretcher): every
+  // inferred joint formed. Tenons are cut into the posts and stretcher,
+  // dowels added as parts of their own (flag 2), screws and bolts marked by
+  // their axes and rings.
+  auto* inferred = vtkStringArray::SafeDownCast(
+    inference->GetOutput()->GetFieldData()->GetAbstractArray(mesh2fab::arrays::JointType));
+  M2F_CHECK(inferred && inferred->GetNumberOfValues() == 8);
+  std::map<std::string, int> kinds;
+  for (vtkIdType c = 0; c < inferred->GetNumberOfValues(); ++c)
+  {
+    ++kinds[inferred->GetValue(c)];
+  }
+  M2F_CHECK(kinds["mortise_and_tenon"] >= 2);
+  const int fastened = kinds["screw"] + kinds["bolt"];
+  M2F_CHECK(fastened >= 2); // the top to the bearers at least
   M2F_CHECK(forming->GetFormedJoints() == 8);
   M2F_CHECK(forming->GetSkippedJoints() == 0);
-  M2F_CHECK(forming->GetAddedParts() == 4);
+  M2F_CHECK((forming->GetAddedParts() > 0) == (kinds["dowel"] > 0));
+  M2F_CHECK(forming->GetAddedParts() >= kinds["dowel"]);
   M2F_CHECK(forming->GetRefinedParts() == 0);
   vtkPolyData* formed = forming->GetOutput();
   vtkDataArray* flag = formed->GetFieldData()->GetArray(mesh2fab::arrays::PartFormed);
   M2F_CHECK(flag);
-  int changed = 0;
+  const vtkIdType inputParts =
+    inference->GetOutput()->GetFieldData()->GetArray(mesh2fab::arrays::PartMaterial)->GetNumberOfTuples();
+  M2F_CHECK(flag->GetNumberOfTuples() == inputParts + forming->GetAddedParts());
+  int cut = 0;
   for (vtkIdType p = 0; p < flag->GetNumberOfTuples(); ++p)
   {
     if (flag->GetComponent(p, 0) != 0)
     {
-      ++changed;
       M2F_CHECK(OpenEdges(formed, p) == 0);
     }
+    M2F_CHECK((flag->GetComponent(p, 0) == 2) == (p >= inputParts));
+    cut += p < inputParts && flag->GetComponent(p, 0) == 1 ? 1 : 0;
   }
-  M2F_CHECK(changed == 11); // the 7 wooden parts cut, the 4 dowels added
-  for (vtkIdType p = 8; p < 12; ++p)
-  {
-    M2F_CHECK(flag->GetComponent(p, 0) == 2);
-  }
+  M2F_CHECK(cut >= 3); // two mortised posts at least, and the rails tenoned into them
   M2F_CHECK(formed->GetNumberOfCells() > inference->GetOutput()->GetNumberOfCells());
-  // The screws' axes and rings.
+  // The fasteners' axes and rings, each on a screwed or bolted contact of its type.
   auto* markers = vtkPolyData::SafeDownCast(forming->GetOutputDataObject(2));
-  M2F_CHECK(markers && markers->GetNumberOfLines() == 4);
+  M2F_CHECK(markers && markers->GetNumberOfLines() >= fastened);
   auto* types = vtkStringArray::SafeDownCast(
     markers->GetCellData()->GetAbstractArray(mesh2fab::arrays::JointType));
   auto* contacts =
@@ -91,11 +107,14 @@ int TestMesh2FabJointForming(int, char*[])
   auto* jointTypes = vtkStringArray::SafeDownCast(
     formed->GetFieldData()->GetAbstractArray(mesh2fab::arrays::JointType));
   M2F_CHECK(types && contacts && jointTypes);
-  for (vtkIdType m = 0; m < 4; ++m)
+  std::set<vtkIdType> marked;
+  for (vtkIdType m = 0; m < types->GetNumberOfValues(); ++m)
   {
-    M2F_CHECK(types->GetValue(m) == "screw");
-    M2F_CHECK(jointTypes->GetValue(contacts->GetValue(m)) == "screw");
+    M2F_CHECK(types->GetValue(m) == "screw" || types->GetValue(m) == "bolt");
+    M2F_CHECK(jointTypes->GetValue(contacts->GetValue(m)) == types->GetValue(m));
+    marked.insert(contacts->GetValue(m));
   }
+  M2F_CHECK(static_cast<int>(marked.size()) == fastened);
 
   // A tube-steel chair: its welds marked by their seams, nothing cut.
   vtkNew<vtkMesh2FabFurnitureSource> chair;
