@@ -126,6 +126,17 @@ void toPart(const Mesh& mesh, Part& part)
   }
 }
 
+// Whether the exact solid stays one once its points are rounded to doubles, as
+// the model stores them (corefinement can put points closer than a double
+// resolves).
+bool solidOnceRounded(const Mesh& mesh, std::string& reason)
+{
+  Part rounded;
+  toPart(mesh, rounded);
+  Mesh again;
+  return toSolid(rounded, again, reason);
+}
+
 // A box mesh: `size` along the columns of `axes`, centred at `center`.
 Mesh boxMesh(const Eigen::Vector3d& center,
   const Eigen::Matrix3d& axes,
@@ -932,6 +943,10 @@ Status formJoints(Model& model,
         // What sticks out beyond the other part, if small, goes with the trim;
         // a large piece there means the part passes through.
         PMP::keep_largest_connected_components(out, 1);
+        if (std::string why; !solidOnceRounded(out, why))
+        {
+          continue;
+        }
         const double kept = volumeOf(out);
         // A hollow (a part inside the other) is no trim: the overlap must go.
         if (kept < after - options.maxOverhangFraction * before ||
@@ -1005,6 +1020,19 @@ Status formJoints(Model& model,
       }
       result[cut.part] = std::move(out);
     }
+    // A cut that meets an earlier one closely (a hole grazing a tenon's
+    // shoulder) can leave a surface that, exact here, crosses itself once its
+    // points are rounded to the doubles of the output: not a solid a maker
+    // could cut, so the joint is made another way or not at all.
+    for (const auto& [p, mesh] : result)
+    {
+      std::string why;
+      if (!solidOnceRounded(mesh, why))
+      {
+        failure = "the cut would leave part " + name(p) + " not a solid (it " + why + ")";
+        return false;
+      }
+    }
     for (auto& [p, mesh] : result)
     {
       *solids[static_cast<std::size_t>(p)] = std::move(mesh);
@@ -1037,7 +1065,10 @@ Status formJoints(Model& model,
     for (int q = 0; q < model.numberOfParts(); ++q)
     {
       if (q != a && q != b && partBoxes[static_cast<std::size_t>(q)].intersects(extent) && solid(q) &&
-        PMP::do_intersect(piece, *solid(q)))
+        PMP::do_intersect(piece,
+          *solid(q),
+          CGAL::parameters::do_overlap_test_of_bounded_sides(true),
+          CGAL::parameters::do_overlap_test_of_bounded_sides(true)))
       {
         return true;
       }

@@ -156,20 +156,24 @@ int main(int argc, char* argv[])
     const int result = vtkRegressionTestImage(window);
     return result == vtkRegressionTester::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;
   }
-  else if (name == "JointFormingExplodedTable" || name == "MixedTableReformedToWoodFormed")
+  else if (name == "JointFormingExplodedTable" || name == "MixedTableReformedToWoodFormed" ||
+    name == "StefanToWoodFormedExploded")
   {
     // A generated wooden table (or a mixed one, wooden top on a metal frame,
-    // reformed to wood) with its
+    // reformed to wood, or the bundled STEFAN chair reformed to wood) with its
     // joints inferred and formed, every part pulled away from the middle so
     // that the tenons and the mortises show.
-    const bool reformed = name == "MixedTableReformedToWoodFormed";
+    const bool chair = name == "StefanToWoodFormedExploded";
+    const bool reformed = chair || name == "MixedTableReformedToWoodFormed";
     vtkNew<vtkMesh2FabFurnitureSource> table;
     table->SetCategory(vtkMesh2FabFurnitureSource::TABLE);
     table->SetStyle(
       reformed ? vtkMesh2FabFurnitureSource::MIXED : vtkMesh2FabFurnitureSource::WOOD);
     table->SetSeed(reformed ? 4 : 8127); // a trestle
+    reader->SetFileName((data + "/ikea/chair_stefan").c_str());
+    analysis->SetInputConnection(reader->GetOutputPort());
     vtkNew<vtkMesh2FabReform> toWood;
-    toWood->SetInputConnection(table->GetOutputPort());
+    toWood->SetInputConnection(chair ? analysis->GetOutputPort() : table->GetOutputPort());
     toWood->SetTarget(vtkMesh2FabReform::TO_WOOD);
     vtkNew<vtkMesh2FabAngleOptimization> angles;
     angles->SetInputConnection(toWood->GetOutputPort());
@@ -225,9 +229,15 @@ int main(int argc, char* argv[])
     options.drawGraph = false;
     options.width = 500;
     options.height = 400;
-    if (reformed)
+    if (reformed && !chair)
     {
       options.colorBy = mesh2fab::ColorBy::Material;
+    }
+    if (chair)
+    {
+      options.upAxis = 1;
+      options.width = 800;
+      options.height = 700;
     }
     vtkSmartPointer<vtkRenderWindow> window = mesh2fab::RenderModel(exploded, nullptr, options);
     window->Render();
