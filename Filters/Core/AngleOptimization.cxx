@@ -501,14 +501,20 @@ public:
     }
     this->Movable.assign(n, false);
     this->CanFollow.assign(n, false);
+    // A part is kept still where more of its congruent partners have no
+    // angle problem than have one: moving it would break the symmetry of
+    // the design. After reform, unrelated parts are often congruent (the same
+    // database part fitted to a leg and to a back rail), so a single fine
+    // partner does not fix a part whose like parts all need to move.
+    std::map<int, std::array<int, 2>> classProblems; // fine, with a problem
     for (std::size_t p = 0; p < n; ++p)
     {
-      bool partnerFine = false;
-      for (std::size_t q = 0; q < n; ++q)
-      {
-        partnerFine = partnerFine ||
-          (q != p && this->RepetitionClass[q] == this->RepetitionClass[p] && !hasProblem[q]);
-      }
+      ++classProblems[this->RepetitionClass[p]][hasProblem[p] ? 1 : 0];
+    }
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      const auto& counts = classProblems[this->RepetitionClass[p]];
+      const bool partnerFine = options.paperSymmetry ? counts[0] > 0 : counts[0] > counts[1];
       const bool grounded = this->Lowest[p] - this->Ground <= this->ContactDistance;
       this->Movable[p] = this->IsSegment[p] && hasProblem[p] && hasEnd[p][0] && hasEnd[p][1] &&
         !partnerFine && !(grounded && options.fixGrounded);

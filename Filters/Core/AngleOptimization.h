@@ -98,6 +98,10 @@ struct AngleOptimizationOptions
   // slides along them), their other contacts kept; off, only the parts of the
   // infeasible contacts move, as in the paper.
   bool followNeighbours = true;
+  // A part is kept still where one of its congruent partners has no angle
+  // problem (the paper's rule); off, only where more of them have none than
+  // have one, since after reform unrelated parts are often congruent.
+  bool paperSymmetry = false;
   // Assignments solved at most; the rest of the enumeration is reported as cut.
   int maxAssignments = 512;
   int maxSolverIterations = 200;

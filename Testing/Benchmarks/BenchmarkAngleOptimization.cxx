@@ -1,13 +1,15 @@
 // Angle optimization (section 4.4) against the default database's histograms:
 // seconds for a 27-part wooden armchair whose arm posts lean, and how the time
 // grows with the number of infeasible contacts (a row of k leaning chairs, each
-// with its own post length, so 2k infeasible contacts in k independent groups).
+// with its own post length, so 2k infeasible contacts in k independent groups),
+// and what it does on generated furniture reformed to wood and to metal.
 //
 //   BenchmarkAngleOptimization [--quick]
 #include "AngleOptimization.h"
 #include "BenchmarkModels.h"
 #include "Furniture.h"
 #include "PartAnalysis.h"
+#include "Reform.h"
 #include "Training.h"
 
 #include <algorithm>
@@ -179,5 +181,119 @@ int main(int argc, char* argv[])
   }
   std::printf("(one product: the assignments of one exhaustive enumeration over all classes; "
               "growth: exponent of the solve time against infeasible contacts)\n");
+  if (quick)
+  {
+    return EXIT_SUCCESS;
+  }
+
+  // What the stage does on what reform produces: generated furniture of every
+  // category and style (seeds outside the database's), reformed to wood and
+  // to metal, then the stage; infeasible contacts before and after, per
+  // category and target.
+  std::printf("\nOn reformed generated furniture (3 seeds of each category and style, each "
+              "reformed to wood and to metal)\n");
+  std::printf("%-9s %-6s %6s %8s %7s %7s %7s\n", "category", "to", "runs", "contacts", "before",
+    "after", "hanging");
+  int allBefore = 0, allAfter = 0, allRuns = 0;
+  for (auto category : { FurnitureCategory::Chair,
+         FurnitureCategory::Table,
+         FurnitureCategory::Bed,
+         FurnitureCategory::Cabinet })
+  {
+    for (Material target : { Material::Wood, Material::Metal })
+    {
+      int before = 0, after = 0, count = 0, contacts = 0, hanging = 0;
+      for (auto style : { FurnitureStyle::Wood, FurnitureStyle::Metal, FurnitureStyle::Mixed })
+      {
+        for (std::uint64_t seed : { 9001u, 9002u, 9003u })
+        {
+          FurnitureOptions options;
+          options.category = category;
+          options.style = style;
+          options.seed = seed;
+          Model model;
+          Warnings quiet;
+          if (!generateFurniture(options, model) ||
+            !analyzeModel(model, PartAnalysisOptions(), quiet))
+          {
+            continue;
+          }
+          ReformReport reformReport;
+          if (!reformModel(model,
+                std::vector<Material>(model.parts.size(), target),
+                models,
+                trained,
+                ReformOptions(),
+                reformReport,
+                quiet))
+          {
+            continue;
+          }
+          AngleOptimizationReport report;
+          if (!optimizeAngles(model, trained, AngleOptimizationOptions(), report, quiet))
+          {
+            continue;
+          }
+          if (std::getenv("MESH2FAB_BENCHMARK_VERBOSE"))
+          {
+            if (report.infeasibleBefore > 0)
+            {
+              std::printf("  %s/%s seed %d: %d groups, %d classes, %d solved, %d rejected "
+                          "hanging, %d stretched%s, %zu moved, objective %g from %g\n",
+                categoryName(category),
+                styleName(style),
+                static_cast<int>(seed),
+                report.independentGroups,
+                report.contactClasses,
+                report.assignmentsSolved,
+                report.rejectedHanging,
+                report.rejectedStretched,
+                report.truncated ? ", truncated" : "",
+                report.movedParts.size(),
+                report.objective,
+                report.objectiveBefore);
+            }
+            for (const Contact& c : model.contacts)
+            {
+              if (c.feasibility < AngleOptimizationOptions().feasibilityThreshold)
+              {
+                std::printf("  %s/%s seed %d: %s - %s at %.1f (before %.1f)\n",
+                  categoryName(category),
+                  styleName(style),
+                  static_cast<int>(seed),
+                  model.parts[static_cast<std::size_t>(c.parts[0])].name.c_str(),
+                  model.parts[static_cast<std::size_t>(c.parts[1])].name.c_str(),
+                  c.angle,
+                  c.angleBefore);
+              }
+            }
+          }
+          before += report.infeasibleBefore;
+          after += report.infeasibleAfter;
+          hanging += report.rejectedHanging > 0 && report.movedParts.empty() ? 1 : 0;
+          contacts += static_cast<int>(model.contacts.size());
+          ++count;
+        }
+      }
+      std::printf("%-9s %-6s %6d %8d %7d %7d %7d\n",
+        categoryName(category),
+        target == Material::Wood ? "wood" : "metal",
+        count,
+        contacts,
+        before,
+        after,
+        hanging);
+      std::fflush(stdout);
+      allBefore += before;
+      allAfter += after;
+      allRuns += count;
+    }
+  }
+  std::printf("all: %d runs, %d infeasible contacts before the stage, %d after (goal: after at "
+              "most a quarter of before); hanging: runs where every move found left a part "
+              "hanging\n",
+    allRuns,
+    allBefore,
+    allAfter);
   return EXIT_SUCCESS;
 }

@@ -226,6 +226,40 @@ TEST(AngleOptimization, LeaningWoodenBackPostsAreStoodUpright)
   EXPECT_EQ(report.infeasibleAfter, 0);
 }
 
+// After reform, unrelated parts are often congruent (one database part fitted
+// to both). A post congruent with a rail that has no angle problem still
+// moves when its like parts with a problem outnumber the fine ones; with the
+// paper's rule (any fine partner keeps a part still) the posts stay leaning.
+TEST(AngleOptimization, AFineCongruentPartDoesNotHoldPartsThatAllNeedToMove)
+{
+  for (bool paper : { false, true })
+  {
+    Model model = makeLeaningChair(70.0, Material::Wood);
+    const int leftPost = partNamed(model, "left_post");
+    const int rightPost = partNamed(model, "right_post");
+    const int topRail = partNamed(model, "top_rail");
+    ASSERT_GE(topRail, 0);
+    model.repetitions.push_back({ { std::min(leftPost, topRail), std::max(leftPost, topRail) } });
+    model.repetitions.push_back(
+      { { std::min(leftPost, rightPost), std::max(leftPost, rightPost) } });
+    AngleOptimizationOptions options;
+    options.paperSymmetry = paper;
+    AngleOptimizationReport report;
+    Warnings warnings;
+    ASSERT_TRUE(optimizeAngles(model, histograms(), options, report, warnings).ok());
+    EXPECT_EQ(report.infeasibleBefore, 2);
+    if (paper)
+    {
+      EXPECT_EQ(report.infeasibleAfter, 2); // still leaning
+    }
+    else
+    {
+      EXPECT_EQ(report.infeasibleAfter, 0);
+      EXPECT_EQ(report.movedParts, (std::vector<int>{ leftPost, rightPost }));
+    }
+  }
+}
+
 TEST(AngleOptimization, FreeMetalAnglesStayWhereTheyWere)
 {
   Model model = makeLeaningChair(70.0, Material::Metal);
