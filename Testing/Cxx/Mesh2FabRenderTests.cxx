@@ -61,7 +61,7 @@ int main(int argc, char* argv[])
   }
   else if (name == "GeneratedFurniture")
   {
-    // A wooden chair, a metal cantilever chair, a mixed table and a metal bed
+    // A wooden stick chair, a metal cantilever chair, a mixed table and a metal bed
     // side by side, coloured by material.
     vtkNew<vtkAppendPolyData> row;
     const int kinds[4][3] = {
@@ -134,8 +134,9 @@ int main(int argc, char* argv[])
   else if (name == "AngleOptimizationLeaningChair")
   {
     // A wooden chair whose back posts lean back at 70 degrees to the side rails
-    // (left), and after the angle stage (right): the posts stand upright on
-    // the rails, still holding the top rail.
+    // (left), and after the angle stage (right): the posts stood up to 77.5
+    // degrees, the nearest splay the database's wooden furniture is built at,
+    // still on the rails and holding the top rail.
     analysis->SetInputData(mesh2fab_test::LeaningChair(70.0, 1));
     vtkNew<vtkMesh2FabAngleOptimization> angles;
     angles->SetInputConnection(analysis->GetOutputPort());
