@@ -10,6 +10,7 @@ set(mesh2fab_core_sources
   JointForming.cxx
   JointInference.cxx
   Joints.cxx
+  Members.cxx
   MeshIndex.cxx
   MaterialSuggestion.cxx
   Model.cxx
@@ -36,6 +37,7 @@ set(mesh2fab_core_headers
   JointForming.h
   JointInference.h
   Joints.h
+  Members.h
   MeshIndex.h
   MaterialSuggestion.h
   Model.h

@@ -6,11 +6,103 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <map>
 #include <numeric>
 #include <unordered_set>
 
 namespace mesh2fab
 {
+
+bool bisectLongTriangles(Eigen::MatrixX3d& vertices,
+  Eigen::MatrixX3i& faces,
+  double maxEdge,
+  Eigen::Index maxFaces,
+  std::vector<int>* parent)
+{
+  if (!(maxEdge > 0.0) || !std::isfinite(maxEdge))
+  {
+    return false;
+  }
+  std::vector<Eigen::Vector3d> points(static_cast<std::size_t>(vertices.rows()));
+  for (Eigen::Index v = 0; v < vertices.rows(); ++v)
+  {
+    points[static_cast<std::size_t>(v)] = vertices.row(v).transpose();
+  }
+  std::map<std::pair<int, int>, int> midpoints;
+  std::vector<std::array<int, 4>> pending, done; // three corners and the original face
+  for (Eigen::Index f = faces.rows() - 1; f >= 0; --f)
+  {
+    pending.push_back({ { faces(f, 0), faces(f, 1), faces(f, 2), static_cast<int>(f) } });
+  }
+  const double limit = maxEdge * maxEdge;
+  while (!pending.empty())
+  {
+    const std::array<int, 4> t = pending.back();
+    pending.pop_back();
+    int longest = 0;
+    double length = -1.0;
+    for (int e = 0; e < 3; ++e)
+    {
+      const double l = (points[static_cast<std::size_t>(t[static_cast<std::size_t>((e + 1) % 3)])] -
+        points[static_cast<std::size_t>(t[static_cast<std::size_t>(e)])])
+                         .squaredNorm();
+      if (l > length)
+      {
+        length = l;
+        longest = e;
+      }
+    }
+    if (!(length > limit))
+    {
+      done.push_back(t);
+      continue;
+    }
+    if (static_cast<Eigen::Index>(done.size() + pending.size()) + 2 > maxFaces)
+    {
+      return false;
+    }
+    const int a = t[static_cast<std::size_t>(longest)], b = t[static_cast<std::size_t>((longest + 1) % 3)],
+              c = t[static_cast<std::size_t>((longest + 2) % 3)];
+    const auto key = std::make_pair(std::min(a, b), std::max(a, b));
+    auto it = midpoints.find(key);
+    if (it == midpoints.end())
+    {
+      points.push_back(0.5 * (points[static_cast<std::size_t>(a)] + points[static_cast<std::size_t>(b)]));
+      it = midpoints.emplace(key, static_cast<int>(points.size()) - 1).first;
+    }
+    const int m = it->second;
+    pending.push_back({ { m, b, c, t[3] } });
+    pending.push_back({ { a, m, c, t[3] } });
+  }
+  if (static_cast<Eigen::Index>(done.size()) == faces.rows())
+  {
+    if (parent)
+    {
+      parent->resize(done.size());
+      std::iota(parent->begin(), parent->end(), 0);
+    }
+    return false;
+  }
+  vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t v = 0; v < points.size(); ++v)
+  {
+    vertices.row(static_cast<Eigen::Index>(v)) = points[v].transpose();
+  }
+  faces.resize(static_cast<Eigen::Index>(done.size()), 3);
+  if (parent)
+  {
+    parent->resize(done.size());
+  }
+  for (std::size_t f = 0; f < done.size(); ++f)
+  {
+    faces.row(static_cast<Eigen::Index>(f)) << done[f][0], done[f][1], done[f][2];
+    if (parent)
+    {
+      (*parent)[f] = done[f][3];
+    }
+  }
+  return true;
+}
 
 AlignedBox boundingBox(const Eigen::MatrixX3d& vertices)
 {

@@ -62,6 +62,18 @@ Eigen::Vector3d triangleNormal(const Eigen::MatrixX3d& vertices,
   const Eigen::MatrixX3i& faces,
   int face);
 
+// Splits every triangle whose longest edge is longer than `maxEdge` at that
+// edge's midpoint, and again, until none is (triangles that share an edge
+// share its midpoint where both split it; elsewhere the result has
+// T-junctions). The shape does not change. When the result would have more
+// than `maxFaces` triangles the mesh is left as it was and false returned.
+// `parent`, when given, receives the original face of every resulting one.
+bool bisectLongTriangles(Eigen::MatrixX3d& vertices,
+  Eigen::MatrixX3i& faces,
+  double maxEdge,
+  Eigen::Index maxFaces,
+  std::vector<int>* parent = nullptr);
+
 // A point on a surface, with the triangle it lies on.
 struct SurfaceSample
 {

@@ -2,6 +2,7 @@
 
 #include "DisjointSets.h"
 #include "Geometry.h"
+#include "Members.h"
 #include "MeshIndex.h"
 #include "OrientedBoxFit.h"
 
@@ -502,268 +503,6 @@ bool placeReplacement(const Part& replacement,
     fitDistance);
 }
 
-namespace
-{
-// The members of a flat frame drawn as one connected mesh (a front leg and
-// its stretchers): its surface projected on the frame's plane, rasterised,
-// and covered greedily by the largest all-filled rectangles that are
-// elongated (members), until they cover nearly all of it. Empty when the part
-// is not a flat frame of straight members (a board fills its box; a frame of
-// slanted members is not covered by a few rectangles).
-std::vector<std::vector<int>> frameMembers(const Part& part)
-{
-  std::vector<std::vector<int>> none;
-  const int nf = static_cast<int>(part.faces.rows());
-  if (nf < 12)
-  {
-    return none;
-  }
-  // The box of the vertices the faces use (a piece may carry its whole part's vertices).
-  std::vector<char> used(static_cast<std::size_t>(part.vertices.rows()), 0);
-  for (int f = 0; f < nf; ++f)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      used[static_cast<std::size_t>(part.faces(f, c))] = 1;
-    }
-  }
-  Eigen::MatrixX3d points(std::count(used.begin(), used.end(), 1), 3);
-  for (Eigen::Index v = 0, r = 0; v < part.vertices.rows(); ++v)
-  {
-    if (used[static_cast<std::size_t>(v)])
-    {
-      points.row(r++) = part.vertices.row(v);
-    }
-  }
-  const OrientedBox box = fitOrientedBox(points, OrientedBoxOptions());
-  if (!(box.extent[1] > 0.0) || box.extent[2] > 0.35 * box.extent[1])
-  {
-    return none;
-  }
-  const int cellsU = 64;
-  const double h = box.extent[0] / cellsU;
-  const int cellsV = std::max(1, static_cast<int>(std::ceil(box.extent[1] / h)));
-  if (cellsV < 4 || cellsV > 256)
-  {
-    return none;
-  }
-  auto cellOf = [&](const Eigen::Vector3d& p, int& u, int& v)
-  {
-    const Eigen::Vector3d l = box.axes.transpose() * (p - box.center);
-    u = std::min(cellsU - 1, std::max(0, static_cast<int>(std::floor((l[0] + 0.5 * box.extent[0]) / h))));
-    v = std::min(cellsV - 1, std::max(0, static_cast<int>(std::floor((l[1] + 0.5 * box.extent[1]) / h))));
-  };
-  std::vector<char> filled(static_cast<std::size_t>(cellsU * cellsV), 0);
-  auto at = [&](std::vector<char>& g, int u, int v) -> char& { return g[static_cast<std::size_t>(v * cellsU + u)]; };
-  std::mt19937_64 generator(99);
-  const std::size_t count = static_cast<std::size_t>(8 * cellsU * cellsV);
-  for (const auto& sample : sampleSurface(part.vertices, part.faces, count, generator))
-  {
-    int u = 0, v = 0;
-    cellOf(sample.position, u, v);
-    at(filled, u, v) = 1;
-  }
-  // Close pinholes: a cell with three or four filled neighbours is filled.
-  std::vector<char> closed = filled;
-  for (int v = 0; v < cellsV; ++v)
-  {
-    for (int u = 0; u < cellsU; ++u)
-    {
-      int n = 0;
-      n += u > 0 && at(filled, u - 1, v);
-      n += u + 1 < cellsU && at(filled, u + 1, v);
-      n += v > 0 && at(filled, u, v - 1);
-      n += v + 1 < cellsV && at(filled, u, v + 1);
-      if (n >= 3)
-      {
-        at(closed, u, v) = 1;
-      }
-    }
-  }
-  const int total = static_cast<int>(std::count(closed.begin(), closed.end(), 1));
-  if (total == 0 || total > 0.6 * cellsU * cellsV)
-  {
-    return none; // a board, not a frame
-  }
-  struct Rect
-  {
-    int u0, v0, u1, v1; // inclusive cells
-  };
-  std::vector<Rect> rects;
-  std::vector<char> free = closed;
-  int covered = 0;
-  while (rects.size() < 8)
-  {
-    // The largest rectangle of free cells (histogram method, row by row).
-    std::vector<int> heights(static_cast<std::size_t>(cellsU), 0);
-    Rect best{ 0, 0, -1, -1 };
-    int bestArea = 0;
-    for (int v = 0; v < cellsV; ++v)
-    {
-      for (int u = 0; u < cellsU; ++u)
-      {
-        heights[static_cast<std::size_t>(u)] = at(free, u, v) ? heights[static_cast<std::size_t>(u)] + 1 : 0;
-      }
-      for (int u = 0; u < cellsU; ++u)
-      {
-        int minHeight = heights[static_cast<std::size_t>(u)];
-        for (int w = u; w < cellsU && minHeight > 0; ++w)
-        {
-          minHeight = std::min(minHeight, heights[static_cast<std::size_t>(w)]);
-          const int width = w - u + 1;
-          // Members are elongated: at least 2.5 times longer than wide.
-          const int longSide = std::max(width, minHeight), shortSide = std::min(width, minHeight);
-          if (longSide < 2.5 * shortSide)
-          {
-            // A shorter height may still make an elongated rectangle: try it.
-            const int height = std::min(minHeight, std::max(1, static_cast<int>(width / 2.5)));
-            if (width >= 2.5 * height && width * height > bestArea)
-            {
-              bestArea = width * height;
-              best = { u, v - height + 1, w, v };
-            }
-            continue;
-          }
-          if (width * minHeight > bestArea)
-          {
-            bestArea = width * minHeight;
-            best = { u, v - minHeight + 1, w, v };
-          }
-        }
-      }
-    }
-    if (bestArea < std::max(4, total / 25))
-    {
-      break;
-    }
-    rects.push_back(best);
-    for (int v = best.v0; v <= best.v1; ++v)
-    {
-      for (int u = best.u0; u <= best.u1; ++u)
-      {
-        at(free, u, v) = 0;
-      }
-    }
-    covered += bestArea;
-    if (covered >= 0.9 * total)
-    {
-      break;
-    }
-  }
-  if (rects.size() < 2 || covered < 0.85 * total)
-  {
-    return none;
-  }
-  // Strips of one member side by side (the greedy cover may cut a wide
-  // member lengthwise) are one member; pieces shorter than a fifth of the
-  // frame (a corner block) join the member nearest them.
-  auto along = [](const Rect& r) { return r.u1 - r.u0 >= r.v1 - r.v0; };
-  for (bool merged = true; merged;)
-  {
-    merged = false;
-    for (std::size_t a = 0; a < rects.size() && !merged; ++a)
-    {
-      for (std::size_t b = a + 1; b < rects.size() && !merged; ++b)
-      {
-        Rect& x = rects[a];
-        const Rect& y = rects[b];
-        if (along(x) != along(y))
-        {
-          continue;
-        }
-        const bool horizontal = along(x);
-        const int lo = horizontal ? std::max(x.u0, y.u0) : std::max(x.v0, y.v0);
-        const int hi = horizontal ? std::min(x.u1, y.u1) : std::min(x.v1, y.v1);
-        const int shorter = horizontal ? std::min(x.u1 - x.u0, y.u1 - y.u0) : std::min(x.v1 - x.v0, y.v1 - y.v0);
-        const bool adjacent = horizontal ? (y.v0 == x.v1 + 1 || x.v0 == y.v1 + 1)
-                                         : (y.u0 == x.u1 + 1 || x.u0 == y.u1 + 1);
-        const Rect joined{ std::min(x.u0, y.u0), std::min(x.v0, y.v0), std::max(x.u1, y.u1),
-          std::max(x.v1, y.v1) };
-        int inside = 0;
-        for (int v = joined.v0; v <= joined.v1; ++v)
-        {
-          for (int u = joined.u0; u <= joined.u1; ++u)
-          {
-            inside += at(closed, u, v) ? 1 : 0;
-          }
-        }
-        const int area = (joined.u1 - joined.u0 + 1) * (joined.v1 - joined.v0 + 1);
-        if (adjacent && hi - lo >= 0.8 * shorter && inside >= 0.9 * area)
-        {
-          x = { std::min(x.u0, y.u0), std::min(x.v0, y.v0), std::max(x.u1, y.u1), std::max(x.v1, y.v1) };
-          rects.erase(rects.begin() + static_cast<std::ptrdiff_t>(b));
-          merged = true;
-        }
-      }
-    }
-  }
-  // Parallel rectangles end to end and side by side are the steps of one
-  // curved or slanted member: not a frame of straight members.
-  for (std::size_t a = 0; a < rects.size(); ++a)
-  {
-    for (std::size_t b = a + 1; b < rects.size(); ++b)
-    {
-      const Rect& x = rects[a];
-      const Rect& y = rects[b];
-      if (along(x) != along(y))
-      {
-        continue;
-      }
-      const bool horizontal = along(x);
-      const int gapAlong = horizontal ? std::max(x.u0, y.u0) - std::min(x.u1, y.u1)
-                                      : std::max(x.v0, y.v0) - std::min(x.v1, y.v1);
-      const int gapAcross = horizontal ? std::max(x.v0, y.v0) - std::min(x.v1, y.v1)
-                                       : std::max(x.u0, y.u0) - std::min(x.u1, y.u1);
-      if (gapAlong <= 1 && gapAcross <= 1)
-      {
-        return none;
-      }
-    }
-  }
-  const int longest = std::max(cellsU, cellsV);
-  rects.erase(std::remove_if(rects.begin(), rects.end(),
-                [&](const Rect& r) { return std::max(r.u1 - r.u0, r.v1 - r.v0) + 1 < longest / 5; }),
-    rects.end());
-  if (rects.size() < 2)
-  {
-    return none;
-  }
-  // Each face to the rectangle nearest its centroid.
-  std::vector<std::vector<int>> members(rects.size());
-  for (int f = 0; f < nf; ++f)
-  {
-    const Eigen::Vector3d c = (part.vertices.row(part.faces(f, 0)) + part.vertices.row(part.faces(f, 1)) +
-                                part.vertices.row(part.faces(f, 2)))
-                                .transpose() /
-      3.0;
-    const Eigen::Vector3d l = box.axes.transpose() * (c - box.center);
-    const double cu = (l[0] + 0.5 * box.extent[0]) / h, cv = (l[1] + 0.5 * box.extent[1]) / h;
-    std::size_t nearest = 0;
-    double d = std::numeric_limits<double>::infinity();
-    for (std::size_t r = 0; r < rects.size(); ++r)
-    {
-      const double du = std::max({ rects[r].u0 - cu, 0.0, cu - (rects[r].u1 + 1) });
-      const double dv = std::max({ rects[r].v0 - cv, 0.0, cv - (rects[r].v1 + 1) });
-      const double e = du * du + dv * dv;
-      if (e < d)
-      {
-        d = e;
-        nearest = r;
-      }
-    }
-    members[nearest].push_back(f);
-  }
-  members.erase(std::remove_if(members.begin(), members.end(),
-                  [](const std::vector<int>& m) { return m.size() < 4; }),
-    members.end());
-  if (members.size() < 2)
-  {
-    return none;
-  }
-  return members;
-}
-} // namespace
-
 std::vector<std::vector<int>> partMembers(const Part& part, bool frames)
 {
   const int nf = static_cast<int>(part.faces.rows());
@@ -809,7 +548,7 @@ std::vector<std::vector<int>> partMembers(const Part& part, bool frames)
   }
   if (pieces.size() < 2)
   {
-    const auto frame = frames ? frameMembers(part) : std::vector<std::vector<int>>();
+    const auto frame = frames ? skeletonFrameMembers(part) : std::vector<std::vector<int>>();
     return frame.empty() ? whole : frame;
   }
   const std::size_t np = pieces.size();
@@ -875,7 +614,7 @@ std::vector<std::vector<int>> partMembers(const Part& part, bool frames)
   }
   if (big.size() < 2)
   {
-    const auto frame = frames ? frameMembers(part) : std::vector<std::vector<int>>();
+    const auto frame = frames ? skeletonFrameMembers(part) : std::vector<std::vector<int>>();
     return frame.empty() ? whole : frame;
   }
   std::vector<std::vector<int>> result(big.size());
@@ -913,7 +652,7 @@ std::vector<std::vector<int>> partMembers(const Part& part, bool frames)
     {
       piece.faces.row(static_cast<Eigen::Index>(f)) = part.faces.row(member[f]);
     }
-    const auto frame = frames ? frameMembers(piece) : std::vector<std::vector<int>>();
+    const auto frame = frames ? skeletonFrameMembers(piece) : std::vector<std::vector<int>>();
     if (frame.empty())
     {
       split.push_back(member);
@@ -939,11 +678,126 @@ int splitMembers(Model& model, std::vector<int>& origin)
   int split = 0;
   for (std::size_t i = 0; i < model.parts.size(); ++i)
   {
-    const Part& part = model.parts[i];
-    const auto groups = partMembers(part, true);
+    // Long triangles (a frame's side drawn as one polygon fanned across its
+    // members) are bisected first, so that each face lies in one member.
+    // A face whose pieces all go to one member stays whole.
+    const Part& given = model.parts[i];
+    Part refined;
+    refined.vertices = given.vertices;
+    refined.faces = given.faces;
+    std::vector<int> parent;
+    if (given.faces.rows() > 0)
+    {
+      const OrientedBox box = fitOrientedBox(given.vertices, OrientedBoxOptions());
+      bisectLongTriangles(refined.vertices, refined.faces, std::max(2.0 * box.extent[2], box.extent[0] / 64.0), 200000, &parent);
+    }
+    auto groups = partMembers(refined, true);
+    // A member without depth (a cap or face of the mesh, far thinner than
+    // the part) next to a member is no member: it joins that member.
+    if (groups.size() >= 2)
+    {
+      const OrientedBox whole = fitOrientedBox(refined.vertices, OrientedBoxOptions());
+      std::vector<Eigen::Vector3d> centre(groups.size());
+      std::vector<AlignedBox> extent(groups.size());
+      std::vector<char> flat(groups.size(), 0);
+      for (std::size_t g = 0; g < groups.size(); ++g)
+      {
+        Eigen::MatrixX3d corners(3 * static_cast<Eigen::Index>(groups[g].size()), 3);
+        for (std::size_t f = 0; f < groups[g].size(); ++f)
+        {
+          for (int c = 0; c < 3; ++c)
+          {
+            corners.row(3 * static_cast<Eigen::Index>(f) + c) = refined.vertices.row(refined.faces(groups[g][f], c));
+          }
+        }
+        centre[g] = corners.colwise().mean().transpose();
+        extent[g] = boundingBox(corners);
+        flat[g] = fitOrientedBox(corners, OrientedBoxOptions()).extent[2] < 0.1 * whole.extent[2] ? 1 : 0;
+      }
+      std::vector<std::vector<int>> deep;
+      std::vector<std::size_t> deepSource;
+      for (std::size_t g = 0; g < groups.size(); ++g)
+      {
+        if (!flat[g])
+        {
+          deep.push_back(groups[g]);
+          deepSource.push_back(g);
+        }
+      }
+      if (!deep.empty() && deep.size() < groups.size())
+      {
+        for (std::size_t g = 0; g < groups.size(); ++g)
+        {
+          if (!flat[g])
+          {
+            continue;
+          }
+          std::size_t nearest = 0;
+          double distance = std::numeric_limits<double>::infinity();
+          for (std::size_t d = 0; d < deep.size(); ++d)
+          {
+            const AlignedBox& b = extent[deepSource[d]];
+            const double e = (centre[g].cwiseMax(b.min).cwiseMin(b.max) - centre[g]).norm();
+            if (e < distance)
+            {
+              distance = e;
+              nearest = d;
+            }
+          }
+          if (distance <= 2.0 * whole.extent[2])
+          {
+            deep[nearest].insert(deep[nearest].end(), groups[g].begin(), groups[g].end());
+          }
+          else
+          {
+            deep.push_back(groups[g]); // a stray face far from the rest stays apart
+            deepSource.push_back(g);
+          }
+        }
+        groups = std::move(deep);
+      }
+    }
+    if (groups.size() >= 2 && refined.faces.rows() > given.faces.rows())
+    {
+      std::vector<int> groupOf(static_cast<std::size_t>(given.faces.rows()), -1);
+      for (std::size_t g = 0; g < groups.size(); ++g)
+      {
+        for (int f : groups[g])
+        {
+          int& o = groupOf[static_cast<std::size_t>(parent[static_cast<std::size_t>(f)])];
+          o = o == -1 || o == static_cast<int>(g) ? static_cast<int>(g) : -2;
+        }
+      }
+      // Whole faces first (their corners are the given part's first vertices), then the split ones' pieces.
+      const Eigen::Index whole = given.faces.rows();
+      Eigen::MatrixX3i faces(refined.faces.rows() + whole, 3);
+      std::vector<std::vector<int>> regrouped(groups.size());
+      Eigen::Index row = 0;
+      for (Eigen::Index f = 0; f < whole; ++f)
+      {
+        if (groupOf[static_cast<std::size_t>(f)] >= 0)
+        {
+          faces.row(row) = given.faces.row(f);
+          regrouped[static_cast<std::size_t>(groupOf[static_cast<std::size_t>(f)])].push_back(static_cast<int>(row++));
+        }
+      }
+      for (std::size_t g = 0; g < groups.size(); ++g)
+      {
+        for (int f : groups[g])
+        {
+          if (groupOf[static_cast<std::size_t>(parent[static_cast<std::size_t>(f)])] == -2)
+          {
+            faces.row(row) = refined.faces.row(f);
+            regrouped[g].push_back(static_cast<int>(row++));
+          }
+        }
+      }
+      refined.faces = faces.topRows(row);
+      groups = std::move(regrouped);
+    }
     if (groups.size() < 2)
     {
-      parts.push_back(part);
+      parts.push_back(given);
       origin.push_back(static_cast<int>(i));
       continue;
     }
@@ -951,16 +805,16 @@ int splitMembers(Model& model, std::vector<int>& origin)
     for (std::size_t m = 0; m < groups.size(); ++m)
     {
       Part member;
-      member.name = part.name + "." + std::to_string(m + 1);
-      member.material = part.material;
-      member.materialConfidence = part.materialConfidence;
+      member.name = given.name + "." + std::to_string(m + 1);
+      member.material = given.material;
+      member.materialConfidence = given.materialConfidence;
       std::map<int, int> vertexOf;
       member.faces.resize(static_cast<Eigen::Index>(groups[m].size()), 3);
       for (std::size_t f = 0; f < groups[m].size(); ++f)
       {
         for (int c = 0; c < 3; ++c)
         {
-          const int v = part.faces(groups[m][f], c);
+          const int v = refined.faces(groups[m][f], c);
           member.faces(static_cast<Eigen::Index>(f), c) =
             vertexOf.emplace(v, static_cast<int>(vertexOf.size())).first->second;
         }
@@ -968,7 +822,7 @@ int splitMembers(Model& model, std::vector<int>& origin)
       member.vertices.resize(static_cast<Eigen::Index>(vertexOf.size()), 3);
       for (const auto& [v, id] : vertexOf)
       {
-        member.vertices.row(id) = part.vertices.row(v);
+        member.vertices.row(id) = refined.vertices.row(v);
       }
       parts.push_back(std::move(member));
       origin.push_back(static_cast<int>(i));

@@ -131,10 +131,10 @@ struct ReformReport
 // a tenth of its box diagonal). Pieces whose boxes, grown by 5% of their
 // diagonal, mostly overlap (the two skins of an open board, a shell inside
 // another) stay one member; small pieces (a screw head, a plug) join the
-// nearest member. With `frames`, a flat piece that is a frame of straight
-// members (a front leg and its stretchers drawn as one mesh) is split too:
-// its surface, projected on its plane and rasterised, is covered by a few
-// elongated rectangles (curved or slanted members are not, and stay whole).
+// nearest member. With `frames`, a flat piece that is a frame of members
+// (a front leg and its stretchers drawn as one mesh, straight, slanted or
+// turned) is split too, at the skeleton of its plan (skeletonFrameMembers,
+// Members.h).
 // Returns the members' face lists, or one list (the whole part) when the part
 // is one member.
 std::vector<std::vector<int>> partMembers(const Part& part, bool frames = true);

@@ -21,7 +21,7 @@ add_test(NAME Mesh2Fab.Quality.DemoChair
 add_test(NAME Mesh2Fab.Quality.RealModels
   COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/Scripts/quality_report.py" "${mesh2fab_shared_data}"
     --mesh2fab "$<TARGET_FILE:mesh2fab>" --fit design --gate --skip-missing --jobs 2
-    --shares shape=0.58,box=0.62,floor=0.73,floating=0.96,closed=0.88,stock=0.8,interference=0.8,joined=0.65
+    --shares shape=0.8,box=0.85,floor=0.8,floating=0.96,closed=0.88,stock=0.75,interference=0.85,collision=0.95,joined=0.95
     --models Chair/stefan Chair/skogsta_2 Chair/norraker Chair/sigurd Table/jokkmokk Table/lack
       Table/bjorkudden Table/nesna Desk/fredrik Desk/alex Shelf/laiva Bench/sjalland Misc/satsumas)
 set_tests_properties(Mesh2Fab.Quality.RealModels PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 1200)

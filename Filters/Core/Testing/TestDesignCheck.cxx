@@ -4,6 +4,8 @@
 // any stock, a part with a hole) fails the right check with the right figure.
 // The stock table, unit detection and the split of parts into members.
 #include "DesignCheck.h"
+#include "Geometry.h"
+#include "Members.h"
 #include "OrientedBoxFit.h"
 #include "PartAnalysis.h"
 #include "Reform.h"
@@ -296,6 +298,106 @@ TEST(Stock, Units)
   EXPECT_FALSE(parseUnits("furlong", mm));
 }
 
+// For each of `sources` (meshes merged in this order into `part`), the
+// member holding most of its area, and the share of its area that member has.
+std::vector<std::pair<int, double>> memberOfEachSource(const Part& part,
+  const std::vector<std::vector<int>>& members,
+  const std::vector<int>& facesPerSource)
+{
+  std::vector<std::pair<int, double>> result;
+  int first = 0;
+  for (int count : facesPerSource)
+  {
+    std::vector<double> area(members.size(), 0.0);
+    double total = 0.0;
+    for (std::size_t m = 0; m < members.size(); ++m)
+    {
+      for (int f : members[m])
+      {
+        const double a = f >= first && f < first + count ? triangleArea(part.vertices, part.faces, f) : 0.0;
+        area[m] += a;
+        total += a;
+      }
+    }
+    const auto best = std::max_element(area.begin(), area.end());
+    result.emplace_back(static_cast<int>(best - area.begin()), total > 0.0 ? *best / total : 0.0);
+    first += count;
+  }
+  return result;
+}
+
+TEST(Members, SlantedAndRoundFramesSplitAtTheirSkeleton)
+{
+  // An A-frame trestle in the x-z plane: two legs splayed 12 degrees and a
+  // cross bar whose ends enter them by 10 mm, 40 by 25 mm sections.
+  auto leg = [](double sign)
+  {
+    const Eigen::Affine3d pose = Eigen::Translation3d(sign * 0.18, 0.0, 0.35) *
+      Eigen::AngleAxisd(sign * 12.0 * 3.14159265358979 / 180.0, Eigen::Vector3d::UnitY());
+    return transformed(subdivided(makeBox(Eigen::Vector3d(0.04, 0.025, 0.72)), 3), pose);
+  };
+  const TriangleMesh bar = transformed(subdivided(makeBox(Eigen::Vector3d(0.32, 0.025, 0.04)), 3),
+    Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, 0.3)));
+  const TriangleMesh left = leg(-1.0), right = leg(1.0);
+  const Part trestle = testing::makePart("trestle", merged(merged(left, right), bar));
+  const auto members = skeletonFrameMembers(trestle);
+  ASSERT_EQ(members.size(), 3u);
+  const auto trestleOwners = memberOfEachSource(trestle, members,
+    { static_cast<int>(left.faces.rows()), static_cast<int>(right.faces.rows()), static_cast<int>(bar.faces.rows()) });
+  EXPECT_NE(trestleOwners[0].first, trestleOwners[1].first);
+  EXPECT_NE(trestleOwners[0].first, trestleOwners[2].first);
+  EXPECT_NE(trestleOwners[1].first, trestleOwners[2].first);
+  for (const auto& owner : trestleOwners)
+  {
+    EXPECT_GT(owner.second, 0.8); // the bar loses its ends inside the legs
+  }
+  // A side frame of two legs with an X brace between them: the crossing
+  // diagonals are two members, each whole.
+  const double brace = std::atan2(0.5, 0.4);
+  std::vector<TriangleMesh> xFrame;
+  for (double sign : { -1.0, 1.0 })
+  {
+    xFrame.push_back(transformed(subdivided(makeBox(Eigen::Vector3d(0.04, 0.025, 0.7)), 3),
+      Eigen::Affine3d(Eigen::Translation3d(sign * 0.2, 0.0, 0.35))));
+    xFrame.push_back(transformed(subdivided(makeBox(Eigen::Vector3d(0.64, 0.025, 0.03)), 3),
+      Eigen::Translation3d(0.0, 0.0, 0.35) * Eigen::AngleAxisd(sign * brace, Eigen::Vector3d::UnitY())));
+  }
+  const Part crossed = testing::makePart("crossed", merged(merged(xFrame[0], xFrame[1]), merged(xFrame[2], xFrame[3])));
+  const auto crossedMembers = skeletonFrameMembers(crossed);
+  ASSERT_EQ(crossedMembers.size(), 4u);
+  std::vector<int> xCounts;
+  for (const auto& mesh : xFrame)
+  {
+    xCounts.push_back(static_cast<int>(mesh.faces.rows()));
+  }
+  const auto xOwners = memberOfEachSource(crossed, crossedMembers, xCounts);
+  for (std::size_t a = 0; a < xOwners.size(); ++a)
+  {
+    EXPECT_GT(xOwners[a].second, 0.75) << a;
+    for (std::size_t b = a + 1; b < xOwners.size(); ++b)
+    {
+      EXPECT_NE(xOwners[a].first, xOwners[b].first);
+    }
+  }
+  // A chair's side frame of turned members: a back leg raked 8 degrees, a
+  // front leg and a rail between them, 36 mm round.
+  const TriangleMesh back = transformed(makeCylinder(0.018, 0.9, 24),
+    Eigen::Translation3d(-0.2, 0.0, 0.0) * Eigen::AngleAxisd(-8.0 * 3.14159265358979 / 180.0, Eigen::Vector3d::UnitY()));
+  const TriangleMesh front = transformed(makeCylinder(0.018, 0.45, 24), Eigen::Affine3d(Eigen::Translation3d(0.2, 0.0, 0.0)));
+  const TriangleMesh rail = transformed(makeCylinder(0.015, 0.4, 24),
+    Eigen::Translation3d(-0.2, 0.0, 0.25) * Eigen::AngleAxisd(3.14159265358979 / 2.0, Eigen::Vector3d::UnitY()));
+  const auto side = skeletonFrameMembers(testing::makePart("side", merged(merged(subdivided(back, 2), subdivided(front, 2)), subdivided(rail, 2))));
+  EXPECT_EQ(side.size(), 3u);
+  // A U of bent tube, one connected mesh: cut at its two bends.
+  const auto line = filletPolyline({ Eigen::Vector3d(0.0, 0.0, 0.0), Eigen::Vector3d(0.0, 0.0, 0.7),
+                                     Eigen::Vector3d(0.5, 0.0, 0.7), Eigen::Vector3d(0.5, 0.0, 0.0) },
+    0.05, 8);
+  EXPECT_EQ(partMembers(testing::makePart("u", sweptTube(line, 0.012, 0.0, 16))).size(), 3u);
+  // A board and a single slanted bar are not frames.
+  EXPECT_TRUE(skeletonFrameMembers(testing::makePart("board", subdivided(makeBox(Eigen::Vector3d(0.6, 0.4, 0.02)), 2))).empty());
+  EXPECT_TRUE(skeletonFrameMembers(testing::makePart("slanted", left)).empty());
+}
+
 TEST(Members, PiecesOfOnePart)
 {
   // Two legs in one mesh are two members.
@@ -322,7 +424,11 @@ TEST(Members, PiecesOfOnePart)
   EXPECT_EQ(model.parts[0].name, "frame.1");
   EXPECT_EQ(model.parts[1].name, "frame.2");
   EXPECT_EQ(model.parts[1].material, Material::Wood);
-  EXPECT_EQ(model.parts[1].faces.rows(), 12);
+  // (its long faces bisected, so that each face lies in one member)
+  EXPECT_GE(model.parts[1].faces.rows(), 12);
+  const AlignedBox second = boundingBox(model.parts[1].vertices);
+  EXPECT_NEAR((second.max - second.min - Eigen::Vector3d(0.04, 0.04, 0.5)).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(second.min.x(), 0.38, 1e-12);
   EXPECT_EQ(origin, (std::vector<int>{ 0, 0, 1 }));
 }
 
