@@ -1679,11 +1679,39 @@ Status formJoints(Model& model,
           faceBox, model.parts[static_cast<std::size_t>(end)], contact.point, faceSize);
         const double intoEnd = std::min(3.0 * faceSize, 0.5 * sizeAlong(endBox, normal));
         const double radius = std::min(faceSize, endBox.extent[2]) / 6.0;
-        const Eigen::Vector3d entry = contact.point - faceSize * normal;
+        Eigen::Vector3d entry = contact.point - faceSize * normal;
+        Eigen::Vector3d tip = contact.point + intoEnd * normal;
+        // The axis runs only where it is inside the two parts: a face part's
+        // box can be deeper than the part is where the fastener goes in (a
+        // slanted rail, a curved back), and an axis standing in the air reads
+        // as a pin sticking out. Kept whole where either part is no solid or
+        // the clipped axis would be short.
+        if (solid(face) && solid(end) && faceSize + intoEnd > 0.0)
+        {
+          const int steps = 48;
+          auto at = [&](double t) { return Eigen::Vector3d(entry + t * (tip - entry)); };
+          auto inside = [&](double t) { return probe(face).contains(at(t)) || probe(end).contains(at(t)); };
+          const double middle = faceSize / (faceSize + intoEnd); // the contact point
+          double lo = middle, hi = middle;
+          for (int k = 1; k <= steps && inside(middle - middle * k / steps); ++k)
+          {
+            lo = middle - middle * k / steps;
+          }
+          for (int k = 1; k <= steps && inside(middle + (1.0 - middle) * k / steps); ++k)
+          {
+            hi = middle + (1.0 - middle) * k / steps;
+          }
+          if (hi - lo >= 0.25)
+          {
+            const Eigen::Vector3d a = at(lo), b = at(hi);
+            entry = a;
+            tip = b;
+          }
+        }
         JointMarker axis;
         axis.contact = static_cast<int>(c);
         axis.type = contact.jointType;
-        axis.points = { entry, contact.point + intoEnd * normal };
+        axis.points = { entry, tip };
         JointMarker ring = axis;
         ring.points.clear();
         ring.closed = true;

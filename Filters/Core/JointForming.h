@@ -36,8 +36,9 @@
 //   loop near the contact (members side by side), a bead along the member
 //   through the contact point, as long as the two parts overlap along it.
 // - bolt, screw, rivet: no cut; a marker, the fastener's axis through the face
-//   part (normal to its face at the contact) into the end part, and a ring of
-//   its diameter where it enters.
+//   part (normal to its face at the contact) into the end part, clipped to
+//   where it runs inside the two parts, and a ring of its diameter where it
+//   enters.
 // Other types (cam locks, hinges, brackets, finger joints) are counted, not cut.
 //
 // A part whose mesh is not closed, not manifold, self-intersecting or does not
