@@ -277,6 +277,33 @@ TEST(JointForming, AFastenerNearALegsFootCrossesTheLegNotItsLength)
   }
 }
 
+TEST(JointForming, AFastenerAxisStaysInsideItsParts)
+{
+  // A post bolted on top of a hollow steel tube (100 mm across, 5 mm wall),
+  // set 2 mm into its wall: the tube's box is 100 mm deep along the bolt, but
+  // the bolt goes through the wall only, not across the hollow and out of the
+  // tube's far side.
+  Part tube = testing::makePart("tube",
+    transformed(makeTube(0.05, 0.045, 0.6, 32),
+      Eigen::Translation3d(0.0, 0.0, 0.05) * Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitY())));
+  tube.material = Material::Metal;
+  Model model = joined(std::move(tube), boxPart("post", { 0.285, -0.015, 0.098 }, { 0.315, 0.015, 0.398 }, Material::Metal), "bolt");
+  JointFormingReport report;
+  Warnings warnings;
+  ASSERT_TRUE(formJoints(model, JointFormingOptions(), report, warnings).ok());
+  ASSERT_EQ(report.markers.size(), 2u);
+  const JointMarker& axis = report.markers[0];
+  ASSERT_EQ(axis.points.size(), 2u);
+  const Eigen::Vector3d direction = (axis.points[1] - axis.points[0]).normalized();
+  EXPECT_GT(std::abs(direction.z()), 0.98); // (across a facet of the 32-sided tube)
+  const double low = std::min(axis.points[0].z(), axis.points[1].z());
+  const double high = std::max(axis.points[0].z(), axis.points[1].z());
+  EXPECT_GT(low, 0.088);  // within the top wall (0.095 to 0.1), a step of the clip below it
+  EXPECT_LT(low, 0.099);
+  EXPECT_GT(high, 0.15);  // into the post
+  EXPECT_LT(high, 0.399);
+}
+
 TEST(JointForming, ALegWeldedUnderASheetIsWeldedRoundItsTop)
 {
   // A 30 mm tube leg under the corner of a 2 mm steel seat sheet: the sheet
