@@ -722,7 +722,6 @@ std::vector<std::vector<int>> skeletonFrameMembers(const Part& part)
     const Eigen::Vector2d d(skeleton.u(b) - skeleton.u(a), skeleton.v(b) - skeleton.v(a));
     return d.norm() > 0.0 ? Eigen::Vector2d(d.normalized()) : Eigen::Vector2d::Zero();
   };
-  std::vector<char> through(static_cast<std::size_t>(corners), 0);
   std::map<int, std::vector<std::array<int, 2>>> ends; // node -> (piece, end)
   for (int k = 0; k < np; ++k)
   {

@@ -141,9 +141,10 @@ std::vector<std::vector<int>> partMembers(const Part& part, bool frames = true);
 
 // Splits every part of several members into parts of their own, named
 // "<part>.<k>" (k from 1), keeping the material; `origin` gives, per new part,
-// the index of the part it came from (a bent tube frame, too, becomes
-// straight members, to be welded; ReformOptions::splitMembers off keeps parts
-// whole). Returns the number of parts split. The model must be analysed
+// the index of the part it came from. Long triangles are bisected first, so
+// that every face lies in one member (a face whose pieces all go to one
+// member stays whole). A bent tube frame, too, becomes straight members, to
+// be welded; ReformOptions::splitMembers off keeps parts whole. Returns the number of parts split. The model must be analysed
 // again afterwards.
 int splitMembers(Model& model, std::vector<int>& origin);
 
