@@ -11,6 +11,7 @@ set(mesh2fab_core_sources
   JointInference.cxx
   Joints.cxx
   Members.cxx
+  SolidMembers.cxx
   MeshIndex.cxx
   MaterialSuggestion.cxx
   Model.cxx

@@ -331,4 +331,25 @@ double lineAngleDegrees(const Eigen::Vector3d& a, const Eigen::Vector3d& b)
   return std::acos(c) * 180.0 / M_PI;
 }
 
+Eigen::MatrixX3d referencedVertices(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces)
+{
+  std::vector<char> used(static_cast<std::size_t>(vertices.rows()), 0);
+  for (Eigen::Index f = 0; f < faces.rows(); ++f)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      used[static_cast<std::size_t>(faces(f, c))] = 1;
+    }
+  }
+  Eigen::MatrixX3d points(std::count(used.begin(), used.end(), 1), 3);
+  for (Eigen::Index v = 0, k = 0; v < vertices.rows(); ++v)
+  {
+    if (used[static_cast<std::size_t>(v)])
+    {
+      points.row(k++) = vertices.row(v);
+    }
+  }
+  return points;
+}
+
 } // namespace mesh2fab

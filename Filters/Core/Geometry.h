@@ -104,6 +104,10 @@ std::vector<SurfaceSample> sampleSurfaceBySpacing(const Eigen::MatrixX3d& vertic
 // surface as twin triangles, which would double the area.
 Eigen::MatrixX3i uniqueFaces(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces);
 
+// The vertices that some face refers to, in their order (a part's mesh may
+// carry the whole model's points).
+Eigen::MatrixX3d referencedVertices(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces);
+
 // Dominant principal direction (unit) of a point set; zero when fewer than two points.
 Eigen::Vector3d principalDirection(const std::vector<Eigen::Vector3d>& points);
 

@@ -211,22 +211,7 @@ std::vector<std::vector<int>> skeletonFrameMembers(const Part& part)
   {
     return none;
   }
-  std::vector<char> used(static_cast<std::size_t>(part.vertices.rows()), 0);
-  for (int f = 0; f < nf; ++f)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      used[static_cast<std::size_t>(part.faces(f, c))] = 1;
-    }
-  }
-  Eigen::MatrixX3d points(std::count(used.begin(), used.end(), 1), 3);
-  for (Eigen::Index v = 0, k = 0; v < part.vertices.rows(); ++v)
-  {
-    if (used[static_cast<std::size_t>(v)])
-    {
-      points.row(k++) = part.vertices.row(v);
-    }
-  }
+  const Eigen::MatrixX3d points = referencedVertices(part.vertices, part.faces);
   const OrientedBox box = fitOrientedBox(points, OrientedBoxOptions());
   if (!(box.extent[1] > 0.0) || !(box.extent[0] > 0.0) || box.extent[2] > 0.35 * box.extent[1])
   {
@@ -983,5 +968,11 @@ std::vector<std::vector<int>> skeletonFrameMembers(const Part& part)
     return none;
   }
   return result;
+}
+
+std::vector<std::vector<int>> frameMembers(const Part& part)
+{
+  auto members = skeletonFrameMembers(part);
+  return members.empty() ? solidFrameMembers(part) : members;
 }
 } // namespace mesh2fab

@@ -29,6 +29,31 @@ namespace mesh2fab
 // grille, made as one piece), or the part is less deep than a tenth of its
 // members' width (a frame-shaped sheet).
 std::vector<std::vector<int>> skeletonFrameMembers(const Part& part);
+
+// The members of a frame that is not flat, drawn as one connected mesh (a
+// table's legs and aprons, a chair's legs, rails and seat board, a bench's
+// trestles and stretchers), found from the chords of its solid. The part is
+// voxelised (cells of a quarter of its thickness, 160 to 480 along its
+// length; the outside flooded, the rest solid) and each cell is told by the chords through it in 49 directions: a
+// bar cell has one chord far longer than every chord across it, a plate cell
+// two long crossing chords and a long diagonal between them, a blob none;
+// where two bars meet, the cell goes to the longer. Cells of one kind and
+// direction that touch are a piece; touching pieces along one line (or in
+// one plane) are one member. Bars at least three times as long as wide and
+// plates at least three times as wide as thick are members; the rest of the
+// solid goes to the nearest member, and every face to its cell's member.
+//
+// Returns the members' face lists, or an empty list when the part is flat
+// (skeletonFrameMembers' domain), has fewer than two or more than 24
+// members, or when less than 60% of its solid lies in members or more than
+// 15% in blobs (a cushion, a moulded shell, a carving), or when its members
+// do not meet at an angle (bars side by side along one way are the layers of
+// one curved piece).
+std::vector<std::vector<int>> solidFrameMembers(const Part& part);
+
+// The members of a frame, flat or not: skeletonFrameMembers, else
+// solidFrameMembers; empty when the part is no frame.
+std::vector<std::vector<int>> frameMembers(const Part& part);
 } // namespace mesh2fab
 
 #endif

@@ -548,7 +548,7 @@ std::vector<std::vector<int>> partMembers(const Part& part, bool frames)
   }
   if (pieces.size() < 2)
   {
-    const auto frame = frames ? skeletonFrameMembers(part) : std::vector<std::vector<int>>();
+    const auto frame = frames ? frameMembers(part) : std::vector<std::vector<int>>();
     return frame.empty() ? whole : frame;
   }
   const std::size_t np = pieces.size();
@@ -614,7 +614,7 @@ std::vector<std::vector<int>> partMembers(const Part& part, bool frames)
   }
   if (big.size() < 2)
   {
-    const auto frame = frames ? skeletonFrameMembers(part) : std::vector<std::vector<int>>();
+    const auto frame = frames ? frameMembers(part) : std::vector<std::vector<int>>();
     return frame.empty() ? whole : frame;
   }
   std::vector<std::vector<int>> result(big.size());
@@ -646,13 +646,14 @@ std::vector<std::vector<int>> partMembers(const Part& part, bool frames)
   for (const auto& member : result)
   {
     Part piece;
+    piece.thickness = part.thickness;
     piece.vertices = part.vertices;
     piece.faces.resize(static_cast<Eigen::Index>(member.size()), 3);
     for (std::size_t f = 0; f < member.size(); ++f)
     {
       piece.faces.row(static_cast<Eigen::Index>(f)) = part.faces.row(member[f]);
     }
-    const auto frame = frames ? skeletonFrameMembers(piece) : std::vector<std::vector<int>>();
+    const auto frame = frames ? frameMembers(piece) : std::vector<std::vector<int>>();
     if (frame.empty())
     {
       split.push_back(member);
@@ -682,21 +683,24 @@ int splitMembers(Model& model, std::vector<int>& origin)
     // members) are bisected first, so that each face lies in one member.
     // A face whose pieces all go to one member stays whole.
     const Part& given = model.parts[i];
+    // Members are about as thick as the part: its box's depth for a flat
+    // frame, its voted thickness for one that is not.
+    const OrientedBox box = given.faces.rows() > 0 ? fitOrientedBox(given.vertices, OrientedBoxOptions()) : OrientedBox();
+    const double depth = given.thickness > 0.0 ? std::min(box.extent[2], 2.0 * given.thickness) : box.extent[2];
     Part refined;
+    refined.thickness = given.thickness;
     refined.vertices = given.vertices;
     refined.faces = given.faces;
     std::vector<int> parent;
     if (given.faces.rows() > 0)
     {
-      const OrientedBox box = fitOrientedBox(given.vertices, OrientedBoxOptions());
-      bisectLongTriangles(refined.vertices, refined.faces, std::max(2.0 * box.extent[2], box.extent[0] / 64.0), 200000, &parent);
+      bisectLongTriangles(refined.vertices, refined.faces, std::max(2.0 * depth, box.extent[0] / 64.0), 200000, &parent);
     }
     auto groups = partMembers(refined, true);
     // A member without depth (a cap or face of the mesh, far thinner than
     // the part) next to a member is no member: it joins that member.
     if (groups.size() >= 2)
     {
-      const OrientedBox whole = fitOrientedBox(refined.vertices, OrientedBoxOptions());
       std::vector<Eigen::Vector3d> centre(groups.size());
       std::vector<AlignedBox> extent(groups.size());
       std::vector<char> flat(groups.size(), 0);
@@ -712,7 +716,7 @@ int splitMembers(Model& model, std::vector<int>& origin)
         }
         centre[g] = corners.colwise().mean().transpose();
         extent[g] = boundingBox(corners);
-        flat[g] = fitOrientedBox(corners, OrientedBoxOptions()).extent[2] < 0.1 * whole.extent[2] ? 1 : 0;
+        flat[g] = fitOrientedBox(corners, OrientedBoxOptions()).extent[2] < 0.1 * depth ? 1 : 0;
       }
       std::vector<std::vector<int>> deep;
       std::vector<std::size_t> deepSource;
@@ -744,7 +748,7 @@ int splitMembers(Model& model, std::vector<int>& origin)
               nearest = d;
             }
           }
-          if (distance <= 2.0 * whole.extent[2])
+          if (distance <= 2.0 * depth)
           {
             deep[nearest].insert(deep[nearest].end(), groups[g].begin(), groups[g].end());
           }
@@ -802,6 +806,16 @@ int splitMembers(Model& model, std::vector<int>& origin)
       continue;
     }
     ++split;
+    // Faces of no area (a stray, collapsed triangle) are no surface of any
+    // member; left in, one would stretch its member's box to wherever it is.
+    const double negligible = 1e-12 * box.extent.squaredNorm();
+    for (auto& group : groups)
+    {
+      group.erase(std::remove_if(group.begin(), group.end(),
+                    [&](int f) { return triangleArea(refined.vertices, refined.faces, f) <= negligible; }),
+        group.end());
+    }
+    groups.erase(std::remove_if(groups.begin(), groups.end(), [](const std::vector<int>& g) { return g.empty(); }), groups.end());
     for (std::size_t m = 0; m < groups.size(); ++m)
     {
       Part member;

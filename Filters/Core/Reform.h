@@ -131,10 +131,11 @@ struct ReformReport
 // a tenth of its box diagonal). Pieces whose boxes, grown by 5% of their
 // diagonal, mostly overlap (the two skins of an open board, a shell inside
 // another) stay one member; small pieces (a screw head, a plug) join the
-// nearest member. With `frames`, a flat piece that is a frame of members
-// (a front leg and its stretchers drawn as one mesh, straight, slanted or
-// turned) is split too, at the skeleton of its plan (skeletonFrameMembers,
-// Members.h).
+// nearest member. With `frames`, a piece that is a frame of members is split
+// too: a flat one (a front leg and its stretchers drawn as one mesh,
+// straight, slanted or turned) at the skeleton of its plan, one that is not
+// (a table's legs and aprons, a tube chair's frame) at the chords of its
+// solid (frameMembers, Members.h).
 // Returns the members' face lists, or one list (the whole part) when the part
 // is one member.
 std::vector<std::vector<int>> partMembers(const Part& part, bool frames = true);
@@ -143,9 +144,10 @@ std::vector<std::vector<int>> partMembers(const Part& part, bool frames = true);
 // "<part>.<k>" (k from 1), keeping the material; `origin` gives, per new part,
 // the index of the part it came from. Long triangles are bisected first, so
 // that every face lies in one member (a face whose pieces all go to one
-// member stays whole). A bent tube frame, too, becomes straight members, to
-// be welded; ReformOptions::splitMembers off keeps parts whole. Returns the number of parts split. The model must be analysed
-// again afterwards.
+// member stays whole), and faces of no area are dropped. A bent tube frame,
+// too, becomes straight members, to be welded; ReformOptions::splitMembers
+// off keeps parts whole. Returns the number of parts split. The model must be
+// analysed again afterwards.
 int splitMembers(Model& model, std::vector<int>& origin);
 
 // Places `replacement` (a database part, in database units) on `original`

@@ -398,6 +398,72 @@ TEST(Members, SlantedAndRoundFramesSplitAtTheirSkeleton)
   EXPECT_TRUE(skeletonFrameMembers(testing::makePart("slanted", left)).empty());
 }
 
+// The meshes merged into one part and split by solidFrameMembers: one
+// member each, holding at least 80% of its area.
+void expectOneMemberEach(const std::vector<TriangleMesh>& sources)
+{
+  TriangleMesh all = sources[0];
+  std::vector<int> counts{ static_cast<int>(sources[0].faces.rows()) };
+  for (std::size_t k = 1; k < sources.size(); ++k)
+  {
+    all = merged(all, sources[k]);
+    counts.push_back(static_cast<int>(sources[k].faces.rows()));
+  }
+  const Part part = testing::makePart("frame", all);
+  const auto members = solidFrameMembers(part);
+  ASSERT_EQ(members.size(), sources.size());
+  const auto owners = memberOfEachSource(part, members, counts);
+  for (std::size_t a = 0; a < owners.size(); ++a)
+  {
+    EXPECT_GT(owners[a].second, 0.8) << a;
+    for (std::size_t b = a + 1; b < owners.size(); ++b)
+    {
+      EXPECT_NE(owners[a].first, owners[b].first) << a << " " << b;
+    }
+  }
+}
+
+TEST(Members, SolidFramesSplitAtTheChordsOfTheirSolid)
+{
+  // A table base in one mesh: four 40 mm legs 700 mm tall and four aprons
+  // 80 by 20 mm flush with their tops, each apron's ends inside the legs.
+  std::vector<TriangleMesh> base;
+  for (double sx : { -1.0, 1.0 })
+  {
+    for (double sy : { -1.0, 1.0 })
+    {
+      base.push_back(transformed(subdivided(makeBox(Eigen::Vector3d(0.04, 0.04, 0.7)), 3),
+        Eigen::Affine3d(Eigen::Translation3d(sx * 0.4, sy * 0.25, 0.35))));
+    }
+  }
+  for (double s : { -1.0, 1.0 })
+  {
+    base.push_back(transformed(subdivided(makeBox(Eigen::Vector3d(0.8, 0.02, 0.08)), 3),
+      Eigen::Affine3d(Eigen::Translation3d(0.0, s * 0.25, 0.66))));
+    base.push_back(transformed(subdivided(makeBox(Eigen::Vector3d(0.02, 0.5, 0.08)), 3),
+      Eigen::Affine3d(Eigen::Translation3d(s * 0.4, 0.0, 0.66))));
+  }
+  expectOneMemberEach(base);
+  // A stool: a 400 by 400 by 30 mm seat on four legs splayed 8 degrees both ways.
+  std::vector<TriangleMesh> stool{ transformed(subdivided(makeBox(Eigen::Vector3d(0.4, 0.4, 0.03)), 3),
+    Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, 0.465))) };
+  const double splay = 8.0 * 3.14159265358979 / 180.0;
+  for (double sx : { -1.0, 1.0 })
+  {
+    for (double sy : { -1.0, 1.0 })
+    {
+      stool.push_back(transformed(subdivided(makeBox(Eigen::Vector3d(0.035, 0.035, 0.47)), 3),
+        Eigen::Translation3d(sx * 0.17, sy * 0.17, 0.235) * Eigen::AngleAxisd(sy * splay, Eigen::Vector3d::UnitX()) *
+          Eigen::AngleAxisd(-sx * splay, Eigen::Vector3d::UnitY())));
+    }
+  }
+  expectOneMemberEach(stool);
+  // A cushion (a solid block), a flat frame and a single leg are no solid frames.
+  EXPECT_TRUE(solidFrameMembers(testing::makePart("cushion", subdivided(makeBox(Eigen::Vector3d(0.5, 0.5, 0.25)), 3))).empty());
+  EXPECT_TRUE(solidFrameMembers(testing::makePart("leg", base[0])).empty());
+  EXPECT_TRUE(solidFrameMembers(testing::makePart("two legs", merged(base[0], base[1]))).empty()); // flat
+}
+
 TEST(Members, PiecesOfOnePart)
 {
   // Two legs in one mesh are two members.
