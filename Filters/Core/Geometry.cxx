@@ -1,5 +1,7 @@
 #include "Geometry.h"
 
+#include "DisjointSets.h"
+
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
@@ -273,6 +275,16 @@ Eigen::MatrixX3i uniqueFaces(const Eigen::MatrixX3d& vertices, const Eigen::Matr
     {
       continue;
     }
+    {
+      const Eigen::Vector3d a = vertices.row(faces(f, 0)).transpose();
+      const Eigen::Vector3d b = vertices.row(faces(f, 1)).transpose();
+      const Eigen::Vector3d c = vertices.row(faces(f, 2)).transpose();
+      const double longest = std::max({ (b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm() });
+      if (!((b - a).cross(c - a).norm() > 1e-12 * longest))
+      {
+        continue; // no area
+      }
+    }
     TriangleKey key;
     for (int k = 0; k < 3; ++k)
     {
@@ -350,6 +362,86 @@ Eigen::MatrixX3d referencedVertices(const Eigen::MatrixX3d& vertices, const Eige
     }
   }
   return points;
+}
+
+Eigen::MatrixX3i withoutStrayPieces(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces)
+{
+  const Eigen::Index nf = faces.rows();
+  if (nf < 2)
+  {
+    return faces;
+  }
+  std::map<std::array<double, 3>, int> welded;
+  std::vector<int> id(static_cast<std::size_t>(vertices.rows()));
+  for (Eigen::Index v = 0; v < vertices.rows(); ++v)
+  {
+    const std::array<double, 3> key{ { vertices(v, 0), vertices(v, 1), vertices(v, 2) } };
+    id[static_cast<std::size_t>(v)] = welded.emplace(key, static_cast<int>(welded.size())).first->second;
+  }
+  DisjointSets sets(welded.size());
+  for (Eigen::Index f = 0; f < nf; ++f)
+  {
+    sets.unite(id[static_cast<std::size_t>(faces(f, 0))], id[static_cast<std::size_t>(faces(f, 1))]);
+    sets.unite(id[static_cast<std::size_t>(faces(f, 0))], id[static_cast<std::size_t>(faces(f, 2))]);
+  }
+  std::map<int, double> area;
+  std::map<int, AlignedBox> box;
+  double total = 0.0;
+  std::vector<int> pieceOf(static_cast<std::size_t>(nf));
+  for (Eigen::Index f = 0; f < nf; ++f)
+  {
+    const int piece = sets.find(id[static_cast<std::size_t>(faces(f, 0))]);
+    pieceOf[static_cast<std::size_t>(f)] = piece;
+    const double a = triangleArea(vertices, faces, static_cast<int>(f));
+    area[piece] += a;
+    total += a;
+    const AlignedBox b = triangleBox(vertices, faces, static_cast<int>(f));
+    box[piece].extend(b.min);
+    box[piece].extend(b.max);
+  }
+  if (area.size() < 2 || !(total > 0.0))
+  {
+    return faces;
+  }
+  AlignedBox main;
+  for (const auto& [piece, a] : area)
+  {
+    if (a >= 0.01 * total)
+    {
+      main.extend(box[piece].min);
+      main.extend(box[piece].max);
+    }
+  }
+  if (main.empty())
+  {
+    return faces;
+  }
+  const double reach = 0.1 * (main.max - main.min).norm();
+  std::map<int, char> stray;
+  for (const auto& [piece, a] : area)
+  {
+    const AlignedBox& b = box[piece];
+    const Eigen::Vector3d gap = (main.min - b.max).cwiseMax(b.min - main.max).cwiseMax(0.0);
+    stray[piece] = a < 0.01 * total && gap.norm() > reach ? 1 : 0;
+  }
+  std::vector<Eigen::Index> keep;
+  for (Eigen::Index f = 0; f < nf; ++f)
+  {
+    if (!stray[pieceOf[static_cast<std::size_t>(f)]])
+    {
+      keep.push_back(f);
+    }
+  }
+  if (static_cast<Eigen::Index>(keep.size()) == nf)
+  {
+    return faces;
+  }
+  Eigen::MatrixX3i out(static_cast<Eigen::Index>(keep.size()), 3);
+  for (std::size_t k = 0; k < keep.size(); ++k)
+  {
+    out.row(static_cast<Eigen::Index>(k)) = faces.row(keep[k]);
+  }
+  return out;
 }
 
 } // namespace mesh2fab

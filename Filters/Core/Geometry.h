@@ -100,13 +100,22 @@ std::vector<SurfaceSample> sampleSurfaceBySpacing(const Eigen::MatrixX3d& vertic
 
 // The faces without duplicates: a triangle whose three vertex positions (in any
 // order or orientation) repeat an earlier one's is dropped, as are degenerate
-// triangles with a repeated vertex index. Real meshes often hold both sides of a
-// surface as twin triangles, which would double the area.
+// triangles (a repeated vertex index, or no area: collapsed onto a line or a
+// point). Real meshes often hold both sides of a surface as twin triangles,
+// which would double the area, and collapsed triangles far from the surface,
+// which would stretch its box.
 Eigen::MatrixX3i uniqueFaces(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces);
 
 // The vertices that some face refers to, in their order (a part's mesh may
 // carry the whole model's points).
 Eigen::MatrixX3d referencedVertices(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces);
+
+// The faces without stray pieces: connected pieces (vertices welded by
+// position) that hold less than 1% of the surface's area and lie farther from
+// the rest than a tenth of the rest's box diagonal (a few triangles of a
+// neighbouring part exported with this one). The faces as given when there
+// is no such piece, or no piece of 1% or more.
+Eigen::MatrixX3i withoutStrayPieces(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces);
 
 // Dominant principal direction (unit) of a point set; zero when fewer than two points.
 Eigen::Vector3d principalDirection(const std::vector<Eigen::Vector3d>& points);

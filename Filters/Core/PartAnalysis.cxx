@@ -463,8 +463,9 @@ Status analyzeModel(Model& model,
     return valid;
   }
   const ProgressRange range(progress);
-  // The analysis sees each surface once: twin and degenerate triangles are set
-  // aside while it runs, and the user's faces are put back whatever happens.
+  // The analysis sees each surface once: twin and degenerate triangles, and
+  // stray pieces far from the part (withoutStrayPieces), are set aside while
+  // it runs, and the user's faces are put back whatever happens.
   struct FacesGuard
   {
     Model& model;
@@ -502,7 +503,7 @@ Status analyzeModel(Model& model,
     [&](int i)
     {
       Part& part = model.parts[static_cast<std::size_t>(i)];
-      Eigen::MatrixX3i unique = uniqueFaces(part.vertices, part.faces);
+      Eigen::MatrixX3i unique = withoutStrayPieces(part.vertices, uniqueFaces(part.vertices, part.faces));
       guard.original[static_cast<std::size_t>(i)] = std::move(part.faces);
       part.faces = std::move(unique);
       guard.swapped[static_cast<std::size_t>(i)] = 1;
@@ -512,7 +513,9 @@ Status analyzeModel(Model& model,
       {
         return;
       }
-      part.box = fitOrientedBox(part.vertices, options.box);
+      // The box of the surface (the points its faces use), not of every point
+      // the part carries.
+      part.box = fitOrientedBox(referencedVertices(part.vertices, part.faces), options.box);
       part.area = surfaceArea(part.vertices, part.faces);
       const double boxArea = part.box.area();
       part.areaRatio = boxArea > 0.0 ? part.area / boxArea : 0.0;

@@ -294,8 +294,12 @@ FitTarget fitTarget(const Part& original, const ReformOptions& options)
   FitTarget fit;
   OrientedBox& to = fit.to;
   to = skewOrientedBox(original);
-  if (options.fit == ReformFit::Design && to.extent[1] > 0.9 * to.extent[0] &&
-    original.vertices.rows() > 0)
+  const bool round = options.fit == ReformFit::Design && to.extent[1] > 0.9 * to.extent[0];
+  // Its surface: the points its faces use, collapsed triangles and stray pieces aside.
+  const Eigen::MatrixX3d surface = round
+    ? referencedVertices(original.vertices, withoutStrayPieces(original.vertices, uniqueFaces(original.vertices, original.faces)))
+    : Eigen::MatrixX3d();
+  if (round && surface.rows() > 0)
   {
     // A round part's box turns freely in its plane: square it with the world
     // axis nearest that plane, so that a replacement of another outline (a
@@ -307,7 +311,7 @@ FitTarget fitTarget(const Part& original, const ReformOptions& options)
     const Eigen::Vector3d a0 = (world - world.dot(normal) * normal).normalized();
     to.axes.col(0) = a0;
     to.axes.col(1) = normal.cross(a0);
-    const Eigen::MatrixX3d local = (original.vertices.rowwise() - to.center.transpose()) * to.axes;
+    const Eigen::MatrixX3d local = (surface.rowwise() - to.center.transpose()) * to.axes;
     const Eigen::RowVector3d lo = local.colwise().minCoeff(), hi = local.colwise().maxCoeff();
     to.center += to.axes * (0.5 * (lo + hi)).transpose();
     to.extent = (hi - lo).transpose();
@@ -1405,6 +1409,10 @@ Status reformParts(Model& model,
     }
   }
   const double tolerance = options.contactTolerance * model.scale;
+  // Each part's stretch so far, as a factor: maxStretch bounds the total over
+  // all the solves, not each solve's (five solves of 15% each shrank a side
+  // rail to half its length).
+  std::vector<double> stretched(static_cast<std::size_t>(n), 1.0);
   for (int solve = 0; solve < std::max(1, options.restoreIterations) && !pairs.empty(); ++solve)
   {
     std::vector<MeshIndex> indices;
@@ -1464,7 +1472,10 @@ Status reformParts(Model& model,
     ++report.solves;
     for (int i = 0; i < n; ++i)
     {
-      const double s = std::max(-options.maxStretch, std::min(options.maxStretch, stretches[i]));
+      double& factor = stretched[static_cast<std::size_t>(i)];
+      const double total = std::clamp(factor * (1.0 + stretches[i]), 1.0 - options.maxStretch, 1.0 + options.maxStretch);
+      const double s = total / factor - 1.0;
+      factor = total;
       Eigen::MatrixX3d& v = reformed.parts[static_cast<std::size_t>(i)].vertices;
       const Eigen::VectorXd along =
         (v.rowwise() - centers[static_cast<std::size_t>(i)].transpose()) *

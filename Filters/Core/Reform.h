@@ -106,7 +106,7 @@ struct ReformOptions
   // a penalty of this weight on the change of length.
   bool stretchToContacts = true;
   double stretchWeight = 0.1;
-  // Largest change of length of a part in one solve, as a fraction.
+  // Largest change of length of a part over all the solves, as a fraction.
   double maxStretch = 0.15;
   // Analysis of the reformed model (its contacts are found anew).
   PartAnalysisOptions analysis;

@@ -1,5 +1,6 @@
 // Part analysis against models with known answers.
 #include "PartAnalysis.h"
+#include "Geometry.h"
 #include "Primitives.h"
 #include "TestShapes.h"
 
@@ -44,6 +45,44 @@ TEST(PartAnalysis, RotatedBoardExtentsAndThickness)
     // A single part is analysed, with a warning.
     EXPECT_EQ(warnings.size(), 1u);
   }
+}
+
+TEST(PartAnalysis, StrayTrianglesDoNotStretchTheBox)
+{
+  // A rail 1.5 m long along x, exported with a collapsed triangle and a small
+  // real one of a rail 0.8 m away, and one collapsed onto a line inside it.
+  TriangleMesh rail = makeBox(Eigen::Vector3d(1.5, 0.06, 0.04));
+  const Eigen::Index v = rail.vertices.rows();
+  rail.vertices.conservativeResize(v + 9, 3);
+  rail.vertices.row(v + 0) << 0.2, 0.0, 0.8;
+  rail.vertices.row(v + 1) << 0.2, 0.0, 0.8; // the same point twice
+  rail.vertices.row(v + 2) << 0.3, 0.0, 0.8;
+  rail.vertices.row(v + 3) << -0.2, 0.0, 0.80;
+  rail.vertices.row(v + 4) << -0.2, 0.03, 0.80;
+  rail.vertices.row(v + 5) << -0.19, 0.0, 0.81;
+  rail.vertices.row(v + 6) << 0.0, 0.0, 0.0;
+  rail.vertices.row(v + 7) << 0.1, 0.0, 0.0;
+  rail.vertices.row(v + 8) << 0.2, 0.0, 0.0; // on one line
+  const Eigen::Index f = rail.faces.rows();
+  rail.faces.conservativeResize(f + 3, 3);
+  rail.faces.row(f + 0) << static_cast<int>(v), static_cast<int>(v + 1), static_cast<int>(v + 2);
+  rail.faces.row(f + 1) << static_cast<int>(v + 3), static_cast<int>(v + 4), static_cast<int>(v + 5);
+  rail.faces.row(f + 2) << static_cast<int>(v + 6), static_cast<int>(v + 7), static_cast<int>(v + 8);
+  EXPECT_EQ(uniqueFaces(rail.vertices, rail.faces).rows(), f + 1); // both collapsed triangles dropped
+  EXPECT_EQ(withoutStrayPieces(rail.vertices, uniqueFaces(rail.vertices, rail.faces)).rows(), f);
+  Model model;
+  model.parts.push_back(makePart("rail", rail));
+  model.parts.push_back(makePart("post", transformed(makeBox(Eigen::Vector3d(0.04, 0.04, 0.7)),
+    Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, -0.37)))));
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  const Part& part = model.parts[0];
+  EXPECT_NEAR(part.box.extent[0], 1.5, 1e-6);
+  EXPECT_NEAR(part.box.extent[1], 0.06, 1e-6);
+  EXPECT_NEAR(part.box.extent[2], 0.04, 1e-6);
+  EXPECT_NEAR(part.box.center.norm(), 0.0, 1e-6);
+  // The faces the user gave are all kept.
+  EXPECT_EQ(part.faces.rows(), f + 3);
 }
 
 TEST(PartAnalysis, HollowTubeThicknessIsTheWall)
