@@ -463,10 +463,12 @@ std::vector<std::vector<int>> solidFrameMembers(const Part& part)
   {
     std::vector<int> smoothed(label);
     std::vector<int> votes(static_cast<std::size_t>(2 * D + 1), 0);
+    std::vector<int> seen;
+    seen.reserve(27);
     for (std::size_t v = 0; v < S; ++v)
     {
       const auto c = coordinates(static_cast<std::size_t>(voxel[v]));
-      std::vector<int> seen{ label[v] };
+      seen.assign(1, label[v]);
       ++votes[static_cast<std::size_t>(label[v])];
       for (const auto& o : offsets)
       {
@@ -609,7 +611,7 @@ std::vector<std::vector<int>> solidFrameMembers(const Part& part)
 
   // Members: bars at least three times as long as they are wide, plates at
   // least three times as wide as they are thick, both straight. What is left (blobs, the
-  // short stubs of a junction, a rounded corner) goes to its nearest member.
+  // short ends of pieces at a junction, a rounded corner) goes to its nearest member.
   const double solidCount = static_cast<double>(S);
   std::vector<int> roots;
   double blob = 0.0, kept = 0.0;
