@@ -98,6 +98,17 @@ bool toSolid(const Part& part, Mesh& mesh, std::string& reason)
   return true;
 }
 
+AlignedBox meshBox(const Mesh& mesh)
+{
+  AlignedBox extent;
+  for (const auto v : mesh.vertices())
+  {
+    const Point& p = mesh.point(v);
+    extent.extend(Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
+  }
+  return extent;
+}
+
 void toPart(const Mesh& mesh, Part& part)
 {
   std::map<Mesh::Vertex_index, int> index;
@@ -1054,14 +1065,9 @@ Status formJoints(Model& model,
   {
     partBoxes.push_back(boundingBox(part.vertices));
   }
-  auto entersOther = [&](const Mesh& piece, int a, int b) -> bool
+  auto entered = [&](const Mesh& piece, int a, int b) -> int
   {
-    AlignedBox extent;
-    for (const auto v : piece.vertices())
-    {
-      const Point& p = piece.point(v);
-      extent.extend(Eigen::Vector3d(CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())));
-    }
+    const AlignedBox extent = meshBox(piece);
     for (int q = 0; q < model.numberOfParts(); ++q)
     {
       if (q != a && q != b && partBoxes[static_cast<std::size_t>(q)].intersects(extent) && solid(q) &&
@@ -1070,11 +1076,12 @@ Status formJoints(Model& model,
           CGAL::parameters::do_overlap_test_of_bounded_sides(true),
           CGAL::parameters::do_overlap_test_of_bounded_sides(true)))
       {
-        return true;
+        return q;
       }
     }
-    return false;
+    return -1;
   };
+  auto entersOther = [&](const Mesh& piece, int a, int b) -> bool { return entered(piece, a, b) >= 0; };
   auto collision = [&](int part, const OrientedBox& box) -> int
   {
     for (const auto& [other, c] : taken[static_cast<std::size_t>(part)])
@@ -1187,11 +1194,24 @@ Status formJoints(Model& model,
             ": the tenon would stand outside it");
           continue;
         }
-        // A tenon that would meet another joint's in the mortise part is
-        // shortened from its end (as a joiner mitres or cuts back tenons
-        // meeting in a leg), down to a third of its length.
-        int blocker = collision(contact.mortisePart, block);
-        if (blocker >= 0)
+        // A tenon that would meet another joint's in the mortise part, or
+        // pass through the mortise part into a third (where three members
+        // meet), is shortened from its end (as a joiner mitres or cuts back
+        // tenons meeting in a leg), down to a third of its length.
+        const int tenonPart = contact.tenonPart, mortisePart = contact.mortisePart;
+        // (tested a little inside its faces: a tenon flush with a third
+        // part's face only touches it)
+        auto third = [&](const OrientedBox& b)
+        {
+          const double inset = std::max(clearance, 0.05 * std::min(b.extent[1], b.extent[2]));
+          const Eigen::Vector3d inner = b.extent - Eigen::Vector3d::Constant(2.0 * inset);
+          return inner.minCoeff() > 0.0
+            ? entered(boxMesh(b.center, b.axes, inner), tenonPart, mortisePart)
+            : -1;
+        };
+        int blocker = collision(mortisePart, block);
+        int intruded = blocker >= 0 ? -1 : third(block);
+        if (blocker >= 0 || intruded >= 0)
         {
           const Eigen::Vector3d shoulder = block.center - 0.5 * block.extent[0] * block.axes.col(0);
           const double full = block.extent[0];
@@ -1199,8 +1219,9 @@ Status formJoints(Model& model,
           {
             block.extent[0] = f * full;
             block.center = shoulder + 0.5 * block.extent[0] * block.axes.col(0);
-            blocker = collision(contact.mortisePart, block);
-            if (blocker < 0)
+            blocker = collision(mortisePart, block);
+            intruded = blocker >= 0 ? -1 : third(block);
+            if (blocker < 0 && intruded < 0)
             {
               break;
             }
@@ -1208,7 +1229,12 @@ Status formJoints(Model& model,
           if (blocker >= 0)
           {
             skip("its tenon would cross the joint of contact " + std::to_string(blocker) + " in " +
-              name(contact.mortisePart));
+              name(mortisePart));
+            continue;
+          }
+          if (intruded >= 0)
+          {
+            skip("its tenon would pass through " + name(mortisePart) + " into " + name(intruded));
             continue;
           }
         }
@@ -1400,12 +1426,12 @@ Status formJoints(Model& model,
         int blocker = -1;
         for (const double f : { 1.0, 0.75, 0.5 })
         {
-          blocker = -1;
           const double inEnd = f * intoEnd, inFace = f * intoFace;
           if (f < 1.0 && inEnd + inFace < 2.0 * diameter)
           {
-            break;
+            break; // too short to hold: the last blocker stands
           }
+          blocker = -1;
           for (int k = 0; k < count && blocker < 0; ++k)
           {
             const OrientedBox box = dowelBox(k, inEnd, inFace);
@@ -1741,6 +1767,10 @@ Status formJoints(Model& model,
         continue;
       }
       ++report.formed;
+      for (const Cut& cut : cuts)
+      {
+        partBoxes[static_cast<std::size_t>(cut.part)] = meshBox(*solid(cut.part));
+      }
     }
     done = true;
     for (const auto& [part, box] : takes)

@@ -689,5 +689,81 @@ TEST(JointForming, TenonsMeetingInALegAreShortened)
     1e-9);
 }
 
+// An L-shaped prism: the polygon (x, z) of six corners, the fourth-from-last
+// (index 4) its inner corner, extruded from y0 to y1.
+Part lPart(const std::string& name, const std::vector<Eigen::Vector2d>& corners, double y0, double y1)
+{
+  TriangleMesh mesh;
+  mesh.vertices.resize(12, 3);
+  for (int k = 0; k < 6; ++k)
+  {
+    mesh.vertices.row(k) = Eigen::RowVector3d(corners[static_cast<std::size_t>(k)].x(), y0, corners[static_cast<std::size_t>(k)].y());
+    mesh.vertices.row(6 + k) = Eigen::RowVector3d(corners[static_cast<std::size_t>(k)].x(), y1, corners[static_cast<std::size_t>(k)].y());
+  }
+  std::vector<Eigen::Vector3i> faces;
+  for (const auto& [a, b] : { std::pair{ 5, 0 }, { 0, 1 }, { 1, 2 }, { 2, 3 } })
+  {
+    faces.emplace_back(4, a, b);         // the cap at y0 (a fan from the inner corner)
+    faces.emplace_back(10, 6 + b, 6 + a); // the cap at y1
+  }
+  for (int k = 0; k < 6; ++k)
+  {
+    const int l = (k + 1) % 6;
+    faces.emplace_back(k, 6 + k, 6 + l);
+    faces.emplace_back(k, 6 + l, l);
+  }
+  mesh.faces.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    mesh.faces.row(static_cast<Eigen::Index>(f)) = faces[f].transpose();
+  }
+  Part part = testing::makePart(name, mesh);
+  if (solidVolume(part) < 0.0)
+  {
+    part.faces.col(1).swap(part.faces.col(2));
+  }
+  part.material = Material::Wood;
+  return part;
+}
+
+TEST(JointForming, ATenonDoesNotPassThroughItsMortisePartIntoAThird)
+{
+  // A post 80 mm deep (its box) but 20 mm thick above 300 mm, where a block
+  // 60 mm deep fills the notch behind it; an apron 120 x 20 mm meets the
+  // post's face there. Its tenon, two thirds of the post's 80 mm depth
+  // (53 mm), would pass through the post into the block: it is cut back to
+  // 35% (18.7 mm), inside the post.
+  Model model;
+  model.parts = { lPart("post",
+                    { { 0.0, 0.0 }, { 0.08, 0.0 }, { 0.08, 0.5 }, { 0.06, 0.5 }, { 0.06, 0.3 },
+                      { 0.0, 0.3 } },
+                    0.0,
+                    0.04),
+    boxPart("block", { 0.0, 0.0, 0.3 }, { 0.06, 0.04, 0.5 }),
+    boxPart("apron", { 0.08, 0.01, 0.35 }, { 0.38, 0.03, 0.47 }) };
+  ASSERT_GT(solidVolume(model.parts[0]), 0.0);
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  ASSERT_EQ(model.contacts.size(), 2u); // post-block, post-apron
+  for (Contact& contact : model.contacts)
+  {
+    const bool apron = contact.parts[0] == 2 || contact.parts[1] == 2;
+    contact.jointType = apron ? "mortise_and_tenon" : "screw";
+    contact.tenonPart = apron ? 2 : -1;
+    contact.mortisePart = apron ? 0 : -1;
+  }
+  model.jointsInferred = true;
+  const Model before = model;
+  JointFormingOptions options;
+  options.refine = false;
+  JointFormingReport report;
+  ASSERT_TRUE(formJoints(model, options, report, warnings).ok());
+  EXPECT_EQ(report.formed, 1);
+  expectSolidsApart(model);
+  const double tenon = 0.35 * (2.0 / 3.0) * 0.08 * (2.0 / 3.0) * 0.12 * (0.02 / 3.0);
+  EXPECT_NEAR(solidVolume(model.parts[2]) - solidVolume(before.parts[2]), tenon, 1e-9);
+  EXPECT_NEAR(model.parts[2].vertices.col(0).minCoeff(), 0.08 - 0.35 * (2.0 / 3.0) * 0.08, 1e-9);
+}
+
 } // namespace
 } // namespace mesh2fab
