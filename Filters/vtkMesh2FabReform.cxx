@@ -108,6 +108,7 @@ int vtkMesh2FabReform::RequestData(vtkInformation* vtkNotUsed(request),
   options.fit = this->Fit == FIT_PAPER ? mesh2fab::ReformFit::Paper : mesh2fab::ReformFit::Design;
   options.millimetresPerUnit = this->MillimetresPerUnit;
   options.splitMembers = this->SplitMembers;
+  options.cutOutlines = this->CutOutlines;
   mesh2fab::StockTable stock;
   if (!run.stockTable(this->StockFile, stock, options.stock))
   {
@@ -146,6 +147,7 @@ void vtkMesh2FabReform::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Fit: " << (this->Fit == FIT_PAPER ? "paper" : "design") << "\n";
   os << indent << "MillimetresPerUnit: " << this->MillimetresPerUnit << "\n";
   os << indent << "SplitMembers: " << this->SplitMembers << "\n";
+  os << indent << "CutOutlines: " << this->CutOutlines << "\n";
   os << indent << "StockFile: " << (this->StockFile ? this->StockFile : "") << "\n";
   os << indent << "PartTargets: " << (this->PartTargets ? this->PartTargets : "") << "\n";
   os << indent << "UseAllParts: " << this->UseAllParts << "\n";

@@ -70,6 +70,16 @@ public:
   vtkBooleanMacro(SplitMembers, bool);
   ///@}
   ///@{
+  /**
+   * With FIT_DESIGN, cut a board or sheet replacing a flat part to that
+   * part's outline (a round top stays round) where it is not a rectangle
+   * (default on); off, it is the database part's rectangle.
+   */
+  vtkSetMacro(CutOutlines, bool);
+  vtkGetMacro(CutOutlines, bool);
+  vtkBooleanMacro(CutOutlines, bool);
+  ///@}
+  ///@{
   /** A stock table (the form of Data/stock.json); empty: the project's. */
   vtkSetStringMacro(StockFile);
   vtkGetStringMacro(StockFile);
@@ -163,6 +173,7 @@ protected:
   int Fit = FIT_DESIGN;
   double MillimetresPerUnit = 0.0;
   bool SplitMembers = true;
+  bool CutOutlines = true;
   char* StockFile = nullptr;
   int SplitParts = 0;
   int KeptSections = 0;

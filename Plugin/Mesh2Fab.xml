@@ -313,6 +313,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>With Design fitting, reform a part made of several members in one mesh (a side frame, a back of posts and slats) member by member.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="CutOutlines" command="SetCutOutlines" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>With Design fitting, cut a board or sheet replacing a flat part to that part's outline (a round top stays round, a shaped back keeps its shape) where it is not a rectangle; off, it is the database part's rectangle.</Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="StockFile" command="SetStockFile" number_of_elements="1" default_values="">
         <FileListDomain name="files"/>
         <Documentation>A stock table (JSON, the form of Data/stock.json); empty: the project's.</Documentation>

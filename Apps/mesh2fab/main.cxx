@@ -458,6 +458,7 @@ struct CommonOptions
   std::string stock;
   bool forming = true;
   bool refine = true;
+  bool outlines = true;
   double clearanceMm = 0.2;
 };
 
@@ -615,6 +616,7 @@ int runAnalyze(const CommonOptions& given, Stage stage)
     reform->SetPartTargets(options.partTargets.c_str());
     reform->SetFit(options.fit == "paper" ? vtkMesh2FabReform::FIT_PAPER : vtkMesh2FabReform::FIT_DESIGN);
     reform->SetMillimetresPerUnit(millimetresPerUnit);
+    reform->SetCutOutlines(options.outlines);
     reform->SetStockFile(options.stock.c_str());
     if (!listener.run(reform, "reform", "reform", report))
     {
@@ -1231,6 +1233,10 @@ int main(int argc, char* argv[])
     ->capture_default_str();
   reformCommand->add_option(
     "--stock", options.stock, "a stock table (JSON, the form of Data/stock.json) for fit and check");
+  reformCommand->add_flag("!--no-outlines",
+    options.outlines,
+    "boards and sheets replacing flat parts are the database's rectangles, not cut to the parts' "
+    "outlines (round tops squared)");
   reformCommand->add_flag(
     "!--no-check", options.check, "skip the design check of the result against the input");
   reformCommand->add_flag(

@@ -16,6 +16,7 @@ set(mesh2fab_core_sources
   MaterialSuggestion.cxx
   Model.cxx
   ObjParts.cxx
+  Outline.cxx
   OrientedBoxFit.cxx
   Parallel.cxx
   PartAnalysis.cxx
@@ -43,6 +44,7 @@ set(mesh2fab_core_headers
   MaterialSuggestion.h
   Model.h
   ObjParts.h
+  Outline.h
   OrientedBoxFit.h
   Parallel.h
   PartAnalysis.h

@@ -1,5 +1,6 @@
 // The one translation unit of CGAL's corefinement (heavy to compile).
 #include "JointForming.h"
+#include "Outline.h"
 
 #include "DisjointSets.h"
 #include "Geometry.h"
@@ -896,6 +897,80 @@ Status formJoints(Model& model,
     }
     return *slot;
   };
+  // The pocket in `outer` that houses `inner`: the inner part's outline,
+  // seen along the outer part's thinnest axis and grown by the fit clearance
+  // and the outline's tolerance, swept from the inner part out of the outer
+  // through its nearer side (the side that loses less). Refused where the
+  // pocket would cut the outer part in two or take more than
+  // maxTrimmedFraction of it.
+  auto house = [&](int inner, int outer) -> bool
+  {
+    const Part& in = model.parts[static_cast<std::size_t>(inner)];
+    const OrientedBox& box = model.parts[static_cast<std::size_t>(outer)].box;
+    if (in.faces.rows() == 0 || !(box.extent[2] > 0.0))
+    {
+      return false;
+    }
+    const Eigen::MatrixX3d local = (in.vertices.rowwise() - box.center.transpose()) * box.axes;
+    const Eigen::Vector3d lo = local.colwise().minCoeff().transpose(), hi = local.colwise().maxCoeff().transpose();
+    OrientedBox frame;
+    frame.axes = box.axes;
+    frame.center = box.center + box.axes * (0.5 * (lo + hi));
+    frame.extent = hi - lo;
+    OutlineOptions outlining;
+    outlining.grow = clearance + outlineTolerance(std::max(frame.extent[0], frame.extent[1]), outlining);
+    const Outline outline = partOutline(in.vertices, in.faces, frame, outlining);
+    if (outline.loops.empty())
+    {
+      return false;
+    }
+    const double c2 = 0.5 * (lo[2] + hi[2]), beyond = 0.5 * box.extent[2] + 0.1 * box.extent[2];
+    const double before = volumeOf(*solid(outer));
+    std::optional<Mesh> best;
+    double bestKept = 0.0;
+    for (const bool up : { true, false })
+    {
+      const double z0 = up ? lo[2] - c2 - clearance : -beyond - c2;
+      const double z1 = up ? beyond - c2 : hi[2] - c2 + clearance;
+      TriangleMesh prism;
+      Part toolPart;
+      Mesh tool, out, a = *solid(outer);
+      std::string why;
+      if (!extrudedOutline(outline, frame, z0, z1, prism))
+      {
+        return false;
+      }
+      toolPart.vertices = prism.vertices;
+      toolPart.faces = prism.faces;
+      if (!toSolid(toolPart, tool, why) || !PMP::corefine_and_compute_difference(a, tool, out) ||
+        out.is_empty() || !CGAL::is_closed(out) || !solidOnceRounded(out, why))
+      {
+        continue;
+      }
+      std::vector<std::size_t> component(num_faces(out));
+      const std::size_t pieces = PMP::connected_components(
+        out, CGAL::make_property_map(component));
+      const double kept = volumeOf(out);
+      if (pieces != 1 || kept < (1.0 - options.maxTrimmedFraction) * before || kept <= bestKept)
+      {
+        continue;
+      }
+      bestKept = kept;
+      best = std::move(out);
+    }
+    if (!best)
+    {
+      return false;
+    }
+    *solids[static_cast<std::size_t>(outer)] = std::move(*best);
+    probes[static_cast<std::size_t>(outer)].reset();
+    changed.insert(outer);
+    Part& part = model.parts[static_cast<std::size_t>(outer)];
+    toPart(*solids[static_cast<std::size_t>(outer)], part);
+    part.box = refitBox(part.box, part.vertices);
+    report.trimmedVolume += before - bestKept;
+    return true;
+  };
   if (options.trimOverlaps)
   {
     const double margin = 1e-6 * model.scale;
@@ -982,6 +1057,18 @@ Status formJoints(Model& model,
       if (!trimmed && !(shared > options.trimTolerance * smaller))
       {
         continue;
+      }
+      // A part that lies inside the other (a glass in a tray, a panel in a
+      // frame's thickness) sits in a housing: the face part is pocketed
+      // from its nearer side, to the inner part's outline.
+      const bool iInner = volumeOf(*solid(i)) <= volumeOf(*solid(j));
+      const int inner = iInner ? i : j, outer = iInner ? j : i;
+      if (!trimmed && options.housings && shared >= 0.5 * volumeOf(*solid(inner)) && house(inner, outer))
+      {
+        report.trimmedContacts.push_back(static_cast<int>(c));
+        report.trimmedParts.push_back(outer);
+        report.notes[c] = name(outer) + " pocketed to house " + name(inner);
+        trimmed = true;
       }
       if (!trimmed)
       {

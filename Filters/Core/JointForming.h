@@ -76,6 +76,9 @@ struct JointFormingOptions
   bool trimOverlaps = true;
   double trimTolerance = 1e-4;
   double maxTrimmedFraction = 0.5;
+  // A part inside the other (neither trims to the other: a glass in a tray)
+  // is housed: the other is pocketed to its outline from its nearer side.
+  bool housings = true;
   // A piece left beyond the other part larger than this fraction of the
   // part means it passes through (the other part is notched instead);
   // smaller pieces are cut off with the trim.

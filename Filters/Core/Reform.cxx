@@ -3,6 +3,7 @@
 #include "DisjointSets.h"
 #include "Geometry.h"
 #include "Members.h"
+#include "Outline.h"
 #include "MeshIndex.h"
 #include "OrientedBoxFit.h"
 
@@ -278,6 +279,13 @@ Eigen::MatrixX3d samplePoints(const Eigen::MatrixX3d& v, const Eigen::MatrixX3i&
 
 namespace
 {
+// The material defines a section only where the original is thin: a bar's
+// two sides across an elongated original, a board's or frame's depth across
+// a flat one (this fraction of the next side at most).
+constexpr double thinSection = 0.35;
+// An outline of at least this fraction of its box's rectangle is that rectangle.
+constexpr double outlineOfBox = 0.97;
+
 // What placing any replacement on one original needs, computed once per
 // original: its box (squared with the world axes when round), surface
 // samples, a search tree and its member profile.
@@ -287,6 +295,8 @@ struct FitTarget
   Eigen::MatrixX3d samples;
   MemberProfile profile;
   std::unique_ptr<MeshIndex> index;
+  // A flat original's outline, where it is not its box's rectangle.
+  Outline outline;
 };
 
 FitTarget fitTarget(const Part& original, const ReformOptions& options)
@@ -295,10 +305,13 @@ FitTarget fitTarget(const Part& original, const ReformOptions& options)
   OrientedBox& to = fit.to;
   to = skewOrientedBox(original);
   const bool round = options.fit == ReformFit::Design && to.extent[1] > 0.9 * to.extent[0];
-  // Its surface: the points its faces use, collapsed triangles and stray pieces aside.
-  const Eigen::MatrixX3d surface = round
-    ? referencedVertices(original.vertices, withoutStrayPieces(original.vertices, uniqueFaces(original.vertices, original.faces)))
-    : Eigen::MatrixX3d();
+  const bool flat = options.fit == ReformFit::Design && options.cutOutlines &&
+    to.extent[2] <= thinSection * to.extent[1];
+  // Its surface: the faces and the points they use, collapsed triangles and stray pieces aside.
+  const Eigen::MatrixX3i cleanFaces = round || flat
+    ? withoutStrayPieces(original.vertices, uniqueFaces(original.vertices, original.faces))
+    : Eigen::MatrixX3i();
+  const Eigen::MatrixX3d surface = round ? referencedVertices(original.vertices, cleanFaces) : Eigen::MatrixX3d();
   if (round && surface.rows() > 0)
   {
     // A round part's box turns freely in its plane: square it with the world
@@ -315,6 +328,15 @@ FitTarget fitTarget(const Part& original, const ReformOptions& options)
     const Eigen::RowVector3d lo = local.colwise().minCoeff(), hi = local.colwise().maxCoeff();
     to.center += to.axes * (0.5 * (lo + hi)).transpose();
     to.extent = (hi - lo).transpose();
+  }
+  if (flat)
+  {
+    fit.outline = partOutline(original.vertices, cleanFaces, to);
+    // A rectangle (to a cell at its corners) is the database board's own.
+    if (!(fit.outline.area < outlineOfBox * to.extent[0] * to.extent[1]))
+    {
+      fit.outline = Outline();
+    }
   }
   if (options.fit == ReformFit::Design)
   {
@@ -379,8 +401,8 @@ bool placeOn(const Part& replacement,
   // two sides across an elongated original, a board's or frame's depth across
   // a flat one. A bulky original (a top and its aprons in one mesh) is filled
   // in all three dimensions.
-  constexpr double thin = 0.35;
-  const bool thinOriginal = bar ? to.extent[1] <= thin * to.extent[0] : to.extent[2] <= thin * to.extent[1];
+  const bool thinOriginal =
+    bar ? to.extent[1] <= thinSection * to.extent[0] : to.extent[2] <= thinSection * to.extent[1];
   const bool keep = !thinOriginal || stock.formFor(target, t * toMm, w * toMm, true) != nullptr;
   if (!keep)
   {
@@ -479,6 +501,14 @@ bool placeOn(const Part& replacement,
   if (bestLinear.determinant() < 0.0)
   {
     faces.col(1).swap(faces.col(2));
+  }
+  // A board or sheet is cut to the original's outline, at its thickness.
+  TriangleMesh cut;
+  if (!bar && thinOriginal && replacement.shapeClass == ShapeClass::Planar && !fit.outline.loops.empty() &&
+    extrudedOutline(fit.outline, to, -0.5 * t, 0.5 * t, cut))
+  {
+    vertices = cut.vertices;
+    faces = cut.faces;
   }
   return keep;
 }

@@ -81,6 +81,11 @@ struct ReformOptions
   int orientationSamples = 200;
   // Design fitting: split parts that are several members in one mesh.
   bool splitMembers = true;
+  // Design fitting: a board or sheet replacement of a flat original is cut
+  // to the original's outline (Outline.h: a round top stays round, a ring a
+  // ring, a shaped back its shape) where that outline is not its box's
+  // rectangle; off, it is the database part's (a rectangular board).
+  bool cutOutlines = true;
   // Design fitting: the labels belief propagation ranks highest and the
   // closest boxes, this many of each, are fitted and the closest to the
   // original surface taken (belief propagation's own choice unless another

@@ -9,6 +9,7 @@ add_executable(Mesh2FabCoreTests
   TestJointInference.cxx
   TestMaterialSuggestion.cxx
   TestOrientedBox.cxx
+  TestOutline.cxx
   TestPartAnalysis.cxx
   TestPartRefinement.cxx
   TestReform.cxx

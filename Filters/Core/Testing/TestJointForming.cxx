@@ -192,6 +192,22 @@ Model joined(Part a, Part b, const std::string& type)
   return model;
 }
 
+// Two parts analysed and given one screwed contact at `point` (for parts
+// whose surfaces do not meet: one inside the other).
+Model givenContact(Part a, Part b, const Eigen::Vector3d& point)
+{
+  Model model;
+  model.parts = { std::move(a), std::move(b) };
+  Warnings warnings;
+  EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  model.contacts.resize(1);
+  model.contacts[0].parts = { { 0, 1 } };
+  model.contacts[0].point = point;
+  model.contacts[0].jointType = "screw";
+  model.jointsInferred = true;
+  return model;
+}
+
 void expectSolidsApart(const Model& model)
 {
   for (std::size_t p = 0; p < model.parts.size(); ++p)
@@ -612,26 +628,50 @@ TEST(JointForming, PartsThatEnterEachOtherAreTrimmedToButt)
     1e-12);
   expectSolidsApart(through);
 
-  // A block wholly inside another cannot be trimmed to butt: it is said.
-  // (Their surfaces do not meet, so the contact is given.)
-  Model inside;
-  inside.parts = { boxPart("big", { 0.0, 0.0, 0.0 }, { 0.3, 0.3, 0.3 }),
-    boxPart("small", { 0.1, 0.1, 0.1 }, { 0.2, 0.2, 0.2 }) };
-  ASSERT_TRUE(analyzeModel(inside, PartAnalysisOptions(), warnings).ok());
-  inside.contacts.resize(1);
-  inside.contacts[0].parts = { { 0, 1 } };
-  inside.contacts[0].point = Eigen::Vector3d(0.15, 0.15, 0.15);
-  inside.contacts[0].jointType = "screw";
-  inside.jointsInferred = true;
+  // A block wholly inside another cannot be trimmed to butt: without
+  // housings it is said. (Their surfaces do not meet, so the contact is given.)
+  Model inside = givenContact(boxPart("big", { 0.0, 0.0, 0.0 }, { 0.3, 0.3, 0.3 }),
+    boxPart("small", { 0.1, 0.1, 0.1 }, { 0.2, 0.2, 0.2 }),
+    Eigen::Vector3d(0.15, 0.15, 0.15));
   const Model insideBefore = inside;
   warnings.clear();
-  ASSERT_TRUE(formJoints(inside, JointFormingOptions(), report, warnings).ok());
+  JointFormingOptions unhoused;
+  unhoused.housings = false;
+  ASSERT_TRUE(formJoints(inside, unhoused, report, warnings).ok());
   EXPECT_TRUE(report.trimmedParts.empty());
   EXPECT_EQ(report.overlappingContacts, std::vector<int>{ 0 });
   EXPECT_EQ(inside.parts[0].vertices, insideBefore.parts[0].vertices);
   EXPECT_EQ(inside.parts[1].vertices, insideBefore.parts[1].vertices);
   ASSERT_FALSE(warnings.empty());
   EXPECT_NE(warnings[0].find("overlap by 100% of the smaller"), std::string::npos) << warnings[0];
+
+  // With housings (the default) the big block is pocketed from its top down
+  // to the small one's underside, to the small one's outline grown by the
+  // clearance and the outline's tolerance (0.2 mm each): 100.8 mm square,
+  // 200.2 mm deep.
+  Model housed = insideBefore;
+  ASSERT_TRUE(formJoints(housed, JointFormingOptions(), report, warnings).ok());
+  EXPECT_EQ(report.trimmedParts, std::vector<int>{ 0 });
+  EXPECT_TRUE(report.overlappingContacts.empty());
+  EXPECT_NE(report.notes[0].find("'big' pocketed to house 'small'"), std::string::npos) << report.notes[0];
+  EXPECT_EQ(housed.parts[1].vertices, insideBefore.parts[1].vertices);
+  EXPECT_NEAR(solidVolume(insideBefore.parts[0]) - solidVolume(housed.parts[0]), 0.1008 * 0.1008 * 0.2002, 2e-6);
+  EXPECT_NEAR(housed.parts[0].vertices.col(2).maxCoeff(), 0.3, 1e-12);
+  expectSolidsApart(housed);
+
+  // A glass 6 mm thick lying in a tray's thickness, nearer its top: the
+  // tray is pocketed from the top (4 mm above the glass, 10 below it).
+  Model tray = givenContact(boxPart("tray", { 0.0, 0.0, 0.0 }, { 0.6, 0.4, 0.03 }),
+    boxPart("glass", { 0.1, 0.1, 0.02 }, { 0.5, 0.3, 0.026 }),
+    Eigen::Vector3d(0.3, 0.2, 0.026));
+  const Model trayBefore = tray;
+  ASSERT_TRUE(formJoints(tray, JointFormingOptions(), report, warnings).ok());
+  EXPECT_EQ(report.trimmedParts, std::vector<int>{ 0 });
+  const double lost = solidVolume(trayBefore.parts[0]) - solidVolume(tray.parts[0]);
+  EXPECT_GT(lost, 0.4 * 0.2 * 0.01);
+  EXPECT_LT(lost, 0.404 * 0.204 * 0.0102); // grown by 1 mm, the cells of its trace aside
+  EXPECT_NEAR(tray.parts[0].vertices.col(2).minCoeff(), 0.0, 1e-12);
+  expectSolidsApart(tray);
 }
 
 TEST(JointForming, IntersectionVolumesOfManyPairs)
