@@ -718,6 +718,8 @@ int vtkMesh2FabPartReader::RequestData(vtkInformation*,
       // No part structure: parts by face connectivity.
       auto single = mesh2fab::ToPolyData(model);
       single->GetCellData()->RemoveArray(mesh2fab::arrays::PartId);
+      // Per-part field arrays are of the one part; the parts are named below.
+      single->GetFieldData()->Initialize();
       mesh2fab::PolyDataModel read;
       if (!mesh2fab::ReadModel(single, read, error))
       {

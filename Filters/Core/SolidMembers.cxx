@@ -653,7 +653,7 @@ std::vector<std::vector<int>> solidFrameMembers(const Part& part)
     return none;
   }
   // Members that meet at an angle: two bars or two plates 30 degrees apart or
-  // more, or a bar and a plate. Bars side by side along one way are the
+  // more, or a bar across a plate. Bars side by side along one way are the
   // layers of one curved or profiled piece (a bent back rail), not a frame.
   {
     std::vector<Eigen::Vector3d> bars, plates;
@@ -683,7 +683,18 @@ std::vector<std::vector<int>> solidFrameMembers(const Part& part)
       }
       return false;
     };
-    if (!(spans(bars) || spans(plates) || (!bars.empty() && !plates.empty())))
+    // A bar meets a plate at an angle where it leaves the plate's plane by
+    // 30 degrees or more (a leg under a seat); one in the plate's plane (the
+    // bend at a plank's end read as a plate) does not.
+    bool across = false;
+    for (const Eigen::Vector3d& bar : bars)
+    {
+      for (const Eigen::Vector3d& normal : plates)
+      {
+        across = across || lineAngleDegrees(bar, normal) <= 60.0;
+      }
+    }
+    if (!(spans(bars) || spans(plates) || across))
     {
       return none;
     }

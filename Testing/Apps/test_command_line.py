@@ -104,6 +104,17 @@ check(b"\x1b" not in table and b"\x07" not in table and b"L" * 101 not in table 
       "odd part names in parts.csv: %r" % table[:300])
 check(not any(c < 0x20 and c not in (0x0a, 0x0d) for c in text.encode()), "control bytes on the terminal")
 
+# One group given twice in a row (one part as OBJ defines, of two loose
+# pieces): split by connectivity and named from the group.
+twice_obj = os.path.join(work, "twice.obj")
+with open(twice_obj, "w") as f:
+    f.write(box + "g leg\n" + faces + box.replace("v 0", "v 2").replace("v 1", "v 3") + "g leg\n" + shifted(8))
+code, text = run("analyze", twice_obj, "--out", os.path.join(work, "twice"), "--no-picture")
+check(code == 0, "one group twice: exit %d: %s" % (code, text))
+with open(os.path.join(work, "twice", "parts.csv")) as f:
+    rows = f.read().splitlines()[1:]
+check([r.split(",")[1] for r in rows] == ["leg_0", "leg_1"], "one group twice: parts %s" % rows)
+
 # Bad input: exit code 2 and a message, no crash.
 bad = os.path.join(work, "bad.obj")
 with open(bad, "w") as f:

@@ -462,6 +462,14 @@ TEST(Members, SolidFramesSplitAtTheChordsOfTheirSolid)
   EXPECT_TRUE(solidFrameMembers(testing::makePart("cushion", subdivided(makeBox(Eigen::Vector3d(0.5, 0.5, 0.25)), 3))).empty());
   EXPECT_TRUE(solidFrameMembers(testing::makePart("leg", base[0])).empty());
   EXPECT_TRUE(solidFrameMembers(testing::makePart("two legs", merged(base[0], base[1]))).empty()); // flat
+  // A plank 1.1 m by 120 by 39 mm whose last 200 mm are bent 15 degrees
+  // across its thickness (a bent plywood leg): the bend, read as a plate, is
+  // in the plank's plane, not across it, so the plank is one piece.
+  const TriangleMesh straight = subdivided(makeBox(Eigen::Vector3d(1.1, 0.12, 0.039)), 3);
+  const TriangleMesh bent = transformed(subdivided(makeBox(Eigen::Vector3d(0.2, 0.12, 0.039)), 3),
+    Eigen::Translation3d(0.55, 0.0, 0.0) * Eigen::AngleAxisd(15.0 * 3.14159265358979 / 180.0, Eigen::Vector3d::UnitY()) *
+      Eigen::Translation3d(0.08, 0.0, 0.0));
+  EXPECT_TRUE(solidFrameMembers(testing::makePart("bent plank", merged(straight, bent))).empty());
 }
 
 TEST(Members, PiecesOfOnePart)
