@@ -12,6 +12,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <limits>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -420,6 +421,22 @@ Status refineParts(Model& model,
       names);
     solve(included); // feasible: it was when the last joint was kept
   }
+  // The floor, where the model says which way is up: a part standing on it
+  // (its lowest point within 1% of the model's height of the lowest of all)
+  // is scaled about its centre and then set back on the floor, so that a
+  // leg grown to reach into the part above grows upwards, not through the
+  // floor (the part above then trims it to butt).
+  const Eigen::Vector3d up = model.up.squaredNorm() > 0.0 ? Eigen::Vector3d(model.up.normalized()) : Eigen::Vector3d::Zero();
+  double floor = std::numeric_limits<double>::infinity(), top = -floor;
+  for (const Part& part : model.parts)
+  {
+    if (part.vertices.rows() > 0 && up.squaredNorm() > 0.0)
+    {
+      const Eigen::VectorXd h = part.vertices * up;
+      floor = std::min(floor, h.minCoeff());
+      top = std::max(top, h.maxCoeff());
+    }
+  }
   for (const auto& [p, j] : firstVariable)
   {
     const Eigen::Vector3d scale(x[static_cast<std::size_t>(j)],
@@ -429,7 +446,20 @@ Status refineParts(Model& model,
     {
       continue;
     }
-    scalePart(model.parts[static_cast<std::size_t>(p)], scale);
+    Part& part = model.parts[static_cast<std::size_t>(p)];
+    const bool standing = options.keepFloor && std::isfinite(floor) && part.vertices.rows() > 0 &&
+      (part.vertices * up).minCoeff() <= floor + 0.01 * (top - floor);
+    const double before = standing ? (part.vertices * up).minCoeff() : 0.0;
+    scalePart(part, scale);
+    if (standing)
+    {
+      const double lift = before - (part.vertices * up).minCoeff();
+      if (lift > 0.0)
+      {
+        part.vertices.rowwise() += lift * up.transpose();
+        part.box.center += lift * up;
+      }
+    }
     report.refinedParts.push_back(p);
     report.scales.push_back(scale);
   }

@@ -46,6 +46,9 @@ struct PartRefinementOptions
   double minimumScale = 0.8;
   double maximumScale = 1.25;
   double tolerance = 1e-9; // relative change below which a part is left as it is
+  // A scaled part that stood on the floor (where the model's up is known) is
+  // set back on it: a leg grown to reach the part above grows upwards.
+  bool keepFloor = true;
 };
 
 struct PartRefinementReport

@@ -992,7 +992,9 @@ Status solveContactMotions(int parts,
   const std::vector<double>& lengths,
   double weight,
   Eigen::MatrixX3d& translations,
-  Eigen::VectorXd& stretches)
+  Eigen::VectorXd& stretches,
+  const std::vector<FloorFoot>& floor,
+  const Eigen::Vector3d& up)
 {
   translations = Eigen::MatrixX3d::Zero(parts, 3);
   stretches = Eigen::VectorXd::Zero(parts);
@@ -1061,6 +1063,21 @@ Status solveContactMotions(int parts,
       }
       target.push_back(feet[c][1][k] - feet[c][0][k]);
     }
+  }
+  for (const FloorFoot& f : floor)
+  {
+    if (f.part < 0 || f.part >= parts || sIndex[static_cast<std::size_t>(f.part)] < 0 || up.squaredNorm() == 0.0)
+    {
+      continue; // a part in no contact does not move
+    }
+    const std::size_t p = static_cast<std::size_t>(f.part);
+    for (int k = 0; k < 3 && tIndex[p] >= 0; ++k)
+    {
+      jacobian.emplace_back(row, tIndex[p] + k, up[k]);
+    }
+    jacobian.emplace_back(row, sIndex[p], (f.foot - centers[p]).dot(axes[p]) * axes[p].dot(up));
+    target.push_back(f.height - f.foot.dot(up));
+    ++row;
   }
   for (int p = 0; p < parts; ++p)
   {
@@ -1439,6 +1456,36 @@ Status reformParts(Model& model,
     }
   }
   const double tolerance = options.contactTolerance * model.scale;
+  // The parts that stand on the floor (their lowest point within 1% of the
+  // model's height of the lowest of all), where the model says which way is up.
+  const Eigen::Vector3d up = model.up.squaredNorm() > 0.0 ? Eigen::Vector3d(model.up.normalized()) : Eigen::Vector3d::Zero();
+  std::vector<int> standing;
+  double floorHeight = 0.0;
+  if (options.keepFloor && up.squaredNorm() > 0.0)
+  {
+    std::vector<double> lowest(static_cast<std::size_t>(n), std::numeric_limits<double>::infinity());
+    double top = -std::numeric_limits<double>::infinity();
+    floorHeight = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < n; ++i)
+    {
+      const Eigen::MatrixX3d& v = model.parts[static_cast<std::size_t>(i)].vertices;
+      if (v.rows() == 0)
+      {
+        continue;
+      }
+      const Eigen::VectorXd h = v * up;
+      lowest[static_cast<std::size_t>(i)] = h.minCoeff();
+      floorHeight = std::min(floorHeight, h.minCoeff());
+      top = std::max(top, h.maxCoeff());
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      if (lowest[static_cast<std::size_t>(i)] <= floorHeight + 0.01 * (top - floorHeight))
+      {
+        standing.push_back(i);
+      }
+    }
+  }
   // Each part's stretch so far, as a factor: maxStretch bounds the total over
   // all the solves, not each solve's (five solves of 15% each shrank a side
   // rail to half its length).
@@ -1481,6 +1528,19 @@ Status reformParts(Model& model,
       axes.push_back(model.parts[static_cast<std::size_t>(i)].box.axes.col(0));
       lengths.push_back(model.parts[static_cast<std::size_t>(i)].box.extent[0]);
     }
+    // Where each standing part's lowest point now is.
+    std::vector<FloorFoot> floor;
+    for (int i : standing)
+    {
+      const Eigen::MatrixX3d& v = reformed.parts[static_cast<std::size_t>(i)].vertices;
+      if (v.rows() == 0)
+      {
+        continue;
+      }
+      Eigen::Index lowest = 0;
+      (v * up).minCoeff(&lowest);
+      floor.push_back({ i, v.row(lowest).transpose(), floorHeight });
+    }
     // The first solve is the paper's (translations only); later ones may also
     // stretch each part a little to close the gaps translations cannot.
     status = options.stretchToContacts && solve > 0
@@ -1493,7 +1553,9 @@ Status reformParts(Model& model,
           lengths,
           options.stretchWeight,
           translations,
-          stretches)
+          stretches,
+          floor,
+          up)
       : solveContactTranslations(n, pairs, feet, fixed, translations);
     if (!status)
     {

@@ -86,6 +86,10 @@ struct ReformOptions
   // ring, a shaped back its shape) where that outline is not its box's
   // rectangle; off, it is the database part's (a rectangular board).
   bool cutOutlines = true;
+  // Contact restoration keeps the parts that stand on the floor there: the
+  // floor is one more contact of the solves that stretch (where the model
+  // says which way is up). Off, as the paper: only the parts' contacts.
+  bool keepFloor = true;
   // Design fitting: the labels belief propagation ranks highest and the
   // closest boxes, this many of each, are fitted and the closest to the
   // original surface taken (belief propagation's own choice unless another
@@ -199,11 +203,23 @@ Status solveContactTranslations(int parts,
   const std::vector<int>& fixed,
   Eigen::MatrixX3d& translations);
 
+// A part standing on the floor, for solveContactMotions: its point `foot`
+// (its lowest) is to be at `height` along the up direction.
+struct FloorFoot
+{
+  int part = -1;
+  Eigen::Vector3d foot = Eigen::Vector3d::Zero();
+  double height = 0.0;
+};
+
 // equ:contact with a stretch per part: part i moves by t_i and stretches by
 // (1 + s_i) along the unit axis axes[i] about centers[i], so a point p of it
 // goes to p + t_i + s_i ((p - c_i) . a_i) a_i; minimises the contact residuals
-// plus sum_i (weight * lengths[i]^2) s_i^2. Fixed parts do not translate but may
-// stretch. Sparse Cholesky on the normal equations.
+// plus sum_i (weight * lengths[i]^2) s_i^2, and, for each of `floor`, the
+// height of its foot along `up` less its height (the floor is one more
+// contact: a leg whose top is pulled down stretches less, not through the
+// floor). Fixed parts do not translate but may stretch. Sparse Cholesky on
+// the normal equations.
 Status solveContactMotions(int parts,
   const std::vector<std::array<int, 2>>& contacts,
   const std::vector<std::array<Eigen::Vector3d, 2>>& feet,
@@ -213,7 +229,9 @@ Status solveContactMotions(int parts,
   const std::vector<double>& lengths,
   double weight,
   Eigen::MatrixX3d& translations,
-  Eigen::VectorXd& stretches);
+  Eigen::VectorXd& stretches,
+  const std::vector<FloorFoot>& floor = {},
+  const Eigen::Vector3d& up = Eigen::Vector3d::Zero());
 
 // The part's OBB with axis signs chosen so that the third central moment of
 // its surface along each axis is non-negative (right-handed kept): the same

@@ -25,6 +25,21 @@ Part boxPart(const std::string& name, const Eigen::Vector3d& lo, const Eigen::Ve
   return part;
 }
 
+// Analyses the model again and tags its contacts as the apron's (part 1)
+// tenon into the leg (part 0).
+void reanalyseAsApronIntoLeg(Model& model)
+{
+  Warnings warnings;
+  EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  for (Contact& contact : model.contacts)
+  {
+    contact.jointType = "mortise_and_tenon";
+    contact.tenonPart = 1;
+    contact.mortisePart = 0;
+  }
+  model.jointsInferred = true;
+}
+
 // A leg 40 x 40 x 500 mm and an apron 300 long and 120 wide butting into it
 // with a tenon, the apron `thickness` thick and centred on the leg.
 Model legAndApron(double thickness)
@@ -130,14 +145,8 @@ TEST(PartRefinement, ATenonThatWouldComeOutOfTheFarSideShortensItsPart)
       model.parts[1].vertices(v, 0) = 0.01;
     }
   }
+  reanalyseAsApronIntoLeg(model);
   Warnings warnings;
-  ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
-  for (Contact& contact : model.contacts)
-  {
-    contact.jointType = "mortise_and_tenon";
-    contact.tenonPart = 1;
-    contact.mortisePart = 0;
-  }
   ASSERT_FALSE(model.contacts.empty());
   ASSERT_FALSE(jointFits(model, model.contacts[0], PartRefinementOptions()));
   PartRefinementReport report;
@@ -249,6 +258,37 @@ TEST(PartRefinement, CongruentPartsStayCongruent)
     EXPECT_TRUE(part.box.extent.isApprox(table.parts[0].box.extent, 1e-9));
     EXPECT_GE(part.vertices.col(2).maxCoeff(), 0.7 - 1e-9); // still in the top
   }
+}
+
+TEST(PartRefinement, ARakedLegThatGrowsStaysOnTheFloor)
+{
+  // The thick apron and thin leg of AThickTenonPartAndAThinMortisePartMeetHalfWay,
+  // raked 10 degrees about x (z up): the leg grows across y about its
+  // centre, which takes its lower corner below the floor; it is set back on
+  // the floor (without keepFloor, the paper's refinement, it is not).
+  Model model = legAndApron(0.1);
+  const Eigen::Affine3d rake(Eigen::AngleAxisd(10.0 * 3.14159265358979 / 180.0, Eigen::Vector3d::UnitX()));
+  for (Part& part : model.parts)
+  {
+    part.vertices = (part.vertices * rake.linear().transpose()).eval();
+  }
+  reanalyseAsApronIntoLeg(model);
+  Warnings warnings;
+  model.up = Eigen::Vector3d::UnitZ();
+  const double floor = model.parts[0].vertices.col(2).minCoeff();
+  ASSERT_LT(floor, model.parts[1].vertices.col(2).minCoeff());
+  const Model before = model;
+  PartRefinementReport report;
+  ASSERT_TRUE(refineParts(model, PartRefinementOptions(), report, warnings).ok());
+  ASSERT_FALSE(report.refinedParts.empty());
+  EXPECT_NEAR(model.parts[0].vertices.col(2).minCoeff(), floor, 1e-12);
+  const AlignedBox leg = boundingBox(model.parts[0].vertices);
+  EXPECT_GT(leg.max.y() - leg.min.y(), boundingBox(before.parts[0].vertices).max.y() - boundingBox(before.parts[0].vertices).min.y() + 1e-4);
+  Model paper = before;
+  PartRefinementOptions centred;
+  centred.keepFloor = false;
+  ASSERT_TRUE(refineParts(paper, centred, report, warnings).ok());
+  EXPECT_LT(paper.parts[0].vertices.col(2).minCoeff(), floor - 5e-5);
 }
 
 } // namespace

@@ -105,6 +105,33 @@ TEST(ContactSolve, ABarStretchesToReachBothWalls)
   EXPECT_DOUBLE_EQ(t.row(0).norm(), 0.0);
 }
 
+TEST(ContactSolve, ALegPulledDownByTheTopShortensAboveTheFloor)
+{
+  // A leg 0.72 long standing on the floor (z = 0, up z) whose head is 0.02
+  // inside the fixed top (its underside at 0.70): without the floor it moves
+  // down 0.02, through the floor (a stretch costs more than a move); with
+  // the floor as one more contact it shortens and its foot stays on the floor.
+  const std::vector<std::array<int, 2>> contacts{ { { 0, 1 } } };
+  const std::vector<std::array<Eigen::Vector3d, 2>> feet{
+    { { Eigen::Vector3d(0, 0, 0.70), Eigen::Vector3d(0, 0, 0.72) } }
+  };
+  const std::vector<Eigen::Vector3d> centers{ Eigen::Vector3d(0, 0, 0.71), Eigen::Vector3d(0, 0, 0.36) };
+  const std::vector<Eigen::Vector3d> axes{ Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitZ() };
+  const std::vector<FloorFoot> floor{ { 1, Eigen::Vector3d(0, 0, 0.0), 0.0 } };
+  Eigen::MatrixX3d t;
+  Eigen::VectorXd s;
+  ASSERT_TRUE(solveContactMotions(2, contacts, feet, { 0 }, centers, axes, { 1.0, 0.72 }, 0.001, t, s).ok());
+  EXPECT_NEAR(t(1, 2), -0.02, 1e-3);
+  ASSERT_TRUE(solveContactMotions(
+    2, contacts, feet, { 0 }, centers, axes, { 1.0, 0.72 }, 0.001, t, s, floor, Eigen::Vector3d::UnitZ())
+                .ok());
+  const double foot = t(1, 2) + s[1] * (0.0 - 0.36);
+  const double head = 0.72 + t(1, 2) + s[1] * (0.72 - 0.36);
+  EXPECT_NEAR(foot, 0.0, 1e-3);
+  EXPECT_NEAR(head, 0.70, 1e-3);
+  EXPECT_LT(s[1], -0.02);
+}
+
 struct Fixture
 {
   std::vector<Model> models;
