@@ -208,6 +208,14 @@ Model givenContact(Part a, Part b, const Eigen::Vector3d& point)
   return model;
 }
 
+// Joint forming without part refinement (the parts keep their sizes).
+bool formUnrefined(Model& model, JointFormingReport& report, Warnings& warnings)
+{
+  JointFormingOptions options;
+  options.refine = false;
+  return formJoints(model, options, report, warnings).ok();
+}
+
 void expectSolidsApart(const Model& model)
 {
   for (std::size_t p = 0; p < model.parts.size(); ++p)
@@ -709,10 +717,8 @@ TEST(JointForming, TenonsMeetingInALegAreShortened)
   }
   model.jointsInferred = true;
   const Model before = model;
-  JointFormingOptions options;
-  options.refine = false;
   JointFormingReport report;
-  ASSERT_TRUE(formJoints(model, options, report, warnings).ok());
+  ASSERT_TRUE(formUnrefined(model, report, warnings));
   EXPECT_EQ(report.formed, 2);
   EXPECT_EQ(report.status, (std::vector<std::string>{ "cut", "cut" }));
   expectSolidsApart(model);
@@ -794,10 +800,8 @@ TEST(JointForming, ATenonDoesNotPassThroughItsMortisePartIntoAThird)
   }
   model.jointsInferred = true;
   const Model before = model;
-  JointFormingOptions options;
-  options.refine = false;
   JointFormingReport report;
-  ASSERT_TRUE(formJoints(model, options, report, warnings).ok());
+  ASSERT_TRUE(formUnrefined(model, report, warnings));
   EXPECT_EQ(report.formed, 1);
   expectSolidsApart(model);
   const double tenon = 0.35 * (2.0 / 3.0) * 0.08 * (2.0 / 3.0) * 0.12 * (0.02 / 3.0);
