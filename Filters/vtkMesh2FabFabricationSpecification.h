@@ -26,6 +26,8 @@
 #define vtkMesh2FabFabricationSpecification_h
 
 #include "mesh2fabFiltersModule.h" // For export macro
+#include <limits>
+
 #include "vtkTableAlgorithm.h"
 
 class MESH2FABFILTERS_EXPORT vtkMesh2FabFabricationSpecification : public vtkTableAlgorithm
@@ -37,7 +39,7 @@ public:
 
   ///@{
   /** Millimetres per model unit (default 1000: models in metres). */
-  vtkSetClampMacro(MillimetresPerUnit, double, 1e-9, 1e9);
+  vtkSetClampMacro(MillimetresPerUnit, double, std::numeric_limits<double>::min(), VTK_DOUBLE_MAX);
   vtkGetMacro(MillimetresPerUnit, double);
   ///@}
   ///@{

@@ -28,6 +28,8 @@
 #define vtkMesh2FabJointForming_h
 
 #include "mesh2fabFiltersModule.h" // For export macro
+#include <limits>
+
 #include "vtkPolyDataAlgorithm.h"
 
 class MESH2FABFILTERS_EXPORT vtkMesh2FabJointForming : public vtkPolyDataAlgorithm
@@ -44,7 +46,7 @@ public:
   ///@}
   ///@{
   /** Millimetres per model unit (default 1000: models in metres). */
-  vtkSetClampMacro(MillimetresPerUnit, double, 1e-9, 1e9);
+  vtkSetClampMacro(MillimetresPerUnit, double, std::numeric_limits<double>::min(), VTK_DOUBLE_MAX);
   vtkGetMacro(MillimetresPerUnit, double);
   ///@}
   ///@{

@@ -60,7 +60,7 @@ public:
   ///@}
   ///@{
   /** Millimetres per model unit (1000 for metres); 0 (default) detects it from the size. */
-  vtkSetClampMacro(MillimetresPerUnit, double, 0.0, 1e9);
+  vtkSetClampMacro(MillimetresPerUnit, double, 0.0, VTK_DOUBLE_MAX); // 0: detect from the size
   vtkGetMacro(MillimetresPerUnit, double);
   ///@}
   ///@{

@@ -54,6 +54,7 @@
 
 #include <cctype>
 #include <chrono>
+#include <csignal>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -74,6 +75,28 @@ constexpr int ExitSuccess = 0;
 constexpr int ExitInternal = 1;
 constexpr int ExitBadInput = 2;
 
+// A stop asked for (SIGINT, SIGTERM, SIGHUP): the running stage is aborted
+// at its next progress report, nothing more is written, the staging folder is
+// removed and the previous package is left as it was; the exit status is
+// 128 + the signal's number. A second signal stops the program at once.
+volatile std::sig_atomic_t interruptedBy = 0;
+
+extern "C" void onInterrupt(int signal)
+{
+  interruptedBy = signal;
+  std::signal(signal, SIG_DFL);
+}
+
+bool interrupted()
+{
+  if (interruptedBy != 0)
+  {
+    std::cerr << "\nmesh2fab: interrupted; nothing written\n";
+    return true;
+  }
+  return false;
+}
+
 // Collects a filter's errors and warnings, and shows its progress on a terminal.
 struct Listener
 {
@@ -83,11 +106,19 @@ struct Listener
   std::string stage;
   bool terminal = isatty(STDERR_FILENO) != 0;
 
-  static void onEvent(vtkObject*, unsigned long event, void* clientData, void* callData)
+  static void onEvent(vtkObject* caller, unsigned long event, void* clientData, void* callData)
   {
     auto* self = static_cast<Listener*>(clientData);
     if (event == vtkCommand::ProgressEvent)
     {
+      if (interruptedBy != 0)
+      {
+        if (auto* algorithm = vtkAlgorithm::SafeDownCast(caller))
+        {
+          algorithm->SetAbortExecute(1);
+        }
+        return;
+      }
       if (self->terminal)
       {
         const double f = *static_cast<double*>(callData);
@@ -130,6 +161,10 @@ struct Listener
     this->stage = label;
     const auto start = std::chrono::steady_clock::now();
     algorithm->Update();
+    if (interrupted())
+    {
+      return false;
+    }
     this->endStage();
     report["stages"][key]["seconds"] =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -806,6 +841,10 @@ int runAnalyze(const CommonOptions& given, Stage stage)
   const int code = writeModelOutputs(model, graph, options, picture, report, extraOutputs);
   if (code == ExitSuccess)
   {
+    if (interrupted())
+    {
+      return ExitInternal;
+    }
     if (const mesh2fab::Status moved = package.commit(); !moved)
     {
       std::cerr << "mesh2fab: " << moved.message() << "\n";
@@ -882,6 +921,10 @@ int runGenerate(const CommonOptions& given, const GenerateOptions& generate)
     report);
   if (code == ExitSuccess)
   {
+    if (interrupted())
+    {
+      return ExitInternal;
+    }
     if (const mesh2fab::Status moved = package.commit(); !moved)
     {
       std::cerr << "mesh2fab: " << moved.message() << "\n";
@@ -999,6 +1042,10 @@ int runDatabaseBuild(const DatabaseOptions& options)
       names.push_back(std::string(mesh2fab::categoryName(recipe[i].category)) + "_" +
         mesh2fab::styleName(recipe[i].style) + "_" + std::to_string(recipe[i].seed));
       models.push_back(std::move(model));
+      if (interrupted())
+      {
+        return ExitInternal;
+      }
       if (terminal)
       {
         std::cerr << "\rgenerating " << i + 1 << "/" << recipe.size() << std::flush;
@@ -1023,6 +1070,10 @@ int runDatabaseBuild(const DatabaseOptions& options)
     models.push_back(std::move(model));
   }
   std::string error;
+  if (interrupted())
+  {
+    return ExitInternal;
+  }
   if (!mesh2fab::WriteDatabaseFile(
         mesh2fab::DatabaseFromModels(models, names), options.out, error, options.overwrite))
   {
@@ -1128,6 +1179,10 @@ int runDatabaseInfo(const DatabaseOptions& options)
 
 int main(int argc, char* argv[])
 {
+  for (int signal : { SIGINT, SIGTERM, SIGHUP })
+  {
+    std::signal(signal, onInterrupt);
+  }
   // CLI11's ranges let NaN through (every comparison with it is false).
   const CLI::Validator finiteNumber(
     [](std::string& text)
@@ -1299,31 +1354,34 @@ int main(int argc, char* argv[])
     const int code = app.exit(e);
     return code == 0 ? ExitSuccess : ExitBadInput;
   }
+  // The exit status of an interrupted run is the shell's: 128 + the signal.
+  auto finish = [](int code)
+  { return code != ExitSuccess && interruptedBy != 0 ? 128 + interruptedBy : code; };
   try
   {
     if (analyze->parsed())
     {
-      return runAnalyze(options, Stage::Analyze);
+      return finish(runAnalyze(options, Stage::Analyze));
     }
     if (suggestCommand->parsed())
     {
-      return runAnalyze(options, Stage::Suggest);
+      return finish(runAnalyze(options, Stage::Suggest));
     }
     if (reformCommand->parsed())
     {
-      return runAnalyze(options, Stage::Reform);
+      return finish(runAnalyze(options, Stage::Reform));
     }
     if (generateCommand->parsed())
     {
-      return runGenerate(options, generate);
+      return finish(runGenerate(options, generate));
     }
     if (build->parsed())
     {
-      return runDatabaseBuild(database);
+      return finish(runDatabaseBuild(database));
     }
     if (info->parsed())
     {
-      return runDatabaseInfo(database);
+      return finish(runDatabaseInfo(database));
     }
   }
   catch (const std::exception& e)

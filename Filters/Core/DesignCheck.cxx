@@ -129,34 +129,30 @@ std::vector<int> floatingParts(const Model& model, double touchFraction)
   {
     areas.push_back(part.area > 0.0 ? part.area : surfaceArea(part.vertices, part.faces));
   }
-  for (int a = 0; a < n; ++a)
+  for (const auto& [a, b] : meetingBoxPairs(boxes))
   {
-    for (int b = a + 1; b < n; ++b)
+    if (sets.find(a) == sets.find(b))
     {
-      if (sets.find(a) == sets.find(b) ||
-        !boxes[static_cast<std::size_t>(a)].intersects(boxes[static_cast<std::size_t>(b)]))
+      continue;
+    }
+    // The smaller part's surface sampled against the larger one's (200
+    // samples on a table top would seldom come near a dowel in it).
+    const bool aSmaller = areas[static_cast<std::size_t>(a)] <= areas[static_cast<std::size_t>(b)];
+    const int small = aSmaller ? a : b, large = aSmaller ? b : a;
+    const Part& pa = model.parts[static_cast<std::size_t>(small)];
+    auto& index = indices[static_cast<std::size_t>(large)];
+    if (!index)
+    {
+      const Part& pb = model.parts[static_cast<std::size_t>(large)];
+      index = std::make_unique<MeshIndex>(pb.vertices, pb.faces);
+    }
+    std::mt19937_64 generator(static_cast<std::uint64_t>(a) * 7919u + static_cast<std::uint64_t>(b));
+    for (const auto& s : sampleSurface(pa.vertices, pa.faces, 200, generator))
+    {
+      if (index->squaredDistance(s.position) <= reach * reach)
       {
-        continue;
-      }
-      // The smaller part's surface sampled against the larger one's (200
-      // samples on a table top would seldom come near a dowel in it).
-      const bool aSmaller = areas[static_cast<std::size_t>(a)] <= areas[static_cast<std::size_t>(b)];
-      const int small = aSmaller ? a : b, large = aSmaller ? b : a;
-      const Part& pa = model.parts[static_cast<std::size_t>(small)];
-      auto& index = indices[static_cast<std::size_t>(large)];
-      if (!index)
-      {
-        const Part& pb = model.parts[static_cast<std::size_t>(large)];
-        index = std::make_unique<MeshIndex>(pb.vertices, pb.faces);
-      }
-      std::mt19937_64 generator(static_cast<std::uint64_t>(a) * 7919u + static_cast<std::uint64_t>(b));
-      for (const auto& s : sampleSurface(pa.vertices, pa.faces, 200, generator))
-      {
-        if (index->squaredDistance(s.position) <= reach * reach)
-        {
-          sets.unite(a, b);
-          break;
-        }
+        sets.unite(a, b);
+        break;
       }
     }
   }
@@ -336,15 +332,12 @@ Status checkDesign(const Model& input,
       touching.insert({ { std::min(pair[0], pair[1]), std::max(pair[0], pair[1]) } });
     }
     std::vector<std::array<int, 2>> near;
-    for (int a = 0; a < n; ++a)
+    for (const auto& pair : meetingBoxPairs(boxes))
     {
-      for (int b = a + 1; b < n && solid[static_cast<std::size_t>(a)]; ++b)
+      if (solid[static_cast<std::size_t>(pair[0])] && solid[static_cast<std::size_t>(pair[1])] &&
+        !touching.count(pair))
       {
-        if (solid[static_cast<std::size_t>(b)] && !touching.count({ { a, b } }) &&
-          boxes[static_cast<std::size_t>(a)].intersects(boxes[static_cast<std::size_t>(b)]))
-        {
-          near.push_back({ { a, b } });
-        }
+        near.push_back(pair);
       }
     }
     const ProgressRange colliding = range.sub(0.9, 1.0);

@@ -116,6 +116,45 @@ AlignedBox boundingBox(const Eigen::MatrixX3d& vertices)
   return box;
 }
 
+std::vector<std::array<int, 2>> meetingBoxPairs(const std::vector<AlignedBox>& boxes, double margin)
+{
+  std::vector<std::array<int, 2>> pairs;
+  const int n = static_cast<int>(boxes.size());
+  AlignedBox all;
+  std::vector<int> order;
+  order.reserve(boxes.size());
+  for (int i = 0; i < n; ++i)
+  {
+    if (!boxes[static_cast<std::size_t>(i)].empty())
+    {
+      all.extend(boxes[static_cast<std::size_t>(i)].min);
+      all.extend(boxes[static_cast<std::size_t>(i)].max);
+      order.push_back(i);
+    }
+  }
+  if (order.size() < 2)
+  {
+    return pairs;
+  }
+  int axis = 0;
+  (all.max - all.min).maxCoeff(&axis);
+  auto low = [&](int i) { return boxes[static_cast<std::size_t>(i)].min[axis]; };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return low(a) < low(b) || (low(a) == low(b) && a < b); });
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    const AlignedBox grown = boxes[static_cast<std::size_t>(order[k])].inflated(margin);
+    for (std::size_t l = k + 1; l < order.size() && low(order[l]) <= grown.max[axis]; ++l)
+    {
+      if (grown.intersects(boxes[static_cast<std::size_t>(order[l])]))
+      {
+        pairs.push_back({ { std::min(order[k], order[l]), std::max(order[k], order[l]) } });
+      }
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
 AlignedBox triangleBox(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, int face)
 {
   AlignedBox box;

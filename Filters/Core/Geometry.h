@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <random>
@@ -50,6 +51,12 @@ struct AlignedBox
 
 // Bounding box of all vertices.
 AlignedBox boundingBox(const Eigen::MatrixX3d& vertices);
+// The pairs {i, j}, i < j, of boxes that meet once each is grown by
+// `margin`/2 on every side (boxes[i].inflated(margin) meets boxes[j]), sorted.
+// A sweep along the boxes' widest axis: near-linear in the number of boxes
+// when few meet, not all pairs.
+std::vector<std::array<int, 2>> meetingBoxPairs(const std::vector<AlignedBox>& boxes, double margin = 0.0);
+
 // Bounding box of one triangle.
 AlignedBox triangleBox(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, int face);
 

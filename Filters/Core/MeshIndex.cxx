@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 
 #include <iterator>
@@ -107,8 +108,14 @@ bool MeshIndex::nearestHitAlongLine(const Eigen::Vector3d& origin,
     return false;
   }
   const auto& in = *this->Internals;
-  const Kernel::Line_3 line(
-    toPoint(origin), Kernel::Vector_3(direction.x(), direction.y(), direction.z()));
+  // The line's vector as long as the mesh is wide: the tree's tests take a
+  // second point on the line, origin + vector, which a unit vector far from
+  // the origin (a model in large units) would not move off the first.
+  const auto box = in.tree.bbox();
+  const double reach = std::max({ box.xmax() - box.xmin(), box.ymax() - box.ymin(),
+    box.zmax() - box.zmin(), std::abs(origin.x()), std::abs(origin.y()), std::abs(origin.z()) });
+  const Eigen::Vector3d along = direction * (reach > 0.0 ? reach / std::max(direction.norm(), 1e-300) : 1.0);
+  const Kernel::Line_3 line(toPoint(origin), Kernel::Vector_3(along.x(), along.y(), along.z()));
   std::vector<TriangleIterator> candidates;
   in.tree.all_intersected_primitives(line, std::back_inserter(candidates));
   const auto begin = in.triangles.cbegin();
@@ -132,10 +139,10 @@ bool MeshIndex::nearestHitAlongLine(const Eigen::Vector3d& origin,
       continue; // the line lies in the triangle's plane
     }
     const Eigen::Vector3d q = (origin - a).cross(e1);
-    const double along = std::abs(e2.dot(q) / det);
-    if (along >= minDistance && along < best)
+    const double at = std::abs(e2.dot(q) / det);
+    if (at >= minDistance && at < best)
     {
-      best = along;
+      best = at;
     }
   }
   if (!std::isfinite(best))

@@ -112,7 +112,7 @@ double voteThickness(const Part& part,
   {
     return 0.0;
   }
-  const double binWidth = std::max(options.thicknessBinFraction * scale, 1e-12);
+  const double binWidth = std::max(options.thicknessBinFraction, 1e-9) * scale; // relative: any unit
   std::map<long long, std::pair<int, double>> bins; // bin -> (votes, sum of distances)
   for (double d : distances)
   {
@@ -187,7 +187,7 @@ bool detectContact(const Model& model,
   {
     return false;
   }
-  const double spacing = std::max(contactDistance * options.contactSampleSpacing, 1e-12);
+  const double spacing = std::max(contactDistance * options.contactSampleSpacing, 1e-9 * model.scale);
   const double limit2 = contactDistance * contactDistance;
   double minDistance2 = std::numeric_limits<double>::infinity();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
@@ -571,19 +571,13 @@ Status analyzeModel(Model& model,
   const double contactDistance = options.contactDistanceFraction * model.scale;
   if (options.computeContacts && n > 1)
   {
-    std::vector<std::array<int, 2>> candidates;
-    for (int i = 0; i < n; ++i)
+    std::vector<AlignedBox> bounds;
+    bounds.reserve(caches.size());
+    for (const auto& cache : caches)
     {
-      for (int j = i + 1; j < n; ++j)
-      {
-        if (caches[static_cast<std::size_t>(i)]
-              ->bounds.inflated(contactDistance)
-              .intersects(caches[static_cast<std::size_t>(j)]->bounds))
-        {
-          candidates.push_back({ { i, j } });
-        }
-      }
+      bounds.push_back(cache->bounds);
     }
+    const std::vector<std::array<int, 2>> candidates = meetingBoxPairs(bounds, contactDistance);
     std::vector<Contact> found(candidates.size());
     std::vector<char> inContact(candidates.size(), 0);
     const bool contactsDone = parallelFor(
@@ -664,12 +658,35 @@ Status analyzeModel(Model& model,
   {
     const double tolerance = options.repetitionToleranceFraction * model.scale;
     std::vector<int> match(static_cast<std::size_t>(n), -1);
+    // Only parts of near-equal longest extent can match: those are found in
+    // the parts sorted by it, not by a pass over every earlier part.
+    std::vector<int> byExtent(static_cast<std::size_t>(n));
+    std::iota(byExtent.begin(), byExtent.end(), 0);
+    auto longest = [&](int i) { return model.parts[static_cast<std::size_t>(i)].box.extent[0]; };
+    std::sort(byExtent.begin(), byExtent.end(),
+      [&](int a, int b) { return longest(a) < longest(b) || (longest(a) == longest(b) && a < b); });
+    const double slack = std::min(0.999, std::max(0.0, options.repetitionExtentTolerance));
     const bool repetitionsDone = parallelFor(
       n,
       [&](int i)
       {
         const Part& part = model.parts[static_cast<std::size_t>(i)];
-        for (int j = 0; j < i; ++j)
+        // |e_j - e_i| <= t max(e_i, e_j) holds only for e_j in [e_i (1 - t), e_i / (1 - t)].
+        const double e = longest(i);
+        auto first = std::lower_bound(byExtent.begin(), byExtent.end(), e * (1.0 - slack) * (1.0 - 1e-12),
+          [&](int k, double v) { return longest(k) < v; });
+        auto last = std::upper_bound(first, byExtent.end(), e / (1.0 - slack) * (1.0 + 1e-12),
+          [&](double v, int k) { return v < longest(k); });
+        std::vector<int> earlierParts;
+        for (auto it = first; it != last; ++it)
+        {
+          if (*it < i)
+          {
+            earlierParts.push_back(*it);
+          }
+        }
+        std::sort(earlierParts.begin(), earlierParts.end());
+        for (int j : earlierParts)
         {
           const Part& earlier = model.parts[static_cast<std::size_t>(j)];
           const double extentTolerance =

@@ -192,15 +192,22 @@ TriangleMesh sweptTube(const std::vector<Eigen::Vector3d>& line,
   bool closed)
 {
   // Drop repeated points: they have no tangent.
+  // "Repeated" relative to the line's size: a model may be in any unit.
+  double size = 0.0;
+  for (const auto& p : line)
+  {
+    size = std::max(size, (p - line.front()).cwiseAbs().maxCoeff());
+  }
+  const double repeated = 1e-12 * size;
   std::vector<Eigen::Vector3d> c;
   for (const auto& p : line)
   {
-    if (c.empty() || (p - c.back()).norm() > 1e-12)
+    if (c.empty() || (p - c.back()).norm() > repeated)
     {
       c.push_back(p);
     }
   }
-  if (closed && c.size() > 1 && (c.front() - c.back()).norm() <= 1e-12)
+  if (closed && c.size() > 1 && (c.front() - c.back()).norm() <= repeated)
   {
     c.pop_back();
   }

@@ -17,6 +17,7 @@
 #include <map>
 #include <memory>
 #include <numeric>
+#include <sstream>
 #include <random>
 
 namespace mesh2fab
@@ -887,6 +888,22 @@ int splitMembers(Model& model, std::vector<int>& origin)
   return split;
 }
 
+namespace
+{
+// The size of the contact points' spread, the length against which a
+// solve's residual is judged (a model may be in any unit).
+double feetSize(const std::vector<std::array<Eigen::Vector3d, 2>>& feet)
+{
+  AlignedBox box;
+  for (const auto& pair : feet)
+  {
+    box.extend(pair[0]);
+    box.extend(pair[1]);
+  }
+  return box.empty() ? 0.0 : (box.max - box.min).norm();
+}
+} // namespace
+
 Status solveContactTranslations(int parts,
   const std::vector<std::array<int, 2>>& contacts,
   const std::vector<std::array<Eigen::Vector3d, 2>>& feet,
@@ -968,7 +985,7 @@ Status solveContactTranslations(int parts,
   }
   // A singular Laplacian (a group without a fixed part) shows as a huge residual.
   const Eigen::MatrixX3d residual = laplacian * solution - rhs;
-  if (residual.cwiseAbs().maxCoeff() > 1e-6 * std::max(1.0, rhs.cwiseAbs().maxCoeff()))
+  if (residual.cwiseAbs().maxCoeff() > 1e-6 * std::max(1e-6 * feetSize(feet), rhs.cwiseAbs().maxCoeff()))
   {
     return Status::error(
       "the contact system is singular: a group of touching parts has no fixed part");
@@ -1102,7 +1119,7 @@ Status solveContactMotions(int parts,
   }
   const Eigen::VectorXd x = solver.solve(rhs);
   if (solver.info() != Eigen::Success || !x.allFinite() ||
-    (normal * x - rhs).cwiseAbs().maxCoeff() > 1e-6 * std::max(1.0, rhs.cwiseAbs().maxCoeff()))
+    (normal * x - rhs).cwiseAbs().maxCoeff() > 1e-6 * std::max(1e-6 * feetSize(feet), rhs.cwiseAbs().maxCoeff()))
   {
     return Status::error(
       "the contact system is singular: a group of touching parts has no fixed part");
@@ -1186,6 +1203,17 @@ Status reformParts(Model& model,
   report.millimetresPerUnit = options.millimetresPerUnit > 0.0
     ? options.millimetresPerUnit
     : detectMillimetresPerUnit(model.scale);
+  // Stock sections are real sizes: a model whose size in the unit taken is
+  // no furniture's would get parts of no sense (a 25 mm tube on a chair a
+  // millionth of a millimetre across).
+  if (const double metres = model.scale * report.millimetresPerUnit / 1000.0;
+      !(metres >= 0.001 && metres <= 1000.0))
+  {
+    std::ostringstream text;
+    text << "the model is " << metres << " m across (" << model.scale << " units of "
+         << report.millimetresPerUnit << " mm); furniture is 1 mm to 1 km: give the model's unit (--units, --mm-per-unit)";
+    return Status::error(text.str());
+  }
   const ProgressRange range(progress);
   const Eigen::Index k = static_cast<Eigen::Index>(labels.size());
 

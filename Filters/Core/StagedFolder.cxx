@@ -7,6 +7,9 @@
 #include <fstream>
 #include <set>
 
+#include <csignal>
+#include <pthread.h>
+
 namespace mesh2fab
 {
 
@@ -25,6 +28,38 @@ bool present(const fs::path& path)
   std::error_code ec;
   return fs::exists(fs::symlink_status(path, ec));
 }
+
+// Holds back the signals that stop a program (SIGINT, SIGTERM, SIGHUP,
+// SIGQUIT) while the package moves into place: one arriving then is
+// delivered when the move is done, so a stop never leaves half of one
+// package beside half of another.
+class SignalsHeld
+{
+public:
+  SignalsHeld()
+  {
+    sigset_t held;
+    sigemptyset(&held);
+    for (int signal : { SIGINT, SIGTERM, SIGHUP, SIGQUIT })
+    {
+      sigaddset(&held, signal);
+    }
+    this->Held = pthread_sigmask(SIG_BLOCK, &held, &this->Previous) == 0;
+  }
+  ~SignalsHeld()
+  {
+    if (this->Held)
+    {
+      pthread_sigmask(SIG_SETMASK, &this->Previous, nullptr);
+    }
+  }
+  SignalsHeld(const SignalsHeld&) = delete;
+  SignalsHeld& operator=(const SignalsHeld&) = delete;
+
+private:
+  sigset_t Previous;
+  bool Held = false;
+};
 } // namespace
 
 StagedFolder::~StagedFolder()
@@ -116,6 +151,39 @@ Status StagedFolder::commit()
       return Status::error("'" + there.string() + "' is a folder where the package has a file");
     }
   }
+  // The new manifest is written before anything moves: a disk that is full
+  // fails the run here, with the previous package whole.
+  std::set<std::string> written;
+  for (const fs::path& file : files)
+  {
+    written.insert(file.generic_string());
+  }
+  const fs::path manifest = target / manifestName;
+  const fs::path temporary = staging / manifestName; // not one of `files`
+  {
+    std::ofstream out(temporary, std::ios::trunc);
+    for (const std::string& file : written)
+    {
+      out << file << "\n";
+    }
+    out.close();
+    if (!out)
+    {
+      return Status::error("cannot write the manifest of '" + this->Target + "'");
+    }
+  }
+  // The previous package's files, read before the new one replaces the manifest.
+  std::vector<std::string> previous;
+  {
+    std::ifstream in(manifest);
+    std::string line;
+    while (in && std::getline(in, line))
+    {
+      previous.push_back(line);
+    }
+  }
+  // From here on only renames and removals, with the stopping signals held.
+  const SignalsHeld held;
   for (const fs::path& folder : folders)
   {
     fs::create_directory(target / folder, ec);
@@ -124,7 +192,6 @@ Status StagedFolder::commit()
       return Status::error("cannot create '" + (target / folder).string() + "': " + ec.message());
     }
   }
-  std::set<std::string> written;
   for (const fs::path& file : files)
   {
     // rename() replaces the entry itself: a link of that name is replaced,
@@ -135,50 +202,31 @@ Status StagedFolder::commit()
       return Status::error("cannot move '" + file.string() + "' into '" + this->Target +
         "': " + ec.message());
     }
-    written.insert(file.generic_string());
   }
   // The previous package's files that this one does not have: they would
   // pass for parts of this model. Only those the manifest lists, never a
   // user's file, and a link is removed as a link.
-  const fs::path manifest = target / manifestName;
+  for (const std::string& line : previous)
   {
-    std::ifstream in(manifest);
-    std::string line;
-    while (in && std::getline(in, line))
+    const fs::path old(line);
+    if (line.empty() || written.count(line) || old.is_absolute() ||
+      line.find("..") != std::string::npos)
     {
-      const fs::path old(line);
-      if (line.empty() || written.count(line) || old.is_absolute() ||
-        line.find("..") != std::string::npos)
+      continue;
+    }
+    const fs::path there = target / old;
+    if (isLink(there) || fs::is_regular_file(there, ec))
+    {
+      fs::remove(there, ec);
+      // Its folder too, where that leaves it empty (a part folder).
+      for (fs::path folder = old.parent_path(); !folder.empty(); folder = folder.parent_path())
       {
-        continue;
-      }
-      const fs::path there = target / old;
-      if (isLink(there) || fs::is_regular_file(there, ec))
-      {
-        fs::remove(there, ec);
-        // Its folder too, where that leaves it empty (a part folder).
-        for (fs::path folder = old.parent_path(); !folder.empty(); folder = folder.parent_path())
+        if (isLink(target / folder) || !fs::is_empty(target / folder, ec) || ec)
         {
-          if (isLink(target / folder) || !fs::is_empty(target / folder, ec) || ec)
-          {
-            break;
-          }
-          fs::remove(target / folder, ec);
+          break;
         }
+        fs::remove(target / folder, ec);
       }
-    }
-  }
-  const fs::path temporary = staging / manifestName;
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    for (const std::string& file : written)
-    {
-      out << file << "\n";
-    }
-    out.flush();
-    if (!out)
-    {
-      return Status::error("cannot write the manifest of '" + this->Target + "'");
     }
   }
   fs::rename(temporary, manifest, ec);

@@ -80,6 +80,38 @@ check(not os.path.exists(os.path.join(package, "cutlist.csv")) and not os.path.e
       "the previous package's files stayed: %s" % sorted(os.listdir(package)))
 check(open(os.path.join(package, "my-notes.txt")).read() == "mine", "a user's file was removed")
 
+# A stop (SIGINT, as from Ctrl-C) at any moment: the run ends with 130, the
+# previous package whole and no staging folder left; or, when the signal
+# came as the package was moving into place, the new package whole (the move
+# holds the signal back until it is done).
+import signal as signals
+import time
+code, text = run("reform", chair, "--to", "wood", "--out", package, "--overwrite", "--no-picture")
+check(code == 0, "reform before the stops: %d %s" % (code, text))
+whole = listing(package)
+stopped = 0
+for delay in (0.05, 0.3, 0.8, 1.5, 3.0, 6.0):
+    process = subprocess.Popen([tool, "reform", chair, "--to", "metal", "--out", package, "--overwrite",
+                                "--no-picture"], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    time.sleep(delay)
+    process.send_signal(signals.SIGINT)
+    output = process.communicate(timeout=300)[0]
+    # (-2: stopped by the signal itself, before the program could set its handler)
+    check(process.returncode in (0, 130, -2), "stopped after %.2f s: exit %d %s" % (delay, process.returncode, output))
+    check(not [f for f in os.listdir(package) if f.startswith(".mesh2fab-staging-")],
+          "a stop after %.2f s left a staging folder" % delay)
+    now = listing(package)
+    if process.returncode != 0:
+        stopped += 1
+        check(("interrupted" in output or process.returncode == -2) and now == whole,
+              "a stop after %.2f s changed the package: %s" % (delay, output))
+    else:
+        manifest = sorted(open(os.path.join(package, ".mesh2fab-manifest")).read().split())
+        check(manifest == sorted(f for f in now if f != ".mesh2fab-manifest" and f != "my-notes.txt") and
+              json.loads(now["report.json"])["command"] == "reform", "a package after a late stop is not whole")
+        whole = now
+check(stopped >= 2, "only %d of 6 runs were stopped before they ended" % stopped)
+
 # Part names as a file can give them: escape and control bytes, 300
 # characters, a group that appears twice with another between. Each is
 # written clean, and said.
@@ -206,6 +238,50 @@ for args, words in (
     code, text = run(*args)
     check(code == 2 and words in text, "%s: exit %d: %s" % (args, code, text))
 
+
+# Any scale: the chair drawn 2^100 times larger and 2^100 times smaller
+# (powers of two, so that every coordinate is exact) analyses to the same
+# contacts and relative sizes, and reforms to the same design when its unit
+# is given; without it, the unit guessed from its size makes it no furniture,
+# and that is refused, not reformed into parts of no sense.
+def scaled_chair(factor, folder):
+    os.makedirs(folder)
+    for name in sorted(os.listdir(chair)):
+        with open(os.path.join(chair, name)) as source, open(os.path.join(folder, name), "w") as f:
+            for line in source:
+                if line.startswith("v "):
+                    f.write("v %r %r %r\n" % tuple(float(x) * factor for x in line.split()[1:4]))
+                else:
+                    f.write(line)
+def analysed(folder):
+    rows = list(csv.DictReader(open(os.path.join(folder, "parts.csv"))))
+    pairs = [(r["part_a"], r["part_b"]) for r in csv.DictReader(open(os.path.join(folder, "contacts.csv")))]
+    return rows, pairs
+code, text = run("analyze", chair, "--out", os.path.join(work, "scale-1"), "--no-picture")
+check(code == 0, "analyze at scale 1: %d %s" % (code, text))
+rows1, pairs1 = analysed(os.path.join(work, "scale-1"))
+code, text = run("reform", chair, "--to", "metal", "--out", os.path.join(work, "scale-1-reform"), "--no-picture")
+check(code == 0, "reform at scale 1: %d %s" % (code, text))
+hd95 = json.load(open(os.path.join(work, "scale-1-reform", "report.json")))["checks"]["hd95"]
+for exponent in (100, -100):
+    factor = 2.0 ** exponent
+    folder = os.path.join(work, "chair-2^%d" % exponent)
+    scaled_chair(factor, folder)
+    code, text = run("analyze", folder, "--out", folder + "-analysed", "--no-picture")
+    check(code == 0, "analyze at 2^%d: %d %s" % (exponent, code, text))
+    rows, pairs = analysed(folder + "-analysed")
+    check(pairs == pairs1, "contacts at 2^%d: %s, not %s" % (exponent, pairs, pairs1))
+    for r, r1 in zip(rows, rows1):
+        for key in ("length", "width", "height", "thickness"):
+            check(abs(float(r[key]) / factor - float(r1[key])) <= 1e-5 * float(r1["length"]),  # (6 digits in the CSV)
+                  "part %s %s at 2^%d: %s, not %s" % (r["part"], key, exponent, r[key], r1[key]))
+    code, text = run("reform", folder, "--to", "metal", "--out", folder + "-guessed", "--no-picture")
+    check(code == 2 and "furniture is 1 mm to 1 km" in text, "reform at 2^%d, unit guessed: %d %s" % (exponent, code, text))
+    code, text = run("reform", folder, "--to", "metal", "--out", folder + "-reformed", "--no-picture",
+                     "--mm-per-unit", repr(1000.0 / factor))
+    check(code == 0, "reform at 2^%d, unit given: %d %s" % (exponent, code, text))
+    same = json.load(open(os.path.join(folder + "-reformed", "report.json")))["checks"]["hd95"]
+    check(abs(same - hd95) <= 1e-9, "reform at 2^%d: hd95 %.6f, not %.6f" % (exponent, same, hd95))
 # A full disk: every output is checked; exit 1, the file named, and nothing
 # of the failed package in the folder. The disk is made full by a limit on
 # the size of the files the program writes (with SIGXFSZ ignored, a write

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace mesh2fab
 {
@@ -127,6 +128,79 @@ TEST(PartAnalysis, FiveBoxTableContactsAndRepetitions)
   EXPECT_EQ(model.repetitions, expected);
   EXPECT_EQ(model.parts[4].shapeClass, ShapeClass::Planar);
   EXPECT_EQ(model.parts[0].shapeClass, ShapeClass::Linear);
+}
+
+TEST(PartAnalysis, MeetingBoxPairsAreExactlyThoseThatMeet)
+{
+  // The sweep against every pair, on boxes scattered so that some meet, some
+  // touch at a face and some only within the margin.
+  std::mt19937_64 generator(11);
+  std::uniform_real_distribution<double> at(0.0, 4.0), size(0.05, 0.6);
+  std::vector<AlignedBox> boxes(300);
+  for (auto& box : boxes)
+  {
+    box.min = Eigen::Vector3d(at(generator), at(generator), 0.25 * at(generator));
+    box.max = box.min + Eigen::Vector3d(size(generator), size(generator), size(generator));
+  }
+  boxes[1].min = boxes[0].max; // meeting at a corner
+  boxes[1].max = boxes[1].min + Eigen::Vector3d::Constant(0.1);
+  boxes.push_back(AlignedBox()); // empty: meets nothing
+  for (double margin : { 0.0, 0.05 })
+  {
+    std::vector<std::array<int, 2>> all;
+    for (int i = 0; i < static_cast<int>(boxes.size()); ++i)
+    {
+      for (int j = i + 1; j < static_cast<int>(boxes.size()); ++j)
+      {
+        if (!boxes[i].empty() && !boxes[j].empty() && boxes[i].inflated(margin).intersects(boxes[j]))
+        {
+          all.push_back({ { i, j } });
+        }
+      }
+    }
+    EXPECT_EQ(meetingBoxPairs(boxes, margin), all) << "margin " << margin;
+    EXPECT_GT(all.size(), 100u);
+  }
+}
+
+TEST(PartAnalysis, TenRowsOfTwentyBlocksHaveTheirContactsAndOneClass)
+{
+  // 200 equal blocks in ten rows of twenty, each block against the next in
+  // its row, the rows 0.1 apart: 190 contacts, each block's with the next in
+  // its row only; one class of repetitions, joined as a star around the
+  // first block (a class this large is not a clique).
+  Model model;
+  for (int row = 0; row < 10; ++row)
+  {
+    for (int k = 0; k < 20; ++k)
+    {
+      model.parts.push_back(makePart("block " + std::to_string(row) + "-" + std::to_string(k),
+        transformed(makeBox(Eigen::Vector3d(0.05, 0.1, 0.08)),
+          Eigen::Affine3d(Eigen::Translation3d(0.05 * k, 0.2 * row, 0.0)))));
+    }
+  }
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  std::vector<std::array<int, 2>> expected;
+  for (int row = 0; row < 10; ++row)
+  {
+    for (int k = 0; k + 1 < 20; ++k)
+    {
+      expected.push_back({ { 20 * row + k, 20 * row + k + 1 } });
+    }
+  }
+  std::vector<std::array<int, 2>> found;
+  for (const auto& contact : model.contacts)
+  {
+    found.push_back(contact.parts);
+  }
+  EXPECT_EQ(found, expected);
+  ASSERT_EQ(model.repetitions.size(), 199u);
+  for (std::size_t r = 0; r < model.repetitions.size(); ++r)
+  {
+    EXPECT_EQ(model.repetitions[r][0], 0);
+    EXPECT_EQ(model.repetitions[r][1], static_cast<int>(r) + 1);
+  }
 }
 
 TEST(PartAnalysis, PartsThatTouchNothing)
