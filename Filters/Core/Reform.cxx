@@ -298,11 +298,13 @@ struct FitTarget
   std::unique_ptr<MeshIndex> index;
   // A flat original's outline, where it is not its box's rectangle.
   Outline outline;
+  ShapeClass shapeClass = ShapeClass::Other; // the original's
 };
 
 FitTarget fitTarget(const Part& original, const ReformOptions& options)
 {
   FitTarget fit;
+  fit.shapeClass = original.shapeClass;
   OrientedBox& to = fit.to;
   to = skewOrientedBox(original);
   const bool round = options.fit == ReformFit::Design && to.extent[1] > 0.9 * to.extent[0];
@@ -404,15 +406,18 @@ bool placeOn(const Part& replacement,
   // in all three dimensions.
   const bool thinOriginal =
     bar ? to.extent[1] <= thinSection * to.extent[0] : to.extent[2] <= thinSection * to.extent[1];
-  const bool keep = !thinOriginal || stock.formFor(target, t * toMm, w * toMm, true) != nullptr;
+  // A frame bent in its plane is a tube as deep as its box (partSection):
+  // its section is that diameter both ways.
+  const bool bent = replacement.shapeClass == ShapeClass::Curvilinear || fit.shapeClass == ShapeClass::Curvilinear;
+  const bool keep = !thinOriginal || stock.formFor(target, t * toMm, (bent ? t : w) * toMm, true) != nullptr;
   if (!keep)
   {
     double nt = 0.0, nw = 0.0;
     const double rt = from.extent[2] * dbToModel * toMm, rw = from.extent[1] * dbToModel * toMm;
     // A board or sheet is only defined by its thickness: its width is the original's.
-    stock.nearest(target, rt, replacement.shapeClass == ShapeClass::Linear ? rw : w * toMm, nt, nw);
+    stock.nearest(target, rt, bar ? rw : (bent ? rt : w * toMm), nt, nw);
     t = nt / toMm;
-    w = nw / toMm;
+    w = bent ? w : nw / toMm;
   }
   // Which of the replacement's sides are the material's, and their sizes.
   Eigen::Vector3d defined = Eigen::Vector3d::Constant(-1.0);
@@ -707,7 +712,7 @@ std::vector<std::vector<int>> partMembers(const Part& part, bool frames)
   return split;
 }
 
-int splitMembers(Model& model, std::vector<int>& origin)
+int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings)
 {
   std::vector<Part> parts;
   origin.clear();
@@ -732,6 +737,7 @@ int splitMembers(Model& model, std::vector<int>& origin)
       bisectLongTriangles(refined.vertices, refined.faces, std::max(2.0 * depth, box.extent[0] / 64.0), 200000, &parent);
     }
     auto groups = partMembers(refined, true);
+    bool dropped = false; // a stray sheet was left out
     // A member without depth (a cap or face of the mesh, far thinner than
     // the part) next to a member is no member: it joins that member.
     if (groups.size() >= 2)
@@ -787,9 +793,19 @@ int splitMembers(Model& model, std::vector<int>& origin)
           {
             deep[nearest].insert(deep[nearest].end(), groups[g].begin(), groups[g].end());
           }
+          else if (warnings)
+          {
+            // A sheet of no thickness far from every member (a label, a
+            // stray face): nothing to make, and no member's surface.
+            std::ostringstream text;
+            text << "part '" << given.name << "': a flat piece of no thickness (" << groups[g].size()
+                 << " faces), " << distance << " from its members, is no member and is left out";
+            warnings->push_back(text.str());
+            dropped = true;
+          }
           else
           {
-            deep.push_back(groups[g]); // a stray face far from the rest stays apart
+            deep.push_back(groups[g]); // without a caller to tell, it stays apart
             deepSource.push_back(g);
           }
         }
@@ -834,13 +850,13 @@ int splitMembers(Model& model, std::vector<int>& origin)
       refined.faces = faces.topRows(row);
       groups = std::move(regrouped);
     }
-    if (groups.size() < 2)
+    if (groups.size() < 2 && !dropped)
     {
       parts.push_back(given);
       origin.push_back(static_cast<int>(i));
       continue;
     }
-    ++split;
+    ++split; // (or only cleared of a stray sheet: one member, the part's name)
     // Faces of no area (a stray, collapsed triangle) are no surface of any
     // member; left in, one would stretch its member's box to wherever it is.
     const double negligible = 1e-12 * box.extent.squaredNorm();
@@ -854,7 +870,7 @@ int splitMembers(Model& model, std::vector<int>& origin)
     for (std::size_t m = 0; m < groups.size(); ++m)
     {
       Part member;
-      member.name = given.name + "." + std::to_string(m + 1);
+      member.name = groups.size() == 1 ? given.name : given.name + "." + std::to_string(m + 1);
       member.material = given.material;
       member.materialConfidence = given.materialConfidence;
       std::map<int, int> vertexOf;
@@ -1691,7 +1707,7 @@ Status reformModel(Model& model,
   // Parts of several members: each member reformed as a part of its own.
   Model members = model;
   std::vector<int> origin;
-  const int split = splitMembers(members, origin);
+  const int split = splitMembers(members, origin, &warnings);
   if (split == 0)
   {
     return reformParts(model, targets, databaseModels, database, options, report, warnings, progress);

@@ -156,8 +156,10 @@ std::vector<std::vector<int>> partMembers(const Part& part, bool frames = true);
 // member stays whole), and faces of no area are dropped. A bent tube frame,
 // too, becomes straight members, to be welded; ReformOptions::splitMembers
 // off keeps parts whole. Returns the number of parts split. The model must be
-// analysed again afterwards.
-int splitMembers(Model& model, std::vector<int>& origin);
+// analysed again afterwards. With `warnings`, a flat piece of no thickness
+// far from every member of its part (a label, a stray sheet) is left out,
+// and said; without, it becomes a member of its own.
+int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings = nullptr);
 
 // Places `replacement` (a database part, in database units) on `original`
 // (model units) by `options.fit`, for the target material; `databaseScale` is

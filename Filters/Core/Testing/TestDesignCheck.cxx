@@ -506,5 +506,41 @@ TEST(Members, PiecesOfOnePart)
   EXPECT_EQ(origin, (std::vector<int>{ 0, 0, 1 }));
 }
 
+TEST(Members, AStraySheetOfNoThicknessIsNoMember)
+{
+  // A leg whose mesh also holds a square of no thickness half a metre away
+  // (a label, a stray face): told, the split leaves the sheet out and keeps
+  // the leg whole under its own name; not told, the sheet is a member.
+  const TriangleMesh leg = makeBox(Eigen::Vector3d(0.04, 0.04, 0.5));
+  TriangleMesh sheet;
+  sheet.vertices.resize(4, 3);
+  sheet.vertices << 0.5, 0.0, 0.0, 0.55, 0.0, 0.0, 0.55, 0.05, 0.0, 0.5, 0.05, 0.0;
+  sheet.faces.resize(4, 3);
+  sheet.faces << 0, 1, 2, 0, 2, 3, 0, 2, 1, 0, 3, 2; // both sides: closed, of no volume
+  for (bool told : { true, false })
+  {
+    Model model;
+    model.parts.push_back(testing::makePart("leg", merged(leg, sheet)));
+    std::vector<int> origin;
+    Warnings warnings;
+    EXPECT_EQ(splitMembers(model, origin, told ? &warnings : nullptr), 1);
+    if (told)
+    {
+      ASSERT_EQ(model.parts.size(), 1u);
+      EXPECT_EQ(model.parts[0].name, "leg");
+      const AlignedBox box = boundingBox(model.parts[0].vertices);
+      EXPECT_NEAR((box.max - box.min - Eigen::Vector3d(0.04, 0.04, 0.5)).norm(), 0.0, 1e-12);
+      ASSERT_EQ(warnings.size(), 1u);
+      EXPECT_NE(warnings[0].find("part 'leg': a flat piece of no thickness (4 faces)"), std::string::npos)
+        << warnings[0];
+    }
+    else
+    {
+      ASSERT_EQ(model.parts.size(), 2u);
+      EXPECT_EQ(model.parts[1].name, "leg.2");
+    }
+  }
+}
+
 } // namespace
 } // namespace mesh2fab
