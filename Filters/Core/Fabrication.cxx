@@ -151,6 +151,14 @@ bool tenonInMortise(const Model& model, const Contact& contact, const Fabricatio
   {
     return false;
   }
+  // The tenon part meets the mortise part at its end, not in the middle of
+  // its span (two members side by side, a leg laminated of two pieces): a
+  // tenon from the end nearer such a contact would leave the part where
+  // nothing receives it.
+  if (endness(model.parts[static_cast<std::size_t>(contact.tenonPart)], contact.point) < 0.5)
+  {
+    return false;
+  }
   // The shoulder (the tenon part's end face centre) in or at the mortise part.
   const Eigen::Vector3d shoulder = block.center - 0.5 * block.extent[0] * block.axes.col(0);
   return insideBox(model.parts[static_cast<std::size_t>(contact.mortisePart)].box,

@@ -1016,6 +1016,37 @@ Status solveContactTranslations(int parts,
   return Status::success();
 }
 
+double levelOnFloor(Eigen::MatrixX3d& vertices, const Eigen::Vector3d& axis, const Eigen::Vector3d& up,
+  double floorHeight)
+{
+  if (vertices.rows() == 0)
+  {
+    return 0.0;
+  }
+  const Eigen::VectorXd h = vertices * up;
+  const double below = floorHeight - h.minCoeff();
+  if (!(below > 0.0))
+  {
+    return 0.0;
+  }
+  const double c = axis.dot(up);
+  if (std::abs(c) >= 0.5)
+  {
+    for (Eigen::Index v = 0; v < vertices.rows(); ++v)
+    {
+      if (h[v] < floorHeight)
+      {
+        vertices.row(v) += ((floorHeight - h[v]) / c) * axis.transpose();
+      }
+    }
+  }
+  else
+  {
+    vertices.rowwise() += below * up.transpose();
+  }
+  return below;
+}
+
 Status solveContactMotions(int parts,
   const std::vector<std::array<int, 2>>& contacts,
   const std::vector<std::array<Eigen::Vector3d, 2>>& feet,
@@ -1642,6 +1673,20 @@ Status reformParts(Model& model,
     if (!range.report(0.6 + 0.2 * (solve + 1) / std::max(1, options.restoreIterations)))
     {
       return Status::aborted();
+    }
+  }
+  // Nothing below the floor: the solves keep the standing parts' lowest
+  // points on it in the least-squares sense only, and a straight replacement
+  // of a raked leg has a square end whose corner reaches below.
+  if (!standing.empty())
+  {
+    const double slack = 1e-4 * model.scale;
+    for (int i = 0; i < n; ++i)
+    {
+      levelOnFloor(reformed.parts[static_cast<std::size_t>(i)].vertices,
+        model.parts[static_cast<std::size_t>(i)].box.axes.col(0),
+        up,
+        floorHeight - slack);
     }
   }
   // The largest gap where the original contacts were, after the last solve.

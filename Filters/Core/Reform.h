@@ -205,6 +205,14 @@ Status solveContactTranslations(int parts,
   const std::vector<int>& fixed,
   Eigen::MatrixX3d& translations);
 
+// Nothing of a part below the floor (the plane at `floorHeight` along the
+// unit `up`): a part whose length (unit `axis`) is within 60 degrees of
+// upright is trimmed level with the floor, every vertex below it slid up
+// along the length onto it (a woodworker levels a leg); one lying across is
+// lifted onto it. Returns how far its lowest point was below (0: untouched).
+double levelOnFloor(Eigen::MatrixX3d& vertices, const Eigen::Vector3d& axis, const Eigen::Vector3d& up,
+  double floorHeight);
+
 // A part standing on the floor, for solveContactMotions: its point `foot`
 // (its lowest) is to be at `height` along the up direction.
 struct FloorFoot

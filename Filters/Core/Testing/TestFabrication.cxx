@@ -87,6 +87,22 @@ TEST(Fabrication, TenonsAreSizedByTheRuleOfThirds)
   EXPECT_FALSE(validFabricationOptions(options));
 }
 
+TEST(Fabrication, ATenonLeavesOnlyFromAnEndThatMeetsTheMortisePart)
+{
+  // The table's legs meet the top at their heads: a tenon fits. The same
+  // contact moved to the middle of a leg's span (two members side by side)
+  // has no end to take a tenon from: none is offered.
+  Model table = analysedTable();
+  Contact& contact = table.contacts[0];
+  contact.jointType = "mortise_and_tenon";
+  contact.tenonPart = std::min(contact.parts[0], contact.parts[1]);
+  contact.mortisePart = 4;
+  const FabricationOptions options;
+  EXPECT_TRUE(tenonInMortise(table, contact, options));
+  contact.point = table.parts[static_cast<std::size_t>(contact.tenonPart)].box.center;
+  EXPECT_FALSE(tenonInMortise(table, contact, options));
+}
+
 } // namespace
 } // namespace mesh2fab
 

@@ -105,6 +105,35 @@ TEST(ContactSolve, ABarStretchesToReachBothWalls)
   EXPECT_DOUBLE_EQ(t.row(0).norm(), 0.0);
 }
 
+TEST(ContactSolve, NothingIsLeftBelowTheFloor)
+{
+  // A bar 0.5 long raked 30 degrees from upright, its lower end 0.02 below
+  // the floor (z = 0): its vertices below are slid up along it onto the
+  // floor, the upper end untouched. A bar lying across, 0.01 below, is lifted.
+  const double angle = 30.0 * 3.14159265358979 / 180.0;
+  const Eigen::Vector3d axis(std::sin(angle), 0.0, std::cos(angle)), up(0.0, 0.0, 1.0);
+  Eigen::Affine3d pose = Eigen::Affine3d::Identity();
+  pose.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  pose.translation() = axis * 0.25 + Eigen::Vector3d(0.0, 0.0, -0.02);
+  TriangleMesh leg = transformed(makeBox(Eigen::Vector3d(0.04, 0.04, 0.5)), pose);
+  const Eigen::VectorXd before = leg.vertices * up;
+  const double below = levelOnFloor(leg.vertices, axis, up, 0.0);
+  EXPECT_NEAR(below, 0.02 + 0.02 * std::sin(angle), 1e-12); // the lower corner
+  const Eigen::VectorXd after = leg.vertices * up;
+  EXPECT_NEAR(after.minCoeff(), 0.0, 1e-12);
+  EXPECT_NEAR(after.maxCoeff(), before.maxCoeff(), 1e-12);
+  for (Eigen::Index v = 0; v < after.size(); ++v)
+  {
+    EXPECT_NEAR(after[v], std::max(0.0, before[v]), 1e-12);
+  }
+  EXPECT_EQ(levelOnFloor(leg.vertices, axis, up, 0.0), 0.0); // level now
+  TriangleMesh rail = transformed(makeBox(Eigen::Vector3d(0.5, 0.04, 0.04)),
+    Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, 0.01)));
+  EXPECT_NEAR(levelOnFloor(rail.vertices, Eigen::Vector3d::UnitX(), up, 0.0), 0.01, 1e-12);
+  EXPECT_NEAR((rail.vertices * up).minCoeff(), 0.0, 1e-12);
+  EXPECT_NEAR((rail.vertices * up).maxCoeff(), 0.04, 1e-12);
+}
+
 TEST(ContactSolve, ALegPulledDownByTheTopShortensAboveTheFloor)
 {
   // A leg 0.72 long standing on the floor (z = 0, up z) whose head is 0.02
