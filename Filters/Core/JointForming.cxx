@@ -34,6 +34,7 @@
 #include <deque>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <optional>
 #include <random>
 #include <set>
@@ -112,29 +113,51 @@ AlignedBox meshBox(const Mesh& mesh)
 
 void toPart(const Mesh& mesh, Part& part)
 {
+  // In a canonical order (vertices by position, each face from its first
+  // vertex in that order, faces sorted): corefinement's own order follows
+  // the memory its containers were given, so a run would not repeat the last
+  // one's files byte for byte.
+  std::vector<std::array<double, 3>> points;
   std::map<Mesh::Vertex_index, int> index;
-  part.vertices.resize(static_cast<Eigen::Index>(mesh.number_of_vertices()), 3);
-  int v = 0;
   for (const auto vertex : mesh.vertices())
   {
     const Point& p = mesh.point(vertex);
-    part.vertices.row(v) << CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z());
-    index[vertex] = v++;
+    index[vertex] = static_cast<int>(points.size());
+    points.push_back({ { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } });
   }
-  part.faces.resize(static_cast<Eigen::Index>(mesh.number_of_faces()), 3);
-  int f = 0;
+  std::vector<int> order(points.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return points[static_cast<std::size_t>(a)] < points[static_cast<std::size_t>(b)]; });
+  std::vector<int> rank(points.size());
+  part.vertices.resize(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t r = 0; r < order.size(); ++r)
+  {
+    rank[static_cast<std::size_t>(order[r])] = static_cast<int>(r);
+    const auto& p = points[static_cast<std::size_t>(order[r])];
+    part.vertices.row(static_cast<Eigen::Index>(r)) << p[0], p[1], p[2];
+  }
+  std::vector<std::array<int, 3>> faces;
+  faces.reserve(mesh.number_of_faces());
   for (const auto face : mesh.faces())
   {
+    std::array<int, 3> corners{ { 0, 0, 0 } };
     int k = 0;
     for (const auto vertex : CGAL::vertices_around_face(mesh.halfedge(face), mesh))
     {
       if (k < 3)
       {
-        part.faces(f, k) = index[vertex];
+        corners[static_cast<std::size_t>(k)] = rank[static_cast<std::size_t>(index[vertex])];
       }
       ++k;
     }
-    ++f;
+    std::rotate(corners.begin(), std::min_element(corners.begin(), corners.end()), corners.end());
+    faces.push_back(corners);
+  }
+  std::sort(faces.begin(), faces.end());
+  part.faces.resize(static_cast<Eigen::Index>(faces.size()), 3);
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    part.faces.row(static_cast<Eigen::Index>(f)) << faces[f][0], faces[f][1], faces[f][2];
   }
 }
 

@@ -6,6 +6,7 @@
 #include "Outline.h"
 #include "MeshIndex.h"
 #include "OrientedBoxFit.h"
+#include "Parallel.h"
 
 #include <Eigen/Geometry>
 #include <Eigen/SparseCholesky>
@@ -1357,88 +1358,102 @@ Status reformParts(Model& model,
     {
       classes.unite(r[0], r[1]);
     }
-    std::vector<int> done(static_cast<std::size_t>(n), -1);
+    // One fitting per congruence class (its first part), the classes in
+    // parallel: each writes only its own label.
+    std::vector<int> representatives, firstOf(static_cast<std::size_t>(n), -1);
     for (int i = 0; i < n; ++i)
     {
-      const int root = classes.find(i);
-      if (done[static_cast<std::size_t>(root)] >= 0)
+      int& first = firstOf[static_cast<std::size_t>(classes.find(i))];
+      if (first < 0)
       {
-        result.labels[static_cast<std::size_t>(i)] = done[static_cast<std::size_t>(root)];
-        continue;
+        first = i;
+        representatives.push_back(i);
       }
-      const Material m = target[static_cast<std::size_t>(i)];
-      std::vector<std::pair<double, int>> byBelief, byBox;
-      for (Eigen::Index l = 0; l < k; ++l)
+    }
+    std::vector<int> chosenOf(static_cast<std::size_t>(n), -1);
+    const bool fitted = parallelFor(
+      static_cast<int>(representatives.size()),
+      [&](int r)
       {
-        const DatabasePart& candidate =
-          database.parts[static_cast<std::size_t>(labels[static_cast<std::size_t>(l)])];
-        if (candidate.material != m)
+        const int i = representatives[static_cast<std::size_t>(r)];
+        const Material m = target[static_cast<std::size_t>(i)];
+        std::vector<std::pair<double, int>> byBelief, byBox;
+        for (Eigen::Index l = 0; l < k; ++l)
         {
-          continue;
-        }
-        byBelief.emplace_back(-result.beliefs[static_cast<std::size_t>(i)][l], static_cast<int>(l));
-        byBox.emplace_back(
-          -logObb(features[static_cast<std::size_t>(i)], candidate.features, options.similarity),
-          static_cast<int>(l));
-      }
-      const std::size_t keep = static_cast<std::size_t>(options.fitCandidates);
-      std::sort(byBelief.begin(), byBelief.end());
-      std::sort(byBox.begin(), byBox.end());
-      std::vector<int> tried;
-      for (const auto* list : { &byBelief, &byBox })
-      {
-        for (std::size_t c = 0; c < std::min(keep, list->size()); ++c)
-        {
-          if (std::find(tried.begin(), tried.end(), (*list)[c].second) == tried.end())
+          const DatabasePart& candidate =
+            database.parts[static_cast<std::size_t>(labels[static_cast<std::size_t>(l)])];
+          if (candidate.material != m)
           {
-            tried.push_back((*list)[c].second);
+            continue;
+          }
+          byBelief.emplace_back(-result.beliefs[static_cast<std::size_t>(i)][l], static_cast<int>(l));
+          byBox.emplace_back(
+            -logObb(features[static_cast<std::size_t>(i)], candidate.features, options.similarity),
+            static_cast<int>(l));
+        }
+        const std::size_t keep = static_cast<std::size_t>(options.fitCandidates);
+        std::sort(byBelief.begin(), byBelief.end());
+        std::sort(byBox.begin(), byBox.end());
+        std::vector<int> tried;
+        for (const auto* list : { &byBelief, &byBox })
+        {
+          for (std::size_t c = 0; c < std::min(keep, list->size()); ++c)
+          {
+            if (std::find(tried.begin(), tried.end(), (*list)[c].second) == tried.end())
+            {
+              tried.push_back((*list)[c].second);
+            }
           }
         }
-      }
-      const int first = result.labels[static_cast<std::size_t>(i)];
-      if (std::find(tried.begin(), tried.end(), first) == tried.end())
-      {
-        tried.insert(tried.begin(), first);
-      }
-      const Part& original = model.parts[static_cast<std::size_t>(i)];
-      double bestScore = std::numeric_limits<double>::infinity(), firstScore = bestScore;
-      int bestLabel = first;
-      const FitTarget fit = fitTarget(original, options); // once for every candidate
-      for (int l : tried)
-      {
-        const DatabasePart& source =
-          database.parts[static_cast<std::size_t>(labels[static_cast<std::size_t>(l)])];
-        const Model& sourceModel = databaseModels[static_cast<std::size_t>(source.model)];
-        Eigen::MatrixX3d v;
-        Eigen::MatrixX3i f;
-        double score = 0.0;
-        placeOn(sourceModel.parts[static_cast<std::size_t>(source.part)],
-          fit,
-          m,
-          sourceModel.scale,
-          model.scale,
-          options,
-          report.millimetresPerUnit,
-          v,
-          f,
-          &score);
-        if (l == first)
+        const int first = result.labels[static_cast<std::size_t>(i)];
+        if (std::find(tried.begin(), tried.end(), first) == tried.end())
         {
-          firstScore = score;
+          tried.insert(tried.begin(), first);
         }
-        if (score < bestScore)
+        const Part& original = model.parts[static_cast<std::size_t>(i)];
+        double bestScore = std::numeric_limits<double>::infinity(), firstScore = bestScore;
+        int bestLabel = first;
+        const FitTarget fit = fitTarget(original, options); // once for every candidate
+        for (int l : tried)
         {
-          bestScore = score;
-          bestLabel = l;
+          const DatabasePart& source =
+            database.parts[static_cast<std::size_t>(labels[static_cast<std::size_t>(l)])];
+          const Model& sourceModel = databaseModels[static_cast<std::size_t>(source.model)];
+          Eigen::MatrixX3d v;
+          Eigen::MatrixX3i f;
+          double score = 0.0;
+          placeOn(sourceModel.parts[static_cast<std::size_t>(source.part)],
+            fit,
+            m,
+            sourceModel.scale,
+            model.scale,
+            options,
+            report.millimetresPerUnit,
+            v,
+            f,
+            &score);
+          if (l == first)
+          {
+            firstScore = score;
+          }
+          if (score < bestScore)
+          {
+            bestScore = score;
+            bestLabel = l;
+          }
         }
-      }
-      const int chosenLabel = firstScore <= 1.1 * bestScore ? first : bestLabel;
-      result.labels[static_cast<std::size_t>(i)] = chosenLabel;
-      done[static_cast<std::size_t>(root)] = chosenLabel;
-      if (!range.report(0.5 + 0.1 * (i + 1) / n))
-      {
-        return Status::aborted();
-      }
+        chosenOf[static_cast<std::size_t>(i)] = firstScore <= 1.1 * bestScore ? first : bestLabel;
+      },
+      range.sub(0.5, 0.6),
+      options.analysis.threads);
+    if (!fitted)
+    {
+      return Status::aborted();
+    }
+    for (int i = 0; i < n; ++i)
+    {
+      result.labels[static_cast<std::size_t>(i)] =
+        chosenOf[static_cast<std::size_t>(firstOf[static_cast<std::size_t>(classes.find(i))])];
     }
   }
 

@@ -239,6 +239,19 @@ for args, words in (
     check(code == 2 and words in text, "%s: exit %d: %s" % (args, code, text))
 
 
+# The same run twice writes the same package, byte for byte (but the
+# report's timings): corefinement's output order is made canonical.
+def package_bytes(folder):
+    return {name: content for name, content in listing(folder).items() if name != "report.json"}
+runs = []
+for k in range(2):
+    folder = os.path.join(work, "again-%d" % k)
+    code, text = run("reform", chair, "--to", "wood", "--out", folder, "--no-picture")
+    check(code == 0, "reform run %d: %d %s" % (k, code, text))
+    runs.append(package_bytes(folder))
+check(runs[0] == runs[1] and any(name.startswith("parts") for name in runs[0]),
+      "two runs differ in: %s" % sorted(n for n in set(runs[0]) | set(runs[1]) if runs[0].get(n) != runs[1].get(n)))
+
 # Any scale: the chair drawn 2^100 times larger and 2^100 times smaller
 # (powers of two, so that every coordinate is exact) analyses to the same
 # contacts and relative sizes, and reforms to the same design when its unit

@@ -37,3 +37,7 @@ add_executable(BenchmarkPipeline BenchmarkPipeline.cxx)
 target_link_libraries(BenchmarkPipeline PRIVATE Mesh2FabBenchmarkModels)
 target_compile_options(BenchmarkPipeline PRIVATE ${MESH2FAB_WARNING_FLAGS})
 add_test(NAME Mesh2Fab.Benchmark.PipelineRuns COMMAND BenchmarkPipeline)
+
+add_executable(BenchmarkManyParts BenchmarkManyParts.cxx)
+target_link_libraries(BenchmarkManyParts PRIVATE Mesh2FabBenchmarkModels)
+target_compile_options(BenchmarkManyParts PRIVATE ${MESH2FAB_WARNING_FLAGS})
