@@ -203,6 +203,22 @@ double medianHalfWidth(const std::vector<double>& edge, const std::vector<int>& 
 }
 } // namespace
 
+bool convexPlan(const Part& part, const OrientedBox& box)
+{
+  const Eigen::Vector3d normal = box.axes.col(2);
+  double up = 0.0, down = 0.0;
+  for (Eigen::Index f = 0; f < part.faces.rows(); ++f)
+  {
+    const Eigen::Vector3d a = part.vertices.row(part.faces(f, 0)).transpose();
+    const Eigen::Vector3d b = part.vertices.row(part.faces(f, 1)).transpose();
+    const Eigen::Vector3d c = part.vertices.row(part.faces(f, 2)).transpose();
+    const double projected = 0.5 * (b - a).cross(c - a).dot(normal);
+    (projected > 0.0 ? up : down) += std::abs(projected);
+  }
+  const double hull = projectedHullArea(referencedVertices(part.vertices, part.faces), normal);
+  return hull > 0.0 && std::max(up, down) >= 0.9 * hull;
+}
+
 std::vector<std::vector<int>> skeletonFrameMembers(const Part& part)
 {
   const std::vector<std::vector<int>> none;
@@ -213,7 +229,8 @@ std::vector<std::vector<int>> skeletonFrameMembers(const Part& part)
   }
   const Eigen::MatrixX3d points = referencedVertices(part.vertices, part.faces);
   const OrientedBox box = fitOrientedBox(points, OrientedBoxOptions());
-  if (!(box.extent[1] > 0.0) || !(box.extent[0] > 0.0) || box.extent[2] > 0.35 * box.extent[1])
+  if (!(box.extent[1] > 0.0) || !(box.extent[0] > 0.0) || box.extent[2] > 0.35 * box.extent[1] ||
+    convexPlan(part, box))
   {
     return none;
   }

@@ -30,6 +30,12 @@ namespace mesh2fab
 // members' width (a frame-shaped sheet).
 std::vector<std::vector<int>> skeletonFrameMembers(const Part& part);
 
+// Whether a flat part's plan (its faces seen along `box`'s thinnest axis, the
+// larger of the two sides) covers at least 90% of its convex hull: a board,
+// a disc or a lone triangle, never a frame of members (which leaves holes or
+// notches between them). Cheap, so that many small parts need no raster.
+bool convexPlan(const Part& part, const OrientedBox& box);
+
 // The members of a frame that is not flat, drawn as one connected mesh (a
 // table's legs and aprons, a chair's legs, rails and seat board, a bench's
 // trestles and stretchers), found from the chords of its solid. The part is

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <iterator>
 #include <vector>
 
@@ -77,6 +78,28 @@ OrientedBox refineAroundAxis(const Eigen::MatrixX3d& points, const Eigen::Matrix
   return enclose(points, refined);
 }
 } // namespace
+
+double projectedHullArea(const Eigen::MatrixX3d& points, const Eigen::Vector3d& normal)
+{
+  const Eigen::Vector3d u = normal.unitOrthogonal();
+  const Eigen::Vector3d v = normal.cross(u);
+  std::vector<Point2> projected;
+  projected.reserve(static_cast<std::size_t>(points.rows()));
+  for (Eigen::Index i = 0; i < points.rows(); ++i)
+  {
+    projected.emplace_back(points.row(i).dot(u.transpose()), points.row(i).dot(v.transpose()));
+  }
+  std::vector<Point2> hull;
+  CGAL::convex_hull_2(projected.begin(), projected.end(), std::back_inserter(hull));
+  double twice = 0.0;
+  for (std::size_t k = 0; k < hull.size(); ++k)
+  {
+    const Point2& a = hull[k];
+    const Point2& b = hull[(k + 1) % hull.size()];
+    twice += a.x() * b.y() - a.y() * b.x();
+  }
+  return hull.size() < 3 ? 0.0 : 0.5 * std::abs(twice);
+}
 
 OrientedBox canonicalBox(const OrientedBox& box)
 {

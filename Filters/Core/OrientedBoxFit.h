@@ -31,4 +31,9 @@ OrientedBox fitOrientedBox(const Eigen::MatrixX3d& points,
 // The box with axes re-ordered by descending extent and made right-handed.
 OrientedBox canonicalBox(const OrientedBox& box);
 
+// The area of the convex hull of the points projected on the plane through
+// the origin normal to `normal` (a unit vector); 0 for fewer than 3 points
+// off a line.
+double projectedHullArea(const Eigen::MatrixX3d& points, const Eigen::Vector3d& normal);
+
 } // namespace mesh2fab

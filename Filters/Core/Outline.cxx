@@ -4,6 +4,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/convex_hull_2.h>
 
 #include <algorithm>
 #include <array>
@@ -136,13 +137,16 @@ std::vector<std::vector<Eigen::Vector2d>> traceLoops(const Raster& raster)
       const int bottom = 2 * raster.index(i, j), left = 2 * raster.index(i, j) + 1;
       const int top = 2 * raster.index(i, j + 1), right = 2 * raster.index(i + 1, j) + 1;
       std::vector<std::array<int, 2>> segments;
+      segments.reserve(2);
       switch (code)
       {
         case 5: // a and c, apart
-          segments = { { bottom, left }, { top, right } };
+          segments.push_back({ { bottom, left } });
+          segments.push_back({ { top, right } });
           break;
         case 10: // b and d, apart
-          segments = { { right, bottom }, { left, top } };
+          segments.push_back({ { right, bottom } });
+          segments.push_back({ { left, top } });
           break;
         default:
         {
@@ -151,7 +155,7 @@ std::vector<std::vector<Eigen::Vector2d>> traceLoops(const Raster& raster)
           if (b != c) crossed.push_back(right);
           if (d != c) crossed.push_back(top);
           if (a != d) crossed.push_back(left);
-          segments = { { crossed[0], crossed[1] } };
+          segments.push_back({ { crossed[0], crossed[1] } });
         }
       }
       const std::array<std::pair<Eigen::Vector2d, bool>, 4> corners = { { { raster.centre(i, j), a },
@@ -284,6 +288,105 @@ std::vector<Eigen::Vector2d> simplified(const std::vector<Eigen::Vector2d>& loop
   return out;
 }
 
+// The loops of the faces' plan (local: vertices in box coordinates) traced
+// on a raster: the largest piece, its holes below the limit filled. Empty
+// when the plan is several pieces of comparable size.
+std::vector<std::vector<Eigen::Vector2d>> rasterOutline(const Eigen::MatrixX3d& local,
+  const Eigen::MatrixX3i& faces,
+  const OrientedBox& box,
+  const OutlineOptions& options)
+{
+  const double longer = std::max(box.extent[0], box.extent[1]);
+  Raster raster;
+  raster.cell = longer / options.resolution;
+  raster.nx = std::max(1, static_cast<int>(std::ceil(box.extent[0] / raster.cell)) + 1);
+  raster.ny = std::max(1, static_cast<int>(std::ceil(box.extent[1] / raster.cell)) + 1);
+  raster.origin = -0.5 * raster.cell * Eigen::Vector2d(raster.nx + 1, raster.ny + 1);
+  raster.value.assign(static_cast<std::size_t>((raster.nx + 2) * (raster.ny + 2)), 0);
+  for (Eigen::Index f = 0; f < faces.rows(); ++f)
+  {
+    auto at = [&](int k) -> Eigen::Vector2d
+    {
+      const int v = faces(f, k);
+      return Eigen::Vector2d(local(v, 0), local(v, 1));
+    };
+    rasterise(raster, at(0), at(1), at(2));
+  }
+  // The largest piece alone; holes in it below the limit filled.
+  std::vector<int> sizes;
+  const std::vector<int> filled = pieces(raster, 1, sizes);
+  if (sizes.empty())
+  {
+    return {};
+  }
+  const int largest = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
+  // Several pieces (the slats of a top in one mesh) have no one outline.
+  const double all = std::accumulate(sizes.begin(), sizes.end(), 0.0);
+  if (sizes[static_cast<std::size_t>(largest)] < (1.0 - options.maximumRest) * all)
+  {
+    return {};
+  }
+  for (std::size_t c = 0; c < raster.value.size(); ++c)
+  {
+    raster.value[c] = filled[c] == largest ? 1 : 0;
+  }
+  const std::vector<int> empty = pieces(raster, 0, sizes);
+  const int outside = empty[0]; // the border cell (0, 0)
+  const double minimum = options.minimumHole *
+    static_cast<double>(std::count(raster.value.begin(), raster.value.end(), std::uint8_t{ 1 }));
+  for (std::size_t c = 0; c < raster.value.size(); ++c)
+  {
+    if (empty[c] >= 0 && empty[c] != outside && sizes[static_cast<std::size_t>(empty[c])] < minimum)
+    {
+      raster.value[c] = 1;
+    }
+  }
+  return traceLoops(raster);
+}
+
+// A plan that covers its convex hull once (the faces seen from one side add
+// up to the hull's area, to half a percent) is that hull, exactly and with
+// no raster: a board's rectangle, a disc, a lone triangle. Empty otherwise.
+std::vector<std::vector<Eigen::Vector2d>> convexOutline(const Eigen::MatrixX3d& local, const Eigen::MatrixX3i& faces)
+{
+  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+  double up = 0.0, down = 0.0;
+  std::vector<char> used(static_cast<std::size_t>(local.rows()), 0);
+  for (Eigen::Index f = 0; f < faces.rows(); ++f)
+  {
+    const Eigen::Vector2d a = local.row(faces(f, 0)).head<2>().transpose();
+    const Eigen::Vector2d b = local.row(faces(f, 1)).head<2>().transpose();
+    const Eigen::Vector2d c = local.row(faces(f, 2)).head<2>().transpose();
+    const double area = 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+    (area > 0.0 ? up : down) += std::abs(area);
+    for (int k = 0; k < 3; ++k)
+    {
+      used[static_cast<std::size_t>(faces(f, k))] = 1;
+    }
+  }
+  std::vector<K::Point_2> points, hull;
+  for (Eigen::Index v = 0; v < local.rows(); ++v)
+  {
+    if (used[static_cast<std::size_t>(v)])
+    {
+      points.emplace_back(local(v, 0), local(v, 1));
+    }
+  }
+  CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));
+  std::vector<Eigen::Vector2d> loop;
+  for (const auto& p : hull)
+  {
+    loop.emplace_back(p.x(), p.y());
+  }
+  const double hullArea = loop.size() >= 3 ? signedArea(loop) : 0.0;
+  const double plan = std::max(up, down);
+  if (!(hullArea > 0.0) || std::abs(plan - hullArea) > 0.005 * hullArea)
+  {
+    return {};
+  }
+  return { loop };
+}
+
 } // namespace
 
 double outlineTolerance(double longerSide, const OutlineOptions& options)
@@ -303,53 +406,14 @@ Outline partOutline(const Eigen::MatrixX3d& vertices,
   {
     return outline;
   }
-  Raster raster;
-  raster.cell = longer / options.resolution;
-  raster.nx = std::max(1, static_cast<int>(std::ceil(box.extent[0] / raster.cell)) + 1);
-  raster.ny = std::max(1, static_cast<int>(std::ceil(box.extent[1] / raster.cell)) + 1);
-  raster.origin = -0.5 * raster.cell * Eigen::Vector2d(raster.nx + 1, raster.ny + 1);
-  raster.value.assign(static_cast<std::size_t>((raster.nx + 2) * (raster.ny + 2)), 0);
-  const Eigen::MatrixX3d local = (vertices.rowwise() - box.center.transpose()) * box.axes;
-  for (Eigen::Index f = 0; f < faces.rows(); ++f)
-  {
-    auto at = [&](int k) -> Eigen::Vector2d
-    {
-      const int v = faces(f, k);
-      return Eigen::Vector2d(local(v, 0), local(v, 1));
-    };
-    rasterise(raster, at(0), at(1), at(2));
-  }
-  // The largest piece alone; holes in it below the limit filled.
-  std::vector<int> sizes;
-  const std::vector<int> filled = pieces(raster, 1, sizes);
-  if (sizes.empty())
-  {
-    return outline;
-  }
-  const int largest = static_cast<int>(std::max_element(sizes.begin(), sizes.end()) - sizes.begin());
-  // Several pieces (the slats of a top in one mesh) have no one outline.
-  const double all = std::accumulate(sizes.begin(), sizes.end(), 0.0);
-  if (sizes[static_cast<std::size_t>(largest)] < (1.0 - options.maximumRest) * all)
-  {
-    return outline;
-  }
-  for (std::size_t c = 0; c < raster.value.size(); ++c)
-  {
-    raster.value[c] = filled[c] == largest ? 1 : 0;
-  }
-  const std::vector<int> empty = pieces(raster, 0, sizes);
-  const int outside = empty[0]; // the border cell (0, 0)
-  const double minimum = options.minimumHole *
-    static_cast<double>(std::count(raster.value.begin(), raster.value.end(), std::uint8_t{ 1 }));
-  for (std::size_t c = 0; c < raster.value.size(); ++c)
-  {
-    if (empty[c] >= 0 && empty[c] != outside && sizes[static_cast<std::size_t>(empty[c])] < minimum)
-    {
-      raster.value[c] = 1;
-    }
-  }
   const double tolerance = outlineTolerance(longer, options);
-  for (const auto& loop : traceLoops(raster))
+  const Eigen::MatrixX3d local = (vertices.rowwise() - box.center.transpose()) * box.axes;
+  std::vector<std::vector<Eigen::Vector2d>> traced = convexOutline(local, faces);
+  if (traced.empty())
+  {
+    traced = rasterOutline(local, faces, box, options);
+  }
+  for (const auto& loop : traced)
   {
     std::vector<Eigen::Vector2d> simple = simplified(loop, tolerance);
     if (options.grow != 0.0 && simple.size() >= 3)

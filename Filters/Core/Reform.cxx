@@ -398,7 +398,10 @@ bool placeOn(const Part& replacement,
   // A bar follows the original member: its section is the original's median
   // cross-section (not the box, which a raked or bent member widens), and its
   // centre line the original's, slice by slice along the length.
-  const bool bar = replacement.shapeClass == ShapeClass::Linear;
+  // A bar placed on a flat original that is not elongated (a top, a panel)
+  // takes the board's rule: only its depth is the material's.
+  const bool bar = replacement.shapeClass == ShapeClass::Linear &&
+    !(to.extent[1] > thinSection * to.extent[0] && to.extent[2] <= thinSection * to.extent[1]);
   const MemberProfile& profile = fit.profile;
   double t = bar ? profile.section[0] : to.extent[2], w = bar ? profile.section[1] : to.extent[1];
   // The material defines a section only where the original is thin: a bar's
@@ -408,8 +411,14 @@ bool placeOn(const Part& replacement,
   const bool thinOriginal =
     bar ? to.extent[1] <= thinSection * to.extent[0] : to.extent[2] <= thinSection * to.extent[1];
   // A frame bent in its plane is a tube as deep as its box (partSection):
-  // its section is that diameter both ways.
-  const bool bent = replacement.shapeClass == ShapeClass::Curvilinear || fit.shapeClass == ShapeClass::Curvilinear;
+  // its section is that diameter both ways. The result is one where the
+  // replacement is, or where a board is cut to the outline of a bent frame
+  // (an outline that fills less than half its box: a ring, a U); a bent
+  // original of a full outline (a round top, a top with a curved edge
+  // profile) gives a board.
+  const bool bent = replacement.shapeClass == ShapeClass::Curvilinear ||
+    (fit.shapeClass == ShapeClass::Curvilinear && replacement.shapeClass == ShapeClass::Planar &&
+      !fit.outline.loops.empty() && fit.outline.area < 0.5 * to.extent[0] * to.extent[1]);
   const bool keep = !thinOriginal || stock.formFor(target, t * toMm, (bent ? t : w) * toMm, true) != nullptr;
   if (!keep)
   {
@@ -733,7 +742,10 @@ int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings)
     refined.vertices = given.vertices;
     refined.faces = given.faces;
     std::vector<int> parent;
-    if (given.faces.rows() > 0)
+    // A flat part whose plan fills its hull (a board, a lone triangle) has
+    // no members to cut its faces at.
+    const bool oneMember = given.faces.rows() > 0 && box.extent[2] <= 0.35 * box.extent[1] && convexPlan(given, box);
+    if (given.faces.rows() > 0 && !oneMember)
     {
       bisectLongTriangles(refined.vertices, refined.faces, std::max(2.0 * depth, box.extent[0] / 64.0), 200000, &parent);
     }

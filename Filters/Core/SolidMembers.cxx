@@ -109,7 +109,7 @@ std::vector<std::vector<int>> solidFrameMembers(const Part& part)
 {
   const std::vector<std::vector<int>> none;
   const int nf = static_cast<int>(part.faces.rows());
-  if (nf < 12)
+  if (nf <= 12) // a hexahedron at most: one block
   {
     return none;
   }

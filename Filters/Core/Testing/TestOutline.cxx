@@ -1,5 +1,6 @@
 // The outline of a flat part and the prism cut to it.
 #include "JointForming.h"
+#include "Members.h"
 #include "Outline.h"
 #include "Primitives.h"
 #include "TestShapes.h"
@@ -92,6 +93,47 @@ TEST(Outline, ARectangleIsItsBoxAndNothingIsNoOutline)
   TriangleMesh mesh;
   EXPECT_FALSE(extrudedOutline(Outline(), box, 0.0, 1.0, mesh));
   EXPECT_FALSE(extrudedOutline(outline, box, 0.01, -0.01, mesh));
+}
+
+TEST(Outline, AConvexPlanIsItsHullExactlyAndANotchIsTraced)
+{
+  // A lone triangle (a part of an STL exported without its groups): its
+  // outline is its three corners, exactly, and it has no members.
+  Eigen::MatrixX3d v(3, 3);
+  v << 0.0, 0.0, 0.0, 0.4, 0.0, 0.0, 0.1, 0.3, 0.0;
+  Eigen::MatrixX3i f(1, 3);
+  f << 0, 1, 2;
+  OrientedBox box;
+  box.center = Eigen::Vector3d(0.2, 0.15, 0.0);
+  box.extent = Eigen::Vector3d(0.4, 0.3, 0.0);
+  const Outline triangle = partOutline(v, f, box);
+  ASSERT_EQ(triangle.loops.size(), 1u);
+  ASSERT_EQ(triangle.loops[0].size(), 3u);
+  EXPECT_NEAR(triangle.area, 0.06, 1e-15);
+  for (const Eigen::Vector2d& p : triangle.loops[0])
+  {
+    double nearest = 1.0;
+    for (Eigen::Index k = 0; k < 3; ++k)
+    {
+      nearest = std::min(nearest, (p - (v.row(k).head<2>().transpose() - box.center.head<2>())).norm());
+    }
+    EXPECT_LT(nearest, 1e-15);
+  }
+  Part lone = testing::makePart("triangle", TriangleMesh{ v, f });
+  EXPECT_TRUE(convexPlan(lone, box));
+  EXPECT_TRUE(skeletonFrameMembers(lone).empty());
+  // An L-shaped board 0.6 by 0.6, arms 0.1 wide: its plan is a third of its
+  // hull, so it is traced (and its area is the L's, not the hull's).
+  const TriangleMesh arm = makeBox(Eigen::Vector3d(0.6, 0.1, 0.018));
+  Eigen::Affine3d along = Eigen::Affine3d::Identity(), up = Eigen::Affine3d::Identity();
+  along.translation() = Eigen::Vector3d(0.0, -0.25, 0.0);
+  up.linear() = Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  up.translation() = Eigen::Vector3d(-0.25, 0.05, 0.0);
+  const TriangleMesh ell = merged(transformed(arm, along), transformed(makeBox(Eigen::Vector3d(0.5, 0.1, 0.018)), up));
+  const OrientedBox square = flatBox(0.6, 0.6, 0.018, Eigen::Vector3d::Zero());
+  const Outline traced = partOutline(ell.vertices, ell.faces, square);
+  EXPECT_NEAR(traced.area, 0.11, 0.02 * 0.11);
+  EXPECT_FALSE(convexPlan(testing::makePart("ell", ell), square));
 }
 
 } // namespace
