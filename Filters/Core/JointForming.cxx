@@ -295,10 +295,15 @@ private:
   {
     static const std::array<Fast::Vector_3, 3> directions{ Fast::Vector_3(0.5773, 0.6193, 0.5321),
       Fast::Vector_3(-0.7071, 0.3001, 0.6403), Fast::Vector_3(0.2113, -0.8914, 0.4009) };
+    // The direction as long as the solid is wide: a unit vector added to a
+    // point of a model drawn 2^100 units wide would vanish in rounding.
+    const CGAL::Bbox_3 box = this->Search->bbox();
+    const double size = std::max({ box.xmax() - box.xmin(), box.ymax() - box.ymin(), box.zmax() - box.zmin() });
+    const double length = size > 0.0 && std::isfinite(size) ? size : 1.0;
     int odd = 0;
     for (const auto& d : directions)
     {
-      odd += this->Search->number_of_intersected_primitives(Fast::Ray_3(p, d)) % 2;
+      odd += this->Search->number_of_intersected_primitives(Fast::Ray_3(p, length * d)) % 2;
     }
     return odd >= 2;
   }

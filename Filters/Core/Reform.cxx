@@ -446,9 +446,11 @@ bool placeOn(const Part& replacement,
       from.center.transpose()) *
     from.axes;
   const MeshIndex& originalIndex = *fit.index;
-  double best = std::numeric_limits<double>::infinity();
-  Eigen::Matrix3d bestLinear = to.axes * from.axes.transpose();
-  for (const Eigen::Matrix3d& map : signedPermutations())
+  const Eigen::Index stride = std::max<Eigen::Index>(1, targetSamples.rows() / options.orientationSamples);
+  // The score of a map on every `step`-th sample each way: the larger of the
+  // two one-sided 90th-percentile distances (a candidate must cover the
+  // original, not only lie on it, and lie on it).
+  auto scoreOf = [&](const Eigen::Matrix3d& map, Eigen::Index step, Eigen::Matrix3d& linear)
   {
     Eigen::Vector3d scale;
     for (int j = 0; j < 3; ++j)
@@ -459,9 +461,13 @@ bool placeOn(const Part& replacement,
       scale[j] = from.extent[j] > 0.0 ? size / from.extent[j] : 1.0;
     }
     // Replacement-box coordinates to world: scale, map into the original box, rotate.
-    const Eigen::Matrix3d linear = to.axes * map * scale.asDiagonal();
-    Eigen::MatrixX3d placed =
-      (localSamples * linear.transpose()).rowwise() + to.center.transpose();
+    linear = to.axes * map * scale.asDiagonal();
+    const Eigen::Index rows = (localSamples.rows() + step - 1) / step;
+    Eigen::MatrixX3d placed(rows, 3);
+    for (Eigen::Index r = 0; r < rows; ++r)
+    {
+      placed.row(r) = localSamples.row(r * step) * linear.transpose() + to.center.transpose();
+    }
     if (bar && std::abs(map(0, 0)) > 0.5)
     {
       for (Eigen::Index r = 0; r < placed.rows(); ++r)
@@ -470,16 +476,13 @@ bool placeOn(const Part& replacement,
         placed.row(r) += profile.offset(s).transpose();
       }
     }
-    // The larger of the two one-sided 90th-percentile distances: a candidate
-    // must cover the original (not only lie on it) and lie on it.
     std::vector<double> there, back;
     there.reserve(static_cast<std::size_t>(placed.rows()));
     for (Eigen::Index r = 0; r < placed.rows(); ++r)
     {
       there.push_back(originalIndex.squaredDistance(placed.row(r).transpose()));
     }
-    const Eigen::Index stride = std::max<Eigen::Index>(1, targetSamples.rows() / options.orientationSamples);
-    for (Eigen::Index r = 0; r < targetSamples.rows(); r += stride)
+    for (Eigen::Index r = 0; r < targetSamples.rows(); r += stride * step)
     {
       back.push_back((placed.rowwise() - targetSamples.row(r)).rowwise().squaredNorm().minCoeff());
     }
@@ -489,10 +492,34 @@ bool placeOn(const Part& replacement,
       std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(k), d.end());
       return std::sqrt(d[k]);
     };
-    double score = std::max(p90(there), p90(back));
+    double score = there.empty() || back.empty() ? std::numeric_limits<double>::infinity()
+                                                  : std::max(p90(there), p90(back));
     // Ties (symmetric parts) go to the map nearest the sorted alignment, proper before mirrored.
     score += 1e-9 * to.extent.norm() * ((map - Eigen::Matrix3d::Identity()).cwiseAbs().sum() +
                                          (map.determinant() < 0.0 ? 10.0 : 0.0));
+    return score;
+  };
+  // Coarse to fine: every map on a quarter of the samples each way, then
+  // the few best (those within half again of the best, four to eight) on
+  // all of them.
+  static const std::vector<Eigen::Matrix3d> maps = signedPermutations();
+  std::vector<std::pair<double, std::size_t>> coarse;
+  coarse.reserve(maps.size());
+  Eigen::Matrix3d linear;
+  for (std::size_t m = 0; m < maps.size(); ++m)
+  {
+    coarse.emplace_back(scoreOf(maps[m], 4, linear), m);
+  }
+  std::sort(coarse.begin(), coarse.end());
+  double best = std::numeric_limits<double>::infinity();
+  Eigen::Matrix3d bestLinear = to.axes * from.axes.transpose();
+  for (std::size_t c = 0; c < coarse.size() && c < 8; ++c)
+  {
+    if (c >= 4 && !(coarse[c].first <= 1.5 * coarse[0].first))
+    {
+      break;
+    }
+    const double score = scoreOf(maps[coarse[c].second], 1, linear);
     if (score < best)
     {
       best = score;
