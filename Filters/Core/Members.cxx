@@ -215,8 +215,12 @@ bool convexPlan(const Part& part, const OrientedBox& box)
     const double projected = 0.5 * (b - a).cross(c - a).dot(normal);
     (projected > 0.0 ? up : down) += std::abs(projected);
   }
-  const double hull = projectedHullArea(referencedVertices(part.vertices, part.faces), normal);
-  return hull > 0.0 && std::max(up, down) >= 0.9 * hull;
+  // Every corner on the hull (none inside, as a concave outline's reflex
+  // corners or a hole's rim are) and the faces covering it: a fan across a
+  // concave outline covers more than the outline, so area alone can mislead.
+  bool allOnHull = false;
+  const double hull = projectedHullArea(referencedVertices(part.vertices, part.faces), normal, &allOnHull);
+  return hull > 0.0 && allOnHull && std::max(up, down) >= 0.9 * hull;
 }
 
 std::vector<std::vector<int>> skeletonFrameMembers(const Part& part)

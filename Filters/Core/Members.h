@@ -31,9 +31,10 @@ namespace mesh2fab
 std::vector<std::vector<int>> skeletonFrameMembers(const Part& part);
 
 // Whether a flat part's plan (its faces seen along `box`'s thinnest axis, the
-// larger of the two sides) covers at least 90% of its convex hull: a board,
-// a disc or a lone triangle, never a frame of members (which leaves holes or
-// notches between them). Cheap, so that many small parts need no raster.
+// larger of the two sides) covers at least 90% of its convex hull and every
+// corner lies on that hull: a board, a lone triangle, never a frame of
+// members (which leaves holes or notches between them, whose corners lie
+// inside the hull). Cheap, so that many small parts need no raster.
 bool convexPlan(const Part& part, const OrientedBox& box);
 
 // The members of a frame that is not flat, drawn as one connected mesh (a

@@ -11,6 +11,7 @@
 #include <array>
 #include <cmath>
 #include <iterator>
+#include <limits>
 #include <vector>
 
 namespace mesh2fab
@@ -79,7 +80,7 @@ OrientedBox refineAroundAxis(const Eigen::MatrixX3d& points, const Eigen::Matrix
 }
 } // namespace
 
-double projectedHullArea(const Eigen::MatrixX3d& points, const Eigen::Vector3d& normal)
+double projectedHullArea(const Eigen::MatrixX3d& points, const Eigen::Vector3d& normal, bool* allOnHull)
 {
   const Eigen::Vector3d u = normal.unitOrthogonal();
   const Eigen::Vector3d v = normal.cross(u);
@@ -97,6 +98,30 @@ double projectedHullArea(const Eigen::MatrixX3d& points, const Eigen::Vector3d& 
     const Point2& a = hull[k];
     const Point2& b = hull[(k + 1) % hull.size()];
     twice += a.x() * b.y() - a.y() * b.x();
+  }
+  if (allOnHull)
+  {
+    *allOnHull = hull.size() >= 3;
+    double size = 0.0;
+    for (const Point2& p : hull)
+    {
+      size = std::max(size, std::abs(p.x() - hull[0].x()) + std::abs(p.y() - hull[0].y()));
+    }
+    const double tolerance = 1e-6 * size;
+    for (std::size_t i = 0; i < projected.size() && *allOnHull; ++i)
+    {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (std::size_t k = 0; k < hull.size(); ++k)
+      {
+        const Eigen::Vector2d a(hull[k].x(), hull[k].y());
+        const Eigen::Vector2d b(hull[(k + 1) % hull.size()].x(), hull[(k + 1) % hull.size()].y());
+        const Eigen::Vector2d p(projected[i].x(), projected[i].y());
+        const Eigen::Vector2d d = b - a;
+        const double t = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+        nearest = std::min(nearest, (p - a - t * d).norm());
+      }
+      *allOnHull = nearest <= tolerance;
+    }
   }
   return hull.size() < 3 ? 0.0 : 0.5 * std::abs(twice);
 }

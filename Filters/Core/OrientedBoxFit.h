@@ -34,6 +34,9 @@ OrientedBox canonicalBox(const OrientedBox& box);
 // The area of the convex hull of the points projected on the plane through
 // the origin normal to `normal` (a unit vector); 0 for fewer than 3 points
 // off a line.
-double projectedHullArea(const Eigen::MatrixX3d& points, const Eigen::Vector3d& normal);
+// With `allOnHull`, also whether every point lies on the hull's boundary
+// (to a millionth of its size): no point inside, as in a concave polygon's
+// reflex corners or a hole's rim.
+double projectedHullArea(const Eigen::MatrixX3d& points, const Eigen::Vector3d& normal, bool* allOnHull = nullptr);
 
 } // namespace mesh2fab

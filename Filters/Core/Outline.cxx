@@ -1,5 +1,7 @@
 #include "Outline.h"
 
+#include "OrientedBoxFit.h"
+
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
@@ -345,7 +347,8 @@ std::vector<std::vector<Eigen::Vector2d>> rasterOutline(const Eigen::MatrixX3d& 
 }
 
 // A plan that covers its convex hull once (the faces seen from one side add
-// up to the hull's area, to half a percent) is that hull, exactly and with
+// up to the hull's area, to half a percent, and every corner is on the hull)
+// is that hull, exactly and with
 // no raster: a board's rectangle, a disc, a lone triangle. Empty otherwise.
 std::vector<std::vector<Eigen::Vector2d>> convexOutline(const Eigen::MatrixX3d& local, const Eigen::MatrixX3i& faces)
 {
@@ -381,6 +384,19 @@ std::vector<std::vector<Eigen::Vector2d>> convexOutline(const Eigen::MatrixX3d& 
   const double hullArea = loop.size() >= 3 ? signedArea(loop) : 0.0;
   const double plan = std::max(up, down);
   if (!(hullArea > 0.0) || std::abs(plan - hullArea) > 0.005 * hullArea)
+  {
+    return {};
+  }
+  // No corner inside the hull: a fan across a concave outline covers more
+  // than the outline, so the areas alone can agree by chance.
+  Eigen::MatrixX3d corners(static_cast<Eigen::Index>(points.size()), 3);
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    corners.row(static_cast<Eigen::Index>(k)) << points[k].x(), points[k].y(), 0.0;
+  }
+  bool allOnHull = false;
+  projectedHullArea(corners, Eigen::Vector3d::UnitZ(), &allOnHull);
+  if (!allOnHull)
   {
     return {};
   }

@@ -1799,6 +1799,17 @@ Status reformModel(Model& model,
   {
     return Status::error("the target materials must list every part");
   }
+  auto tooMany = [&](int parts)
+  {
+    return Status::error("the model has " + std::to_string(parts) + " parts" +
+      (parts == model.numberOfParts() ? std::string() : " (of " + std::to_string(model.numberOfParts()) + " split into members)") +
+      "; reform takes at most " + std::to_string(options.maximumParts) +
+      " (an STL exported without its groups is a part per piece: export the model's parts as groups)");
+  };
+  if (model.numberOfParts() > options.maximumParts)
+  {
+    return tooMany(model.numberOfParts());
+  }
   if (options.fit != ReformFit::Design || !options.splitMembers)
   {
     return reformParts(model, targets, databaseModels, database, options, report, warnings, progress);
@@ -1807,6 +1818,10 @@ Status reformModel(Model& model,
   Model members = model;
   std::vector<int> origin;
   const int split = splitMembers(members, origin, &warnings);
+  if (members.numberOfParts() > options.maximumParts)
+  {
+    return tooMany(members.numberOfParts());
+  }
   if (split == 0)
   {
     return reformParts(model, targets, databaseModels, database, options, report, warnings, progress);

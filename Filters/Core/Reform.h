@@ -95,6 +95,10 @@ struct ReformOptions
   // original surface taken (belief propagation's own choice unless another
   // lies more than 10% closer); 1 keeps belief propagation's choice.
   int fitCandidates = 8;
+  // The most parts (after splitting into members) reform takes: past it a
+  // model is refused with its count, not left running for minutes (10,000
+  // loose parts take about 40 s on two cores; BenchmarkManyParts).
+  int maximumParts = 20000;
   double alpha = 0.1; // exponent of the contact term (equ:reform_all)
   double beta = 20.0; // exponent of the repetition term (equ:reform_all)
   SimilarityOptions similarity;

@@ -407,6 +407,15 @@ TEST(Reform, BadInput)
     reformModel(model, metal, wood, woodOnly, ReformOptions(), report, warnings);
   EXPECT_FALSE(status.ok());
   EXPECT_NE(status.message().find("no metal part"), std::string::npos);
+  // A model past the part limit is refused with its count, before any work.
+  ReformOptions few;
+  few.maximumParts = model.numberOfParts() - 1;
+  const Status refused = reformModel(model, metal, fixture().models, fixture().trained, few, report, warnings);
+  EXPECT_FALSE(refused.ok());
+  EXPECT_NE(refused.message().find("the model has " + std::to_string(model.numberOfParts()) +
+              " parts; reform takes at most " + std::to_string(few.maximumParts)),
+    std::string::npos)
+    << refused.message();
 }
 
 } // namespace
