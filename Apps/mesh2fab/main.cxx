@@ -57,6 +57,7 @@
 #include <csignal>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <iomanip>
@@ -195,8 +196,27 @@ std::string csvQuote(const std::string& text)
   return out + "\"";
 }
 
+// The output folder a run made: removed again, when the run ends, if it is
+// still empty (a run that failed or was stopped leaves no trace of itself;
+// a folder the user gave is never removed).
+struct MadeFolder
+{
+  std::string path;
+  ~MadeFolder()
+  {
+    if (!this->path.empty())
+    {
+      std::error_code ec;
+      if (std::filesystem::is_directory(this->path, ec) && std::filesystem::is_empty(this->path, ec) && !ec)
+      {
+        std::filesystem::remove(this->path, ec);
+      }
+    }
+  }
+};
+
 // Prepares the output folder; refuses a non-empty one unless overwriting is asked.
-bool prepareOutput(const std::string& folder, bool overwrite, std::string& error)
+bool prepareOutput(const std::string& folder, bool overwrite, std::string& error, MadeFolder& made)
 {
   if (vtksys::SystemTools::FileExists(folder))
   {
@@ -218,6 +238,10 @@ bool prepareOutput(const std::string& folder, bool overwrite, std::string& error
   {
     error = "cannot create the output folder '" + folder + "'";
     return false;
+  }
+  else
+  {
+    made.path = folder;
   }
   // Whether it can be written is found by making the staging folder of the
   // package (mesh2fab::StagedFolder), a new name that follows no link.
@@ -577,8 +601,9 @@ int runAnalyze(const CommonOptions& given, Stage stage)
   }
   // Written into a staging folder and moved into place when whole: a run
   // that fails or is stopped leaves the folder's previous package as it was.
+  MadeFolder made; // declared first: removed (if empty) after the staging folder
   mesh2fab::StagedFolder package;
-  if (!prepareOutput(given.out, given.overwrite, error) ||
+  if (!prepareOutput(given.out, given.overwrite, error, made) ||
     !beginPackage(given, package, options, error))
   {
     std::cerr << "mesh2fab: " << error << "\n";
@@ -884,8 +909,9 @@ int runGenerate(const CommonOptions& given, const GenerateOptions& generate)
     return ExitBadInput;
   }
   std::string error;
+  MadeFolder made; // declared first: removed (if empty) after the staging folder
   mesh2fab::StagedFolder package;
-  if (!prepareOutput(given.out, given.overwrite, error) ||
+  if (!prepareOutput(given.out, given.overwrite, error, made) ||
     !beginPackage(given, package, options, error))
   {
     std::cerr << "mesh2fab: " << error << "\n";

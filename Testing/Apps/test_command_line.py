@@ -111,6 +111,15 @@ for delay in (0.05, 0.3, 0.8, 1.5, 3.0, 6.0):
               json.loads(now["report.json"])["command"] == "reform", "a package after a late stop is not whole")
         whole = now
 check(stopped >= 2, "only %d of 6 runs were stopped before they ended" % stopped)
+# A run stopped before its package was whole leaves no folder it made.
+fresh = os.path.join(work, "stopped-fresh")
+process = subprocess.Popen([tool, "reform", chair, "--to", "metal", "--out", fresh, "--no-picture"],
+                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+time.sleep(0.5)
+process.send_signal(signals.SIGINT)
+output = process.communicate(timeout=300)[0]
+check(process.returncode == 0 or not os.path.exists(fresh),
+      "a stopped run (exit %d) left the folder it made: %s" % (process.returncode, os.listdir(fresh) if os.path.isdir(fresh) else fresh))
 
 # Part names as a file can give them: escape and control bytes, 300
 # characters, a group that appears twice with another between. Each is
@@ -290,6 +299,7 @@ for exponent in (100, -100):
                   "part %s %s at 2^%d: %s, not %s" % (r["part"], key, exponent, r[key], r1[key]))
     code, text = run("reform", folder, "--to", "metal", "--out", folder + "-guessed", "--no-picture")
     check(code == 2 and "furniture is 1 mm to 1 km" in text, "reform at 2^%d, unit guessed: %d %s" % (exponent, code, text))
+    check(not os.path.exists(folder + "-guessed"), "a refused reform left the folder it made")
     code, text = run("reform", folder, "--to", "metal", "--out", folder + "-reformed", "--no-picture",
                      "--mm-per-unit", repr(1000.0 / factor))
     check(code == 0, "reform at 2^%d, unit given: %d %s" % (exponent, code, text))
