@@ -482,7 +482,7 @@ bool placeOn(const Part& replacement,
     {
       there.push_back(originalIndex.squaredDistance(placed.row(r).transpose()));
     }
-    for (Eigen::Index r = 0; r < targetSamples.rows(); r += stride * step)
+    for (Eigen::Index r = 0; r < targetSamples.rows() && placed.rows() > 0; r += stride * step)
     {
       back.push_back((placed.rowwise() - targetSamples.row(r)).rowwise().squaredNorm().minCoeff());
     }
