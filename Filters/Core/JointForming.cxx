@@ -1208,6 +1208,35 @@ Status formJoints(Model& model,
     }
     return -1;
   };
+  // The floor, where the model says which way is up: no tenon passes
+  // through it (a tenon into a foot rail at floor level stops above it).
+  const Eigen::Vector3d floorUp =
+    model.up.squaredNorm() > 0.0 ? Eigen::Vector3d(model.up.normalized()) : Eigen::Vector3d::Zero();
+  double floorLevel = -std::numeric_limits<double>::infinity();
+  if (floorUp.squaredNorm() > 0.0)
+  {
+    floorLevel = std::numeric_limits<double>::infinity();
+    for (const Part& part : model.parts)
+    {
+      if (part.vertices.rows() > 0)
+      {
+        floorLevel = std::min(floorLevel, (part.vertices * floorUp).minCoeff());
+      }
+    }
+  }
+  // The longest a tenon from `shoulder` along unit `along` (its other sides
+  // `block`'s) may be and stay above the floor; infinite when it rises.
+  auto aboveFloor = [&](const OrientedBox& block, const Eigen::Vector3d& shoulder) -> double
+  {
+    const double descent = -block.axes.col(0).dot(floorUp);
+    if (!(descent > 1e-9) || !std::isfinite(floorLevel))
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+    const double sides = 0.5 * (block.extent[1] * std::abs(block.axes.col(1).dot(floorUp)) +
+                                 block.extent[2] * std::abs(block.axes.col(2).dot(floorUp)));
+    return (shoulder.dot(floorUp) - sides - floorLevel) / descent;
+  };
   const std::size_t count = model.contacts.size();
   // Parts held together by joints (contacts of a joint type other than none):
   // a pair tagged none may rest on each other only where something else holds
@@ -1324,6 +1353,22 @@ Status formJoints(Model& model,
             ? entered(boxMesh(b.center, b.axes, inner), tenonPart, mortisePart)
             : -1;
         };
+        // Through the floor: cut back to stay above it (a third of its
+        // length at least).
+        {
+          const Eigen::Vector3d shoulder = block.center - 0.5 * block.extent[0] * block.axes.col(0);
+          const double longest = aboveFloor(block, shoulder);
+          if (longest < block.extent[0])
+          {
+            if (!(longest >= 0.35 * block.extent[0]))
+            {
+              skip("its tenon would pass through the floor");
+              continue;
+            }
+            block.extent[0] = longest;
+            block.center = shoulder + 0.5 * longest * block.axes.col(0);
+          }
+        }
         int blocker = collision(mortisePart, block);
         int intruded = blocker >= 0 ? -1 : third(block);
         if (blocker >= 0 || intruded >= 0)

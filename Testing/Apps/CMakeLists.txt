@@ -8,7 +8,7 @@ set_tests_properties(Mesh2Fab.App.CommandLine PROPERTIES LABELS "render" RESOURC
 # with the default fitting: the README's demo (the STEFAN chair to metal) on
 # every goal of the report; and a fixed subset of the shared IKEA set (chairs,
 # tables, desks, a shelf, a bench, a plant stand), to wood and to metal, on the
-# shares of runs this build reaches (measured over the subset: all 26 runs
+# shares of runs this build reaches (measured over the subset: all 28 runs
 # pass every goal: shape, box, floor, floating, closed, stock, no pair
 # overlapping by more than 0.5%, no joints colliding, every contact
 # joined), less one run, so that a change that loses designs fails. The
@@ -23,6 +23,6 @@ add_test(NAME Mesh2Fab.Quality.RealModels
   COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/Scripts/quality_report.py" "${mesh2fab_shared_data}"
     --mesh2fab "$<TARGET_FILE:mesh2fab>" --fit design --gate --skip-missing --jobs 2
     --shares shape=0.96,box=0.96,floor=0.96,floating=0.96,closed=0.96,stock=0.96,interference=0.96,collision=0.96,joined=0.96
-    --models Chair/stefan Chair/skogsta_2 Chair/norraker Chair/sigurd Table/jokkmokk Table/lack
+    --models Chair/stefan Chair/skogsta_2 Chair/norraker Chair/sigurd Chair/applaro_3 Table/jokkmokk Table/lack
       Table/bjorkudden Table/nesna Desk/fredrik Desk/alex Shelf/laiva Bench/sjalland Misc/satsumas)
 set_tests_properties(Mesh2Fab.Quality.RealModels PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 1200)
