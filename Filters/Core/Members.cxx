@@ -205,22 +205,7 @@ double medianHalfWidth(const std::vector<double>& edge, const std::vector<int>& 
 
 bool convexPlan(const Part& part, const OrientedBox& box)
 {
-  const Eigen::Vector3d normal = box.axes.col(2);
-  double up = 0.0, down = 0.0;
-  for (Eigen::Index f = 0; f < part.faces.rows(); ++f)
-  {
-    const Eigen::Vector3d a = part.vertices.row(part.faces(f, 0)).transpose();
-    const Eigen::Vector3d b = part.vertices.row(part.faces(f, 1)).transpose();
-    const Eigen::Vector3d c = part.vertices.row(part.faces(f, 2)).transpose();
-    const double projected = 0.5 * (b - a).cross(c - a).dot(normal);
-    (projected > 0.0 ? up : down) += std::abs(projected);
-  }
-  // Every corner on the hull (none inside, as a concave outline's reflex
-  // corners or a hole's rim are) and the faces covering it: a fan across a
-  // concave outline covers more than the outline, so area alone can mislead.
-  bool allOnHull = false;
-  const double hull = projectedHullArea(referencedVertices(part.vertices, part.faces), normal, &allOnHull);
-  return hull > 0.0 && allOnHull && std::max(up, down) >= 0.9 * hull;
+  return planCover(part.vertices, part.faces, box.axes, 0.9).cornersOnHull;
 }
 
 std::vector<std::vector<int>> skeletonFrameMembers(const Part& part)

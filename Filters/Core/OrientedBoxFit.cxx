@@ -80,50 +80,71 @@ OrientedBox refineAroundAxis(const Eigen::MatrixX3d& points, const Eigen::Matrix
 }
 } // namespace
 
-double projectedHullArea(const Eigen::MatrixX3d& points, const Eigen::Vector3d& normal, bool* allOnHull)
+PlanCover planCover(const Eigen::MatrixX3d& vertices,
+  const Eigen::MatrixX3i& faces,
+  const Eigen::Matrix3d& axes,
+  double minimumCover)
 {
-  const Eigen::Vector3d u = normal.unitOrthogonal();
-  const Eigen::Vector3d v = normal.cross(u);
-  std::vector<Point2> projected;
-  projected.reserve(static_cast<std::size_t>(points.rows()));
-  for (Eigen::Index i = 0; i < points.rows(); ++i)
+  PlanCover cover;
+  const Eigen::MatrixX3d local = vertices * axes;
+  double up = 0.0, down = 0.0;
+  std::vector<char> used(static_cast<std::size_t>(vertices.rows()), 0);
+  for (Eigen::Index f = 0; f < faces.rows(); ++f)
   {
-    projected.emplace_back(points.row(i).dot(u.transpose()), points.row(i).dot(v.transpose()));
+    const Eigen::Vector2d a = local.row(faces(f, 0)).head<2>().transpose();
+    const Eigen::Vector2d b = local.row(faces(f, 1)).head<2>().transpose();
+    const Eigen::Vector2d c = local.row(faces(f, 2)).head<2>().transpose();
+    const double area = 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
+    (area > 0.0 ? up : down) += std::abs(area);
+    for (int k = 0; k < 3; ++k)
+    {
+      used[static_cast<std::size_t>(faces(f, k))] = 1;
+    }
   }
-  std::vector<Point2> hull;
+  cover.faceArea = std::max(up, down);
+  std::vector<Point2> projected, hull;
+  for (Eigen::Index v = 0; v < local.rows(); ++v)
+  {
+    if (used[static_cast<std::size_t>(v)])
+    {
+      projected.emplace_back(local(v, 0), local(v, 1));
+    }
+  }
   CGAL::convex_hull_2(projected.begin(), projected.end(), std::back_inserter(hull));
-  double twice = 0.0;
+  if (hull.size() < 3)
+  {
+    return cover;
+  }
+  double twice = 0.0, size = 0.0;
   for (std::size_t k = 0; k < hull.size(); ++k)
   {
     const Point2& a = hull[k];
     const Point2& b = hull[(k + 1) % hull.size()];
     twice += a.x() * b.y() - a.y() * b.x();
+    size = std::max(size, std::abs(a.x() - hull[0].x()) + std::abs(a.y() - hull[0].y()));
+    cover.hull.emplace_back(a.x(), a.y());
   }
-  if (allOnHull)
+  cover.hullArea = 0.5 * std::abs(twice);
+  if (!(cover.hullArea > 0.0) || cover.faceArea < minimumCover * cover.hullArea)
   {
-    *allOnHull = hull.size() >= 3;
-    double size = 0.0;
-    for (const Point2& p : hull)
-    {
-      size = std::max(size, std::abs(p.x() - hull[0].x()) + std::abs(p.y() - hull[0].y()));
-    }
-    const double tolerance = 1e-6 * size;
-    for (std::size_t i = 0; i < projected.size() && *allOnHull; ++i)
-    {
-      double nearest = std::numeric_limits<double>::infinity();
-      for (std::size_t k = 0; k < hull.size(); ++k)
-      {
-        const Eigen::Vector2d a(hull[k].x(), hull[k].y());
-        const Eigen::Vector2d b(hull[(k + 1) % hull.size()].x(), hull[(k + 1) % hull.size()].y());
-        const Eigen::Vector2d p(projected[i].x(), projected[i].y());
-        const Eigen::Vector2d d = b - a;
-        const double t = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
-        nearest = std::min(nearest, (p - a - t * d).norm());
-      }
-      *allOnHull = nearest <= tolerance;
-    }
+    return cover;
   }
-  return hull.size() < 3 ? 0.0 : 0.5 * std::abs(twice);
+  const double tolerance = 1e-6 * size;
+  cover.cornersOnHull = true;
+  for (std::size_t i = 0; i < projected.size() && cover.cornersOnHull; ++i)
+  {
+    const Eigen::Vector2d p(projected[i].x(), projected[i].y());
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k < cover.hull.size() && nearest > tolerance; ++k)
+    {
+      const Eigen::Vector2d& a = cover.hull[k];
+      const Eigen::Vector2d d = cover.hull[(k + 1) % cover.hull.size()] - a;
+      const double t = d.squaredNorm() > 0.0 ? std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+      nearest = std::min(nearest, (p - a - t * d).norm());
+    }
+    cover.cornersOnHull = nearest <= tolerance;
+  }
+  return cover;
 }
 
 OrientedBox canonicalBox(const OrientedBox& box)

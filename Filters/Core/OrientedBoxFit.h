@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include <vector>
+
 namespace mesh2fab
 {
 
@@ -31,12 +33,23 @@ OrientedBox fitOrientedBox(const Eigen::MatrixX3d& points,
 // The box with axes re-ordered by descending extent and made right-handed.
 OrientedBox canonicalBox(const OrientedBox& box);
 
-// The area of the convex hull of the points projected on the plane through
-// the origin normal to `normal` (a unit vector); 0 for fewer than 3 points
-// off a line.
-// With `allOnHull`, also whether every point lies on the hull's boundary
-// (to a millionth of its size): no point inside, as in a concave polygon's
-// reflex corners or a hole's rim.
-double projectedHullArea(const Eigen::MatrixX3d& points, const Eigen::Vector3d& normal, bool* allOnHull = nullptr);
+// How a set of faces covers its convex hull, seen along axes.col(2), in
+// the coordinates along axes.col(0) and axes.col(1): the hull (counter-
+// clockwise), its area, the faces' area on the side that sees more of them,
+// and whether every corner the faces use lies on the hull's boundary (to a
+// millionth of its size; no reflex corner of a concave outline, no hole's
+// rim). The corners are checked only where `minimumCover` (a fraction of the
+// hull's area) is reached; otherwise cornersOnHull is false.
+struct PlanCover
+{
+  std::vector<Eigen::Vector2d> hull;
+  double hullArea = 0.0;
+  double faceArea = 0.0;
+  bool cornersOnHull = false;
+};
+PlanCover planCover(const Eigen::MatrixX3d& vertices,
+  const Eigen::MatrixX3i& faces,
+  const Eigen::Matrix3d& axes,
+  double minimumCover);
 
 } // namespace mesh2fab

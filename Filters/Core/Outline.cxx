@@ -6,7 +6,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
-#include <CGAL/convex_hull_2.h>
 
 #include <algorithm>
 #include <array>
@@ -352,55 +351,12 @@ std::vector<std::vector<Eigen::Vector2d>> rasterOutline(const Eigen::MatrixX3d& 
 // no raster: a board's rectangle, a disc, a lone triangle. Empty otherwise.
 std::vector<std::vector<Eigen::Vector2d>> convexOutline(const Eigen::MatrixX3d& local, const Eigen::MatrixX3i& faces)
 {
-  using K = CGAL::Exact_predicates_inexact_constructions_kernel;
-  double up = 0.0, down = 0.0;
-  std::vector<char> used(static_cast<std::size_t>(local.rows()), 0);
-  for (Eigen::Index f = 0; f < faces.rows(); ++f)
-  {
-    const Eigen::Vector2d a = local.row(faces(f, 0)).head<2>().transpose();
-    const Eigen::Vector2d b = local.row(faces(f, 1)).head<2>().transpose();
-    const Eigen::Vector2d c = local.row(faces(f, 2)).head<2>().transpose();
-    const double area = 0.5 * ((b - a).x() * (c - a).y() - (b - a).y() * (c - a).x());
-    (area > 0.0 ? up : down) += std::abs(area);
-    for (int k = 0; k < 3; ++k)
-    {
-      used[static_cast<std::size_t>(faces(f, k))] = 1;
-    }
-  }
-  std::vector<K::Point_2> points, hull;
-  for (Eigen::Index v = 0; v < local.rows(); ++v)
-  {
-    if (used[static_cast<std::size_t>(v)])
-    {
-      points.emplace_back(local(v, 0), local(v, 1));
-    }
-  }
-  CGAL::convex_hull_2(points.begin(), points.end(), std::back_inserter(hull));
-  std::vector<Eigen::Vector2d> loop;
-  for (const auto& p : hull)
-  {
-    loop.emplace_back(p.x(), p.y());
-  }
-  const double hullArea = loop.size() >= 3 ? signedArea(loop) : 0.0;
-  const double plan = std::max(up, down);
-  if (!(hullArea > 0.0) || std::abs(plan - hullArea) > 0.005 * hullArea)
+  const PlanCover cover = planCover(local, faces, Eigen::Matrix3d::Identity(), 0.995);
+  if (!cover.cornersOnHull || cover.faceArea > 1.005 * cover.hullArea)
   {
     return {};
   }
-  // No corner inside the hull: a fan across a concave outline covers more
-  // than the outline, so the areas alone can agree by chance.
-  Eigen::MatrixX3d corners(static_cast<Eigen::Index>(points.size()), 3);
-  for (std::size_t k = 0; k < points.size(); ++k)
-  {
-    corners.row(static_cast<Eigen::Index>(k)) << points[k].x(), points[k].y(), 0.0;
-  }
-  bool allOnHull = false;
-  projectedHullArea(corners, Eigen::Vector3d::UnitZ(), &allOnHull);
-  if (!allOnHull)
-  {
-    return {};
-  }
-  return { loop };
+  return { cover.hull };
 }
 
 } // namespace
