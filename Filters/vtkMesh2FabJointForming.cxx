@@ -72,6 +72,7 @@ int vtkMesh2FabJointForming::RequestData(vtkInformation* vtkNotUsed(request),
   this->AddedParts = static_cast<int>(report.addedParts.size());
   this->TrimmedParts = static_cast<int>(report.trimmedParts.size());
   this->OverlappingPairs = static_cast<int>(report.overlappingContacts.size());
+  this->MovedParts = static_cast<int>(report.movedParts.size());
   if (report.formedParts.empty() && report.addedParts.empty())
   {
     mesh2fab::WriteStageOutputs(read, output, graph);

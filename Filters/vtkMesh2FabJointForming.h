@@ -92,6 +92,7 @@ public:
   vtkGetMacro(AddedParts, int);
   vtkGetMacro(TrimmedParts, int);
   vtkGetMacro(OverlappingPairs, int);
+  vtkGetMacro(MovedParts, int);
   ///@}
 
 protected:
@@ -113,6 +114,7 @@ protected:
   bool TrimOverlaps = true;
   int TrimmedParts = 0;
   int OverlappingPairs = 0;
+  int MovedParts = 0;
 
 private:
   vtkMesh2FabJointForming(const vtkMesh2FabJointForming&) = delete;

@@ -588,9 +588,11 @@ enum class Stage
 int runAnalyze(const CommonOptions& given, Stage stage)
 {
   CommonOptions options = given;
-  const bool suggest = stage != Stage::Analyze;
+  // Reform to one material gives every part its target: no suggestion is needed.
+  const bool suggest =
+    stage == Stage::Suggest || (stage == Stage::Reform && options.to != "wood" && options.to != "metal");
   nlohmann::json report;
-  report["command"] = stage == Stage::Reform ? "reform" : (suggest ? "suggest" : "analyze");
+  report["command"] = stage == Stage::Reform ? "reform" : (stage == Stage::Suggest ? "suggest" : "analyze");
   report["input"] = options.input;
   report["version"] = "0.1.0";
   std::string error;
@@ -665,9 +667,14 @@ int runAnalyze(const CommonOptions& given, Stage stage)
   vtkNew<vtkMesh2FabReform> reform;
   if (stage == Stage::Reform)
   {
-    reform->SetInputConnection(suggestion->GetOutputPort());
+    reform->SetInputConnection(suggest ? suggestion->GetOutputPort() : analysis->GetOutputPort());
     if (!options.database.empty())
     {
+      if (!suggest)
+      {
+        database->SetFileName(options.database.c_str());
+        listener.watch(database);
+      }
       reform->SetInputConnection(1, database->GetOutputPort());
     }
     reform->SetTarget(options.to == "wood" ? vtkMesh2FabReform::TO_WOOD
@@ -774,6 +781,7 @@ int runAnalyze(const CommonOptions& given, Stage stage)
       report["added_parts"] = forming->GetAddedParts();
       report["trimmed_parts"] = forming->GetTrimmedParts();
       report["overlapping_pairs"] = forming->GetOverlappingPairs();
+      report["moved_parts"] = forming->GetMovedParts();
       // How every contact is joined (cut, marked, fitted), or why it is not.
       nlohmann::json statuses = nlohmann::json::object();
       if (auto* status = vtkStringArray::SafeDownCast(
@@ -856,7 +864,7 @@ int runAnalyze(const CommonOptions& given, Stage stage)
   {
     picture.markers = vtkPolyData::SafeDownCast(forming->GetOutputDataObject(2));
   }
-  if (suggest)
+  if (stage != Stage::Analyze)
   {
     picture.colorBy = mesh2fab::ColorBy::Material;
   }

@@ -999,6 +999,136 @@ Status formJoints(Model& model,
     report.trimmedVolume += before - bestKept;
     return true;
   };
+  // A part that passes through the other where neither can be trimmed (a
+  // sheet seat laid across its rails and sunk into them, a rail through a
+  // panel's thickness) is moved out of it: along one of the two parts' box
+  // axes, either way, by the least distance (at least the depth of their
+  // exact intersection that way, found by bisection) after which their
+  // exact intersection (CGAL) is gone. The shortest such move that takes
+  // nothing below the floor and enters no other part is made, up to
+  // maxMoveFraction of the model's size.
+  auto moveApart = [&](int i, int j, double margin) -> bool
+  {
+    Mesh a = *solid(i), b = *solid(j), common;
+    if (!PMP::corefine_and_compute_intersection(a, b, common) || common.is_empty())
+    {
+      return false;
+    }
+    Eigen::MatrixX3d corners(static_cast<Eigen::Index>(common.number_of_vertices()), 3);
+    Eigen::Index row = 0;
+    for (const auto v : common.vertices())
+    {
+      const Point& q = common.point(v);
+      corners.row(row++) = Eigen::RowVector3d(CGAL::to_double(q.x()), CGAL::to_double(q.y()), CGAL::to_double(q.z()));
+    }
+    const double smaller = std::min(volumeOf(*solid(i)), volumeOf(*solid(j)));
+    auto translated = [&](int p, const Eigen::Vector3d& t)
+    {
+      Mesh moved = *solid(p);
+      const Kernel::Vector_3 shift(t.x(), t.y(), t.z());
+      for (const auto v : moved.vertices())
+      {
+        moved.point(v) = moved.point(v) + shift;
+      }
+      return moved;
+    };
+    auto clears = [&](int p, const Eigen::Vector3d& t)
+    {
+      Mesh x = translated(p, t), y = *solid(p == i ? j : i), left;
+      return PMP::corefine_and_compute_intersection(x, y, left) &&
+        (left.is_empty() || volumeOf(left) <= options.trimTolerance * smaller);
+    };
+    struct Move
+    {
+      double distance;
+      int part;
+      Eigen::Vector3d direction;
+    };
+    std::vector<Move> moves;
+    const double farthest = options.maxMoveFraction * model.scale;
+    for (const int p : { i, j })
+    {
+      const OrientedBox& box = model.parts[static_cast<std::size_t>(p)].box;
+      for (int k = 0; k < 3; ++k)
+      {
+        const Eigen::Vector3d axis = box.axes.col(k);
+        // Either way: the shortest move that clears wins.
+        for (const double sign : { 1.0, -1.0 })
+        {
+          const Eigen::Vector3d direction = sign * axis;
+          // At least the intersection's depth that way; found by bisection
+          // to a fiftieth of the farthest move.
+          const Eigen::VectorXd along = corners * axis;
+          double near = along.maxCoeff() - along.minCoeff(), far = farthest;
+          if (!(near < far) || !clears(p, far * direction))
+          {
+            continue;
+          }
+          if (clears(p, near * direction))
+          {
+            far = near;
+          }
+          while (far - near > 0.02 * farthest)
+          {
+            const double mid = 0.5 * (near + far);
+            (clears(p, mid * direction) ? far : near) = mid;
+          }
+          moves.push_back({ far + margin, p, direction });
+        }
+      }
+    }
+    std::sort(moves.begin(), moves.end(), [](const Move& x, const Move& y) { return x.distance < y.distance; });
+    // Nothing moved below the floor, where the model says which way is up.
+    const Eigen::Vector3d up =
+      model.up.squaredNorm() > 0.0 ? Eigen::Vector3d(model.up.normalized()) : Eigen::Vector3d::Zero();
+    double floor = std::numeric_limits<double>::infinity();
+    for (const Part& part : model.parts)
+    {
+      if (up.squaredNorm() > 0.0 && part.vertices.rows() > 0)
+      {
+        floor = std::min(floor, (part.vertices * up).minCoeff());
+      }
+    }
+    for (const Move& move : moves)
+    {
+      const int other = move.part == i ? j : i;
+      const Eigen::Vector3d t = move.distance * move.direction;
+      const Part& mover = model.parts[static_cast<std::size_t>(move.part)];
+      if (std::isfinite(floor) && (mover.vertices * up).minCoeff() + t.dot(up) < floor - margin)
+      {
+        continue;
+      }
+      Mesh moved = translated(move.part, t);
+      // No other part entered that it was not in already.
+      const Probe now(moved, 1000);
+      const Probe& before = probe(move.part);
+      bool enters = false;
+      for (int r = 0; r < model.numberOfParts() && !enters; ++r)
+      {
+        if (r == move.part || r == other || !solid(r))
+        {
+          continue;
+        }
+        const Probe& them = probe(r);
+        enters = (now.holdsSomeOf(them, margin) || them.holdsSomeOf(now, margin)) &&
+          !(before.holdsSomeOf(them, margin) || them.holdsSomeOf(before, margin));
+      }
+      if (enters)
+      {
+        continue;
+      }
+      *solids[static_cast<std::size_t>(move.part)] = std::move(moved);
+      probes[static_cast<std::size_t>(move.part)].reset();
+      changed.insert(move.part);
+      Part& part = model.parts[static_cast<std::size_t>(move.part)];
+      toPart(*solids[static_cast<std::size_t>(move.part)], part);
+      part.box.center += t;
+      report.movedParts.push_back(move.part);
+      report.movedDistances.push_back(move.distance);
+      return true;
+    }
+    return false;
+  };
   if (options.trimOverlaps)
   {
     const double margin = 1e-6 * model.scale;
@@ -1096,6 +1226,13 @@ Status formJoints(Model& model,
         report.trimmedContacts.push_back(static_cast<int>(c));
         report.trimmedParts.push_back(outer);
         report.notes[c] = name(outer) + " pocketed to house " + name(inner);
+        trimmed = true;
+      }
+      if (!trimmed && moveApart(i, j, margin))
+      {
+        report.movedContacts.push_back(static_cast<int>(c));
+        report.notes[c] = name(report.movedParts.back()) + " moved out of " +
+          name(report.movedParts.back() == i ? j : i) + " to rest against it";
         trimmed = true;
       }
       if (!trimmed)

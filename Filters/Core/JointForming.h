@@ -83,6 +83,9 @@ struct JointFormingOptions
   // part means it passes through (the other part is notched instead);
   // smaller pieces are cut off with the trim.
   double maxOverhangFraction = 0.1;
+  // A part that passes through the other where neither can be trimmed is
+  // moved out of it, by at most this fraction of the model's size.
+  double maxMoveFraction = 0.02;
   // Part refinement before the cuts (its `sizes` are taken from above).
   bool refine = true;
   PartRefinementOptions refinement;
@@ -106,6 +109,11 @@ struct JointFormingReport
   std::vector<int> trimmedContacts;
   std::vector<int> trimmedParts;
   double trimmedVolume = 0.0;
+  // Contacts whose parts passed through each other and were moved apart:
+  // the part moved and how far (model units).
+  std::vector<int> movedContacts;
+  std::vector<int> movedParts;
+  std::vector<double> movedDistances;
   std::vector<int> overlappingContacts;
   // Per contact: "cut", "marked" (welds, fasteners), "fitted" (hardware such
   // as cam locks and hinges), "rests" (tagged none, and the two parts are

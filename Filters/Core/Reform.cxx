@@ -13,6 +13,7 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
+#include <functional>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -419,7 +420,7 @@ bool placeOn(const Part& replacement,
   const bool bent = replacement.shapeClass == ShapeClass::Curvilinear ||
     (fit.shapeClass == ShapeClass::Curvilinear && replacement.shapeClass == ShapeClass::Planar &&
       !fit.outline.loops.empty() && fit.outline.area < 0.5 * to.extent[0] * to.extent[1]);
-  const bool keep = !thinOriginal || stock.formFor(target, t * toMm, (bent ? t : w) * toMm, true) != nullptr;
+  bool keep = !thinOriginal || stock.formFor(target, t * toMm, (bent ? t : w) * toMm, true) != nullptr;
   if (!keep)
   {
     double nt = 0.0, nw = 0.0;
@@ -428,6 +429,20 @@ bool placeOn(const Part& replacement,
     stock.nearest(target, rt, bar ? rw : (bent ? rt : w * toMm), nt, nw);
     t = nt / toMm;
     w = bent ? w : nw / toMm;
+  }
+  // A bulky original is filled at its own section where some stock form has
+  // it (a glued-up block, plate, a large hollow section), else at the
+  // nearest such section, centred on it.
+  Eigen::Vector3d filled = to.extent;
+  const bool movedIntoStock = !thinOriginal &&
+    stock.formFor(target, to.extent[2] * toMm, to.extent[1] * toMm) == nullptr;
+  if (movedIntoStock)
+  {
+    double nt = 0.0, nw = 0.0;
+    stock.nearest(target, to.extent[2] * toMm, to.extent[1] * toMm, nt, nw, nullptr, true);
+    filled[2] = nt / toMm;
+    filled[1] = nw / toMm;
+    keep = false;
   }
   // Which of the replacement's sides are the material's, and their sizes.
   Eigen::Vector3d defined = Eigen::Vector3d::Constant(-1.0);
@@ -457,7 +472,7 @@ bool placeOn(const Part& replacement,
     {
       int k = 0;
       map.col(j).cwiseAbs().maxCoeff(&k);
-      const double size = defined[j] >= 0.0 ? defined[j] : to.extent[k];
+      const double size = defined[j] >= 0.0 ? defined[j] : filled[k];
       scale[j] = from.extent[j] > 0.0 ? size / from.extent[j] : 1.0;
     }
     // Replacement-box coordinates to world: scale, map into the original box, rotate.
@@ -778,13 +793,19 @@ int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings)
     }
     auto groups = partMembers(refined, true);
     bool dropped = false; // a stray sheet was left out
-    // A member without depth (a cap or face of the mesh, far thinner than
-    // the part) next to a member is no member: it joins that member.
-    if (groups.size() >= 2)
+    // Groups that are no members (told by `noMember` from their box) join
+    // the nearest member within twice the part's depth; one farther away
+    // stays a piece of its own where `keepApart` says so, else it is left out.
+    auto absorb = [&](const std::function<bool(const OrientedBox&)>& noMember,
+                    const std::function<bool(std::size_t, double)>& keepApart)
     {
+      if (groups.size() < 2)
+      {
+        return;
+      }
       std::vector<Eigen::Vector3d> centre(groups.size());
       std::vector<AlignedBox> extent(groups.size());
-      std::vector<char> flat(groups.size(), 0);
+      std::vector<char> absorbed(groups.size(), 0);
       for (std::size_t g = 0; g < groups.size(); ++g)
       {
         Eigen::MatrixX3d corners(3 * static_cast<Eigen::Index>(groups[g].size()), 3);
@@ -797,61 +818,75 @@ int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings)
         }
         centre[g] = corners.colwise().mean().transpose();
         extent[g] = boundingBox(corners);
-        flat[g] = fitOrientedBox(corners, OrientedBoxOptions()).extent[2] < 0.1 * depth ? 1 : 0;
+        absorbed[g] = noMember(fitOrientedBox(corners, OrientedBoxOptions())) ? 1 : 0;
       }
-      std::vector<std::vector<int>> deep;
-      std::vector<std::size_t> deepSource;
+      std::vector<std::vector<int>> kept;
+      std::vector<std::size_t> source;
       for (std::size_t g = 0; g < groups.size(); ++g)
       {
-        if (!flat[g])
+        if (!absorbed[g])
         {
-          deep.push_back(groups[g]);
-          deepSource.push_back(g);
+          kept.push_back(groups[g]);
+          source.push_back(g);
         }
       }
-      if (!deep.empty() && deep.size() < groups.size())
+      if (kept.empty() || kept.size() == groups.size())
       {
-        for (std::size_t g = 0; g < groups.size(); ++g)
+        return;
+      }
+      const std::size_t members = kept.size();
+      for (std::size_t g = 0; g < groups.size(); ++g)
+      {
+        if (!absorbed[g])
         {
-          if (!flat[g])
+          continue;
+        }
+        std::size_t nearest = 0;
+        double distance = std::numeric_limits<double>::infinity();
+        for (std::size_t k = 0; k < members; ++k)
+        {
+          const AlignedBox& b = extent[source[k]];
+          const double e = (centre[g].cwiseMax(b.min).cwiseMin(b.max) - centre[g]).norm();
+          if (e < distance)
           {
-            continue;
-          }
-          std::size_t nearest = 0;
-          double distance = std::numeric_limits<double>::infinity();
-          for (std::size_t d = 0; d < deep.size(); ++d)
-          {
-            const AlignedBox& b = extent[deepSource[d]];
-            const double e = (centre[g].cwiseMax(b.min).cwiseMin(b.max) - centre[g]).norm();
-            if (e < distance)
-            {
-              distance = e;
-              nearest = d;
-            }
-          }
-          if (distance <= 2.0 * depth)
-          {
-            deep[nearest].insert(deep[nearest].end(), groups[g].begin(), groups[g].end());
-          }
-          else if (warnings)
-          {
-            // A sheet of no thickness far from every member (a label, a
-            // stray face): nothing to make, and no member's surface.
-            std::ostringstream text;
-            text << "part '" << given.name << "': a flat piece of no thickness (" << groups[g].size()
-                 << " faces), " << distance << " from its members, is no member and is left out";
-            warnings->push_back(text.str());
-            dropped = true;
-          }
-          else
-          {
-            deep.push_back(groups[g]); // without a caller to tell, it stays apart
-            deepSource.push_back(g);
+            distance = e;
+            nearest = k;
           }
         }
-        groups = std::move(deep);
+        if (distance <= 2.0 * depth)
+        {
+          kept[nearest].insert(kept[nearest].end(), groups[g].begin(), groups[g].end());
+        }
+        else if (keepApart(g, distance))
+        {
+          kept.push_back(groups[g]);
+        }
       }
-    }
+      groups = std::move(kept);
+    };
+    // A member without depth (a cap or face of the mesh, far thinner than
+    // the part) next to a member is no member: it joins that member.
+    absorb([&](const OrientedBox& b) { return b.extent[2] < 0.1 * depth; },
+      [&](std::size_t g, double distance)
+      {
+        if (!warnings)
+        {
+          return true; // without a caller to tell, it stays apart
+        }
+        // A sheet of no thickness far from every member (a label, a
+        // stray face): nothing to make, and no member's surface.
+        std::ostringstream text;
+        text << "part '" << given.name << "': a flat piece of no thickness (" << groups[g].size()
+             << " faces), " << distance << " from its members, is no member and is left out";
+        warnings->push_back(text.str());
+        dropped = true;
+        return false;
+      });
+    // A short member (a tube leg's bent foot, the hook where a leg meets a
+    // top ring, a spacer: under a sixth of the part's length) that meets a
+    // member is no member but the end of the one nearest it.
+    absorb([&](const OrientedBox& b) { return b.extent[0] < box.extent[0] / 6.0; },
+      [](std::size_t, double) { return true; });
     if (groups.size() >= 2 && refined.faces.rows() > given.faces.rows())
     {
       std::vector<int> groupOf(static_cast<std::size_t>(given.faces.rows()), -1);

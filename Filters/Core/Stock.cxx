@@ -14,11 +14,11 @@
 namespace mesh2fab
 {
 
-const StockForm* StockTable::formFor(Material material, double t, double w, bool structural) const
+const StockForm* StockTable::formFor(Material material, double t, double w, bool chosen) const
 {
   for (const StockForm& form : this->forms)
   {
-    if (form.material == material && (form.structural || !structural) && form.admits(t, w))
+    if (form.material == material && ((form.structural && form.reform) || !chosen) && form.admits(t, w))
     {
       return &form;
     }
@@ -27,7 +27,7 @@ const StockForm* StockTable::formFor(Material material, double t, double w, bool
 }
 
 void StockTable::nearest(
-  Material material, double t, double w, double& nt, double& nw, const StockForm** chosen) const
+  Material material, double t, double w, double& nt, double& nw, const StockForm** chosen, bool solid) const
 {
   nt = t;
   nw = w;
@@ -40,11 +40,23 @@ void StockTable::nearest(
   { return std::max(range[0], std::min(range[1], v)); };
   for (const StockForm& form : this->forms)
   {
-    if (form.material != material || !form.structural)
+    if (form.material != material || !form.structural || !(form.reform || solid))
     {
       continue;
     }
-    const double ct = clamp(t, form.thickness), cw = clamp(w, form.width);
+    double ct = clamp(t, form.thickness), cw = clamp(w, form.width);
+    if (cw > form.maximumAspect * ct)
+    {
+      // Meet the aspect halfway (in logs), then within the ranges again.
+      const double excess = std::sqrt(cw / (form.maximumAspect * ct));
+      ct = clamp(ct * excess, form.thickness);
+      cw = std::max(form.width[0], std::min(cw / excess, form.maximumAspect * ct));
+      ct = std::max(ct, std::min(form.thickness[1], cw / form.maximumAspect));
+      if (!form.admits(std::min(ct, cw), std::max(ct, cw)))
+      {
+        continue; // no section of this form near
+      }
+    }
     const double a = ct > 0.0 && t > 0.0 ? std::log(ct / t) : 0.0;
     const double b = cw > 0.0 && w > 0.0 ? std::log(cw / w) : 0.0;
     const double cost = a * a + b * b;
@@ -122,13 +134,24 @@ Status parseStockTable(const std::string& jsonText, const std::string& fileName,
             "\" must be 0 < min <= max, finite");
         }
       }
-      if (f.contains("structural"))
+      for (const char* key : { "structural", "reform" })
       {
-        if (!f["structural"].is_boolean())
+        if (f.contains(key))
         {
-          return fail(where + " ('" + form.name + "'): \"structural\" must be true or false");
+          if (!f[key].is_boolean())
+          {
+            return fail(where + " ('" + form.name + "'): \"" + key + "\" must be true or false");
+          }
+          (std::string(key) == "reform" ? form.reform : form.structural) = f[key].get<bool>();
         }
-        form.structural = f["structural"].get<bool>();
+      }
+      if (f.contains("maximum_aspect"))
+      {
+        if (!f["maximum_aspect"].is_number() || !(f["maximum_aspect"].get<double>() >= 1.0))
+        {
+          return fail(where + " ('" + form.name + "'): \"maximum_aspect\" must be a number of at least 1");
+        }
+        form.maximumAspect = f["maximum_aspect"].get<double>();
       }
       table.forms.push_back(form);
     }

@@ -15,6 +15,7 @@
 #include "Model.h"
 #include "Status.h"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,13 +31,21 @@ struct StockForm
   // False for stock that holds parts together but carries no load as a
   // member (dowels): reform does not give a replaced member its section.
   bool structural = true;
+  // False for stock a solid part of its size is made of but no replaced
+  // member is given (steel plate, glued laminated blocks: a board reformed to
+  // metal becomes sheet, not a slab): reform does not choose its section.
+  bool reform = true;
+  // The largest width over thickness the form comes in (a round tube is
+  // round; hollow sections stop at some 6 to 1), or infinity.
+  double maximumAspect = std::numeric_limits<double>::infinity();
 
   bool admits(double t, double w) const
   {
     // A part placed at a range's end measures it within rounding.
     constexpr double slack = 1e-9;
     return t >= this->thickness[0] * (1.0 - slack) && t <= this->thickness[1] * (1.0 + slack) &&
-      w >= this->width[0] * (1.0 - slack) && w <= this->width[1] * (1.0 + slack);
+      w >= this->width[0] * (1.0 - slack) && w <= this->width[1] * (1.0 + slack) &&
+      w <= this->maximumAspect * t * (1.0 + slack);
   }
 };
 
@@ -45,13 +54,15 @@ struct StockTable
   std::vector<StockForm> forms;
 
   // The first form of `material` that admits the section (t <= w, mm), or
-  // null; only structural forms when asked.
-  const StockForm* formFor(Material material, double t, double w, bool structural = false) const;
-  // The admissible section of a structural form of `material` closest to
+  // null; only the forms reform may choose (structural, and for replaced
+  // members) when asked.
+  const StockForm* formFor(Material material, double t, double w, bool chosen = false) const;
+  // The admissible section of a form reform may choose of `material` closest to
   // (t, w) in relative terms (log ratios), with its form; (t, w) itself when
   // it is within stock.
+  // With `solid`, the forms of solid parts (plate, glued blocks) too.
   void nearest(Material material, double t, double w, double& nt, double& nw,
-    const StockForm** form = nullptr) const;
+    const StockForm** form = nullptr, bool solid = false) const;
 };
 
 // Parses a stock table (the form of Data/stock.json); `fileName` names it in errors.

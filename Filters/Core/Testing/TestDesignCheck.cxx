@@ -260,10 +260,29 @@ TEST(Stock, TheProjectTableAndBadTables)
   EXPECT_EQ(table.formFor(Material::Wood, 1.0, 400.0), nullptr);    // foil
   EXPECT_NE(table.formFor(Material::Metal, 1.2, 400.0), nullptr);   // sheet
   EXPECT_NE(table.formFor(Material::Metal, 20.0, 20.0), nullptr);   // tube
-  EXPECT_EQ(table.formFor(Material::Metal, 20.0, 400.0), nullptr);  // a 20 mm steel slab
+  // A 20 mm steel slab is plate, which a solid part may be made of but no
+  // board reformed to metal is given: its nearest section for reform is sheet.
+  ASSERT_NE(table.formFor(Material::Metal, 20.0, 400.0), nullptr);
+  EXPECT_EQ(table.formFor(Material::Metal, 20.0, 400.0)->name, "plate");
+  EXPECT_EQ(table.formFor(Material::Metal, 20.0, 400.0, true), nullptr);
   double t = 0.0, w = 0.0;
   table.nearest(Material::Metal, 20.0, 400.0, t, w);
-  EXPECT_TRUE(table.formFor(Material::Metal, t, w) != nullptr);
+  ASSERT_NE(table.formFor(Material::Metal, t, w, true), nullptr);
+  EXPECT_NE(table.formFor(Material::Metal, t, w, true)->name, "plate");
+  EXPECT_LE(w, 6.0 * t * (1.0 + 1e-9)); // a hollow section comes at 6 to 1 at most
+  EXPECT_EQ(table.formFor(Material::Metal, 20.0, 200.0, true), nullptr); // 10 to 1: no hollow section
+  EXPECT_NE(table.formFor(Material::Metal, 20.0, 20.0, true), nullptr);  // a round or square tube
+  EXPECT_EQ(table.formFor(Material::Metal, 5.0, 300.0)->name, "sheet");  // not a tube of 5 by 300
+  table.nearest(Material::Metal, 20.0, 400.0, t, w, nullptr, true);
+  EXPECT_DOUBLE_EQ(t, 20.0); // plate, for a solid part
+  // A wooden block of 230 mm square (a moulded leg made solid) is glued up;
+  // one of 400 mm is beyond every form and is moved to 300 mm.
+  ASSERT_NE(table.formFor(Material::Wood, 230.0, 230.0), nullptr);
+  EXPECT_EQ(table.formFor(Material::Wood, 230.0, 230.0)->name, "glued laminated block");
+  EXPECT_EQ(table.formFor(Material::Wood, 400.0, 400.0), nullptr);
+  table.nearest(Material::Wood, 400.0, 400.0, t, w, nullptr, true);
+  EXPECT_DOUBLE_EQ(t, 300.0);
+  EXPECT_DOUBLE_EQ(w, 400.0);
   table.nearest(Material::Wood, 36.0, 36.0, t, w);
   EXPECT_DOUBLE_EQ(t, 36.0);
   EXPECT_DOUBLE_EQ(w, 36.0);
@@ -282,6 +301,12 @@ TEST(Stock, TheProjectTableAndBadTables)
     parsed);
   EXPECT_FALSE(noMetal.ok());
   EXPECT_NE(noMetal.message().find("x.json"), std::string::npos);
+  EXPECT_FALSE(parseStockTable(
+    "{\"materials\": {\"wood\": [{\"form\": \"b\", \"thickness\": [1, 5], \"width\": [1, 2], \"reform\": 1}],"
+    " \"metal\": [{\"form\": \"s\", \"thickness\": [1, 2], \"width\": [1, 2]}]}}",
+    "x.json",
+    parsed)
+                 .ok());
   EXPECT_FALSE(readStockTable("/nonexistent/stock.json", parsed).ok());
 }
 
@@ -504,6 +529,34 @@ TEST(Members, PiecesOfOnePart)
   EXPECT_NEAR((second.max - second.min - Eigen::Vector3d(0.04, 0.04, 0.5)).norm(), 0.0, 1e-12);
   EXPECT_NEAR(second.min.x(), 0.38, 1e-12);
   EXPECT_EQ(origin, (std::vector<int>{ 0, 0, 1 }));
+}
+
+TEST(Members, AShortBentEndIsPartOfItsMember)
+{
+  // A tube leg 700 mm long with a foot 80 mm long bent out at its bottom
+  // (meshed as two pieces that touch): the foot, under a sixth of the part's
+  // length, is the end of the leg, not a member of its own. A rail 300 mm
+  // long meeting the leg's side is a member.
+  const TriangleMesh leg = makeBox(Eigen::Vector3d(0.04, 0.04, 0.7));
+  const TriangleMesh foot = transformed(makeBox(Eigen::Vector3d(0.08, 0.04, 0.04)),
+    Eigen::Affine3d(Eigen::Translation3d(0.06, 0.0, -0.33)));
+  Model model;
+  model.parts.push_back(testing::makePart("leg", merged(leg, foot)));
+  std::vector<int> origin;
+  EXPECT_EQ(splitMembers(model, origin), 0);
+  ASSERT_EQ(model.parts.size(), 1u);
+  EXPECT_EQ(model.parts[0].name, "leg");
+
+  const TriangleMesh rail = transformed(makeBox(Eigen::Vector3d(0.3, 0.04, 0.04)),
+    Eigen::Affine3d(Eigen::Translation3d(0.17, 0.0, 0.1)));
+  Model framed;
+  framed.parts.push_back(testing::makePart("frame", merged(merged(leg, foot), rail)));
+  EXPECT_EQ(splitMembers(framed, origin), 1);
+  ASSERT_EQ(framed.parts.size(), 2u);
+  // The foot went with the leg: the leg's member reaches 100 mm across.
+  const AlignedBox first = boundingBox(framed.parts[0].vertices), second = boundingBox(framed.parts[1].vertices);
+  const AlignedBox& legMember = first.max.z() - first.min.z() > 0.5 ? first : second;
+  EXPECT_NEAR(legMember.max.x() - legMember.min.x(), 0.12, 1e-9);
 }
 
 TEST(Members, AStraySheetOfNoThicknessIsNoMember)

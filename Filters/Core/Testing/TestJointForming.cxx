@@ -680,6 +680,37 @@ TEST(JointForming, PartsThatEnterEachOtherAreTrimmedToButt)
   EXPECT_LT(lost, 0.404 * 0.204 * 0.0102); // grown by 1 mm, the cells of its trace aside
   EXPECT_NEAR(tray.parts[0].vertices.col(2).minCoeff(), 0.0, 1e-12);
   expectSolidsApart(tray);
+
+  // A sheet seat 4 mm thick laid through a rail 28 mm deep (its underside
+  // 18 mm up the rail): trimming either would cut it in two, and the rail
+  // holds too little of the seat to house it. The seat is moved up out of
+  // the rail, by 10 mm (to within the search's step), to rest on it.
+  Model sunk = givenContact(boxPart("seat", { -0.2, -0.2, 0.018 }, { 0.2, 0.2, 0.022 }),
+    boxPart("rail", { -0.2, -0.01, 0.0 }, { 0.2, 0.01, 0.028 }),
+    Eigen::Vector3d(0.0, 0.0, 0.02));
+  sunk.up = Eigen::Vector3d::UnitZ();
+  const Model sunkBefore = sunk;
+  warnings.clear();
+  JointFormingOptions moving;
+  moving.refine = false;
+  ASSERT_TRUE(formJoints(sunk, moving, report, warnings).ok());
+  EXPECT_TRUE(report.overlappingContacts.empty());
+  ASSERT_EQ(report.movedParts, std::vector<int>{ 0 });
+  ASSERT_EQ(report.movedDistances.size(), 1u);
+  EXPECT_GE(report.movedDistances[0], 0.010);
+  EXPECT_LE(report.movedDistances[0], 0.0105);
+  EXPECT_NEAR(sunk.parts[0].vertices.col(2).minCoeff() - 0.018, report.movedDistances[0], 1e-12);
+  EXPECT_EQ(sunk.parts[1].vertices, sunkBefore.parts[1].vertices);
+  EXPECT_NE(report.notes[0].find("'seat' moved out of 'rail'"), std::string::npos) << report.notes[0];
+  expectSolidsApart(sunk);
+
+  // Off (no move may exceed a thousandth of the model), the overlap is said.
+  Model unmoved = sunkBefore;
+  JointFormingOptions still = moving;
+  still.maxMoveFraction = 0.001;
+  ASSERT_TRUE(formJoints(unmoved, still, report, warnings).ok());
+  EXPECT_TRUE(report.movedParts.empty());
+  EXPECT_EQ(report.overlappingContacts, std::vector<int>{ 0 });
 }
 
 TEST(JointForming, IntersectionVolumesOfManyPairs)
