@@ -801,6 +801,10 @@ public:
 
     auto addSlide = [&](std::size_t e, std::size_t p, int end, std::size_t host, double lambda)
     {
+      if (host == p || !(lambda >= 0.0 && lambda <= 1.0))
+      {
+        return; // one block twice, or a start outside the bounds: the solver would abort
+      }
       const Vec3 endPoint = end == 0 ? this->A0[p] : this->B0[p];
       const Vec3 foot = this->A0[host] + lambda * (this->B0[host] - this->A0[host]);
       parameters.push_back(lambda);
@@ -834,6 +838,10 @@ public:
     };
     auto addThrough = [&](std::size_t e, std::size_t p, double lambda)
     {
+      if (!(lambda >= 0.0 && lambda <= 1.0))
+      {
+        return;
+      }
       parameters.push_back(lambda);
       double* t = &parameters.back();
       // The foot of the point on the segment stays where it is (the point keeps
@@ -853,7 +861,9 @@ public:
       const ContactInfo& info = this->Info[e];
       const auto p0 = static_cast<std::size_t>(contact.parts[0]);
       const auto p1 = static_cast<std::size_t>(contact.parts[1]);
-      if (!solution.moving[p0] && !solution.moving[p1])
+      // (A part in contact with itself would give a residual one block twice,
+      // which the solver refuses by aborting.)
+      if ((!solution.moving[p0] && !solution.moving[p1]) || p0 == p1)
       {
         continue;
       }

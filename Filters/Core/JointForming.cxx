@@ -1005,8 +1005,8 @@ Status formJoints(Model& model,
   // axes, either way, by the least distance (at least the depth of their
   // exact intersection that way, found by bisection) after which their
   // exact intersection (CGAL) is gone. The shortest such move that takes
-  // nothing below the floor and enters no other part is made, up to
-  // maxMoveFraction of the model's size.
+  // nothing below the floor, enters no other part and moves no part a joint
+  // is cut into is made, up to maxMoveFraction of the model's size.
   auto moveApart = [&](int i, int j, double margin) -> bool
   {
     Mesh a = *solid(i), b = *solid(j), common;
@@ -1089,8 +1089,27 @@ Status formJoints(Model& model,
         floor = std::min(floor, (part.vertices * up).minCoeff());
       }
     }
+    // A part some joint is cut into stays: its joints are placed from where
+    // the contacts were found.
+    auto cutInto = [&](int p)
+    {
+      for (const Contact& contact : model.contacts)
+      {
+        JointKind kind = JointKind::None;
+        if ((contact.parts[0] == p || contact.parts[1] == p) && parseJointTag(contact.jointType, kind) &&
+          jointVocabulary()[static_cast<std::size_t>(kind)].cutsParts)
+        {
+          return true;
+        }
+      }
+      return false;
+    };
     for (const Move& move : moves)
     {
+      if (cutInto(move.part))
+      {
+        continue;
+      }
       const int other = move.part == i ? j : i;
       const Eigen::Vector3d t = move.distance * move.direction;
       const Part& mover = model.parts[static_cast<std::size_t>(move.part)];
@@ -1231,8 +1250,11 @@ Status formJoints(Model& model,
       if (!trimmed && moveApart(i, j, margin))
       {
         report.movedContacts.push_back(static_cast<int>(c));
-        report.notes[c] = name(report.movedParts.back()) + " moved out of " +
-          name(report.movedParts.back() == i ? j : i) + " to rest against it";
+        std::ostringstream moved;
+        moved << name(report.movedParts.back()) << " moved "
+              << std::lround(report.movedDistances.back() * options.millimetresPerUnit) << " mm out of "
+              << name(report.movedParts.back() == i ? j : i) << " to rest against it";
+        report.notes[c] = moved.str();
         trimmed = true;
       }
       if (!trimmed)

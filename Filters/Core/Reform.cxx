@@ -793,6 +793,19 @@ int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings)
     }
     auto groups = partMembers(refined, true);
     bool dropped = false; // a stray sheet was left out
+    // The corners of a group's faces, three rows a face.
+    auto cornersOf = [&](const std::vector<int>& group)
+    {
+      Eigen::MatrixX3d corners(3 * static_cast<Eigen::Index>(group.size()), 3);
+      for (std::size_t f = 0; f < group.size(); ++f)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          corners.row(3 * static_cast<Eigen::Index>(f) + c) = refined.vertices.row(refined.faces(group[f], c));
+        }
+      }
+      return corners;
+    };
     // Groups that are no members (told by `noMember` from their box) join
     // the nearest member within twice the part's depth; one farther away
     // stays a piece of its own where `keepApart` says so, else it is left out.
@@ -806,19 +819,17 @@ int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings)
       std::vector<Eigen::Vector3d> centre(groups.size());
       std::vector<AlignedBox> extent(groups.size());
       std::vector<char> absorbed(groups.size(), 0);
+      std::vector<OrientedBox> boxes(groups.size());
       for (std::size_t g = 0; g < groups.size(); ++g)
       {
-        Eigen::MatrixX3d corners(3 * static_cast<Eigen::Index>(groups[g].size()), 3);
-        for (std::size_t f = 0; f < groups[g].size(); ++f)
-        {
-          for (int c = 0; c < 3; ++c)
-          {
-            corners.row(3 * static_cast<Eigen::Index>(f) + c) = refined.vertices.row(refined.faces(groups[g][f], c));
-          }
-        }
+        const Eigen::MatrixX3d corners = cornersOf(groups[g]);
         centre[g] = corners.colwise().mean().transpose();
         extent[g] = boundingBox(corners);
-        absorbed[g] = noMember(fitOrientedBox(corners, OrientedBoxOptions())) ? 1 : 0;
+        boxes[g] = fitOrientedBox(corners, OrientedBoxOptions());
+      }
+      for (std::size_t g = 0; g < groups.size(); ++g)
+      {
+        absorbed[g] = noMember(boxes[g]) ? 1 : 0;
       }
       std::vector<std::vector<int>> kept;
       std::vector<std::size_t> source;
@@ -882,11 +893,6 @@ int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings)
         dropped = true;
         return false;
       });
-    // A short member (a tube leg's bent foot, the hook where a leg meets a
-    // top ring, a spacer: under a sixth of the part's length) that meets a
-    // member is no member but the end of the one nearest it.
-    absorb([&](const OrientedBox& b) { return b.extent[0] < box.extent[0] / 6.0; },
-      [](std::size_t, double) { return true; });
     if (groups.size() >= 2 && refined.faces.rows() > given.faces.rows())
     {
       std::vector<int> groupOf(static_cast<std::size_t>(given.faces.rows()), -1);

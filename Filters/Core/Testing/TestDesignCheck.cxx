@@ -531,34 +531,6 @@ TEST(Members, PiecesOfOnePart)
   EXPECT_EQ(origin, (std::vector<int>{ 0, 0, 1 }));
 }
 
-TEST(Members, AShortBentEndIsPartOfItsMember)
-{
-  // A tube leg 700 mm long with a foot 80 mm long bent out at its bottom
-  // (meshed as two pieces that touch): the foot, under a sixth of the part's
-  // length, is the end of the leg, not a member of its own. A rail 300 mm
-  // long meeting the leg's side is a member.
-  const TriangleMesh leg = makeBox(Eigen::Vector3d(0.04, 0.04, 0.7));
-  const TriangleMesh foot = transformed(makeBox(Eigen::Vector3d(0.08, 0.04, 0.04)),
-    Eigen::Affine3d(Eigen::Translation3d(0.06, 0.0, -0.33)));
-  Model model;
-  model.parts.push_back(testing::makePart("leg", merged(leg, foot)));
-  std::vector<int> origin;
-  EXPECT_EQ(splitMembers(model, origin), 0);
-  ASSERT_EQ(model.parts.size(), 1u);
-  EXPECT_EQ(model.parts[0].name, "leg");
-
-  const TriangleMesh rail = transformed(makeBox(Eigen::Vector3d(0.3, 0.04, 0.04)),
-    Eigen::Affine3d(Eigen::Translation3d(0.17, 0.0, 0.1)));
-  Model framed;
-  framed.parts.push_back(testing::makePart("frame", merged(merged(leg, foot), rail)));
-  EXPECT_EQ(splitMembers(framed, origin), 1);
-  ASSERT_EQ(framed.parts.size(), 2u);
-  // The foot went with the leg: the leg's member reaches 100 mm across.
-  const AlignedBox first = boundingBox(framed.parts[0].vertices), second = boundingBox(framed.parts[1].vertices);
-  const AlignedBox& legMember = first.max.z() - first.min.z() > 0.5 ? first : second;
-  EXPECT_NEAR(legMember.max.x() - legMember.min.x(), 0.12, 1e-9);
-}
-
 TEST(Members, AStraySheetOfNoThicknessIsNoMember)
 {
   // A leg whose mesh also holds a square of no thickness half a metre away

@@ -701,7 +701,8 @@ TEST(JointForming, PartsThatEnterEachOtherAreTrimmedToButt)
   EXPECT_LE(report.movedDistances[0], 0.0105);
   EXPECT_NEAR(sunk.parts[0].vertices.col(2).minCoeff() - 0.018, report.movedDistances[0], 1e-12);
   EXPECT_EQ(sunk.parts[1].vertices, sunkBefore.parts[1].vertices);
-  EXPECT_NE(report.notes[0].find("'seat' moved out of 'rail'"), std::string::npos) << report.notes[0];
+  EXPECT_NE(report.notes[0].find("'seat' moved 10 mm out of 'rail' to rest against it"), std::string::npos)
+    << report.notes[0];
   expectSolidsApart(sunk);
 
   // Off (no move may exceed a thousandth of the model), the overlap is said.
