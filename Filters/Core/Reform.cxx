@@ -352,6 +352,108 @@ FitTarget fitTarget(const Part& original, const ReformOptions& options)
   return fit;
 }
 
+// A prism along x (its vertices in two equal rings at x = -length/2 and
+// +length/2, each a convex polygon), swept again with `rings` + 1 rings of
+// the same polygon, closed by fans at its ends, faces outward. False (and
+// nothing written) for a mesh that is no such prism.
+bool resweptPrism(const Eigen::MatrixX3d& local, double length, int rings, Eigen::MatrixX3d& vertices,
+  Eigen::MatrixX3i& faces)
+{
+  if (!(length > 0.0) || rings < 2 || local.rows() < 6)
+  {
+    return false;
+  }
+  std::vector<Eigen::Vector2d> end;
+  Eigen::Index atEnd = 0;
+  for (Eigen::Index r = 0; r < local.rows(); ++r)
+  {
+    if (std::abs(std::abs(local(r, 0)) - 0.5 * length) > 0.01 * length)
+    {
+      return false;
+    }
+    if (local(r, 0) > 0.0)
+    {
+      end.emplace_back(local(r, 1), local(r, 2));
+      ++atEnd;
+    }
+  }
+  if (2 * atEnd != local.rows() || end.size() < 3)
+  {
+    return false;
+  }
+  // The end ring's polygon, by angle about its centre; convex, or no prism.
+  Eigen::Vector2d centre = Eigen::Vector2d::Zero();
+  for (const auto& p : end)
+  {
+    centre += p;
+  }
+  centre /= static_cast<double>(end.size());
+  std::sort(end.begin(), end.end(), [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+    { return std::atan2(a.y() - centre.y(), a.x() - centre.x()) < std::atan2(b.y() - centre.y(), b.x() - centre.x()); });
+  end.erase(std::unique(end.begin(), end.end(), [&](const Eigen::Vector2d& a, const Eigen::Vector2d& b)
+              { return (a - b).norm() <= 1e-9 * length; }),
+    end.end());
+  const int m = static_cast<int>(end.size());
+  if (m < 3)
+  {
+    return false;
+  }
+  for (int i = 0; i < m; ++i)
+  {
+    const Eigen::Vector2d u = end[static_cast<std::size_t>((i + 1) % m)] - end[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d w = end[static_cast<std::size_t>((i + 2) % m)] - end[static_cast<std::size_t>((i + 1) % m)];
+    if (u.x() * w.y() - u.y() * w.x() < -1e-12 * length * length)
+    {
+      return false; // not convex (an angle section): left as it is
+    }
+  }
+  const int n = rings + 1;
+  vertices.resize(static_cast<Eigen::Index>(n * m + 2), 3);
+  for (int k = 0; k < n; ++k)
+  {
+    const double x = -0.5 * length + length * k / rings;
+    for (int i = 0; i < m; ++i)
+    {
+      vertices.row(static_cast<Eigen::Index>(k * m + i)) << x, end[static_cast<std::size_t>(i)].x(), end[static_cast<std::size_t>(i)].y();
+    }
+  }
+  const int low = n * m, high = n * m + 1;
+  vertices.row(low) << -0.5 * length, centre.x(), centre.y();
+  vertices.row(high) << 0.5 * length, centre.x(), centre.y();
+  // Counter-clockwise about +x: sides (k, i) (k, i+1) (k+1, i+1) face out.
+  std::vector<Eigen::Vector3i> triangles;
+  for (int k = 0; k + 1 < n; ++k)
+  {
+    for (int i = 0; i < m; ++i)
+    {
+      const int a = k * m + i, b = k * m + (i + 1) % m, c = (k + 1) * m + (i + 1) % m, d = (k + 1) * m + i;
+      triangles.emplace_back(a, c, b);
+      triangles.emplace_back(a, d, c);
+    }
+  }
+  for (int i = 0; i < m; ++i)
+  {
+    triangles.emplace_back(low, i, (i + 1) % m);
+    triangles.emplace_back(high, (n - 1) * m + (i + 1) % m, (n - 1) * m + i);
+  }
+  faces.resize(static_cast<Eigen::Index>(triangles.size()), 3);
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+  {
+    faces.row(static_cast<Eigen::Index>(t)) = triangles[t].transpose();
+  }
+  // Outward: a positive volume.
+  double volume = 0.0;
+  for (Eigen::Index f = 0; f < faces.rows(); ++f)
+  {
+    volume += vertices.row(faces(f, 0)).dot(vertices.row(faces(f, 1)).cross(vertices.row(faces(f, 2))));
+  }
+  if (volume < 0.0)
+  {
+    faces.col(1).swap(faces.col(2));
+  }
+  return true;
+}
+
 bool placeOn(const Part& replacement,
   const FitTarget& fit,
   Material target,
@@ -546,9 +648,25 @@ bool placeOn(const Part& replacement,
     *fitDistance = best;
   }
   faces = replacement.faces;
-  vertices = (local * bestLinear.transpose()).rowwise() + to.center.transpose();
+  const bool follows = bar && !profile.positions.empty() &&
+    std::abs((to.axes.transpose() * bestLinear * Eigen::Vector3d::UnitX()).normalized()[0]) > 0.99;
+  // A steel bar or tube meshed as a prism (rings at its two ends only)
+  // cannot bend along the centre line it follows: it is swept again with a
+  // ring every twenty-fourth of its length, as a tube bender would bend it
+  // (a tube leg's foot, the hook where it meets a top ring). A wooden bar is
+  // sawn straight: its ends follow the centre line, its length does not.
+  Eigen::MatrixX3d swept;
+  if (follows && target == Material::Metal && resweptPrism(local, from.extent[0], 24, swept, faces))
+  {
+    vertices = (swept * bestLinear.transpose()).rowwise() + to.center.transpose();
+  }
+  else
+  {
+    faces = replacement.faces;
+    vertices = (local * bestLinear.transpose()).rowwise() + to.center.transpose();
+  }
   // A bar along the original's length follows its centre line.
-  if (bar && std::abs((to.axes.transpose() * bestLinear * Eigen::Vector3d::UnitX()).normalized()[0]) > 0.99)
+  if (follows)
   {
     for (Eigen::Index r = 0; r < vertices.rows(); ++r)
     {

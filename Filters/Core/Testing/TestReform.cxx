@@ -1,6 +1,7 @@
 // Reform: the contact solve against a dense reference, and wood to metal and
 // metal to wood on generated models left out of the database.
 #include "DesignCheck.h"
+#include "JointForming.h"
 #include "PartAnalysis.h"
 #include "Reform.h"
 #include "TestShapes.h"
@@ -286,6 +287,64 @@ DesignCheckResult reformAndCheck(const Model& input, Material to, ReformFit fit,
   checkOptions.interference = false;
   EXPECT_TRUE(checkDesign(input, output, checkOptions, result, warnings).ok());
   return result;
+}
+
+TEST(ReformFit, ASteelBarBendsAlongItsCentreLineAndAWoodenOneIsSawnStraight)
+{
+  // A tube leg 25 mm square: 600 mm straight up, then a hook 130 mm long
+  // turned 50 degrees out towards +x. A straight database tube (a prism:
+  // rings at its ends only) placed on it to metal is swept with rings along
+  // its length, so that its straight run stays on the leg's and its top
+  // follows the hook; to wood it stays a straight prism whose ends follow.
+  const TriangleMesh run = transformed(subdivided(makeBox(Eigen::Vector3d(0.025, 0.025, 0.6)), 2),
+    Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, 0.3)));
+  const double turn = 50.0 * 3.14159265358979 / 180.0;
+  const TriangleMesh hook = transformed(subdivided(makeBox(Eigen::Vector3d(0.025, 0.025, 0.13)), 2),
+    Eigen::Translation3d(0.065 * std::sin(turn), 0.0, 0.6 + 0.065 * std::cos(turn)) *
+      Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitY()));
+  Model leg;
+  leg.parts.push_back(testing::makePart("leg", merged(run, hook)));
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(leg, PartAnalysisOptions(), warnings).ok());
+  Model database;
+  database.parts.push_back(testing::makePart("tube", makeBox(Eigen::Vector3d(0.03, 0.03, 1.0))));
+  ASSERT_TRUE(analyzeModel(database, PartAnalysisOptions(), warnings).ok());
+  const Part& tube = database.parts[0];
+  ASSERT_EQ(tube.shapeClass, ShapeClass::Linear);
+  for (const Material target : { Material::Metal, Material::Wood })
+  {
+    Eigen::MatrixX3d v;
+    Eigen::MatrixX3i f;
+    placeReplacement(tube, leg.parts[0], target, database.scale, leg.scale, ReformOptions(), 1000.0, v, f);
+    double straightest = 0.0, farthest = -1.0;
+    int middle = 0;
+    for (Eigen::Index r = 0; r < v.rows(); ++r)
+    {
+      if (v(r, 2) > 0.15 && v(r, 2) < 0.45)
+      {
+        ++middle;
+        straightest = std::max(straightest, std::abs(v(r, 0)));
+      }
+      farthest = std::max(farthest, v(r, 0));
+    }
+    Part placed;
+    placed.vertices = v;
+    placed.faces = f;
+    std::string reason;
+    EXPECT_TRUE(isSolid(placed, reason)) << reason;
+    if (target == Material::Metal)
+    {
+      EXPECT_EQ(v.rows(), 25 * 4 + 2);
+      EXPECT_GT(middle, 8);
+      EXPECT_LT(straightest, 0.02); // on the straight run (12.5 mm each side of it)
+      EXPECT_GT(farthest, 0.05);    // out along the hook
+    }
+    else
+    {
+      EXPECT_EQ(v.rows(), 8);
+      EXPECT_EQ(middle, 0);
+    }
+  }
 }
 
 TEST(ReformFit, TheTableKeepsItsSizesInWood)
