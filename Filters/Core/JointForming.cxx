@@ -999,6 +999,23 @@ Status formJoints(Model& model,
     report.trimmedVolume += before - bestKept;
     return true;
   };
+  // The floor, where the model says which way is up: no part is moved
+  // below it and no tenon passes through it (a tenon into a foot rail at
+  // floor level stops above it). Trims and moves do not lower it.
+  const Eigen::Vector3d floorUp =
+    model.up.squaredNorm() > 0.0 ? Eigen::Vector3d(model.up.normalized()) : Eigen::Vector3d::Zero();
+  double floorLevel = -std::numeric_limits<double>::infinity();
+  if (floorUp.squaredNorm() > 0.0)
+  {
+    floorLevel = std::numeric_limits<double>::infinity();
+    for (const Part& part : model.parts)
+    {
+      if (part.vertices.rows() > 0)
+      {
+        floorLevel = std::min(floorLevel, (part.vertices * floorUp).minCoeff());
+      }
+    }
+  }
   // A part that passes through the other where neither can be trimmed (a
   // sheet seat laid across its rails and sunk into them, a rail through a
   // panel's thickness) is moved out of it: along one of the two parts' box
@@ -1078,17 +1095,6 @@ Status formJoints(Model& model,
       }
     }
     std::sort(moves.begin(), moves.end(), [](const Move& x, const Move& y) { return x.distance < y.distance; });
-    // Nothing moved below the floor, where the model says which way is up.
-    const Eigen::Vector3d up =
-      model.up.squaredNorm() > 0.0 ? Eigen::Vector3d(model.up.normalized()) : Eigen::Vector3d::Zero();
-    double floor = std::numeric_limits<double>::infinity();
-    for (const Part& part : model.parts)
-    {
-      if (up.squaredNorm() > 0.0 && part.vertices.rows() > 0)
-      {
-        floor = std::min(floor, (part.vertices * up).minCoeff());
-      }
-    }
     // A part some joint is cut into stays: its joints are placed from where
     // the contacts were found.
     auto cutInto = [&](int p)
@@ -1113,7 +1119,7 @@ Status formJoints(Model& model,
       const int other = move.part == i ? j : i;
       const Eigen::Vector3d t = move.distance * move.direction;
       const Part& mover = model.parts[static_cast<std::size_t>(move.part)];
-      if (std::isfinite(floor) && (mover.vertices * up).minCoeff() + t.dot(up) < floor - margin)
+      if (std::isfinite(floorLevel) && (mover.vertices * floorUp).minCoeff() + t.dot(floorUp) < floorLevel - margin)
       {
         continue;
       }
@@ -1367,22 +1373,6 @@ Status formJoints(Model& model,
     }
     return -1;
   };
-  // The floor, where the model says which way is up: no tenon passes
-  // through it (a tenon into a foot rail at floor level stops above it).
-  const Eigen::Vector3d floorUp =
-    model.up.squaredNorm() > 0.0 ? Eigen::Vector3d(model.up.normalized()) : Eigen::Vector3d::Zero();
-  double floorLevel = -std::numeric_limits<double>::infinity();
-  if (floorUp.squaredNorm() > 0.0)
-  {
-    floorLevel = std::numeric_limits<double>::infinity();
-    for (const Part& part : model.parts)
-    {
-      if (part.vertices.rows() > 0)
-      {
-        floorLevel = std::min(floorLevel, (part.vertices * floorUp).minCoeff());
-      }
-    }
-  }
   // The longest a tenon from `shoulder` along unit `along` (its other sides
   // `block`'s) may be and stay above the floor; infinite when it rises.
   auto aboveFloor = [&](const OrientedBox& block, const Eigen::Vector3d& shoulder) -> double

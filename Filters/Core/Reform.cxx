@@ -13,7 +13,6 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
-#include <functional>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -911,106 +910,80 @@ int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings)
     }
     auto groups = partMembers(refined, true);
     bool dropped = false; // a stray sheet was left out
-    // The corners of a group's faces, three rows a face.
-    auto cornersOf = [&](const std::vector<int>& group)
-    {
-      Eigen::MatrixX3d corners(3 * static_cast<Eigen::Index>(group.size()), 3);
-      for (std::size_t f = 0; f < group.size(); ++f)
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          corners.row(3 * static_cast<Eigen::Index>(f) + c) = refined.vertices.row(refined.faces(group[f], c));
-        }
-      }
-      return corners;
-    };
-    // Groups that are no members (told by `noMember` from their box) join
-    // the nearest member within twice the part's depth; one farther away
-    // stays a piece of its own where `keepApart` says so, else it is left out.
-    auto absorb = [&](const std::function<bool(const OrientedBox&)>& noMember,
-                    const std::function<bool(std::size_t, double)>& keepApart)
-    {
-      if (groups.size() < 2)
-      {
-        return;
-      }
-      std::vector<Eigen::Vector3d> centre(groups.size());
-      std::vector<AlignedBox> extent(groups.size());
-      std::vector<char> absorbed(groups.size(), 0);
-      std::vector<OrientedBox> boxes(groups.size());
-      for (std::size_t g = 0; g < groups.size(); ++g)
-      {
-        const Eigen::MatrixX3d corners = cornersOf(groups[g]);
-        centre[g] = corners.colwise().mean().transpose();
-        extent[g] = boundingBox(corners);
-        boxes[g] = fitOrientedBox(corners, OrientedBoxOptions());
-      }
-      for (std::size_t g = 0; g < groups.size(); ++g)
-      {
-        absorbed[g] = noMember(boxes[g]) ? 1 : 0;
-      }
-      std::vector<std::vector<int>> kept;
-      std::vector<std::size_t> source;
-      for (std::size_t g = 0; g < groups.size(); ++g)
-      {
-        if (!absorbed[g])
-        {
-          kept.push_back(groups[g]);
-          source.push_back(g);
-        }
-      }
-      if (kept.empty() || kept.size() == groups.size())
-      {
-        return;
-      }
-      const std::size_t members = kept.size();
-      for (std::size_t g = 0; g < groups.size(); ++g)
-      {
-        if (!absorbed[g])
-        {
-          continue;
-        }
-        std::size_t nearest = 0;
-        double distance = std::numeric_limits<double>::infinity();
-        for (std::size_t k = 0; k < members; ++k)
-        {
-          const AlignedBox& b = extent[source[k]];
-          const double e = (centre[g].cwiseMax(b.min).cwiseMin(b.max) - centre[g]).norm();
-          if (e < distance)
-          {
-            distance = e;
-            nearest = k;
-          }
-        }
-        if (distance <= 2.0 * depth)
-        {
-          kept[nearest].insert(kept[nearest].end(), groups[g].begin(), groups[g].end());
-        }
-        else if (keepApart(g, distance))
-        {
-          kept.push_back(groups[g]);
-        }
-      }
-      groups = std::move(kept);
-    };
     // A member without depth (a cap or face of the mesh, far thinner than
     // the part) next to a member is no member: it joins that member.
-    absorb([&](const OrientedBox& b) { return b.extent[2] < 0.1 * depth; },
-      [&](std::size_t g, double distance)
+    if (groups.size() >= 2)
+    {
+      std::vector<Eigen::Vector3d> centre(groups.size());
+      std::vector<AlignedBox> extent(groups.size());
+      std::vector<char> flat(groups.size(), 0);
+      for (std::size_t g = 0; g < groups.size(); ++g)
       {
-        if (!warnings)
+        Eigen::MatrixX3d corners(3 * static_cast<Eigen::Index>(groups[g].size()), 3);
+        for (std::size_t f = 0; f < groups[g].size(); ++f)
         {
-          return true; // without a caller to tell, it stays apart
+          for (int c = 0; c < 3; ++c)
+          {
+            corners.row(3 * static_cast<Eigen::Index>(f) + c) = refined.vertices.row(refined.faces(groups[g][f], c));
+          }
         }
-        // A sheet of no thickness far from every member (a label, a
-        // stray face): nothing to make, and no member's surface.
-        std::ostringstream text;
-        text << "part '" << given.name << "': a flat piece of no thickness (" << groups[g].size()
-             << " faces), " << distance << " from its members, is no member and is left out";
-        warnings->push_back(text.str());
-        dropped = true;
-        return false;
-      });
+        centre[g] = corners.colwise().mean().transpose();
+        extent[g] = boundingBox(corners);
+        flat[g] = fitOrientedBox(corners, OrientedBoxOptions()).extent[2] < 0.1 * depth ? 1 : 0;
+      }
+      std::vector<std::vector<int>> deep;
+      std::vector<std::size_t> deepSource;
+      for (std::size_t g = 0; g < groups.size(); ++g)
+      {
+        if (!flat[g])
+        {
+          deep.push_back(groups[g]);
+          deepSource.push_back(g);
+        }
+      }
+      if (!deep.empty() && deep.size() < groups.size())
+      {
+        for (std::size_t g = 0; g < groups.size(); ++g)
+        {
+          if (!flat[g])
+          {
+            continue;
+          }
+          std::size_t nearest = 0;
+          double distance = std::numeric_limits<double>::infinity();
+          for (std::size_t d = 0; d < deep.size(); ++d)
+          {
+            const AlignedBox& b = extent[deepSource[d]];
+            const double e = (centre[g].cwiseMax(b.min).cwiseMin(b.max) - centre[g]).norm();
+            if (e < distance)
+            {
+              distance = e;
+              nearest = d;
+            }
+          }
+          if (distance <= 2.0 * depth)
+          {
+            deep[nearest].insert(deep[nearest].end(), groups[g].begin(), groups[g].end());
+          }
+          else if (warnings)
+          {
+            // A sheet of no thickness far from every member (a label, a
+            // stray face): nothing to make, and no member's surface.
+            std::ostringstream text;
+            text << "part '" << given.name << "': a flat piece of no thickness (" << groups[g].size()
+                 << " faces), " << distance << " from its members, is no member and is left out";
+            warnings->push_back(text.str());
+            dropped = true;
+          }
+          else
+          {
+            deep.push_back(groups[g]); // without a caller to tell, it stays apart
+            deepSource.push_back(g);
+          }
+        }
+        groups = std::move(deep);
+      }
+    }
     if (groups.size() >= 2 && refined.faces.rows() > given.faces.rows())
     {
       std::vector<int> groupOf(static_cast<std::size_t>(given.faces.rows()), -1);
