@@ -55,7 +55,8 @@ public:
   vtkGetMacro(UpAxis, int);
   ///@}
   ///@{
-  /** Slide/rotate/release assignments solved at most (default 512). */
+  /** Slide/rotate/release assignments solved at most per group of interacting
+   * contacts (default 512): a larger group is searched locally, not enumerated. */
   vtkSetClampMacro(MaxAssignments, int, 1, 1000000);
   vtkGetMacro(MaxAssignments, int);
   ///@}

@@ -434,7 +434,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="MaxAssignments" command="SetMaxAssignments" number_of_elements="1" default_values="512">
         <IntRangeDomain name="range" min="1" max="100000"/>
-        <Documentation>Slide/rotate/release assignments solved at most; a warning says when the enumeration was cut.</Documentation>
+        <Documentation>Slide/rotate/release assignments solved at most per group of interacting contacts: a group of no more is enumerated whole, a larger one searched locally (single changes from the best so far), with a warning.</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="LengthWeight" command="SetLengthWeight" number_of_elements="1" default_values="1">
         <DoubleRangeDomain name="range" min="0" max="100"/>

@@ -1471,6 +1471,7 @@ Status optimizeAngles(Model& model,
   const std::vector<std::vector<int>> groups = problem.independentGroups();
   report.independentGroups = static_cast<int>(groups.size());
   std::vector<int> counts;
+  std::vector<bool> exhaustive;
   double planned = 0.0;
   for (const auto& group : groups)
   {
@@ -1483,14 +1484,15 @@ Status optimizeAngles(Model& model,
     const int count =
       static_cast<int>(std::min<double>(total, static_cast<double>(options.maxAssignments)));
     counts.push_back(count);
+    exhaustive.push_back(total <= count);
     planned += count;
     if (total > count)
     {
       report.truncated = true;
-      warnings.push_back("the angle optimization solved " + std::to_string(count) + " of " +
-        std::to_string(static_cast<long long>(total)) +
-        " slide/rotate/release assignments of a group of contacts (raise the bound to search "
-        "them all)");
+      warnings.push_back("the angle optimization searched at most " + std::to_string(count) +
+        " of " + std::to_string(static_cast<long long>(total)) +
+        " slide/rotate/release assignments of a group of contacts, by local search (raise the "
+        "bound to search them all)");
     }
   }
 
@@ -1512,24 +1514,19 @@ Status optimizeAngles(Model& model,
   };
   std::vector<GroupBest> groupBest;
   int solved = 0;
-  for (std::size_t c = 0; c < groups.size(); ++c)
+  bool aborted = false;
+  for (std::size_t c = 0; c < groups.size() && !aborted; ++c)
   {
     GroupBest best;
     best.assignment = identity;
     double bestScore = stillScore;
-    std::vector<int> assignment = identity;
-    for (int k = 0; k < counts[c]; ++k)
+    // Solves one assignment; true where it stands and beats the best so far.
+    auto evaluate = [&](const std::vector<int>& assignment)
     {
       if (!range.report(0.8 * solved / std::max(1.0, planned)))
       {
-        return Status::aborted();
-      }
-      int rest = k;
-      for (int g : groups[c])
-      {
-        const int base = static_cast<int>(choices[static_cast<std::size_t>(g)].size());
-        assignment[static_cast<std::size_t>(g)] = rest % base;
-        rest /= base;
+        aborted = true;
+        return false;
       }
       Problem::Solution solution = problem.solve(assignment);
       ++solved;
@@ -1537,12 +1534,12 @@ Status optimizeAngles(Model& model,
       if (solution.stretched)
       {
         ++report.rejectedStretched;
-        continue;
+        return false;
       }
       if (solution.hanging)
       {
         ++report.rejectedHanging;
-        continue;
+        return false;
       }
       const double score = scoreOf(solution);
       if (score < bestScore - 1e-12)
@@ -1550,7 +1547,66 @@ Status optimizeAngles(Model& model,
         bestScore = score;
         best.assignment = assignment;
         best.solution = std::move(solution);
+        return true;
       }
+      return false;
+    };
+    if (!exhaustive[c])
+    {
+      // Too many assignments to solve them all: a local search instead (the
+      // paper enumerates, which grows as a product over the classes). From
+      // the model as it is, each sweep tries every other choice of one class
+      // at a time, the rest as the best so far, and keeps the best of the
+      // sweep; sweeps go on while they gain and the bound allows.
+      int budget = counts[c];
+      bool gained = true;
+      while (gained && budget > 0 && !aborted)
+      {
+        gained = false;
+        const std::vector<int> centre = best.assignment;
+        for (int g : groups[c])
+        {
+          const auto x = static_cast<std::size_t>(g);
+          for (int choice = 0; choice < static_cast<int>(choices[x].size()) && budget > 0 && !aborted;
+               ++choice)
+          {
+            if (choice == centre[x])
+            {
+              continue;
+            }
+            std::vector<int> trial = centre;
+            trial[x] = choice;
+            --budget;
+            gained = evaluate(trial) || gained;
+          }
+        }
+      }
+      if (aborted)
+      {
+        return Status::aborted();
+      }
+      best.gain = stillScore - bestScore;
+      if (best.gain > 0.0)
+      {
+        groupBest.push_back(std::move(best));
+      }
+      continue;
+    }
+    std::vector<int> assignment = identity;
+    for (int k = 0; k < counts[c] && !aborted; ++k)
+    {
+      int rest = k;
+      for (int g : groups[c])
+      {
+        const int base = static_cast<int>(choices[static_cast<std::size_t>(g)].size());
+        assignment[static_cast<std::size_t>(g)] = rest % base;
+        rest /= base;
+      }
+      evaluate(assignment);
+    }
+    if (aborted)
+    {
+      return Status::aborted();
     }
     best.gain = stillScore - bestScore;
     if (best.gain > 0.0)

@@ -32,7 +32,9 @@
 // ground counts as a contact, as in the paper's hanging test), and so are parts
 // whose symmetric partners (repetition graph) have no angle problem. Contacts
 // related by the repetition graph share one assignment, so the enumeration
-// runs over classes of symmetric contacts.
+// runs over classes of symmetric contacts. A group of interacting classes with
+// more assignments than the bound is searched locally instead (beyond the
+// paper, whose enumeration grows as a product over the classes).
 #pragma once
 
 #include "Model.h"
@@ -102,7 +104,11 @@ struct AngleOptimizationOptions
   // problem (the paper's rule); off, only where more of them have none than
   // have one, since after reform unrelated parts are often congruent.
   bool paperSymmetry = false;
-  // Assignments solved at most; the rest of the enumeration is reported as cut.
+  // Assignments solved at most per group of interacting contacts. A group of
+  // no more is enumerated whole (the paper's search); a larger one is
+  // searched locally (beyond the paper): sweeps of single-class changes from
+  // the best so far, starting from the model as it is, while they gain and
+  // the bound allows; the group is reported as cut.
   int maxAssignments = 512;
   int maxSolverIterations = 200;
   // Analysis of the optimized model (its contacts are found anew).
@@ -130,7 +136,7 @@ struct AngleOptimizationReport
   int independentGroups = 0;    // groups of classes that do not interact, each enumerated alone
   double assignmentsTotal = 0;  // size of the enumeration (summed over the groups)
   int assignmentsSolved = 0;    // assignments solved
-  bool truncated = false;       // the enumeration was cut at maxAssignments
+  bool truncated = false;       // a group had more assignments than maxAssignments (searched locally)
   int rejectedHanging = 0;      // solutions that left a part hanging
   int rejectedStretched = 0;    // solutions whose turning part changed length beyond maxTurnStretch
   double objectiveBefore = 0.0; // equ:angle_formulation (radians squared) before

@@ -502,7 +502,7 @@ TEST(AngleOptimization, SplayedWoodenLegsTurnUprightOnTheirFeet)
   EXPECT_TRUE(model.brokenContacts.empty());
 }
 
-TEST(AngleOptimization, TheEnumerationBoundIsReported)
+TEST(AngleOptimization, TheEnumerationBoundIsReportedAndALocalSearchGoesOnPastIt)
 {
   Model model = makeFrameWithDiagonal();
   AngleOptimizationOptions options;
@@ -525,6 +525,25 @@ TEST(AngleOptimization, TheEnumerationBoundIsReported)
   Model paper = makeFrameWithDiagonal();
   ASSERT_TRUE(optimizeAngles(paper, histograms(), options, report, warnings).ok());
   EXPECT_EQ(report.assignmentsTotal, 15.0);
+
+  // 25 assignments and a bound of 10: the search is local, a sweep of the
+  // eight single changes from the model as it is, then changes from the best
+  // of it while the bound allows; it still ends in a feasible frame.
+  Model local = makeFrameWithDiagonal();
+  const int diagonal = partNamed(local, "diagonal");
+  AngleOptimizationOptions bounded;
+  bounded.analysis.contactDistanceFraction = 0.03;
+  bounded.maxAssignments = 10;
+  ASSERT_TRUE(optimizeAngles(local, histograms(), bounded, report, warnings).ok());
+  EXPECT_TRUE(report.truncated);
+  EXPECT_EQ(report.assignmentsTotal, 25.0);
+  EXPECT_LE(report.assignmentsSolved, 10);
+  EXPECT_EQ(report.infeasibleBefore, 4);
+  EXPECT_EQ(report.infeasibleAfter, 0);
+  EXPECT_EQ(report.movedParts, std::vector<int>{ diagonal });
+  const Eigen::Vector3d axis = local.parts[static_cast<std::size_t>(diagonal)].box.axes.col(0);
+  EXPECT_TRUE(std::abs(axis.z()) < std::sin(3 * degree) || std::abs(axis.z()) > std::cos(3 * degree))
+    << axis.transpose();
 }
 
 TEST(AngleOptimization, BadInputIsRefused)
