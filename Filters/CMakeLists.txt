@@ -7,6 +7,7 @@ set(classes
   vtkMesh2FabDatabaseStage
   vtkMesh2FabDesignCheck
   vtkMesh2FabFabricationSpecification
+  vtkMesh2FabFabricationWriter
   vtkMesh2FabFurnitureSource
   vtkMesh2FabJointForming
   vtkMesh2FabJointInference
@@ -17,10 +18,10 @@ set(classes
 
 vtk_module_add_module(Mesh2Fab::Filters
   CLASSES ${classes}
-  HEADERS vtkMesh2FabArrayNames.h
-  SOURCES vtkMesh2FabModel.cxx vtkMesh2FabDatabase.cxx vtkMesh2FabStage.cxx
+  HEADERS vtkMesh2FabArrayNames.h vtkMesh2FabPackage.h
+  SOURCES vtkMesh2FabModel.cxx vtkMesh2FabDatabase.cxx vtkMesh2FabStage.cxx vtkMesh2FabPackage.cxx
   PRIVATE_HEADERS vtkMesh2FabModel.h vtkMesh2FabDatabase.h vtkMesh2FabStage.h)
-vtk_module_link(Mesh2Fab::Filters PRIVATE Mesh2Fab::Core)
+vtk_module_link(Mesh2Fab::Filters PRIVATE Mesh2Fab::Core nlohmann_json::nlohmann_json)
 vtk_module_compile_options(Mesh2Fab::Filters PRIVATE ${MESH2FAB_WARNING_FLAGS})
 
 # Where the build generates the default database (Apps/mesh2fab), so that the

@@ -693,4 +693,41 @@
       </Hints>
     </SourceProxy>
   </ProxyGroup>
+  <ProxyGroup name="writers">
+    <WriterProxy name="Mesh2FabFabricationWriter" class="vtkMesh2FabFabricationWriter" label="Mesh2Fab Fabrication Package">
+      <Documentation long_help="Writes the fabrication package of a formed model into a folder: one STL per part (parts/), the model as one OBJ, the cut list and joint list (CSV) and package.json, lengths in millimetres unless told otherwise." short_help="Write a fabrication package.">The name given is the package's folder (made if it does not exist). A folder that is not empty is refused unless Overwrite is on; the package is written whole or not at all.</Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type" composite_data_supported="0">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+      </InputProperty>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1">
+        <Documentation>The package's folder.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="Overwrite" command="SetOverwrite" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Replace the package in a folder that is not empty (other files in it are kept).</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="LengthUnit" command="SetLengthUnit" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Millimetres"/>
+          <Entry value="1" text="Model units"/>
+        </EnumerationDomain>
+        <Documentation>The unit of the meshes' lengths; it is named in every STL header, the OBJ and package.json.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="MillimetresPerUnit" command="SetMillimetresPerUnit" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Millimetres per model unit; 0 takes the design check's figure, else guesses from the model's size (metres, centimetres or millimetres).</Documentation>
+      </DoubleVectorProperty>
+      <Hints>
+        <Property name="Input" show="0"/>
+        <Property name="FileName" show="0"/>
+        <WriterFactory extensions="m2fab" file_description="Mesh2Fab fabrication package (a folder)"/>
+      </Hints>
+    </WriterProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

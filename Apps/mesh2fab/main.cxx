@@ -15,12 +15,13 @@
 #include "vtkMesh2FabDatabase.h"
 #include "vtkMesh2FabDatabaseReader.h"
 #include "vtkMesh2FabDesignCheck.h"
-#include "vtkMesh2FabFabricationSpecification.h"
+#include "vtkMesh2FabFabricationWriter.h"
 #include "vtkMesh2FabFurnitureSource.h"
 #include "vtkMesh2FabJointForming.h"
 #include "vtkMesh2FabJointInference.h"
 #include "vtkMesh2FabMaterialSuggestion.h"
 #include "vtkMesh2FabModel.h"
+#include "vtkMesh2FabPackage.h"
 #include "vtkMesh2FabPartAnalysis.h"
 #include "vtkMesh2FabPartReader.h"
 #include "vtkMesh2FabReform.h"
@@ -70,6 +71,12 @@
 #include <string>
 #include <unistd.h>
 #include <vector>
+
+using mesh2fab::csvQuote;
+using mesh2fab::writeContactsCsv;
+using mesh2fab::writePartsCsv;
+using mesh2fab::writeTableCsv;
+using mesh2fab::writeVtp;
 
 namespace
 {
@@ -184,20 +191,6 @@ struct Listener
   }
 };
 
-std::string csvQuote(const std::string& text)
-{
-  if (text.find_first_of(",\"\n") == std::string::npos)
-  {
-    return text;
-  }
-  std::string out = "\"";
-  for (char c : text)
-  {
-    out += (c == '"') ? std::string("\"\"") : std::string(1, c);
-  }
-  return out + "\"";
-}
-
 // The output folder a run made: removed again, when the run ends, if it is
 // still empty (a run that failed or was stopped leaves no trace of itself;
 // a folder the user gave is never removed).
@@ -293,180 +286,6 @@ int upAxisFor(const std::string& choice, const std::string& input)
   return 2;
 }
 
-// Written to memory first, then to the file with every write checked: VTK's
-// XML writer crashes when its file stream fails part way (a full disk).
-bool writeVtp(vtkPolyData* data, const std::string& file)
-{
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetInputData(data);
-  writer->WriteToOutputStringOn();
-  writer->SetDataModeToBinary();
-  if (writer->Write() != 1)
-  {
-    return false;
-  }
-  const std::string text = writer->GetOutputString();
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out.write(text.data(), static_cast<std::streamsize>(text.size()));
-  out.flush();
-  return static_cast<bool>(out);
-}
-
-bool writePartsCsv(vtkPolyData* model, const std::string& file)
-{
-  std::ofstream out(file);
-  vtkFieldData* fd = model->GetFieldData();
-  auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray(mesh2fab::arrays::PartName));
-  vtkDataArray* extent = fd->GetArray(mesh2fab::arrays::PartOBBExtent);
-  vtkDataArray* thickness = fd->GetArray(mesh2fab::arrays::PartThickness);
-  vtkDataArray* ratio = fd->GetArray(mesh2fab::arrays::PartAreaRatio);
-  vtkDataArray* shape = fd->GetArray(mesh2fab::arrays::PartShapeClass);
-  vtkDataArray* material = fd->GetArray(mesh2fab::arrays::PartMaterial);
-  const char* shapes[] = { "linear", "curvilinear", "planar", "other" };
-  const char* materials[] = { "unknown", "wood", "metal" };
-  out << "part,name,material,length,width,height,thickness,area_ratio,shape_class\n";
-  const vtkIdType n = names ? names->GetNumberOfValues() : 0;
-  for (vtkIdType p = 0; p < n; ++p)
-  {
-    const int s = static_cast<int>(shape->GetComponent(p, 0));
-    const int m = static_cast<int>(material->GetComponent(p, 0));
-    out << p << "," << csvQuote(names->GetValue(p)) << "," << materials[(m >= 0 && m <= 2) ? m : 0]
-        << "," << extent->GetComponent(p, 0) << "," << extent->GetComponent(p, 1) << ","
-        << extent->GetComponent(p, 2) << "," << thickness->GetComponent(p, 0) << ","
-        << ratio->GetComponent(p, 0) << "," << shapes[(s >= 0 && s <= 3) ? s : 3] << "\n";
-  }
-  out.flush();
-  return static_cast<bool>(out);
-}
-
-bool writeContactsCsv(vtkPolyData* model, const std::string& file)
-{
-  std::ofstream out(file);
-  vtkFieldData* fd = model->GetFieldData();
-  vtkDataArray* pair = fd->GetArray(mesh2fab::arrays::ContactPair);
-  vtkDataArray* point = fd->GetArray(mesh2fab::arrays::ContactPoint);
-  vtkDataArray* angle = fd->GetArray(mesh2fab::arrays::ContactAngle);
-  vtkDataArray* distance = fd->GetArray(mesh2fab::arrays::ContactDistance);
-  auto* names = vtkStringArray::SafeDownCast(fd->GetAbstractArray(mesh2fab::arrays::PartName));
-  auto* joints = vtkStringArray::SafeDownCast(fd->GetAbstractArray(mesh2fab::arrays::JointType));
-  vtkDataArray* before = fd->GetArray(mesh2fab::arrays::ContactAngleBefore);
-  vtkDataArray* feasibility = fd->GetArray(mesh2fab::arrays::ContactAngleFeasibility);
-  vtkDataArray* isNew = fd->GetArray(mesh2fab::arrays::ContactIsNew);
-  const bool angles = before && feasibility && isNew;
-  out << "contact,part_a,part_b,name_a,name_b,x,y,z,distance,angle_degrees,joint_type";
-  if (angles)
-  {
-    out << ",angle_before_degrees,feasibility,new";
-  }
-  out << "\n";
-  auto number = [](double value)
-  { return std::isnan(value) ? std::string("N/A") : std::to_string(value); };
-  const vtkIdType e = pair ? pair->GetNumberOfTuples() : 0;
-  for (vtkIdType c = 0; c < e; ++c)
-  {
-    const auto a = static_cast<vtkIdType>(pair->GetComponent(c, 0));
-    const auto b = static_cast<vtkIdType>(pair->GetComponent(c, 1));
-    const double value = angle->GetComponent(c, 0);
-    out << c << "," << a << "," << b << "," << csvQuote(names->GetValue(a)) << ","
-        << csvQuote(names->GetValue(b)) << "," << point->GetComponent(c, 0) << ","
-        << point->GetComponent(c, 1) << "," << point->GetComponent(c, 2) << ","
-        << distance->GetComponent(c, 0) << ","
-        << (std::isnan(value) ? std::string("N/A") : std::to_string(value)) << ","
-        << (joints && c < joints->GetNumberOfValues() ? joints->GetValue(c) : std::string());
-    if (angles)
-    {
-      out << "," << number(before->GetComponent(c, 0)) << ","
-          << number(feasibility->GetComponent(c, 0)) << ","
-          << (isNew->GetComponent(c, 0) != 0 ? 1 : 0);
-    }
-    out << "\n";
-  }
-  out.flush();
-  return static_cast<bool>(out);
-}
-
-// "TenonThicknessMm" -> "tenon_thickness_mm", "PartA" -> "part_a".
-std::string snakeCase(const std::string& name)
-{
-  std::string out;
-  for (std::size_t i = 0; i < name.size(); ++i)
-  {
-    const char c = name[i];
-    if (std::isupper(static_cast<unsigned char>(c)))
-    {
-      if (i > 0)
-      {
-        out += '_';
-      }
-      out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    }
-    else
-    {
-      out += c;
-    }
-  }
-  return out;
-}
-
-// A table (cut list, joint list) as CSV, the column names in snake case.
-bool writeTableCsv(vtkTable* table, const std::string& file)
-{
-  std::ofstream out(file);
-  for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
-  {
-    out << (c ? "," : "") << snakeCase(table->GetColumnName(c));
-  }
-  out << "\n";
-  for (vtkIdType r = 0; r < table->GetNumberOfRows(); ++r)
-  {
-    for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
-    {
-      const vtkVariant value = table->GetValue(r, c);
-      std::string text;
-      if (value.IsString())
-      {
-        text = csvQuote(value.ToString());
-      }
-      else if (value.IsDouble() || value.IsFloat())
-      {
-        const double x = value.ToDouble();
-        text = std::isnan(x) ? std::string("N/A") : std::to_string(x);
-      }
-      else
-      {
-        text = value.ToString();
-      }
-      out << (c ? "," : "") << text;
-    }
-    out << "\n";
-  }
-  out.flush();
-  return static_cast<bool>(out);
-}
-
-// The model as one OBJ (an object per part) and one STL per part in parts/.
-bool writeMeshes(vtkPolyData* data, const std::string& folder, std::string& error)
-{
-  mesh2fab::PolyDataModel read;
-  if (!mesh2fab::ReadModel(data, read, error))
-  {
-    return false;
-  }
-  mesh2fab::Status status = mesh2fab::writeObjParts(folder + "/model.obj", read.model.parts);
-  const std::string parts = folder + "/parts";
-  vtksys::SystemTools::MakeDirectory(parts);
-  // The folder is the package's own (StagedFolder): the part files of an
-  // earlier run are replaced as a whole when it is committed.
-  for (std::size_t p = 0; p < read.model.parts.size() && status; ++p)
-  {
-    const std::string prefix = (p < 10 ? "0" : "") + std::to_string(p) + "_";
-    const std::string file = prefix + mesh2fab::fileSafeName(read.model.parts[p].name) + ".stl";
-    status = mesh2fab::writeStlPart(parts + "/" + file, read.model.parts[p]);
-  }
-  error = status.message();
-  return status.ok();
-}
-
 // The design check's figures and verdicts for report.json.
 nlohmann::json designCheckSummary(vtkMesh2FabDesignCheck* check)
 {
@@ -521,6 +340,7 @@ struct CommonOptions
   bool refine = true;
   bool outlines = true;
   double clearanceMm = 0.2;
+  std::string meshUnits = "mm";
 };
 
 // Writes model.vtp, graph.vtp, parts.csv, contacts.csv, model.png and report.json.
@@ -764,9 +584,6 @@ int runAnalyze(const CommonOptions& given, Stage stage)
     graph = vtkPolyData::SafeDownCast(joints->GetOutputDataObject(1));
     report["joints"] =
       model->GetFieldData()->GetArray(mesh2fab::arrays::ContactPair)->GetNumberOfTuples();
-    // The fabrication specification: cut list, joint list, and the parts as
-    // meshes to cut or print.
-    vtkAlgorithm* designed = joints;
     if (options.forming)
     {
       forming->SetInputConnection(joints->GetOutputPort());
@@ -796,47 +613,31 @@ int runAnalyze(const CommonOptions& given, Stage stage)
         }
       }
       report["joint_status"] = statuses;
-      // Weld seams and fastener axes, to draw over the model.
-      if (!writeVtp(vtkPolyData::SafeDownCast(forming->GetOutputDataObject(2)),
-            options.out + "/markers.vtp"))
-      {
-        std::cerr << "mesh2fab: cannot write " << options.out << "/markers.vtp\n";
-        return ExitInternal;
-      }
-      extraOutputs.push_back("markers.vtp");
       model = forming->GetOutput();
       graph = vtkPolyData::SafeDownCast(forming->GetOutputDataObject(1));
-      designed = forming;
     }
-    vtkNew<vtkMesh2FabFabricationSpecification> specification;
-    specification->SetInputConnection(designed->GetOutputPort());
-    specification->SetMillimetresPerUnit(millimetresPerUnit);
-    if (!listener.run(specification, "fabrication specification", "specification", report))
+    // The fabrication package: the parts as meshes to cut or print (in
+    // millimetres), the cut list, the joint list and the markers.
+    vtkNew<vtkMesh2FabFabricationWriter> writer;
+    writer->SetInputData(model);
+    if (options.forming)
+    {
+      writer->SetInputConnection(1, forming->GetOutputPort(2));
+    }
+    writer->SetFileName(options.out.c_str());
+    writer->SetMillimetresPerUnit(millimetresPerUnit);
+    writer->SetLengthUnit(options.meshUnits == "model"
+        ? vtkMesh2FabFabricationWriter::MODEL_UNITS
+        : vtkMesh2FabFabricationWriter::MILLIMETRES);
+    writer->WriteInPlaceOn(); // the whole folder is staged
+    if (!listener.run(writer, "fabrication package", "specification", report))
     {
       return ExitInternal;
     }
-    auto* cuts = vtkTable::SafeDownCast(specification->GetOutputDataObject(0));
-    if (!writeTableCsv(cuts, options.out + "/cutlist.csv") ||
-      !writeTableCsv(vtkTable::SafeDownCast(specification->GetOutputDataObject(1)),
-        options.out + "/joints.csv"))
+    report["cut_list_rows"] = writer->GetCutList()->GetNumberOfRows();
+    for (const std::string& file : writer->GetWrittenFiles())
     {
-      std::cerr << "mesh2fab: cannot write the cut list or the joint list to '" << options.out
-                << "'\n";
-      return ExitInternal;
-    }
-    report["cut_list_rows"] = cuts->GetNumberOfRows();
-    extraOutputs.push_back("cutlist.csv");
-    extraOutputs.push_back("joints.csv");
-    std::string meshError;
-    if (writeMeshes(model, options.out, meshError))
-    {
-      extraOutputs.push_back("model.obj");
-      extraOutputs.push_back("parts/");
-    }
-    else
-    {
-      std::cerr << "mesh2fab: cannot write the meshes: " << meshError << "\n";
-      return ExitInternal;
+      extraOutputs.push_back(file);
     }
     report["database"] =
       options.database.empty() ? mesh2fab::DefaultDatabasePath() : options.database;
@@ -1382,6 +1183,12 @@ int main(int argc, char* argv[])
       "design: replacements fitted to the original parts (the material's sections kept); paper: "
       "scaled along the longest axis only, as the paper's section 4.3")
     ->check(CLI::IsMember({ "design", "paper" }))
+    ->capture_default_str();
+  reformCommand
+    ->add_option("--mesh-units",
+      options.meshUnits,
+      "lengths of parts/*.stl, model.obj and markers.vtp: mm, or model (the input's own units)")
+    ->check(CLI::IsMember({ "mm", "model" }))
     ->capture_default_str();
   reformCommand->add_option(
     "--stock", options.stock, "a stock table (JSON, the form of Data/stock.json) for fit and check");

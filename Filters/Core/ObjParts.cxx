@@ -341,7 +341,8 @@ void cleanPartNames(std::vector<Part>& parts, Warnings& warnings)
   }
 }
 
-Status writeObjParts(const std::string& fileName, const std::vector<Part>& parts)
+Status writeObjParts(
+  const std::string& fileName, const std::vector<Part>& parts, const std::string& unit)
 {
   std::ofstream out(fileName);
   if (!out)
@@ -349,7 +350,8 @@ Status writeObjParts(const std::string& fileName, const std::vector<Part>& parts
     return Status::error("cannot write '" + fileName + "'");
   }
   out.precision(9);
-  out << "# Mesh2Fab model: one object per part\n";
+  out << "# Mesh2Fab model: one object per part" << (unit.empty() ? "" : ", lengths in " + unit)
+      << "\n";
   long offset = 1;
   for (const Part& part : parts)
   {
@@ -374,7 +376,7 @@ Status writeObjParts(const std::string& fileName, const std::vector<Part>& parts
   return out ? Status::success() : Status::error("cannot write '" + fileName + "'");
 }
 
-Status writeStlPart(const std::string& fileName, const Part& part)
+Status writeStlPart(const std::string& fileName, const Part& part, const std::string& unit)
 {
   std::ofstream out(fileName, std::ios::binary);
   if (!out)
@@ -382,7 +384,9 @@ Status writeStlPart(const std::string& fileName, const Part& part)
     return Status::error("cannot write '" + fileName + "'");
   }
   char header[80] = {};
-  const std::string title = "Mesh2Fab part " + part.name;
+  // The unit first, so that a long name does not cut it off.
+  const std::string title =
+    unit.empty() ? "Mesh2Fab part " + part.name : "Mesh2Fab, " + unit + ", part " + part.name;
   std::copy_n(title.begin(), std::min<std::size_t>(title.size(), sizeof header), header);
   out.write(header, sizeof header);
   const auto count = static_cast<std::uint32_t>(part.faces.rows());

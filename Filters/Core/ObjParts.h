@@ -28,11 +28,14 @@ Status parseObjParts(std::istream& input,
 Status readObjParts(const std::string& fileName, std::vector<Part>& parts, Warnings& warnings);
 
 // Writes the parts as one OBJ, each an `o` group named by the part (spaces
-// made underscores), so that parseObjParts reads the same parts back.
-Status writeObjParts(const std::string& fileName, const std::vector<Part>& parts);
+// made underscores), so that parseObjParts reads the same parts back. With a
+// `unit` ("millimetres"), the first comment names the unit of its lengths.
+Status writeObjParts(
+  const std::string& fileName, const std::vector<Part>& parts, const std::string& unit = "");
 
-// Writes one part as a binary STL (facet normals from the vertex order).
-Status writeStlPart(const std::string& fileName, const Part& part);
+// Writes one part as a binary STL (facet normals from the vertex order); the
+// 80-byte header names the part, and the unit of its lengths where given.
+Status writeStlPart(const std::string& fileName, const Part& part, const std::string& unit = "");
 
 // A part name made safe as a file name: letters, digits, '-', '_' and '.' kept,
 // anything else '_', and no longer than maximumPartNameLength bytes (a file

@@ -327,7 +327,7 @@ for command, size in ((("analyze", chair), 2000),
     result = subprocess.run([tool, *command, "--out", out, "--overwrite"], capture_output=True, text=True,
                             timeout=300, preexec_fn=limited(size))
     text = result.stdout + result.stderr
-    check(result.returncode == 1 and "cannot write" in text and out in text,
+    check(result.returncode == 1 and "cannot write" in text.lower() and out in text,
           "full disk after %d bytes: %d %s" % (size, result.returncode, text))
     check(os.listdir(out) == [], "a failed package was left: %s" % os.listdir(out))
 

@@ -187,5 +187,20 @@ assert [names.GetValue(k) for k in range(names.GetNumberOfValues())] == [
     "shape", "box", "floor", "floating", "interference", "collision", "closed", "stock"]
 assert checked.GetFieldData().GetArray("DesignHD95").GetValue(0) >= 0.0
 assert checked.GetFieldData().GetArray("PartSectionMm").GetNumberOfTuples() == formed_parts
+# File > Save Data on the formed model: the fabrication package, a folder, in
+# millimetres; saved again in model units over it, with Overwrite.
+import json
+import os
+import tempfile
+from paraview.simple import SaveData
+package = os.path.join(tempfile.mkdtemp(), "chair.m2fab")
+SaveData(package, proxy=forming)
+contents = json.load(open(os.path.join(package, "package.json")))
+assert contents["unit"] == "mm" and len(contents["parts"]) == formed_parts, contents
+assert len(os.listdir(os.path.join(package, "parts"))) == formed_parts
+with open(os.path.join(package, "model.obj")) as f:
+    assert "lengths in millimetres" in f.readline()
+SaveData(package, proxy=forming, LengthUnit="Model units", Overwrite=1)
+assert json.load(open(os.path.join(package, "package.json")))["unit"] == "model"
 print("furniture source, database, material suggestion, reform, angles, joints, forming, "
-      "specification and design check ok")
+      "specification, design check and fabrication package ok")

@@ -4,6 +4,7 @@ vtk_add_test_cxx(mesh2fabFiltersCxxTests tests
   TestMesh2FabDatabase.cxx
   TestMesh2FabDesignCheck.cxx
   TestMesh2FabFabricationSpecification.cxx
+  TestMesh2FabFabricationWriter.cxx
   TestMesh2FabJointForming.cxx
   TestMesh2FabMaterialSuggestion.cxx
   TestMesh2FabPartReader.cxx
