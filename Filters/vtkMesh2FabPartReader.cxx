@@ -4,6 +4,8 @@
 #include "vtkMesh2FabModel.h"
 
 #include "ObjParts.h"
+#include "PartAnalysis.h"
+#include "TagFile.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -600,6 +602,7 @@ vtkMesh2FabPartReader::vtkMesh2FabPartReader()
 vtkMesh2FabPartReader::~vtkMesh2FabPartReader()
 {
   this->SetFileName(nullptr);
+  this->SetTagFileName(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -623,6 +626,7 @@ int vtkMesh2FabPartReader::RequestData(vtkInformation*,
   vtkInformationVector* outputVector)
 {
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->Tagged = false;
   if (!this->FileName || !*this->FileName)
   {
     vtkErrorMacro(<< "No file name was given.");
@@ -800,6 +804,49 @@ int vtkMesh2FabPartReader::RequestData(vtkInformation*,
       model.up = Eigen::Vector3d::UnitY();
     }
   }
+  // The tag sidecar of a folder (or the one named): analysed for the
+  // contacts its joints are on, then tagged.
+  std::string tagPath = this->TagFileName ? this->TagFileName : "";
+  if (tagPath.empty() && vtksys::SystemTools::FileIsDirectory(path))
+  {
+    const std::string own = path + "/" + mesh2fab::tagFileName;
+    tagPath = vtksys::SystemTools::FileExists(own) ? own : std::string();
+  }
+  if (this->ReadTags && !tagPath.empty())
+  {
+    std::ifstream tagFile(tagPath);
+    if (!tagFile)
+    {
+      vtkErrorMacro(<< "Cannot read the tag file '" << tagPath << "'.");
+      return 0;
+    }
+    const std::string text(
+      (std::istreambuf_iterator<char>(tagFile)), std::istreambuf_iterator<char>());
+    mesh2fab::Warnings analysisWarnings;
+    const mesh2fab::Status analysed = mesh2fab::analyzeModel(model,
+      mesh2fab::PartAnalysisOptions(),
+      analysisWarnings,
+      [this](double f)
+      {
+        this->UpdateProgress(0.8 + 0.2 * f);
+        return !this->GetAbortExecute();
+      });
+    if (analysed.wasAborted())
+    {
+      return 1;
+    }
+    if (!analysed)
+    {
+      vtkErrorMacro(<< "'" << path << "': " << analysed.message() << ".");
+      return 0;
+    }
+    if (const mesh2fab::Status tagged = mesh2fab::applyTags(text, tagPath, model); !tagged)
+    {
+      vtkErrorMacro(<< tagged.message() << ".");
+      return 0;
+    }
+    this->Tagged = true;
+  }
   output->ShallowCopy(mesh2fab::ToPolyData(model));
   this->UpdateProgress(1.0);
   return 1;
@@ -811,4 +858,6 @@ void vtkMesh2FabPartReader::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "SplitByConnectivity: " << this->SplitByConnectivity << "\n";
+  os << indent << "ReadTags: " << this->ReadTags << "\n";
+  os << indent << "TagFileName: " << (this->TagFileName ? this->TagFileName : "(none)") << "\n";
 }

@@ -18,6 +18,14 @@
  * or a folder of OBJ parts) gets ModelUpAxis (0, 1, 0): OBJ models are +Y up
  * by convention.
  *
+ * A folder of part files with a tag sidecar, `mesh2fab-tags.json` (its form in
+ * Filters/Core/TagFile.h: the category, every part's material, joint types),
+ * is read tagged: the model is analysed (default options, for the contacts
+ * the joints are on) and the tags applied, so the output carries the
+ * materials, ModelCategory and JointType; a sidecar that does not fit the
+ * parts is an error that names the entry. ReadTags off ignores the sidecar;
+ * TagFileName names a sidecar kept apart from the models.
+ *
  * @sa vtkMesh2FabPartAnalysis
  */
 #ifndef vtkMesh2FabPartReader_h
@@ -52,6 +60,27 @@ public:
   vtkBooleanMacro(SplitByConnectivity, bool);
   ///@}
 
+  ///@{
+  /**
+   * Apply the tag sidecar of a folder of part files (on by default).
+   */
+  vtkSetMacro(ReadTags, bool);
+  vtkGetMacro(ReadTags, bool);
+  vtkBooleanMacro(ReadTags, bool);
+  ///@}
+
+  ///@{
+  /**
+   * A tag file to apply instead of the folder's own `mesh2fab-tags.json`
+   * (tags kept apart from the models); empty by default. Named, it must exist.
+   */
+  vtkSetStringMacro(TagFileName);
+  vtkGetStringMacro(TagFileName);
+  ///@}
+
+  /** Whether the last model read was tagged by a sidecar. */
+  vtkGetMacro(Tagged, bool);
+
   /**
    * Whether this reader can read `name` (a file it knows, or a folder holding
    * at least one part file): 1 or 0.
@@ -65,6 +94,9 @@ protected:
 
   char* FileName = nullptr;
   bool SplitByConnectivity = true;
+  bool ReadTags = true;
+  char* TagFileName = nullptr;
+  bool Tagged = false;
 
 private:
   vtkMesh2FabPartReader(const vtkMesh2FabPartReader&) = delete;

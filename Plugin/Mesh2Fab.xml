@@ -5,7 +5,8 @@
         Reads a Wavefront OBJ (each o/g statement a part, named by it), a single PLY,
         STL or VTP mesh (parts by face connectivity unless it has a PartId cell
         array), or, through the FolderName form, a folder of per-part mesh files
-        (each file one part named by its file name: the PartNet and IKEA layout).
+        (each file one part named by its file name: the PartNet and IKEA layout;
+        a mesh2fab-tags.json sidecar there tags the model, see ReadTags).
         The output carries the PartId cell array and the PartName field array.
       </Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1" animateable="0">
@@ -34,6 +35,17 @@
           <UseDirectoryName/>
         </Hints>
         <Documentation>The folder that holds one mesh file per part.</Documentation>
+      </StringVectorProperty>
+      <IntVectorProperty name="ReadTags" command="SetReadTags" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Apply the folder's mesh2fab-tags.json sidecar where it has one: every part's material, the category and the joint types (the model is analysed for the contacts the joints are on).</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="TagFileName" command="SetTagFileName" number_of_elements="1" default_values="" panel_visibility="advanced">
+        <FileListDomain name="files"/>
+        <Hints>
+          <FileChooser extensions="json" file_description="Mesh2Fab tag file"/>
+        </Hints>
+        <Documentation>A tag file kept apart from the models, applied instead of the folder's own; empty: the folder's own.</Documentation>
       </StringVectorProperty>
       <Hints>
         <ShowInMenu category="Mesh2Fab"/>

@@ -329,6 +329,7 @@ struct CommonOptions
   bool overwrite = false;
   std::string up = "auto";
   bool picture = true;
+  bool tags = true;
   bool angles = true;
   double angleThreshold = 0.2;
   double millimetresPerUnit = 0.0; // 0: from --units
@@ -438,6 +439,7 @@ int runAnalyze(const CommonOptions& given, Stage stage)
   Listener listener;
   vtkNew<vtkMesh2FabPartReader> reader;
   reader->SetFileName(options.input.c_str());
+  reader->SetReadTags(options.tags);
   if (!listener.run(reader, "reading", "read", report))
   {
     return ExitBadInput;
@@ -795,17 +797,15 @@ bool readTaggedFolder(const std::string& folder, mesh2fab::Model& model, std::st
   {
     tagPath = folder + "/" + mesh2fab::tagFileName;
   }
-  std::ifstream tagFile(tagPath);
-  if (!tagFile)
+  if (!vtksys::SystemTools::FileExists(tagPath))
   {
     error = "'" + folder + "' has no " + mesh2fab::tagFileName + " tag file";
     return false;
   }
-  const std::string text(
-    (std::istreambuf_iterator<char>(tagFile)), std::istreambuf_iterator<char>());
   Listener listener;
   vtkNew<vtkMesh2FabPartReader> reader;
   reader->SetFileName(folder.c_str());
+  reader->SetTagFileName(tagPath.c_str());
   listener.watch(reader);
   reader->Update();
   if (!listener.errors.empty())
@@ -816,20 +816,6 @@ bool readTaggedFolder(const std::string& folder, mesh2fab::Model& model, std::st
   mesh2fab::PolyDataModel read;
   if (!mesh2fab::ReadModel(reader->GetOutput(), read, error))
   {
-    return false;
-  }
-  mesh2fab::Warnings warnings;
-  mesh2fab::Status status =
-    mesh2fab::analyzeModel(read.model, mesh2fab::PartAnalysisOptions(), warnings);
-  if (!status)
-  {
-    error = "'" + folder + "': " + status.message();
-    return false;
-  }
-  status = mesh2fab::applyTags(text, tagPath, read.model);
-  if (!status)
-  {
-    error = status.message();
     return false;
   }
   model = std::move(read.model);
@@ -1111,6 +1097,10 @@ int main(int argc, char* argv[])
     ->check(CLI::IsMember({ "x", "y", "z", "auto" }))
     ->capture_default_str();
   analyze->add_flag("!--no-picture", options.picture, "do not render model.png");
+  analyze->add_flag("!--no-tags",
+    options.tags,
+    "ignore the mesh2fab-tags.json sidecar of a folder of part files (its materials, category and "
+    "joints)");
 
   CLI::App* suggestCommand = app.add_subcommand("suggest",
     "Stages 1 and 2: part analysis, then a material for every part learnt from a tagged database "
@@ -1130,6 +1120,10 @@ int main(int argc, char* argv[])
     ->check(CLI::IsMember({ "x", "y", "z", "auto" }))
     ->capture_default_str();
   suggestCommand->add_flag("!--no-picture", options.picture, "do not render model.png");
+  suggestCommand->add_flag("!--no-tags",
+    options.tags,
+    "ignore the mesh2fab-tags.json sidecar of a folder of part files (its materials, category and "
+    "joints)");
 
   CLI::App* reformCommand = app.add_subcommand("reform",
     "Stages 1 to 3: analysis, materials (kept where the input has them, suggested elsewhere), and "
@@ -1158,6 +1152,10 @@ int main(int argc, char* argv[])
     ->check(CLI::IsMember({ "x", "y", "z", "auto" }))
     ->capture_default_str();
   reformCommand->add_flag("!--no-picture", options.picture, "do not render model.png");
+  reformCommand->add_flag("!--no-tags",
+    options.tags,
+    "ignore the mesh2fab-tags.json sidecar of a folder of part files (its materials, category and "
+    "joints)");
   reformCommand->add_flag("!--no-angles",
     options.angles,
     "skip the angle optimization (contact angles made feasible for the material)");

@@ -32,6 +32,27 @@ assert fd.GetArray("RepetitionPair").GetNumberOfTuples() == 6
 graph = sm.Fetch(analysis, idx=1)
 assert graph.GetNumberOfLines() == 8 + 6, graph.GetNumberOfLines()
 
+# A folder with a tag sidecar is read tagged; ReadTags off ignores it.
+import json
+import shutil
+import tempfile
+tagged_folder = os.path.join(tempfile.mkdtemp(), "lack")
+shutil.copytree(os.path.join(data, "ikea", "table_lack"), tagged_folder)
+with open(os.path.join(tagged_folder, "mesh2fab-tags.json"), "w") as f:
+    json.dump({"category": "table",
+               "materials": {"00": "wood", "01": "wood", "02": "metal", "03": "metal", "04": "metal",
+                             "05": "metal"},
+               "joints": [{"parts": ["00", "02"], "type": "screw"}]}, f)
+tagged = Mesh2FabPartFolderReader(FolderName=tagged_folder)
+tagged.UpdatePipeline()
+tagged_fd = sm.Fetch(tagged).GetFieldData()
+assert [int(tagged_fd.GetArray("PartMaterial").GetValue(p)) for p in range(6)] == [1, 1, 2, 2, 2, 2]
+joint_types = tagged_fd.GetAbstractArray("JointType")
+assert sorted(joint_types.GetValue(c) for c in range(joint_types.GetNumberOfValues()) if joint_types.GetValue(c)) == ["screw"]
+tagged.ReadTags = 0
+tagged.UpdatePipeline()
+assert all(int(sm.Fetch(tagged).GetFieldData().GetArray("PartMaterial").GetValue(p)) == 0 for p in range(6))
+
 # The file reader splits a one-group OBJ by connectivity.
 reader = Mesh2FabPartReader(FileName=os.path.join(data, "ikea", "table_lack", "02.obj"))
 reader.SplitByConnectivity = 0

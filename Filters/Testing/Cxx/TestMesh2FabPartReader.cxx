@@ -3,6 +3,7 @@
 
 #include "vtkMesh2FabPartReader.h"
 
+#include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkPLYWriter.h"
 #include "vtkSTLWriter.h"
@@ -108,6 +109,60 @@ int TestMesh2FabPartReader(int, char*[])
       std::vector<std::string>{ "a_seat", "b_leg", "c_back", "d_rail" }));
     M2F_CHECK(reader->GetOutput()->GetNumberOfCells() == 1 + 3 * 12);
     M2F_CHECK(vtkMesh2FabPartReader::CanReadFile(parts.c_str()) == 1);
+  }
+
+  // A folder with a tag sidecar: a 0.6 x 0.6 x 0.03 wooden top on a metal leg
+  // 0.7 high, screwed. Read tagged (materials, category, the joint on the
+  // contact analysis finds), or not with ReadTags off; a sidecar that names
+  // a part the folder lacks is an error naming it.
+  const std::string tagged = folder + "/tagged";
+  vtksys::SystemTools::MakeDirectory(tagged);
+  for (const auto& [name, box] :
+    { std::pair{ "leg", mesh2fab_test::Box(-0.02, -0.02, 0, 0.02, 0.02, 0.7, 0) },
+      std::pair{ "top", mesh2fab_test::Box(-0.3, -0.3, 0.7, 0.3, 0.3, 0.73, 0) } })
+  {
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputData(box);
+    vtkNew<vtkSTLWriter> stl;
+    stl->SetInputConnection(triangles->GetOutputPort());
+    stl->SetFileName((tagged + "/" + name + ".stl").c_str());
+    stl->Write();
+  }
+  std::ofstream(tagged + "/mesh2fab-tags.json")
+    << R"({"category": "table", "materials": {"leg": "metal", "top": "wood"},
+           "joints": [{"parts": ["leg", "top"], "type": "screw"}]})";
+  {
+    vtkNew<vtkMesh2FabPartReader> reader;
+    reader->SetFileName(tagged.c_str());
+    messages->Clear();
+    messages->Watch(reader);
+    reader->Update();
+    M2F_CHECK(messages->Errors.empty());
+    M2F_CHECK(reader->GetTagged());
+    vtkFieldData* fd = reader->GetOutput()->GetFieldData();
+    vtkDataArray* material = fd->GetArray(mesh2fab::arrays::PartMaterial);
+    M2F_CHECK(material && material->GetComponent(0, 0) == 2 && material->GetComponent(1, 0) == 1);
+    auto* joints = vtkStringArray::SafeDownCast(fd->GetAbstractArray(mesh2fab::arrays::JointType));
+    M2F_CHECK(joints && joints->GetNumberOfValues() == 1 && joints->GetValue(0) == "screw");
+    auto* category =
+      vtkStringArray::SafeDownCast(fd->GetAbstractArray(mesh2fab::arrays::ModelCategory));
+    M2F_CHECK(category && category->GetValue(0) == "table");
+
+    reader->ReadTagsOff();
+    reader->Update();
+    M2F_CHECK(!reader->GetTagged());
+    material = reader->GetOutput()->GetFieldData()->GetArray(mesh2fab::arrays::PartMaterial);
+    M2F_CHECK(material && material->GetComponent(0, 0) == 0 && material->GetComponent(1, 0) == 0);
+
+    const std::string apart = folder + "/apart.json";
+    std::ofstream(apart) << R"({"materials": {"leg": "metal", "top": "wood", "shelf": "wood"}})";
+    reader->ReadTagsOn();
+    reader->SetTagFileName(apart.c_str());
+    messages->Clear();
+    reader->Update();
+    M2F_CHECK(messages->Errors.size() == 1 && messages->Errors[0].find("shelf") != std::string::npos);
+    M2F_CHECK(reader->GetOutput()->GetNumberOfCells() == 0);
+    messages->Clear();
   }
 
   // One STL mesh of two separate boxes: two parts by face connectivity (the
