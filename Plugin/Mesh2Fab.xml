@@ -135,35 +135,44 @@
         <DoubleRangeDomain name="range" min="0" max="0.2"/>
         <Documentation>Contact threshold d_c: parts closer than this fraction of the model's OBB diagonal touch.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="ThicknessSamples" command="SetThicknessSamples" number_of_elements="1" default_values="1000">
+      <IntVectorProperty name="ThicknessSamples" command="SetThicknessSamples" number_of_elements="1" default_values="1000" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="100000"/>
         <Documentation>Number of surface samples whose rays vote for a part's thickness (1000 in the paper).</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="ThicknessBinWidth" command="SetThicknessBinWidth" number_of_elements="1" default_values="0.001">
+      <DoubleVectorProperty name="ThicknessBinWidth" command="SetThicknessBinWidth" number_of_elements="1" default_values="0.001" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.00001" max="0.1"/>
         <Documentation>Width of a thickness vote bin, as a fraction of the model's OBB diagonal; the thickness is the mean distance in the bin with most votes.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="RepetitionTolerance" command="SetRepetitionTolerance" number_of_elements="1" default_values="0.005">
+      <DoubleVectorProperty name="RepetitionTolerance" command="SetRepetitionTolerance" number_of_elements="1" default_values="0.005" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.1"/>
         <Documentation>Two parts are congruent when, with their OBBs aligned, their RMS distance is below this fraction of the model's OBB diagonal.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="MirroredRepetitions" command="SetMirroredRepetitions" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="MirroredRepetitions" command="SetMirroredRepetitions" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Count mirror images (a left and a right arm) as repetitions.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="ElongationRatio" command="SetElongationRatio" number_of_elements="1" default_values="3">
+      <DoubleVectorProperty name="ElongationRatio" command="SetElongationRatio" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1" max="20"/>
         <Documentation>A part whose longest OBB side is this many times its middle side is elongated (linear when its area ratio is near 1).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="AngleNeighborhood" command="SetAngleNeighborhood" number_of_elements="1" default_values="0.05">
+      <DoubleVectorProperty name="AngleNeighborhood" command="SetAngleNeighborhood" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.001" max="0.5"/>
         <Documentation>Radius, as a fraction of the model's OBB diagonal, of the samples whose dominant direction gives a curved part's direction at a contact.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="20140101">
+      <IntVectorProperty name="Seed" command="SetSeed" number_of_elements="1" default_values="20140101" panel_visibility="advanced">
         <Documentation>Seed of the random surface sampling: the analysis is deterministic for a seed.</Documentation>
       </IntVectorProperty>
       <OutputPort name="Model" index="0"/>
       <OutputPort name="Graph" index="1"/>
+      <PropertyGroup label="Sampling and tolerances (section 4.1)" panel_visibility="advanced">
+        <Property name="ThicknessSamples"/>
+        <Property name="ThicknessBinWidth"/>
+        <Property name="RepetitionTolerance"/>
+        <Property name="MirroredRepetitions"/>
+        <Property name="ElongationRatio"/>
+        <Property name="AngleNeighborhood"/>
+        <Property name="Seed"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>
@@ -200,39 +209,39 @@
         </Hints>
         <Documentation>A tagged database (Mesh2Fab Database); the default database when not connected.</Documentation>
       </InputProperty>
-      <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1" default_values="0.1">
+      <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>Weight alpha of the contact term (equ:mat_all).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Beta" command="SetBeta" number_of_elements="1" default_values="20">
+      <DoubleVectorProperty name="Beta" command="SetBeta" number_of_elements="1" default_values="20" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Weight beta of the term that gives congruent parts one material.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="SigmaObb" command="SetSigmaObb" number_of_elements="1" default_values="0.1">
+      <DoubleVectorProperty name="SigmaObb" command="SetSigmaObb" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.001" max="1"/>
         <Documentation>sigma_b of the OBB similarity, on sides divided by the model's OBB diagonal.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="SigmaAreaRatio" command="SetSigmaAreaRatio" number_of_elements="1" default_values="0.1">
+      <DoubleVectorProperty name="SigmaAreaRatio" command="SetSigmaAreaRatio" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.001" max="1"/>
         <Documentation>sigma_r of the area-ratio similarity.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="SigmaThickness" command="SetSigmaThickness" number_of_elements="1" default_values="0.02">
+      <DoubleVectorProperty name="SigmaThickness" command="SetSigmaThickness" number_of_elements="1" default_values="0.02" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.0001" max="1"/>
         <Documentation>sigma_t of the thickness similarity, on thickness divided by the model's OBB diagonal.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="SigmaDistance" command="SetSigmaDistance" number_of_elements="1" default_values="0.2">
+      <DoubleVectorProperty name="SigmaDistance" command="SetSigmaDistance" number_of_elements="1" default_values="0.2" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.001" max="2"/>
         <Documentation>sigma_pr of the similarity of barycentre distances.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="SigmaAngle" command="SetSigmaAngle" number_of_elements="1" default_values="10">
+      <DoubleVectorProperty name="SigmaAngle" command="SetSigmaAngle" number_of_elements="1" default_values="10" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.1" max="90"/>
         <Documentation>sigma_ca of the contact-angle similarity, degrees.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="UseContactTerm" command="SetUseContactTerm" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="UseContactTerm" command="SetUseContactTerm" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Use the pairwise contact term; off leaves the per-part term alone.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="UseAngleTerm" command="SetUseAngleTerm" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="UseAngleTerm" command="SetUseAngleTerm" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Use the contact-angle factor inside the contact term.</Documentation>
       </IntVectorProperty>
@@ -243,23 +252,40 @@
         <BooleanDomain name="bool"/>
         <Documentation>Keep the known materials of the input (its PartMaterial) as evidence.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="200">
+      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="200" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="10000"/>
         <Documentation>Iterations of belief propagation at most.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="Damping" command="SetDamping" number_of_elements="1" default_values="0.5">
+      <DoubleVectorProperty name="Damping" command="SetDamping" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.95"/>
         <Documentation>Fraction of the previous message kept at each update.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="MaxProduct" command="SetMaxProduct" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="MaxProduct" command="SetMaxProduct" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Max-product belief propagation instead of sum-product.</Documentation>
       </IntVectorProperty>
-      <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="">
+      <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="" panel_visibility="advanced">
         <Documentation>Folder of the training cache; empty for the default (~/.cache/mesh2fab).</Documentation>
       </StringVectorProperty>
       <OutputPort name="Model" index="0"/>
       <OutputPort name="Graph" index="1"/>
+      <PropertyGroup label="The paper's constants (equ:suggestion)" panel_visibility="advanced">
+        <Property name="Alpha"/>
+        <Property name="Beta"/>
+        <Property name="SigmaObb"/>
+        <Property name="SigmaAreaRatio"/>
+        <Property name="SigmaThickness"/>
+        <Property name="SigmaDistance"/>
+        <Property name="SigmaAngle"/>
+        <Property name="UseContactTerm"/>
+        <Property name="UseAngleTerm"/>
+      </PropertyGroup>
+      <PropertyGroup label="Belief propagation" panel_visibility="advanced">
+        <Property name="MaxIterations"/>
+        <Property name="Damping"/>
+        <Property name="MaxProduct"/>
+        <Property name="CacheDirectory"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>
@@ -336,61 +362,79 @@
       <StringVectorProperty name="PartTargets" command="SetPartTargets" number_of_elements="1" default_values="">
         <Documentation>Per-part targets that override Target, as part=material pairs separated by commas (part names or ids; wood or metal).</Documentation>
       </StringVectorProperty>
-      <IntVectorProperty name="UseAllParts" command="SetUseAllParts" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="UseAllParts" command="SetUseAllParts" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Choose among every distinct database part instead of the 80 clustered candidates (slower, more variety).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Compact" command="SetCompact" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="Compact" command="SetCompact" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Add the area-ratio similarity, so that parts keep their compactness (as for cabinets).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="SubsetSize" command="SetSubsetSize" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="SubsetSize" command="SetSubsetSize" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="10000"/>
         <Documentation>Learn from a random subset of this many database models (0: all), for variations.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="SubsetSeed" command="SetSubsetSeed" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="SubsetSeed" command="SetSubsetSeed" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <Documentation>Seed of the random subset.</Documentation>
       </IntVectorProperty>
-      <StringVectorProperty name="Categories" command="SetCategories" number_of_elements="1" default_values="">
+      <StringVectorProperty name="Categories" command="SetCategories" number_of_elements="1" default_values="" panel_visibility="advanced">
         <Documentation>Learn only from these database categories, separated by commas (chair, table, bed, cabinet); empty: all.</Documentation>
       </StringVectorProperty>
-      <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1" default_values="0.1">
+      <DoubleVectorProperty name="Alpha" command="SetAlpha" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>Weight alpha of the contact term (equ:reform_all).</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="Beta" command="SetBeta" number_of_elements="1" default_values="20">
+      <DoubleVectorProperty name="Beta" command="SetBeta" number_of_elements="1" default_values="20" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>Weight beta of the term that gives congruent parts one replacement.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="SigmaObb" command="SetSigmaObb" number_of_elements="1" default_values="0.1">
+      <DoubleVectorProperty name="SigmaObb" command="SetSigmaObb" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.001" max="1"/>
         <Documentation>sigma_b of the OBB similarity.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="SigmaAreaRatio" command="SetSigmaAreaRatio" number_of_elements="1" default_values="0.1">
+      <DoubleVectorProperty name="SigmaAreaRatio" command="SetSigmaAreaRatio" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.001" max="1"/>
         <Documentation>sigma_r of the area-ratio similarity (with Compact).</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="RestoreIterations" command="SetRestoreIterations" number_of_elements="1" default_values="5">
+      <IntVectorProperty name="RestoreIterations" command="SetRestoreIterations" number_of_elements="1" default_values="5" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="50"/>
         <Documentation>Least-squares contact solves at most, each with the foot points recomputed (the paper solves once).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="StretchToContacts" command="SetStretchToContacts" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="StretchToContacts" command="SetStretchToContacts" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Let each replacement also stretch along its longest axis to reach its neighbours.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="200">
+      <IntVectorProperty name="MaxIterations" command="SetMaxIterations" number_of_elements="1" default_values="200" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="10000"/>
         <Documentation>Iterations of belief propagation at most.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="Damping" command="SetDamping" number_of_elements="1" default_values="0.5">
+      <DoubleVectorProperty name="Damping" command="SetDamping" number_of_elements="1" default_values="0.5" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.95"/>
         <Documentation>Fraction of the previous message kept at each update.</Documentation>
       </DoubleVectorProperty>
-      <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="">
+      <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="" panel_visibility="advanced">
         <Documentation>Folder of the training cache; empty for the default (~/.cache/mesh2fab).</Documentation>
       </StringVectorProperty>
       <OutputPort name="Model" index="0"/>
       <OutputPort name="Graph" index="1"/>
+      <PropertyGroup label="The paper's constants (equ:reform)" panel_visibility="advanced">
+        <Property name="Alpha"/>
+        <Property name="Beta"/>
+        <Property name="SigmaObb"/>
+        <Property name="SigmaAreaRatio"/>
+      </PropertyGroup>
+      <PropertyGroup label="Candidates and solver" panel_visibility="advanced">
+        <Property name="UseAllParts"/>
+        <Property name="Compact"/>
+        <Property name="SubsetSize"/>
+        <Property name="SubsetSeed"/>
+        <Property name="Categories"/>
+        <Property name="RestoreIterations"/>
+        <Property name="StretchToContacts"/>
+        <Property name="MaxIterations"/>
+        <Property name="Damping"/>
+        <Property name="CacheDirectory"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>
@@ -444,35 +488,44 @@
         </EnumerationDomain>
         <Documentation>The up direction, for the ground: Automatic takes the model's ModelUpAxis, else the direction below which most parts stand on small feet.</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="MaxAssignments" command="SetMaxAssignments" number_of_elements="1" default_values="512">
+      <IntVectorProperty name="MaxAssignments" command="SetMaxAssignments" number_of_elements="1" default_values="512" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="100000"/>
         <Documentation>Slide/rotate/release assignments solved at most per group of interacting contacts: a group of no more is enumerated whole, a larger one searched locally (single changes from the best so far), with a warning.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="LengthWeight" command="SetLengthWeight" number_of_elements="1" default_values="1">
+      <DoubleVectorProperty name="LengthWeight" command="SetLengthWeight" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="100"/>
         <Documentation>w_l: how strongly rotating parts keep their length.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="RepulsionWeight" command="SetRepulsionWeight" number_of_elements="1" default_values="0.1">
+      <DoubleVectorProperty name="RepulsionWeight" command="SetRepulsionWeight" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="10"/>
         <Documentation>w_r: repulsion between parts that slide on the same two parts.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="RepulsionSigma" command="SetRepulsionSigma" number_of_elements="1" default_values="0.05">
+      <DoubleVectorProperty name="RepulsionSigma" command="SetRepulsionSigma" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.001" max="1"/>
         <Documentation>sigma of the repulsion, a fraction of the model's size.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="FixGrounded" command="SetFixGrounded" number_of_elements="1" default_values="0">
+      <IntVectorProperty name="FixGrounded" command="SetFixGrounded" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Keep the parts that stand on the ground where they are (off: the ground is one more contact, a leg may turn on its foot).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="TurnMidSpan" command="SetTurnMidSpan" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="TurnMidSpan" command="SetTurnMidSpan" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Let a part met by an infeasible contact in the middle of its span turn about it (off: only parts met at an end move, as in the paper).</Documentation>
       </IntVectorProperty>
-      <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="">
+      <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="" panel_visibility="advanced">
         <Documentation>Folder of the training cache; empty for the default (~/.cache/mesh2fab).</Documentation>
       </StringVectorProperty>
       <OutputPort name="Model" index="0"/>
       <OutputPort name="Graph" index="1"/>
+      <PropertyGroup label="The paper's constants (equ:angle_opt) and search" panel_visibility="advanced">
+        <Property name="MaxAssignments"/>
+        <Property name="LengthWeight"/>
+        <Property name="RepulsionWeight"/>
+        <Property name="RepulsionSigma"/>
+        <Property name="FixGrounded"/>
+        <Property name="TurnMidSpan"/>
+        <Property name="CacheDirectory"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>
@@ -508,31 +561,39 @@
         </Hints>
         <Documentation>A tagged database (Mesh2Fab Database); the default database when not connected.</Documentation>
       </InputProperty>
-      <IntVectorProperty name="Neighbours" command="SetNeighbours" number_of_elements="1" default_values="5">
+      <IntVectorProperty name="Neighbours" command="SetNeighbours" number_of_elements="1" default_values="5" panel_visibility="advanced">
         <IntRangeDomain name="range" min="1" max="100"/>
         <Documentation>k of the k-nearest-neighbour vote.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="AmbiguityRatio" command="SetAmbiguityRatio" number_of_elements="1" default_values="0.6">
+      <DoubleVectorProperty name="AmbiguityRatio" command="SetAmbiguityRatio" number_of_elements="1" default_values="0.6" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>A joint is ambiguous when the runner-up type's vote is at least this share of the winner's.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="SigmaObb" command="SetSigmaObb" number_of_elements="1" default_values="0.1">
+      <DoubleVectorProperty name="SigmaObb" command="SetSigmaObb" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.001" max="1"/>
         <Documentation>sigma_b of the OBB similarity.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="SigmaDistance" command="SetSigmaDistance" number_of_elements="1" default_values="0.2">
+      <DoubleVectorProperty name="SigmaDistance" command="SetSigmaDistance" number_of_elements="1" default_values="0.2" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.001" max="2"/>
         <Documentation>sigma_pr of the similarity of barycentre distances.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="SigmaAxisAngles" command="SetSigmaAxisAngles" number_of_elements="1" default_values="360">
+      <DoubleVectorProperty name="SigmaAxisAngles" command="SetSigmaAxisAngles" number_of_elements="1" default_values="360" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="1" max="10000"/>
         <Documentation>sigma_oa of the similarity of the 9 angles between the parts' principal directions, degrees.</Documentation>
       </DoubleVectorProperty>
-      <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="">
+      <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="" panel_visibility="advanced">
         <Documentation>Folder of the training cache; empty for the default (~/.cache/mesh2fab).</Documentation>
       </StringVectorProperty>
       <OutputPort name="Model" index="0"/>
       <OutputPort name="Graph" index="1"/>
+      <PropertyGroup label="The paper's constants (joint inference)" panel_visibility="advanced">
+        <Property name="Neighbours"/>
+        <Property name="AmbiguityRatio"/>
+        <Property name="SigmaObb"/>
+        <Property name="SigmaDistance"/>
+        <Property name="SigmaAxisAngles"/>
+        <Property name="CacheDirectory"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>
@@ -567,33 +628,41 @@
         <DoubleRangeDomain name="range" min="0.001" max="100000"/>
         <Documentation>Millimetres per model unit: 1000 for a model in metres.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TenonThicknessFraction" command="SetTenonThicknessFraction" number_of_elements="1" default_values="0.333333">
+      <DoubleVectorProperty name="TenonThicknessFraction" command="SetTenonThicknessFraction" number_of_elements="1" default_values="0.333333" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>A tenon's thickness as a fraction of its part's thickness.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TenonWidthFraction" command="SetTenonWidthFraction" number_of_elements="1" default_values="0.666667">
+      <DoubleVectorProperty name="TenonWidthFraction" command="SetTenonWidthFraction" number_of_elements="1" default_values="0.666667" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>A tenon's width as a fraction of its part's width.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TenonDepthFraction" command="SetTenonDepthFraction" number_of_elements="1" default_values="0.666667">
+      <DoubleVectorProperty name="TenonDepthFraction" command="SetTenonDepthFraction" number_of_elements="1" default_values="0.666667" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>How far a tenon enters the mortise part, as a fraction of that part's depth along the tenon.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="RefineParts" command="SetRefineParts" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="RefineParts" command="SetRefineParts" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Make the parts of tenon joints able to hold them (quadratic programming) before cutting.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="WallFraction" command="SetWallFraction" number_of_elements="1" default_values="0.1">
+      <DoubleVectorProperty name="WallFraction" command="SetWallFraction" number_of_elements="1" default_values="0.1" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="0.49"/>
         <Documentation>The wall left beside and beyond a tenon, as a fraction of the mortise part's depth.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="TrimOverlaps" command="SetTrimOverlaps" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="TrimOverlaps" command="SetTrimOverlaps" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Trim touching parts that enter each other so that they butt before the joints are cut (the end part minus the other; the other notched where the end part passes through). Off: the paper's behaviour, parts left overlapping.</Documentation>
       </IntVectorProperty>
       <OutputPort name="Model" index="0"/>
       <OutputPort name="Graph" index="1"/>
       <OutputPort name="Markers" index="2"/>
+      <PropertyGroup label="Joint proportions and repairs" panel_visibility="advanced">
+        <Property name="TenonThicknessFraction"/>
+        <Property name="TenonWidthFraction"/>
+        <Property name="TenonDepthFraction"/>
+        <Property name="WallFraction"/>
+        <Property name="RefineParts"/>
+        <Property name="TrimOverlaps"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>
@@ -621,20 +690,25 @@
         <DoubleRangeDomain name="range" min="0.001" max="100000"/>
         <Documentation>Millimetres per model unit: 1000 for a model in metres, 10 in centimetres, 25.4 in inches.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TenonThicknessFraction" command="SetTenonThicknessFraction" number_of_elements="1" default_values="0.333333">
+      <DoubleVectorProperty name="TenonThicknessFraction" command="SetTenonThicknessFraction" number_of_elements="1" default_values="0.333333" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>A tenon's thickness as a fraction of its part's thickness.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TenonWidthFraction" command="SetTenonWidthFraction" number_of_elements="1" default_values="0.666667">
+      <DoubleVectorProperty name="TenonWidthFraction" command="SetTenonWidthFraction" number_of_elements="1" default_values="0.666667" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>A tenon's width as a fraction of its part's width.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TenonDepthFraction" command="SetTenonDepthFraction" number_of_elements="1" default_values="0.666667">
+      <DoubleVectorProperty name="TenonDepthFraction" command="SetTenonDepthFraction" number_of_elements="1" default_values="0.666667" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>How far a tenon enters the mortise part, as a fraction of that part's depth along the tenon.</Documentation>
       </DoubleVectorProperty>
       <OutputPort name="CutList" index="0"/>
       <OutputPort name="JointList" index="1"/>
+      <PropertyGroup label="Joint proportions" panel_visibility="advanced">
+        <Property name="TenonThicknessFraction"/>
+        <Property name="TenonWidthFraction"/>
+        <Property name="TenonDepthFraction"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>
@@ -684,11 +758,11 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Largest overlap of two touching parts, as a fraction of the smaller one's volume.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="Interference" command="SetInterference" number_of_elements="1" default_values="1">
+      <IntVectorProperty name="Interference" command="SetInterference" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>Compute the exact overlap volumes (CGAL; the slowest check).</Documentation>
       </IntVectorProperty>
-      <IntVectorProperty name="Samples" command="SetSamples" number_of_elements="1" default_values="4000">
+      <IntVectorProperty name="Samples" command="SetSamples" number_of_elements="1" default_values="4000" panel_visibility="advanced">
         <IntRangeDomain name="range" min="10" max="1000000"/>
         <Documentation>Surface samples on each model for hd95.</Documentation>
       </IntVectorProperty>
@@ -700,6 +774,10 @@
         <FileListDomain name="files"/>
         <Documentation>A stock table (JSON, the form of Data/stock.json); empty: the project's.</Documentation>
       </StringVectorProperty>
+      <PropertyGroup label="Sampling" panel_visibility="advanced">
+        <Property name="Samples"/>
+        <Property name="Interference"/>
+      </PropertyGroup>
       <Hints>
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>
