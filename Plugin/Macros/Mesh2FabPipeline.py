@@ -34,11 +34,8 @@ specification = Mesh2FabFabricationSpecification(registrationName="Fabrication S
 
 view = GetActiveViewOrCreate("RenderView")
 model = Show(OutputPort(forming, 0), view)
-ColorBy(model, ("CELLS", "Material"))
-lut = GetColorTransferFunction("Material")
-lut.InterpretValuesAsCategories = 1
-lut.Annotations = ["0", "unknown", "1", "wood", "2", "metal"]
-lut.IndexedColors = [0.8, 0.8, 0.8, 0.72, 0.53, 0.3, 0.55, 0.6, 0.65]
+ColorBy(model, ("CELLS", "Material"))  # categorical: the plugin's colour maps
+model.SetScalarBarVisibility(view, True)
 graph = Show(OutputPort(forming, 1), view)
 ColorBy(graph, ("CELLS", "JointType"))
 graph.LineWidth = 3.0

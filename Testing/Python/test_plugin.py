@@ -208,6 +208,20 @@ assert [names.GetValue(k) for k in range(names.GetNumberOfValues())] == [
     "shape", "box", "floor", "floating", "interference", "collision", "closed", "stock"]
 assert checked.GetFieldData().GetArray("DesignHD95").GetValue(0) >= 0.0
 assert checked.GetFieldData().GetArray("PartSectionMm").GetNumberOfTuples() == formed_parts
+# Coloured by material or joint type, the colour maps are categorical, each
+# value named in the legend (the plugin's settings), unless the user says
+# otherwise; other arrays keep ParaView's default.
+from paraview.simple import ColorBy, GetColorTransferFunction, Show
+ColorBy(Show(forming), ("CELLS", "Material"))
+material_map = GetColorTransferFunction("Material")
+assert material_map.InterpretValuesAsCategories == 1
+assert list(material_map.Annotations) == ["0", "unknown", "1", "wood", "2", "metal"]
+assert len(material_map.IndexedColors) == 9
+joint_map = GetColorTransferFunction("JointType")
+assert joint_map.InterpretValuesAsCategories == 1
+assert list(joint_map.Annotations)[0::2][:3] == ["mortise_and_tenon", "dowel", "dovetail"]
+assert GetColorTransferFunction("ContactAngle").InterpretValuesAsCategories == 0
+
 # File > Save Data on the formed model: the fabrication package, a folder, in
 # millimetres; saved again in model units over it, with Overwrite.
 import json
