@@ -1,5 +1,7 @@
 #include "AngleOptimization.h"
 
+#include "DisjointSets.h"
+
 #include <ceres/ceres.h>
 
 #include <Eigen/Geometry>
@@ -358,17 +360,6 @@ struct Choice
   int side = 0; // the side of the class that moves
 };
 
-int findRoot(std::vector<int>& parent, int x)
-{
-  while (parent[static_cast<std::size_t>(x)] != x)
-  {
-    parent[static_cast<std::size_t>(x)] =
-      parent[static_cast<std::size_t>(parent[static_cast<std::size_t>(x)])];
-    x = parent[static_cast<std::size_t>(x)];
-  }
-  return x;
-}
-
 // Everything an assignment's solve and evaluation need, in normalised units.
 class Problem
 {
@@ -474,19 +465,15 @@ public:
     // Repetition classes; which parts may move (section 4.4: parts with no
     // contact at one end are fixed, and parts whose symmetric partners have no
     // angle problem).
-    std::vector<int> parent(n);
-    for (std::size_t p = 0; p < n; ++p)
-    {
-      parent[p] = static_cast<int>(p);
-    }
+    DisjointSets repeated(n);
     for (const auto& r : model.repetitions)
     {
-      parent[static_cast<std::size_t>(findRoot(parent, r[0]))] = findRoot(parent, r[1]);
+      repeated.unite(r[0], r[1]);
     }
     this->RepetitionClass.resize(n);
     for (std::size_t p = 0; p < n; ++p)
     {
-      this->RepetitionClass[p] = findRoot(parent, static_cast<int>(p));
+      this->RepetitionClass[p] = repeated.find(static_cast<int>(p));
     }
     std::vector<bool> hasProblem(n, false);
     for (std::size_t e = 0; e < model.contacts.size(); ++e)
@@ -621,18 +608,14 @@ public:
         }
       }
     }
-    std::vector<int> parent(classes);
-    for (std::size_t g = 0; g < classes; ++g)
-    {
-      parent[g] = static_cast<int>(g);
-    }
+    DisjointSets sets(classes);
     auto unite = [&](const std::vector<int>& a, const std::vector<int>& b)
     {
       for (int x : a)
       {
         for (int y : b)
         {
-          parent[static_cast<std::size_t>(findRoot(parent, x))] = findRoot(parent, y);
+          sets.unite(x, y);
         }
       }
     };
@@ -648,7 +631,7 @@ public:
     std::map<int, std::vector<int>> byRoot;
     for (std::size_t g = 0; g < classes; ++g)
     {
-      byRoot[findRoot(parent, static_cast<int>(g))].push_back(static_cast<int>(g));
+      byRoot[sets.find(static_cast<int>(g))].push_back(static_cast<int>(g));
     }
     std::vector<std::vector<int>> groups;
     for (auto& [root, members] : byRoot)

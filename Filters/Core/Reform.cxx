@@ -1657,34 +1657,26 @@ Status reformParts(Model& model,
     points.push_back(c.point);
   }
   // One fixed part per connected group of touching parts.
-  std::vector<int> group(static_cast<std::size_t>(n), -1);
-  std::vector<int> fixed;
-  for (int seed = 0; seed < n; ++seed)
+  DisjointSets touching(static_cast<std::size_t>(n));
+  for (const auto& c : pairs)
   {
-    if (group[static_cast<std::size_t>(seed)] >= 0)
-    {
-      continue;
-    }
-    std::vector<int> stack{ seed }, members;
-    group[static_cast<std::size_t>(seed)] = seed;
-    while (!stack.empty())
-    {
-      const int p = stack.back();
-      stack.pop_back();
-      members.push_back(p);
-      for (const auto& c : pairs)
-      {
-        for (int side = 0; side < 2; ++side)
-        {
-          const int q = c[static_cast<std::size_t>(1 - side)];
-          if (c[static_cast<std::size_t>(side)] == p && group[static_cast<std::size_t>(q)] < 0)
-          {
-            group[static_cast<std::size_t>(q)] = seed;
-            stack.push_back(q);
-          }
-        }
-      }
-    }
+    touching.unite(c[0], c[1]);
+  }
+  std::map<int, std::vector<int>> groups; // by representative, members in order
+  for (int p = 0; p < n; ++p)
+  {
+    groups[touching.find(p)].push_back(p);
+  }
+  std::vector<std::vector<int>> ordered;
+  for (auto& [root, members] : groups)
+  {
+    ordered.push_back(std::move(members));
+  }
+  // In the order of their first parts, as before.
+  std::sort(ordered.begin(), ordered.end());
+  std::vector<int> fixed;
+  for (const std::vector<int>& members : ordered)
+  {
     const int most = *std::max_element(members.begin(),
       members.end(),
       [&](int a, int b)
