@@ -14,6 +14,7 @@ add_subdirectory(Python)
 add_subdirectory(Apps)
 add_subdirectory(Benchmarks)
 add_subdirectory(Fuzz)
+add_subdirectory(GUI)
 
 # Install into a fresh prefix and build a downstream program against it.
 add_test(NAME Mesh2Fab.Install.Downstream
