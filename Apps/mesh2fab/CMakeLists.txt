@@ -8,8 +8,10 @@ set_target_properties(Mesh2FabPicture PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_link_libraries(Mesh2FabPicture
   PUBLIC Mesh2Fab::Filters VTK::CommonCore VTK::CommonDataModel
   PRIVATE VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::IOImage
-          VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle)
-vtk_module_autoinit(TARGETS Mesh2FabPicture MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+          VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
+          VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2)
+vtk_module_autoinit(TARGETS Mesh2FabPicture MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::RenderingContextOpenGL2)
 target_compile_options(Mesh2FabPicture PRIVATE ${MESH2FAB_WARNING_FLAGS})
 
 add_executable(mesh2fab main.cxx)

@@ -3,8 +3,18 @@
 #include "vtkMesh2FabArrayNames.h"
 
 #include "vtkActor.h"
+#include "vtkAxis.h"
 #include "vtkCamera.h"
 #include "vtkCellData.h"
+#include "vtkChartLegend.h"
+#include "vtkChartXY.h"
+#include "vtkContextScene.h"
+#include "vtkContextView.h"
+#include "vtkDoubleArray.h"
+#include "vtkPen.h"
+#include "vtkPlot.h"
+#include "vtkTable.h"
+#include "vtkTextProperty.h"
 #include "vtkDataArray.h"
 #include "vtkGeometryFilter.h"
 #include "vtkLookupTable.h"
@@ -167,19 +177,11 @@ vtkSmartPointer<vtkRenderWindow> RenderModel(vtkPolyData* model,
   return window;
 }
 
-bool WritePicture(vtkPolyData* model,
-  vtkPolyData* graph,
-  const PictureOptions& options,
-  const std::string& fileName,
-  std::string& error)
+namespace
 {
-  if (!CanRender())
-  {
-    error = "no X display to render in (DISPLAY is not set); run under xvfb-run -a for a picture";
-    return false;
-  }
-  auto window = RenderModel(model, graph, options);
-  window->Render();
+// Writes what a rendered window shows as a PNG.
+bool writeWindow(vtkRenderWindow* window, const std::string& fileName, std::string& error)
+{
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
@@ -193,6 +195,98 @@ bool WritePicture(vtkPolyData* model,
     return false;
   }
   return true;
+}
+} // namespace
+
+bool WritePicture(vtkPolyData* model,
+  vtkPolyData* graph,
+  const PictureOptions& options,
+  const std::string& fileName,
+  std::string& error)
+{
+  if (!CanRender())
+  {
+    error = "no X display to render in (DISPLAY is not set); run under xvfb-run -a for a picture";
+    return false;
+  }
+  auto window = RenderModel(model, graph, options);
+  window->Render();
+  return writeWindow(window, fileName, error);
+}
+
+bool WriteAngleHistograms(const std::array<std::vector<double>, 2>& histograms,
+  double binWidth,
+  double threshold,
+  const std::string& title,
+  const std::string& fileName,
+  std::string& error)
+{
+  if (!CanRender())
+  {
+    error = "no X display to render in (DISPLAY is not set); run under xvfb-run -a for a picture";
+    return false;
+  }
+  const std::size_t bins = std::max(histograms[0].size(), histograms[1].size());
+  if (bins == 0 || !(binWidth > 0.0))
+  {
+    error = "the database has no contact angle histograms";
+    return false;
+  }
+  // One row per bin: its centre, the two feasibilities, the threshold.
+  vtkNew<vtkTable> table;
+  const char* names[] = { "angle", "wood-wood", "metal-metal", "threshold" };
+  for (const char* name : names)
+  {
+    vtkNew<vtkDoubleArray> column;
+    column->SetName(name);
+    table->AddColumn(column);
+  }
+  table->SetNumberOfRows(static_cast<vtkIdType>(bins));
+  for (std::size_t b = 0; b < bins; ++b)
+  {
+    const auto row = static_cast<vtkIdType>(b);
+    table->SetValue(row, 0, (static_cast<double>(b) + 0.5) * binWidth);
+    for (int h = 0; h < 2; ++h)
+    {
+      const auto& histogram = histograms[static_cast<std::size_t>(h)];
+      table->SetValue(row, h + 1, b < histogram.size() ? histogram[b] : 0.0);
+    }
+    table->SetValue(row, 3, threshold);
+  }
+  vtkNew<vtkContextView> view;
+  view->GetRenderWindow()->SetOffScreenRendering(1);
+  view->GetRenderWindow()->SetSize(900, 450);
+  view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);
+  vtkNew<vtkChartXY> chart;
+  view->GetScene()->AddItem(chart);
+  chart->SetTitle(title);
+  chart->GetTitleProperties()->SetFontSize(16);
+  chart->SetShowLegend(true);
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
+  chart->SetBarWidthFraction(0.85f);
+  const unsigned char colours[2][3] = { { 184, 135, 77 }, { 128, 143, 161 } };
+  for (int h = 0; h < 2; ++h)
+  {
+    vtkPlot* bars = chart->AddPlot(vtkChart::BAR);
+    bars->SetInputData(table, 0, h + 1);
+    bars->SetColor(colours[h][0], colours[h][1], colours[h][2], 255);
+  }
+  vtkPlot* line = chart->AddPlot(vtkChart::LINE);
+  line->SetInputData(table, 0, 3);
+  line->SetColor(200, 30, 30, 255);
+  line->SetWidth(2.0f);
+  line->GetPen()->SetLineType(vtkPen::DASH_LINE);
+  vtkAxis* x = chart->GetAxis(vtkAxis::BOTTOM);
+  x->SetTitle("contact angle (degrees)");
+  x->SetBehavior(vtkAxis::FIXED);
+  x->SetRange(0.0, binWidth * static_cast<double>(bins));
+  vtkAxis* y = chart->GetAxis(vtkAxis::LEFT);
+  y->SetTitle("feasibility");
+  y->SetBehavior(vtkAxis::FIXED);
+  y->SetRange(0.0, 1.05);
+  view->GetRenderWindow()->Render();
+  return writeWindow(view->GetRenderWindow(), fileName, error);
 }
 
 } // namespace mesh2fab

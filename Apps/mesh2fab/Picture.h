@@ -4,7 +4,9 @@
 
 #include "vtkSmartPointer.h"
 
+#include <array>
 #include <string>
+#include <vector>
 
 class vtkPolyData;
 class vtkRenderWindow;
@@ -44,6 +46,17 @@ bool CanRender();
 bool WritePicture(vtkPolyData* model,
   vtkPolyData* graph,
   const PictureOptions& options,
+  const std::string& fileName,
+  std::string& error);
+
+// A bar chart of the wood-wood and metal-metal contact angle histograms of a
+// trained database (feasibility per bin of `binWidth` degrees, 0 to 90), with
+// the infeasibility threshold as a line; written as a PNG. Returns false with
+// a message when it cannot.
+bool WriteAngleHistograms(const std::array<std::vector<double>, 2>& histograms,
+  double binWidth,
+  double threshold,
+  const std::string& title,
   const std::string& fileName,
   std::string& error);
 

@@ -38,6 +38,7 @@
 #include "vtkVariant.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include "AngleOptimization.h"
 #include "Furniture.h"
 #include "Joints.h"
 #include "ObjParts.h"
@@ -786,6 +787,7 @@ struct DatabaseOptions
   bool overwrite = false;
   std::string tagsRoot;
   std::vector<std::string> folders;
+  std::string picture; // database info: the angle histograms as a PNG
 };
 
 // A user's tagged model: a folder of part files with a mesh2fab-tags.json sidecar.
@@ -1056,6 +1058,25 @@ int runDatabaseInfo(const DatabaseOptions& options)
     }
     std::cout << "\n";
   }
+  if (!options.picture.empty())
+  {
+    std::string error;
+    const std::string name = options.file.empty()
+      ? std::string("the default database")
+      : vtksys::SystemTools::GetFilenameName(options.file);
+    if (!mesh2fab::WriteAngleHistograms(trained->angleHistograms,
+          trained->angleBinWidth,
+          mesh2fab::AngleOptimizationOptions().feasibilityThreshold,
+          "Contact angles learned from " + name + " (" + std::to_string(models.size()) +
+            " models)",
+          options.picture,
+          error))
+    {
+      std::cerr << "mesh2fab: " << error << "\n";
+      return ExitInternal;
+    }
+    std::cout << "angle histograms drawn in " << options.picture << "\n";
+  }
   return ExitSuccess;
 }
 
@@ -1250,6 +1271,10 @@ int main(int argc, char* argv[])
   CLI::App* info = databaseCommand->add_subcommand(
     "info", "Describe a database (the default one when no file is named) and train it (cached)");
   info->add_option("file", database.file, "the .vtpc database");
+  info->add_option("--picture",
+    database.picture,
+    "also draw the wood-wood and metal-metal contact angle histograms (feasibility per bin, the "
+    "angle stage's threshold as a line) into this PNG");
 
   try
   {

@@ -391,6 +391,14 @@ check(code == 0 and "1 models, 6 parts (2 wood, 4 metal)" in text and "screw: 1"
 check("trained in" in text, "first info trains: %s" % text)
 code, text = run("database", "info", database, env=env)
 check(code == 0 and "training from cache" in text, "second info uses the cache: %s" % text)
+# The angle histograms as a picture: a PNG of the chart's size.
+histograms = os.path.join(work, "angles.png")
+code, text = run("database", "info", database, "--picture", histograms, env=env)
+with open(histograms, "rb") as f:
+    head = f.read(24)
+check(code == 0 and head[:8] == b"\x89PNG\r\n\x1a\n" and
+      (int.from_bytes(head[16:20], "big"), int.from_bytes(head[20:24], "big")) == (900, 450),
+      "database info --picture: %d %s" % (code, text))
 # A contradictory tag file: refused, naming the file and the entry.
 tags["joints"].append({"parts": ["02", "00"], "type": "weld"})
 with open(os.path.join(folder, "mesh2fab-tags.json"), "w") as f:
