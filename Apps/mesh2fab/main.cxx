@@ -263,26 +263,28 @@ bool beginPackage(const Options& options,
   return true;
 }
 
-int upAxisFor(const std::string& choice, const std::string& input)
+// The picture's up axis: the one asked for, else the model's own
+// (ModelUpAxis: the reader's for OBJ input, the angle stage's), else Z.
+int upAxisFor(const std::string& choice, vtkPolyData* model)
 {
-  if (choice == "x")
+  if (choice == "x" || choice == "y" || choice == "z")
   {
-    return 0;
+    return choice[0] - 'x';
   }
-  if (choice == "y")
+  if (vtkDataArray* up = model->GetFieldData()->GetArray(mesh2fab::arrays::ModelUpAxis))
   {
-    return 1;
-  }
-  if (choice == "z")
-  {
-    return 2;
-  }
-  // OBJ files (and folders of them) are Y up by convention; VTK data Z up.
-  const std::string ext =
-    vtksys::SystemTools::LowerCase(vtksys::SystemTools::GetFilenameLastExtension(input));
-  if (ext == ".obj" || vtksys::SystemTools::FileIsDirectory(input))
-  {
-    return 1;
+    if (up->GetNumberOfTuples() > 0 && up->GetNumberOfComponents() == 3)
+    {
+      int axis = 0;
+      for (int k = 1; k < 3; ++k)
+      {
+        axis = std::abs(up->GetComponent(0, k)) > std::abs(up->GetComponent(0, axis)) ? k : axis;
+      }
+      if (up->GetComponent(0, axis) != 0.0)
+      {
+        return axis;
+      }
+    }
   }
   return 2;
 }
@@ -665,7 +667,7 @@ int runAnalyze(const CommonOptions& given, Stage stage)
     { "repetition_tolerance", analysis->GetRepetitionTolerance() },
     { "seed", analysis->GetSeed() } };
   mesh2fab::PictureOptions picture;
-  picture.upAxis = upAxisFor(options.up, options.input);
+  picture.upAxis = upAxisFor(options.up, model);
   if (stage == Stage::Reform && options.forming)
   {
     picture.markers = vtkPolyData::SafeDownCast(forming->GetOutputDataObject(2));
