@@ -628,15 +628,15 @@
         <DoubleRangeDomain name="range" min="0.001" max="100000"/>
         <Documentation>Millimetres per model unit: 1000 for a model in metres.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TenonThicknessFraction" command="SetTenonThicknessFraction" number_of_elements="1" default_values="0.333333" panel_visibility="advanced">
+      <DoubleVectorProperty name="TenonThicknessFraction" command="SetTenonThicknessFraction" number_of_elements="1" default_values="0.3333333333333333" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>A tenon's thickness as a fraction of its part's thickness.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TenonWidthFraction" command="SetTenonWidthFraction" number_of_elements="1" default_values="0.666667" panel_visibility="advanced">
+      <DoubleVectorProperty name="TenonWidthFraction" command="SetTenonWidthFraction" number_of_elements="1" default_values="0.6666666666666666" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>A tenon's width as a fraction of its part's width.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TenonDepthFraction" command="SetTenonDepthFraction" number_of_elements="1" default_values="0.666667" panel_visibility="advanced">
+      <DoubleVectorProperty name="TenonDepthFraction" command="SetTenonDepthFraction" number_of_elements="1" default_values="0.6666666666666666" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>How far a tenon enters the mortise part, as a fraction of that part's depth along the tenon.</Documentation>
       </DoubleVectorProperty>
@@ -690,15 +690,15 @@
         <DoubleRangeDomain name="range" min="0.001" max="100000"/>
         <Documentation>Millimetres per model unit: 1000 for a model in metres, 10 in centimetres, 25.4 in inches.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TenonThicknessFraction" command="SetTenonThicknessFraction" number_of_elements="1" default_values="0.333333" panel_visibility="advanced">
+      <DoubleVectorProperty name="TenonThicknessFraction" command="SetTenonThicknessFraction" number_of_elements="1" default_values="0.3333333333333333" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>A tenon's thickness as a fraction of its part's thickness.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TenonWidthFraction" command="SetTenonWidthFraction" number_of_elements="1" default_values="0.666667" panel_visibility="advanced">
+      <DoubleVectorProperty name="TenonWidthFraction" command="SetTenonWidthFraction" number_of_elements="1" default_values="0.6666666666666666" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>A tenon's width as a fraction of its part's width.</Documentation>
       </DoubleVectorProperty>
-      <DoubleVectorProperty name="TenonDepthFraction" command="SetTenonDepthFraction" number_of_elements="1" default_values="0.666667" panel_visibility="advanced">
+      <DoubleVectorProperty name="TenonDepthFraction" command="SetTenonDepthFraction" number_of_elements="1" default_values="0.6666666666666666" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0.01" max="1"/>
         <Documentation>How far a tenon enters the mortise part, as a fraction of that part's depth along the tenon.</Documentation>
       </DoubleVectorProperty>

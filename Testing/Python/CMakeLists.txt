@@ -25,6 +25,11 @@ if (MESH2FAB_PVPYTHON)
     ENVIRONMENT "${mesh2fab_python_env}" LABELS "render" RESOURCE_LOCK display)
 endif ()
 
+add_test(NAME Mesh2Fab.Python.PluginDefaults
+  COMMAND ${system_python} "${CMAKE_CURRENT_SOURCE_DIR}/test_plugin_defaults.py"
+    "${CMAKE_SOURCE_DIR}/Plugin/Mesh2Fab.xml")
+set_tests_properties(Mesh2Fab.Python.PluginDefaults PROPERTIES ENVIRONMENT "${mesh2fab_python_env}")
+
 add_test(NAME Mesh2Fab.Python.ReadmeExamples
   COMMAND ${system_python} "${CMAKE_CURRENT_SOURCE_DIR}/test_readme.py" "${CMAKE_SOURCE_DIR}")
 set_tests_properties(Mesh2Fab.Python.ReadmeExamples PROPERTIES ENVIRONMENT "${mesh2fab_python_env}")
