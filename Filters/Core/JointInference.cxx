@@ -10,14 +10,6 @@
 namespace mesh2fab
 {
 
-namespace
-{
-double logGaussian(double difference, double sigma)
-{
-  return -(difference * difference) / (sigma * sigma);
-}
-
-} // namespace
 
 Status inferJoints(Model& model,
   const TrainedDatabase& database,
@@ -69,11 +61,8 @@ Status inferJoints(Model& model,
   {
     for (std::size_t k = 0; k < K; ++k)
     {
-      logObb(i, static_cast<Eigen::Index>(k)) = logGaussian(
-        (features[static_cast<std::size_t>(i)].extent - database.parts[k].features.extent)
-          .cwiseAbs()
-          .sum(),
-        s.sigmaObb);
+      logObb(i, static_cast<Eigen::Index>(k)) =
+        logRhoObb(features[static_cast<std::size_t>(i)], database.parts[k].features, s);
     }
   }
   int unmatched = 0;

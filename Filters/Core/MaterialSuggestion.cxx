@@ -25,18 +25,6 @@ Material materialOf(int label)
   return label == 1 ? Material::Metal : Material::Wood;
 }
 
-double logGaussian(double difference, double sigma)
-{
-  return -(difference * difference) / (sigma * sigma);
-}
-
-// log rho_shp = log rho_obb + log rho_area + log rho_thick.
-double logShape(const PartFeatures& a, const PartFeatures& b, const SimilarityOptions& s)
-{
-  return logGaussian((a.extent - b.extent).cwiseAbs().sum(), s.sigmaObb) +
-    logGaussian(a.areaRatio - b.areaRatio, s.sigmaAreaRatio) +
-    logGaussian(a.thickness - b.thickness, s.sigmaThickness);
-}
 
 // log rho_ca (logZero where the paper's factor is 0).
 double logAngle(double a, double b, const SimilarityOptions& s)
@@ -125,7 +113,7 @@ Status suggestMaterials(Model& model,
     for (std::size_t k = 0; k < K; ++k)
     {
       logShapes(i, static_cast<Eigen::Index>(k)) =
-        logShape(features[static_cast<std::size_t>(i)], database.parts[k].features, s);
+        logRhoShape(features[static_cast<std::size_t>(i)], database.parts[k].features, s);
     }
   }
 

@@ -35,17 +35,6 @@ int materialIndex(Material m)
   return m == Material::Metal ? 1 : 0;
 }
 
-double logObb(const PartFeatures& a, const PartFeatures& b, const SimilarityOptions& s)
-{
-  const double d = (a.extent - b.extent).cwiseAbs().sum();
-  return -(d * d) / (s.sigmaObb * s.sigmaObb);
-}
-
-double logArea(const PartFeatures& a, const PartFeatures& b, const SimilarityOptions& s)
-{
-  const double d = a.areaRatio - b.areaRatio;
-  return -(d * d) / (s.sigmaAreaRatio * s.sigmaAreaRatio);
-}
 
 // Area-weighted triangle centroids of a part, with their areas.
 void surfaceMoments(const Part& part,
@@ -1437,9 +1426,9 @@ Status reformParts(Model& model,
         ? std::log(std::max(options.shapeClassMismatch, 1e-300))
         : 0.0;
       unary[l] = classTerm +
-        logObb(features[static_cast<std::size_t>(i)], candidate.features, options.similarity) +
+        logRhoObb(features[static_cast<std::size_t>(i)], candidate.features, options.similarity) +
         (options.compact
-            ? logArea(features[static_cast<std::size_t>(i)], candidate.features, options.similarity)
+            ? logRhoArea(features[static_cast<std::size_t>(i)], candidate.features, options.similarity)
             : 0.0);
     }
     mrf.unary.push_back(unary.cwiseMax(logZero));
@@ -1538,7 +1527,7 @@ Status reformParts(Model& model,
           }
           byBelief.emplace_back(-result.beliefs[static_cast<std::size_t>(i)][l], static_cast<int>(l));
           byBox.emplace_back(
-            -logObb(features[static_cast<std::size_t>(i)], candidate.features, options.similarity),
+            -logRhoObb(features[static_cast<std::size_t>(i)], candidate.features, options.similarity),
             static_cast<int>(l));
         }
         const std::size_t keep = static_cast<std::size_t>(options.fitCandidates);

@@ -19,27 +19,48 @@ PartFeatures partFeatures(const Part& part, double scale)
   return f;
 }
 
+double logRhoObb(const PartFeatures& a, const PartFeatures& b, const SimilarityOptions& options)
+{
+  return logGaussian((a.extent - b.extent).cwiseAbs().sum(), options.sigmaObb);
+}
+
+double logRhoArea(const PartFeatures& a, const PartFeatures& b, const SimilarityOptions& options)
+{
+  return logGaussian(a.areaRatio - b.areaRatio, options.sigmaAreaRatio);
+}
+
+double logRhoThickness(
+  const PartFeatures& a, const PartFeatures& b, const SimilarityOptions& options)
+{
+  return logGaussian(a.thickness - b.thickness, options.sigmaThickness);
+}
+
+double logRhoShape(const PartFeatures& a, const PartFeatures& b, const SimilarityOptions& options)
+{
+  return logRhoObb(a, b, options) + logRhoArea(a, b, options) + logRhoThickness(a, b, options);
+}
+
 namespace
 {
 double gaussian(double difference, double sigma)
 {
-  return std::exp(-(difference * difference) / (sigma * sigma));
+  return std::exp(logGaussian(difference, sigma));
 }
 } // namespace
 
 double rhoObb(const PartFeatures& a, const PartFeatures& b, const SimilarityOptions& options)
 {
-  return gaussian((a.extent - b.extent).cwiseAbs().sum(), options.sigmaObb);
+  return std::exp(logRhoObb(a, b, options));
 }
 
 double rhoArea(const PartFeatures& a, const PartFeatures& b, const SimilarityOptions& options)
 {
-  return gaussian(a.areaRatio - b.areaRatio, options.sigmaAreaRatio);
+  return std::exp(logRhoArea(a, b, options));
 }
 
 double rhoThickness(const PartFeatures& a, const PartFeatures& b, const SimilarityOptions& options)
 {
-  return gaussian(a.thickness - b.thickness, options.sigmaThickness);
+  return std::exp(logRhoThickness(a, b, options));
 }
 
 double rhoShape(const PartFeatures& a, const PartFeatures& b, const SimilarityOptions& options)

@@ -38,6 +38,20 @@ struct PartFeatures
 // Features of an analysed part of a model whose ModelScale is `scale`.
 PartFeatures partFeatures(const Part& part, double scale);
 
+// The exponent of a Gaussian term: -(difference / sigma)^2, the log of
+// exp(-difference^2 / sigma^2). Suggestion, reform and joint inference sum
+// these in the log domain; the rho_* below are their exponentials.
+inline double logGaussian(double difference, double sigma)
+{
+  return -(difference * difference) / (sigma * sigma);
+}
+// log rho_obb, log rho_area, log rho_thick, and log rho_shp, their sum.
+double logRhoObb(const PartFeatures& a, const PartFeatures& b, const SimilarityOptions& options);
+double logRhoArea(const PartFeatures& a, const PartFeatures& b, const SimilarityOptions& options);
+double logRhoThickness(
+  const PartFeatures& a, const PartFeatures& b, const SimilarityOptions& options);
+double logRhoShape(const PartFeatures& a, const PartFeatures& b, const SimilarityOptions& options);
+
 // rho_obb = exp(-|b_i - b_j|_1^2 / sigma_b^2) on the sorted extents.
 double rhoObb(const PartFeatures& a, const PartFeatures& b, const SimilarityOptions& options);
 // rho_area = exp(-(r_i - r_j)^2 / sigma_r^2).
