@@ -62,45 +62,16 @@ Eigen::MatrixXd pairTable(const TrainedDatabase& db,
   Material b,
   const ReformOptions& options)
 {
-  const int mi = materialIndex(a), mj = materialIndex(b);
-  if (labels == db.candidates)
+  // The trained tables where they are the ones asked for (the candidates, the
+  // same sigmas), else computed.
+  const SimilarityOptions& s = options.similarity;
+  if (labels == db.candidates && s.sigmaObb == db.tableSimilarity.sigmaObb &&
+    (!options.compact || s.sigmaAreaRatio == db.tableSimilarity.sigmaAreaRatio))
   {
+    const int mi = materialIndex(a), mj = materialIndex(b);
     return options.compact ? db.compactPairTables[mi][mj] : db.pairTables[mi][mj];
   }
-  const Eigen::Index k = static_cast<Eigen::Index>(labels.size());
-  const Eigen::Index parts = static_cast<Eigen::Index>(db.parts.size());
-  Eigen::MatrixXd rho(k, parts);
-  for (Eigen::Index l = 0; l < k; ++l)
-  {
-    const auto& candidate = db.parts[static_cast<std::size_t>(labels[static_cast<std::size_t>(l)])];
-    for (Eigen::Index u = 0; u < parts; ++u)
-    {
-      const auto& other = db.parts[static_cast<std::size_t>(u)];
-      double r = rhoObb(candidate.features, other.features, options.similarity);
-      if (options.compact)
-      {
-        r *= rhoArea(candidate.features, other.features, options.similarity);
-      }
-      rho(l, u) = r;
-    }
-  }
-  std::vector<Eigen::Triplet<double>> entries;
-  for (const auto& contact : db.contacts)
-  {
-    for (int order = 0; order < 2; ++order)
-    {
-      const int u = contact.parts[static_cast<std::size_t>(order)];
-      const int v = contact.parts[static_cast<std::size_t>(1 - order)];
-      if (db.parts[static_cast<std::size_t>(u)].material == a &&
-        db.parts[static_cast<std::size_t>(v)].material == b)
-      {
-        entries.emplace_back(u, v, 1.0);
-      }
-    }
-  }
-  Eigen::SparseMatrix<double> w(parts, parts);
-  w.setFromTriplets(entries.begin(), entries.end());
-  return rho * (w * rho.transpose());
+  return contactPairTable(db, labels, a, b, s, options.compact);
 }
 } // namespace
 

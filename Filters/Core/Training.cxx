@@ -186,6 +186,49 @@ std::vector<int> kmeans(const Eigen::MatrixXd& points,
   return label;
 }
 
+Eigen::MatrixXd contactPairTable(const TrainedDatabase& database,
+  const std::vector<int>& labels,
+  Material a,
+  Material b,
+  const SimilarityOptions& similarity,
+  bool withArea)
+{
+  const auto k = static_cast<Eigen::Index>(labels.size());
+  const auto parts = static_cast<Eigen::Index>(database.parts.size());
+  Eigen::MatrixXd rho(k, parts);
+  for (Eigen::Index l = 0; l < k; ++l)
+  {
+    const auto& label = database.parts[static_cast<std::size_t>(labels[static_cast<std::size_t>(l)])];
+    for (Eigen::Index u = 0; u < parts; ++u)
+    {
+      const auto& other = database.parts[static_cast<std::size_t>(u)];
+      double r = rhoObb(label.features, other.features, similarity);
+      if (withArea)
+      {
+        r *= rhoArea(label.features, other.features, similarity);
+      }
+      rho(l, u) = r;
+    }
+  }
+  std::vector<Eigen::Triplet<double>> entries;
+  for (const auto& contact : database.contacts)
+  {
+    for (int order = 0; order < 2; ++order)
+    {
+      const int u = contact.parts[static_cast<std::size_t>(order)];
+      const int v = contact.parts[static_cast<std::size_t>(1 - order)];
+      if (database.parts[static_cast<std::size_t>(u)].material == a &&
+        database.parts[static_cast<std::size_t>(v)].material == b)
+      {
+        entries.emplace_back(u, v, 1.0);
+      }
+    }
+  }
+  Eigen::SparseMatrix<double> w(parts, parts);
+  w.setFromTriplets(entries.begin(), entries.end());
+  return rho * (w * rho.transpose());
+}
+
 Status trainDatabase(const std::vector<Model>& models,
   const TrainingOptions& options,
   TrainedDatabase& trained,
@@ -353,47 +396,18 @@ Status trainDatabase(const std::vector<Model>& models,
     }
   }
 
-  // equ:reform_contact tables: psi(a, b) = sum over database contacts (u, v),
-  // both orders, of [M_u = Mi][M_v = Mj] rho(a, u) rho(b, v) = R W R^T.
-  const Eigen::Index k = static_cast<Eigen::Index>(trained.candidates.size());
-  const Eigen::Index parts = static_cast<Eigen::Index>(trained.parts.size());
-  Eigen::MatrixXd rho(k, parts), rhoCompact(k, parts);
-  for (Eigen::Index a = 0; a < k; ++a)
-  {
-    const auto& candidate =
-      trained.parts[static_cast<std::size_t>(trained.candidates[static_cast<std::size_t>(a)])];
-    for (Eigen::Index u = 0; u < parts; ++u)
-    {
-      const auto& other = trained.parts[static_cast<std::size_t>(u)];
-      rho(a, u) = rhoObb(candidate.features, other.features, options.similarity);
-      rhoCompact(a, u) =
-        rho(a, u) * rhoArea(candidate.features, other.features, options.similarity);
-    }
-  }
+  // equ:reform_contact tables for the candidates.
+  trained.tableSimilarity = options.similarity;
   for (int mi = 0; mi < 2; ++mi)
   {
     for (int mj = 0; mj < 2; ++mj)
     {
       const Material Mi = mi == 0 ? Material::Wood : Material::Metal;
       const Material Mj = mj == 0 ? Material::Wood : Material::Metal;
-      std::vector<Eigen::Triplet<double>> entries;
-      for (const auto& contact : trained.contacts)
-      {
-        for (int order = 0; order < 2; ++order)
-        {
-          const int u = contact.parts[static_cast<std::size_t>(order)];
-          const int v = contact.parts[static_cast<std::size_t>(1 - order)];
-          if (trained.parts[static_cast<std::size_t>(u)].material == Mi &&
-            trained.parts[static_cast<std::size_t>(v)].material == Mj)
-          {
-            entries.emplace_back(u, v, 1.0);
-          }
-        }
-      }
-      Eigen::SparseMatrix<double> w(parts, parts);
-      w.setFromTriplets(entries.begin(), entries.end());
-      trained.pairTables[mi][mj] = rho * (w * rho.transpose());
-      trained.compactPairTables[mi][mj] = rhoCompact * (w * rhoCompact.transpose());
+      trained.pairTables[mi][mj] =
+        contactPairTable(trained, trained.candidates, Mi, Mj, options.similarity, false);
+      trained.compactPairTables[mi][mj] =
+        contactPairTable(trained, trained.candidates, Mi, Mj, options.similarity, true);
     }
   }
 
@@ -411,7 +425,7 @@ Status trainDatabase(const std::vector<Model>& models,
 namespace
 {
 // Format 02: the payload is followed by its FNV-1a checksum (8 bytes).
-constexpr char magic[8] = { 'M', '2', 'F', 'T', 'R', 'N', '0', '3' };
+constexpr char magic[8] = { 'M', '2', 'F', 'T', 'R', 'N', '0', '4' };
 
 struct Writer
 {
@@ -532,6 +546,7 @@ Status saveTrainedDatabase(const TrainedDatabase& t, const std::string& fileName
         w.matrix(t.compactPairTables[i][j]);
       }
     }
+    w.pod(t.tableSimilarity);
   }
   const std::string payload = out.str();
   Hasher h;
@@ -663,6 +678,7 @@ Status loadTrainedDatabase(const std::string& fileName, TrainedDatabase& t)
       r.matrix(t.compactPairTables[i][j]);
     }
   }
+  r.pod(t.tableSimilarity);
   const int partCount = static_cast<int>(t.parts.size());
   for (const auto& c : t.contacts)
   {

@@ -83,6 +83,8 @@ struct TrainedDatabase
   // pairTables[Mi - 1][Mj - 1](a, b); with rho_area too in compactPairTables.
   std::array<std::array<Eigen::MatrixXd, 2>, 2> pairTables;
   std::array<std::array<Eigen::MatrixXd, 2>, 2> compactPairTables;
+  // The similarity the pair tables were computed with (TrainingOptions).
+  SimilarityOptions tableSimilarity;
   // Tagged contacts grouped by joint type (indices into contacts).
   std::map<std::string, std::vector<int>> jointClusters;
 
@@ -90,6 +92,19 @@ struct TrainedDatabase
   // (wood or metal) from the histogram; NaN angles are feasible (1).
   double feasibility(Material material, double angle) const;
 };
+
+// equ:reform_contact for the database parts `labels` (indices into parts) as
+// the labels of two touching parts of target materials a and b: psi(l, m) =
+// sum over the database's contacts (u, v), both orders, with M_u = a and
+// M_v = b, of rho(l, u) rho(m, v), that is R W R^T; rho is rho_obb, times
+// rho_area when `withArea` (reform's compact form). The trained pairTables
+// are this for the candidates with the training's similarity.
+Eigen::MatrixXd contactPairTable(const TrainedDatabase& database,
+  const std::vector<int>& labels,
+  Material a,
+  Material b,
+  const SimilarityOptions& similarity,
+  bool withArea);
 
 // A key that changes whenever the models' geometry, tags or analysis change.
 std::string databaseKey(const std::vector<Model>& models, const TrainingOptions& options);

@@ -124,8 +124,24 @@ TEST(Training, HistogramsCandidatesAndPairTables)
           EXPECT_NEAR(trained.pairTables[mi][mj](a, bb), sum, 1e-9 * std::max(1.0, sum));
         }
       }
+      // The tables are contactPairTable of the candidates, with the sigmas
+      // they were made with; another sigma_b gives another table (reform
+      // computes it then instead of taking the trained one).
+      EXPECT_TRUE(trained.pairTables[mi][mj].isApprox(
+        contactPairTable(trained, trained.candidates, Mi, Mj, trained.tableSimilarity, false)));
+      EXPECT_TRUE(trained.compactPairTables[mi][mj].isApprox(
+        contactPairTable(trained, trained.candidates, Mi, Mj, trained.tableSimilarity, true)));
+      SimilarityOptions wider = trained.tableSimilarity;
+      wider.sigmaObb *= 2.0;
+      const Eigen::MatrixXd other =
+        contactPairTable(trained, trained.candidates, Mi, Mj, wider, false);
+      if (trained.pairTables[mi][mj].norm() > 0.0)
+      {
+        EXPECT_FALSE(trained.pairTables[mi][mj].isApprox(other));
+      }
     }
   }
+  EXPECT_EQ(trained.tableSimilarity.sigmaObb, options.similarity.sigmaObb);
 }
 
 TEST(Training, BadDatabases)
@@ -187,6 +203,8 @@ TEST(Training, CacheTrainsOncePerContent)
   EXPECT_EQ(third->candidates, first->candidates);
   EXPECT_EQ(third->parts.size(), first->parts.size());
   EXPECT_TRUE(third->pairTables[1][0].isApprox(first->pairTables[1][0]));
+  EXPECT_EQ(third->tableSimilarity.sigmaObb, first->tableSimilarity.sigmaObb);
+  EXPECT_EQ(third->tableSimilarity.sigmaAreaRatio, first->tableSimilarity.sigmaAreaRatio);
   // A changed database trains again.
   models[0].parts[0].material =
     models[0].parts[0].material == Material::Wood ? Material::Metal : Material::Wood;
