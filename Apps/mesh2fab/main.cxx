@@ -334,7 +334,7 @@ struct CommonOptions
   bool picture = true;
   bool tags = true;
   bool angles = true;
-  double angleThreshold = 0.2;
+  double angleThreshold = 0.0; // the filter's default (main)
   double millimetresPerUnit = 0.0; // 0: from --units
   std::string units = "auto";
   std::string fit = "design";
@@ -343,7 +343,7 @@ struct CommonOptions
   bool forming = true;
   bool refine = true;
   bool outlines = true;
-  double clearanceMm = 0.2;
+  double clearanceMm = 0.0; // the filter's default (main)
   std::string meshUnits = "mm";
 };
 
@@ -1104,6 +1104,9 @@ int main(int argc, char* argv[])
   CLI::App app{ "Mesh2Fab: reform multi-part furniture models for wood or metal fabrication" };
   app.require_subcommand(1);
   CommonOptions options;
+  // The stages' own defaults, so that the command line and ParaView agree.
+  options.angleThreshold = vtkNew<vtkMesh2FabAngleOptimization>()->GetFeasibilityThreshold();
+  options.clearanceMm = vtkNew<vtkMesh2FabJointForming>()->GetClearance();
 
   CLI::App* analyze = app.add_subcommand("analyze",
     "Stage 1 alone: part boxes, thickness, contact and repetition graphs; writes model.vtp, "
@@ -1187,7 +1190,8 @@ int main(int argc, char* argv[])
       options.angleThreshold,
       "contacts whose angle's histogram value is below this are infeasible")
     ->check(finiteNumber)
-    ->check(CLI::Range(0.0, 1.0));
+    ->check(CLI::Range(0.0, 1.0))
+    ->capture_default_str();
   reformCommand
     ->add_option("--mm-per-unit",
       options.millimetresPerUnit,
@@ -1228,7 +1232,8 @@ int main(int argc, char* argv[])
     ->add_option(
       "--clearance", options.clearanceMm, "fit clearance between tenon and mortise, in millimetres")
     ->check(finiteNumber)
-    ->check(CLI::Range(0.0, 100.0));
+    ->check(CLI::Range(0.0, 100.0))
+    ->capture_default_str();
 
   GenerateOptions generate;
   CLI::App* generateCommand = app.add_subcommand("generate",
