@@ -1,9 +1,13 @@
 #include "vtkMesh2FabDatabase.h"
 
 #include "vtkMesh2FabModel.h"
+#include "vtkMesh2FabPartReader.h"
 
+#include "Furniture.h"
 #include "PartAnalysis.h"
+#include "TagFile.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkCompositeDataSet.h"
 #include "vtkDataObjectTree.h"
@@ -25,6 +29,8 @@
 #include <sys/stat.h>
 
 #include <algorithm>
+#include <array>
+#include <cctype>
 #include <cstdlib>
 #include <fstream>
 #include <iterator>
@@ -568,6 +574,152 @@ bool ParsePartMaterials(const std::string& text,
       return false;
     }
     materials[static_cast<std::size_t>(index)] = material;
+  }
+  return true;
+}
+
+bool GenerateDefaultModels(std::uint64_t seed,
+  int scale,
+  std::vector<Model>& models,
+  std::vector<std::string>& names,
+  std::string& error,
+  const ProgressCallback& progress)
+{
+  const auto recipe = defaultDatabaseRecipe(seed, scale);
+  for (std::size_t i = 0; i < recipe.size(); ++i)
+  {
+    FurnitureOptions furniture;
+    furniture.category = recipe[i].category;
+    furniture.style = recipe[i].style;
+    furniture.seed = recipe[i].seed;
+    Model model;
+    Status status = generateFurniture(furniture, model);
+    Warnings warnings;
+    if (status)
+    {
+      status = analyzeModel(model, PartAnalysisOptions(), warnings);
+    }
+    if (!status)
+    {
+      error = "generating model " + std::to_string(i) + ": " + status.message();
+      return false;
+    }
+    names.push_back(std::string(categoryName(recipe[i].category)) + "_" +
+      styleName(recipe[i].style) + "_" + std::to_string(recipe[i].seed));
+    models.push_back(std::move(model));
+    if (progress && !progress(static_cast<double>(i + 1) / static_cast<double>(recipe.size())))
+    {
+      error = "stopped";
+      return false;
+    }
+  }
+  return true;
+}
+
+bool ReadTaggedModels(const std::vector<std::string>& folders,
+  const std::string& tagsRoot,
+  std::vector<Model>& models,
+  std::vector<std::string>& names,
+  std::string& error,
+  const ProgressCallback& progress)
+{
+  // (folder, tag file, name) of every model.
+  std::vector<std::array<std::string, 3>> tagged;
+  for (const auto& folder : folders)
+  {
+    if (tagsRoot.empty())
+    {
+      tagged.push_back({ folder, folder + "/" + tagFileName,
+        vtksys::SystemTools::GetFilenameName(vtksys::SystemTools::CollapseFullPath(folder)) });
+      continue;
+    }
+    std::vector<std::filesystem::path> files;
+    std::error_code failed;
+    for (auto entry = std::filesystem::recursive_directory_iterator(tagsRoot, failed);
+         !failed && entry != std::filesystem::recursive_directory_iterator();
+         entry.increment(failed))
+    {
+      if (entry->is_regular_file() && entry->path().filename() == tagFileName)
+      {
+        files.push_back(entry->path());
+      }
+    }
+    if (failed)
+    {
+      error = "cannot read the tag folder '" + tagsRoot + "': " + failed.message();
+      return false;
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& file : files)
+    {
+      const std::filesystem::path relative =
+        std::filesystem::relative(file.parent_path(), tagsRoot);
+      std::string name = relative.generic_string();
+      std::transform(name.begin(),
+        name.end(),
+        name.begin(),
+        [](unsigned char c) { return c == '/' ? '_' : static_cast<char>(std::tolower(c)); });
+      tagged.push_back({ (std::filesystem::path(folder) / relative).string(), file.string(), name });
+    }
+  }
+  if (!tagsRoot.empty() && tagged.empty())
+  {
+    error = std::string("no ") + tagFileName + " under '" + tagsRoot + "'";
+    return false;
+  }
+  for (std::size_t i = 0; i < tagged.size(); ++i)
+  {
+    const auto& [folder, tagFile, name] = tagged[i];
+    if (!vtksys::SystemTools::FileIsDirectory(folder))
+    {
+      error = "'" + tagFile + "' tags '" + folder + "', which is no folder";
+      return false;
+    }
+    if (!vtksys::SystemTools::FileExists(tagFile))
+    {
+      error = "'" + folder + "' has no " + tagFileName + " tag file";
+      return false;
+    }
+    vtkNew<vtkMesh2FabPartReader> reader;
+    reader->SetFileName(folder.c_str());
+    reader->SetTagFileName(tagFile.c_str());
+    std::string readerError;
+    vtkNew<vtkCallbackCommand> onError;
+    onError->SetClientData(&readerError);
+    onError->SetCallback(
+      [](vtkObject*, unsigned long, void* client, void* call)
+      {
+        auto* message = static_cast<std::string*>(client);
+        if (message->empty() && call)
+        {
+          // VTK's messages start with the class and address: keep what follows.
+          const std::string text = static_cast<const char*>(call);
+          const auto cut = text.find("): ");
+          *message = cut == std::string::npos ? text : text.substr(cut + 3);
+          message->erase(message->find_last_not_of(" \n\r\t") + 1);
+        }
+      });
+    reader->AddObserver(vtkCommand::ErrorEvent, onError);
+    reader->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, vtkNew<vtkCallbackCommand>());
+    reader->Update();
+    PolyDataModel read;
+    if (!readerError.empty())
+    {
+      error = readerError;
+      return false;
+    }
+    if (!ReadModel(reader->GetOutput(), read, error))
+    {
+      error = "'" + folder + "': " + error;
+      return false;
+    }
+    names.push_back(name);
+    models.push_back(std::move(read.model));
+    if (progress && !progress(static_cast<double>(i + 1) / static_cast<double>(tagged.size())))
+    {
+      error = "stopped";
+      return false;
+    }
   }
   return true;
 }

@@ -17,6 +17,7 @@
 #include "Status.h"
 #include "Training.h"
 
+#include <cstdint>
 #include <memory>
 
 #include "vtkSmartPointer.h"
@@ -60,6 +61,29 @@ bool ModelsFromDatabase(vtkDataObject* database,
 vtkSmartPointer<vtkPartitionedDataSetCollection> DatabaseFromModels(
   const std::vector<Model>& models,
   const std::vector<std::string>& names = {});
+
+// The models of the generated database (Furniture.h: defaultDatabaseRecipe of
+// `seed` and `scale`), analysed, named "<category>_<style>_<seed>".
+// `progress` gets the fraction done; false from it stops (an error "stopped").
+bool GenerateDefaultModels(std::uint64_t seed,
+  int scale,
+  std::vector<Model>& models,
+  std::vector<std::string>& names,
+  std::string& error,
+  const ProgressCallback& progress = ProgressCallback());
+
+// Tagged models from folders of part files, read by vtkMesh2FabPartReader with
+// their tags applied. Without `tagsRoot` each folder is one model with its own
+// mesh2fab-tags.json (required), named by the folder. With it, each folder is
+// a collection: every tagsRoot/<path>/mesh2fab-tags.json tags the model in
+// <folder>/<path>, named by <path> ('/' as '_', lower case). False with a
+// message naming the folder or tag file at the first that cannot be read.
+bool ReadTaggedModels(const std::vector<std::string>& folders,
+  const std::string& tagsRoot,
+  std::vector<Model>& models,
+  std::vector<std::string>& names,
+  std::string& error,
+  const ProgressCallback& progress = ProgressCallback());
 
 // Which models of a database a filter learns from (fig:subset and
 // fig:change_database of the paper: variations from other example sets).

@@ -792,40 +792,6 @@ struct DatabaseOptions
   std::string picture; // database info: the angle histograms as a PNG
 };
 
-// A user's tagged model: a folder of part files with a mesh2fab-tags.json sidecar.
-// With `tagPath`, the tag file is that one (tags kept apart from the models).
-bool readTaggedFolder(const std::string& folder, mesh2fab::Model& model, std::string& error,
-  std::string tagPath = std::string())
-{
-  if (tagPath.empty())
-  {
-    tagPath = folder + "/" + mesh2fab::tagFileName;
-  }
-  if (!vtksys::SystemTools::FileExists(tagPath))
-  {
-    error = "'" + folder + "' has no " + mesh2fab::tagFileName + " tag file";
-    return false;
-  }
-  Listener listener;
-  vtkNew<vtkMesh2FabPartReader> reader;
-  reader->SetFileName(folder.c_str());
-  reader->SetTagFileName(tagPath.c_str());
-  listener.watch(reader);
-  reader->Update();
-  if (!listener.errors.empty())
-  {
-    error = listener.errors.front();
-    return false;
-  }
-  mesh2fab::PolyDataModel read;
-  if (!mesh2fab::ReadModel(reader->GetOutput(), read, error))
-  {
-    return false;
-  }
-  model = std::move(read.model);
-  return true;
-}
-
 int runDatabaseBuild(const DatabaseOptions& options)
 {
   if (!options.includeDefault && options.folders.empty())
@@ -850,111 +816,38 @@ int runDatabaseBuild(const DatabaseOptions& options)
   std::vector<mesh2fab::Model> models;
   std::vector<std::string> names;
   const bool terminal = isatty(STDERR_FILENO) != 0;
-  if (options.includeDefault)
+  // Progress on a terminal; a stop asked for ends the run.
+  auto showing = [terminal](const char* what)
   {
-    const auto recipe =
-      mesh2fab::defaultDatabaseRecipe(static_cast<std::uint64_t>(options.seed), options.scale);
-    for (std::size_t i = 0; i < recipe.size(); ++i)
+    return [terminal, what](double f)
     {
-      mesh2fab::FurnitureOptions furniture;
-      furniture.category = recipe[i].category;
-      furniture.style = recipe[i].style;
-      furniture.seed = recipe[i].seed;
-      mesh2fab::Model model;
-      mesh2fab::Status status = mesh2fab::generateFurniture(furniture, model);
-      mesh2fab::Warnings warnings;
-      if (status)
-      {
-        status = mesh2fab::analyzeModel(model, mesh2fab::PartAnalysisOptions(), warnings);
-      }
-      if (!status)
-      {
-        std::cerr << "mesh2fab: generating model " << i << ": " << status.message() << "\n";
-        return ExitInternal;
-      }
-      names.push_back(std::string(mesh2fab::categoryName(recipe[i].category)) + "_" +
-        mesh2fab::styleName(recipe[i].style) + "_" + std::to_string(recipe[i].seed));
-      models.push_back(std::move(model));
-      if (interrupted())
-      {
-        return ExitInternal;
-      }
       if (terminal)
       {
-        std::cerr << "\rgenerating " << i + 1 << "/" << recipe.size() << std::flush;
+        std::cerr << "\r" << what << " " << std::setw(3) << static_cast<int>(100 * f) << "%"
+                  << (f >= 1.0 ? "\n" : "") << std::flush;
       }
-    }
-    if (terminal)
-    {
-      std::cerr << "\n";
-    }
-  }
-  // Each folder a tagged model; with --tags-root, each folder a collection of
-  // models, tagged by the tag files under the root at the same relative paths.
-  std::vector<std::array<std::string, 3>> tagged; // folder, tag file, name
-  for (const auto& folder : options.folders)
-  {
-    if (options.tagsRoot.empty())
-    {
-      tagged.push_back({ folder, std::string(),
-        vtksys::SystemTools::GetFilenameName(vtksys::SystemTools::CollapseFullPath(folder)) });
-      continue;
-    }
-    std::vector<std::filesystem::path> files;
-    for (const auto& entry : std::filesystem::recursive_directory_iterator(options.tagsRoot))
-    {
-      if (entry.is_regular_file() && entry.path().filename() == mesh2fab::tagFileName)
-      {
-        files.push_back(entry.path());
-      }
-    }
-    std::sort(files.begin(), files.end());
-    for (const auto& file : files)
-    {
-      const std::filesystem::path relative =
-        std::filesystem::relative(file.parent_path(), options.tagsRoot);
-      std::string name = relative.generic_string();
-      std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c)
-        { return c == '/' ? '_' : static_cast<char>(std::tolower(c)); });
-      tagged.push_back({ (std::filesystem::path(folder) / relative).string(), file.string(), name });
-    }
-  }
-  if (!options.tagsRoot.empty() && tagged.empty())
-  {
-    std::cerr << "mesh2fab: no " << mesh2fab::tagFileName << " under '" << options.tagsRoot << "'\n";
-    return ExitBadInput;
-  }
-  for (std::size_t i = 0; i < tagged.size(); ++i)
-  {
-    mesh2fab::Model model;
-    std::string error;
-    if (!vtksys::SystemTools::FileIsDirectory(tagged[i][0]))
-    {
-      std::cerr << "mesh2fab: '" << tagged[i][1] << "' tags '" << tagged[i][0]
-                << "', which is no folder\n";
-      return ExitBadInput;
-    }
-    if (!readTaggedFolder(tagged[i][0], model, error, tagged[i][1]))
-    {
-      std::cerr << "mesh2fab: " << error << "\n";
-      return ExitBadInput;
-    }
-    names.push_back(tagged[i][2]);
-    models.push_back(std::move(model));
-    if (interrupted())
-    {
-      return ExitInternal;
-    }
-    if (terminal)
-    {
-      std::cerr << "\rreading " << i + 1 << "/" << tagged.size() << std::flush;
-    }
-  }
-  if (terminal && !tagged.empty())
-  {
-    std::cerr << "\n";
-  }
+      return !interrupted();
+    };
+  };
   std::string error;
+  if (options.includeDefault &&
+    !mesh2fab::GenerateDefaultModels(static_cast<std::uint64_t>(options.seed),
+      options.scale,
+      models,
+      names,
+      error,
+      showing("generating")))
+  {
+    std::cerr << "mesh2fab: " << error << "\n";
+    return ExitInternal;
+  }
+  if (!options.folders.empty() &&
+    !mesh2fab::ReadTaggedModels(
+      options.folders, options.tagsRoot, models, names, error, showing("reading")))
+  {
+    std::cerr << "mesh2fab: " << error << "\n";
+    return interrupted() ? ExitInternal : ExitBadInput;
+  }
   if (interrupted())
   {
     return ExitInternal;
