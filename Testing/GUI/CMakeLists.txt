@@ -5,7 +5,7 @@
 # reformed to wood instead of metal (an error of 11).
 find_program(MESH2FAB_PARAVIEW paraview)
 if (MESH2FAB_PARAVIEW AND TARGET Mesh2Fab)
-  set(MESH2FAB_GUI_MODEL "${CMAKE_SOURCE_DIR}/Data/ikea/chair_stefan")
+  set(MESH2FAB_GUI_MODEL "${CMAKE_SOURCE_DIR}/Testing/Data/Models/chair_stefan.obj")
   configure_file(ReformStefanInParaView.xml.in
     "${CMAKE_CURRENT_BINARY_DIR}/ReformStefanInParaView.xml" @ONLY)
   file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/output")
