@@ -262,7 +262,10 @@ bool WriteAngleHistograms(const std::array<std::vector<double>, 2>& histograms,
   chart->SetTitle(title);
   chart->GetTitleProperties()->SetFontSize(16);
   chart->SetShowLegend(true);
-  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::RIGHT);
+  // At the top middle, where neither histogram reaches (the feasible bins
+  // are at 0 and 75 to 90 degrees for wood, and metal's middle is below 0.7),
+  // over headroom above the bars.
+  chart->GetLegend()->SetHorizontalAlignment(vtkChartLegend::CENTER);
   chart->GetLegend()->SetVerticalAlignment(vtkChartLegend::TOP);
   chart->SetBarWidthFraction(0.85f);
   const unsigned char colours[2][3] = { { 184, 135, 77 }, { 128, 143, 161 } };
@@ -284,7 +287,7 @@ bool WriteAngleHistograms(const std::array<std::vector<double>, 2>& histograms,
   vtkAxis* y = chart->GetAxis(vtkAxis::LEFT);
   y->SetTitle("feasibility");
   y->SetBehavior(vtkAxis::FIXED);
-  y->SetRange(0.0, 1.05);
+  y->SetRange(0.0, 1.25);
   view->GetRenderWindow()->Render();
   return writeWindow(view->GetRenderWindow(), fileName, error);
 }

@@ -29,6 +29,7 @@
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPartitionedDataSetCollection.h"
@@ -154,6 +155,12 @@ struct Listener
     object->AddObserver(vtkCommand::ErrorEvent, command);
     object->AddObserver(vtkCommand::WarningEvent, command);
     object->AddObserver(vtkCommand::ProgressEvent, command);
+    // The executive's "returned failure for request" repeats the filter's own
+    // error, which is printed as a message of ours: not VTK's dump of it.
+    if (auto* algorithm = vtkAlgorithm::SafeDownCast(object))
+    {
+      algorithm->GetExecutive()->AddObserver(vtkCommand::ErrorEvent, vtkNew<vtkCallbackCommand>());
+    }
   }
 
   void endStage()
