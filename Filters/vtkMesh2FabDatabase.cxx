@@ -672,7 +672,8 @@ bool ReadTaggedModels(const std::vector<std::string>& folders,
     const auto& [folder, tagFile, name] = tagged[i];
     if (!vtksys::SystemTools::FileIsDirectory(folder))
     {
-      error = "'" + tagFile + "' tags '" + folder + "', which is no folder";
+      error = tagsRoot.empty() ? "'" + folder + "' is no folder of part files"
+                               : "'" + tagFile + "' tags '" + folder + "', which is no folder";
       return false;
     }
     if (!vtksys::SystemTools::FileExists(tagFile))

@@ -179,7 +179,8 @@ void vtkMesh2FabFabricationWriter::WriteData()
   }
   if (this->WriteInPlace)
   {
-    if (!this->WritePackage(folder, read, error))
+    // An abort leaves no error to report (the error is empty then).
+    if (!this->WritePackage(folder, read, error) && !error.empty())
     {
       fail(error, vtkErrorCode::CannotOpenFileError);
     }
