@@ -28,7 +28,9 @@ set(mesh2fab_core_sources
   Stock.cxx
   DesignCheck.cxx
   Training.cxx
-  StagedFolder.cxx)
+  StagedFolder.cxx
+  Workshop.cxx
+  WorkshopDrawing.cxx)
 set(mesh2fab_core_headers
   AngleOptimization.h
   BeliefPropagation.h
@@ -57,13 +59,19 @@ set(mesh2fab_core_headers
   DesignCheck.h
   Training.h
   StagedFolder.h
-  Status.h)
+  Status.h
+  Workshop.h)
 
 # The project's stock table, compiled in (Stock.cxx); a user may give their own file.
 set(mesh2fab_stock_file "${PROJECT_SOURCE_DIR}/Data/stock.json")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${mesh2fab_stock_file}")
 file(READ "${mesh2fab_stock_file}" MESH2FAB_STOCK_JSON)
 configure_file(StockDefault.h.in "${CMAKE_CURRENT_BINARY_DIR}/StockDefault.h" @ONLY)
+# The catalogue of stock to buy (Workshop.cxx), compiled in the same way.
+set(mesh2fab_catalogue_file "${PROJECT_SOURCE_DIR}/Data/workshop.json")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${mesh2fab_catalogue_file}")
+file(READ "${mesh2fab_catalogue_file}" MESH2FAB_CATALOGUE_JSON)
+configure_file(WorkshopDefault.h.in "${CMAKE_CURRENT_BINARY_DIR}/WorkshopDefault.h" @ONLY)
 
 add_library(Mesh2FabCore STATIC ${mesh2fab_core_sources} ${mesh2fab_core_headers})
 add_library(Mesh2Fab::Core ALIAS Mesh2FabCore)
@@ -87,9 +95,13 @@ add_library(mesh2fab_ceres INTERFACE)
 target_include_directories(mesh2fab_ceres SYSTEM INTERFACE
   $<TARGET_PROPERTY:Ceres::ceres,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(mesh2fab_ceres INTERFACE "${MESH2FAB_CERES_SHARED_LIBRARY}" glog::glog Eigen3::Eigen)
+# cairo draws the workshop's cutting diagrams (SVG, PDF, PNG).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(MESH2FAB_CAIRO REQUIRED IMPORTED_TARGET GLOBAL cairo)
 target_link_libraries(Mesh2FabCore
   PUBLIC Eigen3::Eigen Threads::Threads
-  PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json $<BUILD_INTERFACE:mesh2fab_ceres>)
+  PRIVATE CGAL::CGAL nlohmann_json::nlohmann_json $<BUILD_INTERFACE:mesh2fab_ceres>
+    $<BUILD_INTERFACE:PkgConfig::MESH2FAB_CAIRO>)
 target_compile_options(Mesh2FabCore PRIVATE ${MESH2FAB_WARNING_FLAGS})
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # CGAL's exact predicates need the default rounding behaviour.

@@ -1,0 +1,296 @@
+// The cutting diagrams of a workshop plan, drawn with cairo.
+#include "Workshop.h"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+namespace mesh2fab
+{
+
+namespace
+{
+
+std::string number(double v)
+{
+  std::ostringstream s;
+  s << static_cast<long long>(std::llround(v));
+  return s.str();
+}
+
+std::string percent(double f)
+{
+  return number(100.0 * f) + "%";
+}
+
+std::string partLabel(int part, const std::vector<std::string>& names)
+{
+  std::string label = (part < 10 ? "0" : "") + std::to_string(part);
+  if (part >= 0 && part < static_cast<int>(names.size()) && !names[part].empty())
+  {
+    label += " " + names[part];
+  }
+  return label;
+}
+
+// Text centred at (x, y), shrunk to `width` (down to 4 pt, else left out).
+void centredText(cairo_t* cr, const std::string& text, double x, double y, double width, double size)
+{
+  cairo_set_font_size(cr, size);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, text.c_str(), &e);
+  if (e.width > width && e.width > 0.0)
+  {
+    size *= width / e.width;
+    if (size < 4.0)
+    {
+      return;
+    }
+    cairo_set_font_size(cr, size);
+    cairo_text_extents(cr, text.c_str(), &e);
+  }
+  cairo_move_to(cr, x - 0.5 * e.width - e.x_bearing, y - 0.5 * e.height - e.y_bearing);
+  cairo_show_text(cr, text.c_str());
+}
+
+// A filled rectangle with its outline.
+void box(cairo_t* cr, double x, double y, double w, double h, const double fill[3], const double line[3],
+  double width)
+{
+  cairo_set_source_rgb(cr, fill[0], fill[1], fill[2]);
+  cairo_rectangle(cr, x, y, w, h);
+  cairo_fill_preserve(cr);
+  cairo_set_source_rgb(cr, line[0], line[1], line[2]);
+  cairo_set_line_width(cr, width);
+  cairo_stroke(cr);
+}
+
+constexpr double offcutFill[3] = { 0.86, 0.86, 0.86 }, offcutLine[3] = { 0.2, 0.2, 0.2 };
+
+void title(cairo_t* cr, const std::string& text, double x, double y)
+{
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  cairo_set_font_size(cr, 11.0);
+  cairo_move_to(cr, x, y);
+  cairo_show_text(cr, text.c_str());
+}
+
+// A sheet with its parts, its length across the page, scaled by `s` (pt per
+// mm), its top left corner at (x0, y0).
+void drawSheet(cairo_t* cr, const WorkshopPlan& plan, const SheetLayout& sheet, int index,
+  const std::vector<std::string>& names, const std::string& good, double x0, double y0, double s)
+{
+  const int count = static_cast<int>(plan.sheets.size());
+  title(cr,
+    "Sheet " + std::to_string(index + 1) + " of " + std::to_string(count) + ": " + good + ", " +
+      number(sheet.size[0]) + " x " + number(sheet.size[1]) + " mm, " +
+      percent(sheet.usedArea / sheet.size.prod()) + " used",
+    x0, y0 - 6.0);
+  // The offcut: the whole sheet hatched grey, the parts drawn over it.
+  box(cr, x0, y0, sheet.size[0] * s, sheet.size[1] * s, offcutFill, offcutLine, 0.8);
+  for (int p : sheet.pieces)
+  {
+    const WorkshopPart& wp = plan.parts[p];
+    const double w = (wp.rotated ? wp.width : wp.length) * s;
+    const double h = (wp.rotated ? wp.length : wp.width) * s;
+    const double x = x0 + wp.x * s, y = y0 + wp.y * s;
+    constexpr double fill[3] = { 0.98, 0.9, 0.72 }, line[3] = { 0.45, 0.3, 0.1 };
+    box(cr, x, y, w, h, fill, line, 0.6);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    const double size = std::min(9.0, 0.3 * std::min(w, h));
+    centredText(cr, partLabel(wp.part, names), x + 0.5 * w, y + 0.5 * h - 0.6 * size, 0.92 * w, size);
+    centredText(cr, number(wp.length) + " x " + number(wp.width), x + 0.5 * w, y + 0.5 * h + 0.6 * size,
+      0.92 * w, 0.85 * size);
+  }
+}
+
+void drawBar(cairo_t* cr, const WorkshopPlan& plan, const BarLayout& bar,
+  const std::vector<std::string>& names, const std::string& stock, double x0, double y0, double s,
+  double height)
+{
+  title(cr,
+    stock + ", " + number(bar.stockLength) + " mm, " + percent(bar.usedLength / bar.stockLength) + " used",
+    x0, y0 - 4.0);
+  box(cr, x0, y0, bar.stockLength * s, height, offcutFill, offcutLine, 0.8);
+  for (int p : bar.pieces)
+  {
+    const WorkshopPart& wp = plan.parts[p];
+    const double x = x0 + wp.x * s, w = wp.length * s;
+    constexpr double fill[3] = { 0.78, 0.86, 0.95 }, line[3] = { 0.15, 0.25, 0.45 };
+    box(cr, x, y0, w, height, fill, line, 0.6);
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    centredText(cr, partLabel(wp.part, names) + " (" + number(wp.length) + ")", x + 0.5 * w,
+      y0 + 0.5 * height, 0.95 * w, 8.0);
+  }
+}
+
+struct Drawer
+{
+  const WorkshopPlan& plan;
+  const std::vector<std::string>& names;
+  std::vector<std::string> sheetGoods, barStocks;
+};
+
+constexpr double pageWidth = 842.0, pageHeight = 595.0, margin = 36.0; // A4 landscape, pt
+constexpr double barHeight = 18.0, barGap = 34.0;
+
+// Draws everything on one tall surface (SVG, PNG) of width pageWidth; returns its height.
+double drawAll(cairo_t* cr, const Drawer& d, bool measure)
+{
+  double maxSheet = 1.0, maxBar = 1.0;
+  for (const SheetLayout& s : d.plan.sheets)
+  {
+    maxSheet = std::max(maxSheet, s.size[0]);
+  }
+  for (const BarLayout& b : d.plan.bars)
+  {
+    maxBar = std::max(maxBar, b.stockLength);
+  }
+  const double width = pageWidth - 2.0 * margin;
+  double y = margin + 14.0;
+  const double sheetScale = width / maxSheet;
+  for (std::size_t i = 0; i < d.plan.sheets.size(); ++i)
+  {
+    if (!measure)
+    {
+      drawSheet(cr, d.plan, d.plan.sheets[i], static_cast<int>(i), d.names, d.sheetGoods[i], margin, y, sheetScale);
+    }
+    y += d.plan.sheets[i].size[1] * sheetScale + 34.0;
+  }
+  const double barScale = width / maxBar;
+  for (std::size_t i = 0; i < d.plan.bars.size(); ++i)
+  {
+    if (!measure)
+    {
+      drawBar(cr, d.plan, d.plan.bars[i], d.names, d.barStocks[i], margin, y, barScale, barHeight);
+    }
+    y += barHeight + barGap;
+  }
+  return y + margin;
+}
+
+Status finish(cairo_surface_t* surface, cairo_t* cr, const std::string& path)
+{
+  cairo_destroy(cr);
+  cairo_surface_finish(surface);
+  const cairo_status_t status = cairo_surface_status(surface);
+  cairo_surface_destroy(surface);
+  if (status != CAIRO_STATUS_SUCCESS)
+  {
+    return Status::error("cannot write '" + path + "': " + cairo_status_to_string(status));
+  }
+  return Status::success();
+}
+
+} // namespace
+
+Status drawCuttingDiagrams(const WorkshopPlan& plan, const std::vector<std::string>& names,
+  const std::string& svgPath, const std::string& pdfPath, const std::string& pngPath)
+{
+  Drawer d{ plan, names, {}, {} };
+  for (const SheetLayout& s : plan.sheets)
+  {
+    // The good's name with its thickness, as on the purchase list.
+    std::string good;
+    if (!s.pieces.empty())
+    {
+      good = plan.parts[s.pieces.front()].stock;
+    }
+    d.sheetGoods.push_back(good);
+  }
+  for (const BarLayout& b : plan.bars)
+  {
+    d.barStocks.push_back(b.pieces.empty() ? std::string() : plan.parts[b.pieces.front()].stock);
+  }
+  if (plan.sheets.empty() && plan.bars.empty())
+  {
+    return Status::error("the plan has no sheets or lengths to draw");
+  }
+  // One tall page for SVG and PNG.
+  cairo_surface_t* probe = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 1, 1);
+  cairo_t* pcr = cairo_create(probe);
+  const double height = drawAll(pcr, d, true);
+  cairo_destroy(pcr);
+  cairo_surface_destroy(probe);
+  auto paint = [&](cairo_t* cr)
+  {
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    drawAll(cr, d, false);
+  };
+  if (!svgPath.empty())
+  {
+    cairo_surface_t* surface = cairo_svg_surface_create(svgPath.c_str(), pageWidth, height);
+    cairo_t* cr = cairo_create(surface);
+    paint(cr);
+    if (Status st = finish(surface, cr, svgPath); !st)
+    {
+      return st;
+    }
+  }
+  if (!pngPath.empty())
+  {
+    const double zoom = 1.5;
+    cairo_surface_t* surface = cairo_image_surface_create(
+      CAIRO_FORMAT_RGB24, static_cast<int>(pageWidth * zoom), static_cast<int>(std::ceil(height * zoom)));
+    cairo_t* cr = cairo_create(surface);
+    cairo_scale(cr, zoom, zoom);
+    paint(cr);
+    cairo_surface_flush(surface);
+    const cairo_status_t written = cairo_surface_write_to_png(surface, pngPath.c_str());
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+    if (written != CAIRO_STATUS_SUCCESS)
+    {
+      return Status::error("cannot write '" + pngPath + "': " + cairo_status_to_string(written));
+    }
+  }
+  if (!pdfPath.empty())
+  {
+    // A page per sheet, then as many bars as fit a page.
+    cairo_surface_t* surface = cairo_pdf_surface_create(pdfPath.c_str(), pageWidth, pageHeight);
+    cairo_t* cr = cairo_create(surface);
+    cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    const double width = pageWidth - 2.0 * margin;
+    for (std::size_t i = 0; i < plan.sheets.size(); ++i)
+    {
+      const SheetLayout& s = plan.sheets[i];
+      const double scale = std::min(width / s.size[0], (pageHeight - 2.0 * margin - 20.0) / s.size[1]);
+      drawSheet(cr, plan, s, static_cast<int>(i), names, d.sheetGoods[i], margin, margin + 20.0, scale);
+      cairo_show_page(cr);
+    }
+    double maxBar = 1.0;
+    for (const BarLayout& b : plan.bars)
+    {
+      maxBar = std::max(maxBar, b.stockLength);
+    }
+    double y = margin + 14.0;
+    for (std::size_t i = 0; i < plan.bars.size(); ++i)
+    {
+      if (y + barHeight > pageHeight - margin)
+      {
+        cairo_show_page(cr);
+        y = margin + 14.0;
+      }
+      drawBar(cr, plan, plan.bars[i], names, d.barStocks[i], margin, y, width / maxBar, barHeight);
+      y += barHeight + barGap;
+    }
+    if (!plan.bars.empty())
+    {
+      cairo_show_page(cr);
+    }
+    if (Status st = finish(surface, cr, pdfPath); !st)
+    {
+      return st;
+    }
+  }
+  return Status::success();
+}
+
+} // namespace mesh2fab
