@@ -14,13 +14,15 @@ set(classes
   vtkMesh2FabMaterialSuggestion
   vtkMesh2FabPartAnalysis
   vtkMesh2FabPartReader
-  vtkMesh2FabReform)
+  vtkMesh2FabReform
+  vtkMesh2FabWorkshopPlan)
 
 vtk_module_add_module(Mesh2Fab::Filters
   CLASSES ${classes}
   HEADERS vtkMesh2FabArrayNames.h vtkMesh2FabPackage.h
   SOURCES vtkMesh2FabModel.cxx vtkMesh2FabDatabase.cxx vtkMesh2FabStage.cxx vtkMesh2FabPackage.cxx
-  PRIVATE_HEADERS vtkMesh2FabModel.h vtkMesh2FabDatabase.h vtkMesh2FabStage.h)
+    vtkMesh2FabWorkshop.cxx
+  PRIVATE_HEADERS vtkMesh2FabModel.h vtkMesh2FabDatabase.h vtkMesh2FabStage.h vtkMesh2FabWorkshop.h)
 vtk_module_link(Mesh2Fab::Filters PRIVATE Mesh2Fab::Core nlohmann_json::nlohmann_json)
 vtk_module_compile_options(Mesh2Fab::Filters PRIVATE ${MESH2FAB_WARNING_FLAGS})
 

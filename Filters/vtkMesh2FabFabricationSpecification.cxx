@@ -2,6 +2,7 @@
 
 #include "vtkMesh2FabArrayNames.h"
 #include "vtkMesh2FabStage.h"
+#include "vtkMesh2FabWorkshop.h"
 
 #include "Fabrication.h"
 
@@ -37,14 +38,6 @@ const char* stockShape(mesh2fab::ShapeClass shape)
   return "block";
 }
 
-template <typename Array>
-Array* addColumn(vtkTable* table, const char* name)
-{
-  vtkNew<Array> column;
-  column->SetName(name);
-  table->AddColumn(column);
-  return column;
-}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -82,18 +75,18 @@ int vtkMesh2FabFabricationSpecification::RequestData(vtkInformation* vtkNotUsed(
   const double mm = this->MillimetresPerUnit;
   this->UpdateProgress(0.3);
 
-  auto* names = addColumn<vtkStringArray>(cuts, "Parts");
-  auto* count = addColumn<vtkIntArray>(cuts, "Count");
-  auto* material = addColumn<vtkStringArray>(cuts, "Material");
-  auto* shape = addColumn<vtkStringArray>(cuts, "Shape");
-  auto* length = addColumn<vtkDoubleArray>(cuts, "Length");
-  auto* width = addColumn<vtkDoubleArray>(cuts, "Width");
-  auto* thickness = addColumn<vtkDoubleArray>(cuts, "Thickness");
-  auto* stock = addColumn<vtkDoubleArray>(cuts, "StockThickness");
-  auto* lengthMm = addColumn<vtkDoubleArray>(cuts, "LengthMm");
-  auto* widthMm = addColumn<vtkDoubleArray>(cuts, "WidthMm");
-  auto* thicknessMm = addColumn<vtkDoubleArray>(cuts, "ThicknessMm");
-  auto* stockMm = addColumn<vtkDoubleArray>(cuts, "StockThicknessMm");
+  auto* names = mesh2fab::AddColumn<vtkStringArray>(cuts, "Parts");
+  auto* count = mesh2fab::AddColumn<vtkIntArray>(cuts, "Count");
+  auto* material = mesh2fab::AddColumn<vtkStringArray>(cuts, "Material");
+  auto* shape = mesh2fab::AddColumn<vtkStringArray>(cuts, "Shape");
+  auto* length = mesh2fab::AddColumn<vtkDoubleArray>(cuts, "Length");
+  auto* width = mesh2fab::AddColumn<vtkDoubleArray>(cuts, "Width");
+  auto* thickness = mesh2fab::AddColumn<vtkDoubleArray>(cuts, "Thickness");
+  auto* stock = mesh2fab::AddColumn<vtkDoubleArray>(cuts, "StockThickness");
+  auto* lengthMm = mesh2fab::AddColumn<vtkDoubleArray>(cuts, "LengthMm");
+  auto* widthMm = mesh2fab::AddColumn<vtkDoubleArray>(cuts, "WidthMm");
+  auto* thicknessMm = mesh2fab::AddColumn<vtkDoubleArray>(cuts, "ThicknessMm");
+  auto* stockMm = mesh2fab::AddColumn<vtkDoubleArray>(cuts, "StockThicknessMm");
   for (const mesh2fab::CutListRow& row : mesh2fab::cutList(model))
   {
     names->InsertNextValue(row.names);
@@ -117,18 +110,18 @@ int vtkMesh2FabFabricationSpecification::RequestData(vtkInformation* vtkNotUsed(
 
   auto partName = [&](int p)
   { return p >= 0 ? model.parts[static_cast<std::size_t>(p)].name : std::string(); };
-  auto* contact = addColumn<vtkIntArray>(joints, "Contact");
-  auto* partA = addColumn<vtkStringArray>(joints, "PartA");
-  auto* partB = addColumn<vtkStringArray>(joints, "PartB");
-  auto* type = addColumn<vtkStringArray>(joints, "JointType");
-  auto* tenon = addColumn<vtkStringArray>(joints, "Tenon");
-  auto* mortise = addColumn<vtkStringArray>(joints, "Mortise");
-  auto* confidence = addColumn<vtkDoubleArray>(joints, "Confidence");
-  auto* ambiguous = addColumn<vtkIntArray>(joints, "Ambiguous");
-  auto* angle = addColumn<vtkDoubleArray>(joints, "Angle");
-  auto* tenonThickness = addColumn<vtkDoubleArray>(joints, "TenonThicknessMm");
-  auto* tenonWidth = addColumn<vtkDoubleArray>(joints, "TenonWidthMm");
-  auto* tenonLength = addColumn<vtkDoubleArray>(joints, "TenonLengthMm");
+  auto* contact = mesh2fab::AddColumn<vtkIntArray>(joints, "Contact");
+  auto* partA = mesh2fab::AddColumn<vtkStringArray>(joints, "PartA");
+  auto* partB = mesh2fab::AddColumn<vtkStringArray>(joints, "PartB");
+  auto* type = mesh2fab::AddColumn<vtkStringArray>(joints, "JointType");
+  auto* tenon = mesh2fab::AddColumn<vtkStringArray>(joints, "Tenon");
+  auto* mortise = mesh2fab::AddColumn<vtkStringArray>(joints, "Mortise");
+  auto* confidence = mesh2fab::AddColumn<vtkDoubleArray>(joints, "Confidence");
+  auto* ambiguous = mesh2fab::AddColumn<vtkIntArray>(joints, "Ambiguous");
+  auto* angle = mesh2fab::AddColumn<vtkDoubleArray>(joints, "Angle");
+  auto* tenonThickness = mesh2fab::AddColumn<vtkDoubleArray>(joints, "TenonThicknessMm");
+  auto* tenonWidth = mesh2fab::AddColumn<vtkDoubleArray>(joints, "TenonWidthMm");
+  auto* tenonLength = mesh2fab::AddColumn<vtkDoubleArray>(joints, "TenonLengthMm");
   // How joint forming made each joint, where it ran.
   auto* jointStatus = vtkStringArray::SafeDownCast(
     input->GetFieldData()->GetAbstractArray(mesh2fab::arrays::JointStatus));
@@ -140,8 +133,8 @@ int vtkMesh2FabFabricationSpecification::RequestData(vtkInformation* vtkNotUsed(
   {
     jointStatus = jointNote = nullptr;
   }
-  vtkStringArray* status = jointStatus ? addColumn<vtkStringArray>(joints, "Status") : nullptr;
-  vtkStringArray* note = jointStatus ? addColumn<vtkStringArray>(joints, "Note") : nullptr;
+  vtkStringArray* status = jointStatus ? mesh2fab::AddColumn<vtkStringArray>(joints, "Status") : nullptr;
+  vtkStringArray* note = jointStatus ? mesh2fab::AddColumn<vtkStringArray>(joints, "Note") : nullptr;
   for (const mesh2fab::JointListRow& row : mesh2fab::jointList(model, options))
   {
     contact->InsertNextValue(row.contact);

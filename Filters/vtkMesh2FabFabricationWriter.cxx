@@ -4,6 +4,7 @@
 #include "vtkMesh2FabFabricationSpecification.h"
 #include "vtkMesh2FabModel.h"
 #include "vtkMesh2FabPackage.h"
+#include "vtkMesh2FabWorkshop.h"
 
 #include "ObjParts.h"
 #include "StagedFolder.h"
@@ -35,25 +36,99 @@ vtkStandardNewMacro(vtkMesh2FabFabricationWriter);
 
 namespace
 {
-// The model's own figure of millimetres per unit, or 0.
-double modelMillimetresPerUnit(vtkPolyData* model)
+// The workshop plan of a model into `base`/workshop/: its tables, its
+// cutting diagrams, and its totals in `summary`.
+bool writeWorkshop(const std::string& base, const mesh2fab::PolyDataModel& read, const char* catalogueFile,
+  double mm, nlohmann::json& summary, std::vector<std::string>& written, mesh2fab::Warnings& warnings,
+  std::string& error)
 {
-  vtkFieldData* fd = model->GetFieldData();
-  if (vtkDataArray* given = fd->GetArray(mesh2fab::arrays::DesignMillimetresPerUnit))
+  mesh2fab::Catalogue storage;
+  const mesh2fab::Catalogue* catalogue = nullptr;
+  if (!mesh2fab::WorkshopCatalogue(catalogueFile, storage, catalogue, error))
   {
-    if (given->GetNumberOfTuples() > 0 && given->GetComponent(0, 0) > 0.0)
-    {
-      return given->GetComponent(0, 0);
-    }
+    error = "CatalogueFile: " + error;
+    return false;
   }
-  if (vtkDataArray* scale = fd->GetArray(mesh2fab::arrays::ModelScale))
+  mesh2fab::WorkshopOptions options;
+  options.millimetresPerUnit = mm;
+  mesh2fab::WorkshopPlan plan;
+  if (const mesh2fab::Status status =
+        mesh2fab::planWorkshop(read.model, *catalogue, options, plan, warnings);
+      !status)
   {
-    if (scale->GetNumberOfTuples() > 0 && scale->GetComponent(0, 0) > 0.0)
-    {
-      return mesh2fab::detectMillimetresPerUnit(scale->GetComponent(0, 0));
-    }
+    error = "Cannot plan the workshop: " + status.message() + ".";
+    return false;
   }
-  return 0.0;
+  const std::string folder = base + "workshop";
+  if (!vtksys::SystemTools::MakeDirectory(folder))
+  {
+    error = "Cannot make the folder '" + folder + "'.";
+    return false;
+  }
+  const std::pair<const char*, vtkSmartPointer<vtkTable>> tables[] = {
+    { "workshop/purchases.csv", mesh2fab::PurchaseTable(plan) },
+    { "workshop/parts.csv", mesh2fab::WorkshopPartTable(plan, read.model) },
+    { "workshop/stability.csv", mesh2fab::StabilityTable(plan) },
+  };
+  for (const auto& [file, table] : tables)
+  {
+    if (!mesh2fab::writeTableCsv(table, base + file))
+    {
+      error = "Cannot write '" + base + file + "'.";
+      return false;
+    }
+    written.emplace_back(file);
+  }
+  std::vector<std::string> names;
+  for (const mesh2fab::Part& part : read.model.parts)
+  {
+    names.push_back(part.name);
+  }
+  if (!plan.sheets.empty() || !plan.bars.empty())
+  {
+    if (const mesh2fab::Status drawn = mesh2fab::drawCuttingDiagrams(
+          plan, names, base + "workshop/cutting.svg", base + "workshop/cutting.pdf",
+          base + "workshop/cutting.png");
+        !drawn)
+    {
+      error = "Cannot draw the cutting diagrams: " + drawn.message() + ".";
+      return false;
+    }
+    written.emplace_back("workshop/cutting.svg");
+    written.emplace_back("workshop/cutting.pdf");
+    written.emplace_back("workshop/cutting.png");
+  }
+  nlohmann::json purchases = nlohmann::json::array();
+  for (const mesh2fab::Purchase& p : plan.purchases)
+  {
+    purchases.push_back({ { "item", p.item }, { "size_mm", p.size }, { "count", p.count },
+      { "cost", p.cost }, { "used", p.used }, { "optimal", p.optimal } });
+  }
+  const mesh2fab::Stability& st = plan.stability;
+  nlohmann::json support = nlohmann::json::array();
+  for (const Eigen::Vector3d& q : st.support)
+  {
+    support.push_back({ q.x(), q.y(), q.z() });
+  }
+  nlohmann::json loads = nlohmann::json::array();
+  for (const mesh2fab::LoadCase& lc : st.loads)
+  {
+    loads.push_back({ { "case", lc.name }, { "force_n", lc.force }, { "tips", lc.tips },
+      { "margin_mm", lc.margin }, { "direction", lc.direction } });
+  }
+  summary = { { "currency", plan.currency }, { "mass_kg", plan.mass }, { "parts_cost", plan.partsCost },
+    { "bought_cost", plan.boughtCost }, { "sheet_used", plan.sheetUsed }, { "length_used", plan.lengthUsed },
+    { "sheets", plan.sheets.size() }, { "lengths", plan.bars.size() }, { "oversize", plan.oversize },
+    { "purchases", purchases },
+    { "stability",
+      { { "known", st.known }, { "stable", st.known && st.stable },
+        { "up", { st.up.x(), st.up.y(), st.up.z() } },
+        { "centre_of_mass", { st.centreOfMass.x(), st.centreOfMass.y(), st.centreOfMass.z() } },
+        { "support_polygon", support },
+        { "centre_of_mass_height_mm", st.height }, { "tipping_angle", st.tippingAngle },
+        { "tipping_direction", st.tippingDirection }, { "tipping_force_n", st.tippingForce },
+        { "loads", loads } } } };
+  return true;
 }
 
 // Whether a folder holds anything.
@@ -86,6 +161,7 @@ vtkMesh2FabFabricationWriter::vtkMesh2FabFabricationWriter()
 vtkMesh2FabFabricationWriter::~vtkMesh2FabFabricationWriter()
 {
   this->SetFileName(nullptr);
+  this->SetCatalogueFile(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -104,6 +180,7 @@ void vtkMesh2FabFabricationWriter::WriteData()
 {
   this->WrittenFiles.clear();
   this->UsedMillimetresPerUnit = 0.0;
+  this->WorkshopSummary.clear();
   this->CutList = nullptr;
   this->JointList = nullptr;
   auto fail = [this](const std::string& message, unsigned long code = vtkErrorCode::UserError)
@@ -134,7 +211,7 @@ void vtkMesh2FabFabricationWriter::WriteData()
     return;
   }
   const double mm =
-    this->MillimetresPerUnit > 0.0 ? this->MillimetresPerUnit : modelMillimetresPerUnit(input);
+    this->MillimetresPerUnit > 0.0 ? this->MillimetresPerUnit : mesh2fab::ModelMillimetresPerUnit(input);
   if (!(mm > 0.0) || !std::isfinite(mm))
   {
     fail("Cannot write the fabrication package: the model's units are unknown; set "
@@ -286,6 +363,22 @@ bool vtkMesh2FabFabricationWriter::WritePackage(
   }
   written("joints.csv");
 
+  // The workshop plan, before the meshes are scaled to the package's unit.
+  nlohmann::json workshop;
+  if (this->Workshop)
+  {
+    mesh2fab::Warnings warnings;
+    if (!writeWorkshop(base, read, this->CatalogueFile, mm, workshop, this->WrittenFiles, warnings, error))
+    {
+      return false;
+    }
+    for (const std::string& warning : warnings)
+    {
+      vtkWarningMacro(<< warning << ".");
+    }
+  }
+  this->UpdateProgress(0.3);
+
   // The meshes, in the package's unit.
   std::vector<mesh2fab::Part>& parts = read.model.parts;
   for (mesh2fab::Part& part : parts)
@@ -364,6 +457,11 @@ bool vtkMesh2FabFabricationWriter::WritePackage(
   package["cut_list_rows"] = cuts->GetNumberOfRows();
   package["joints"] = joints->GetNumberOfRows();
   package["joint_status"] = statuses;
+  if (this->Workshop)
+  {
+    package["workshop"] = workshop;
+    this->WorkshopSummary = workshop.dump();
+  }
   package["files"] = this->WrittenFiles;
   std::ofstream out(base + "package.json");
   out << std::setw(2) << package << "\n";
@@ -387,4 +485,6 @@ void vtkMesh2FabFabricationWriter::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "MillimetresPerUnit: " << this->MillimetresPerUnit << "\n";
   os << indent << "WriteInPlace: " << this->WriteInPlace << "\n";
+  os << indent << "Workshop: " << this->Workshop << "\n";
+  os << indent << "CatalogueFile: " << (this->CatalogueFile ? this->CatalogueFile : "(the project's)") << "\n";
 }

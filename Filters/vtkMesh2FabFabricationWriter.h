@@ -10,9 +10,16 @@
  *   in millimetres, the columns named so);
  * - `markers.vtp`: weld seams and fastener axes, where input 1 gives them
  *   (output 2 of vtkMesh2FabJointForming);
+ * - `workshop/`, unless Workshop is off: the plan of vtkMesh2FabWorkshopPlan
+ *   (the catalogue of CatalogueFile, else the project's), as
+ *   `purchases.csv` (what to buy), `parts.csv` (each part's stock, mass, cost
+ *   and place in the cutting layout), `stability.csv`, and the cutting
+ *   diagrams `cutting.svg`, `cutting.pdf` and `cutting.png` (labelled with the parts'
+ *   numbers and names, as in `parts/`); always in millimetres;
  * - `package.json`: the unit, the millimetres per model unit, every part's
  *   name, material and file, how each joint was made (counts of
- *   JointStatus), and the list of files.
+ *   JointStatus), the workshop's totals (mass, cost, material used,
+ *   over-size parts, stability), and the list of files.
  *
  * Lengths of the meshes and markers are in millimetres unless LengthUnit says
  * the model's own units; the unit is named in the STL headers, the OBJ's first
@@ -87,6 +94,19 @@ public:
   ///@}
 
   ///@{
+  /** Write the workshop plan (default on). */
+  vtkSetMacro(Workshop, bool);
+  vtkGetMacro(Workshop, bool);
+  vtkBooleanMacro(Workshop, bool);
+  ///@}
+
+  ///@{
+  /** The workshop's catalogue of stock (the form of Data/workshop.json); empty: the project's. */
+  vtkSetStringMacro(CatalogueFile);
+  vtkGetStringMacro(CatalogueFile);
+  ///@}
+
+  ///@{
   /** Write straight into the folder, without staging (default off). */
   vtkSetMacro(WriteInPlace, bool);
   vtkGetMacro(WriteInPlace, bool);
@@ -97,6 +117,8 @@ public:
   const std::vector<std::string>& GetWrittenFiles() const { return this->WrittenFiles; }
   /** The millimetres per model unit the last package used. */
   vtkGetMacro(UsedMillimetresPerUnit, double);
+  /** The workshop's totals of the last package, as the JSON text of package.json's "workshop"; empty without one. */
+  const std::string& GetWorkshopSummary() const { return this->WorkshopSummary; }
   /** The cut list and the joint list of the last package. */
   vtkTable* GetCutList() const { return this->CutList; }
   vtkTable* GetJointList() const { return this->JointList; }
@@ -112,8 +134,11 @@ protected:
   int LengthUnit = MILLIMETRES;
   double MillimetresPerUnit = 0.0;
   bool WriteInPlace = false;
+  bool Workshop = true;
+  char* CatalogueFile = nullptr;
   std::vector<std::string> WrittenFiles;
   double UsedMillimetresPerUnit = 0.0;
+  std::string WorkshopSummary;
   vtkSmartPointer<vtkTable> CutList;
   vtkSmartPointer<vtkTable> JointList;
 

@@ -713,6 +713,60 @@
         <ShowInMenu category="Mesh2Fab"/>
       </Hints>
     </SourceProxy>
+    <SourceProxy name="Mesh2FabWorkshopPlan" class="vtkMesh2FabWorkshopPlan" label="Mesh2Fab Workshop Plan">
+      <Documentation long_help="What to buy and how to cut it, what the model weighs and costs, and whether it stands." short_help="Stock, cutting layout, mass, cost and stability.">
+        Every part is given the stock a maker buys for it from a catalogue (the project's
+        Data/workshop.json, or CatalogueFile): a board the sheet good of the nearest thickness, a
+        bar the smallest timber or steel section that covers it, a tube the nearest tube. Boards
+        are packed on sheets with saw-through cuts, the kerf, an edge trim and the grain along the
+        sheet; bars are cut from stock lengths by an exact bin packing. A part larger than any
+        stock is flagged, with the joint that would split it. Output 0 is the cutting layout in
+        millimetres (colour by PartId); outputs 1 to 3 are the tables of what to buy, of the parts
+        (stock, mass, cost, place) and of stability (tipping angle, a sitter on the seat, a load on
+        the edges of the top).
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPolyData"/>
+        </DataTypeDomain>
+        <Documentation>A formed model (the output of Mesh2Fab Joint Forming), or any analysed model with materials.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="CatalogueFile" command="SetCatalogueFile" number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>A catalogue of stock to buy, with sizes, densities and prices (JSON, the form of Data/workshop.json); empty: the project's.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="MillimetresPerUnit" command="SetMillimetresPerUnit" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>Millimetres per model unit; 0 takes the design check's figure, else guesses from the model's size.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="MinimumTippingAngle" command="SetMinimumTippingAngle" number_of_elements="1" default_values="10">
+        <DoubleRangeDomain name="range" min="0" max="90"/>
+        <Documentation>A model that tips when tilted by less than this many degrees is unstable.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="SitterForce" command="SetSitterForce" number_of_elements="1" default_values="1000" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>The sitter's weight on the centre of a seat, in newtons.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TopEdgeForce" command="SetTopEdgeForce" number_of_elements="1" default_values="500" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>The load on the edges and corners of a top, in newtons.</Documentation>
+      </DoubleVectorProperty>
+      <OutputPort name="CuttingLayout" index="0"/>
+      <OutputPort name="Purchases" index="1"/>
+      <OutputPort name="Parts" index="2"/>
+      <OutputPort name="Stability" index="3"/>
+      <PropertyGroup label="Load cases" panel_visibility="advanced">
+        <Property name="SitterForce"/>
+        <Property name="TopEdgeForce"/>
+      </PropertyGroup>
+      <Hints>
+        <ShowInMenu category="Mesh2Fab"/>
+      </Hints>
+    </SourceProxy>
     <SourceProxy name="Mesh2FabDesignCheck" class="vtkMesh2FabDesignCheck" label="Mesh2Fab Design Check">
       <Documentation long_help="Does a stage's result keep the design of the original model, and can it be built?" short_help="Check a result against the original.">
         Measures a stage's output against the original model: the two-sided 95th-percentile
@@ -785,7 +839,7 @@
   </ProxyGroup>
   <ProxyGroup name="writers">
     <WriterProxy name="Mesh2FabFabricationWriter" class="vtkMesh2FabFabricationWriter" label="Mesh2Fab Fabrication Package">
-      <Documentation long_help="Writes the fabrication package of a formed model into a folder: one STL per part (parts/), the model as one OBJ, the cut list and joint list (CSV) and package.json, lengths in millimetres unless told otherwise." short_help="Write a fabrication package.">The name given is the package's folder (made if it does not exist). A folder that is not empty is refused unless Overwrite is on; the package is written whole or not at all.</Documentation>
+      <Documentation long_help="Writes the fabrication package of a formed model into a folder: one STL per part (parts/), the model as one OBJ, the cut list and joint list (CSV), the workshop plan (what to buy, cutting diagrams, mass, cost, stability) and package.json, lengths in millimetres unless told otherwise." short_help="Write a fabrication package.">The name given is the package's folder (made if it does not exist). A folder that is not empty is refused unless Overwrite is on; the package is written whole or not at all.</Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
           <Group name="sources"/>
@@ -813,6 +867,14 @@
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>Millimetres per model unit; 0 takes the design check's figure, else guesses from the model's size (metres, centimetres or millimetres).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Workshop" command="SetWorkshop" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Write workshop/: what to buy, the cutting diagrams (SVG, PDF, PNG), each part's stock, mass and cost, and the stability figures.</Documentation>
+      </IntVectorProperty>
+      <StringVectorProperty name="CatalogueFile" command="SetCatalogueFile" number_of_elements="1" default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>The workshop's catalogue of stock (JSON, the form of Data/workshop.json); empty: the project's.</Documentation>
+      </StringVectorProperty>
       <Hints>
         <Property name="Input" show="0"/>
         <Property name="FileName" show="0"/>

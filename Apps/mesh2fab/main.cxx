@@ -352,6 +352,8 @@ struct CommonOptions
   bool outlines = true;
   double clearanceMm = 0.0; // the filter's default (main)
   std::string meshUnits = "mm";
+  bool workshop = true;
+  std::string catalogue;
 };
 
 // Writes model.vtp, graph.vtp, parts.csv, contacts.csv, model.png and report.json.
@@ -641,12 +643,18 @@ int runAnalyze(const CommonOptions& given, Stage stage)
     writer->SetLengthUnit(options.meshUnits == "model"
         ? vtkMesh2FabFabricationWriter::MODEL_UNITS
         : vtkMesh2FabFabricationWriter::MILLIMETRES);
+    writer->SetWorkshop(options.workshop);
+    writer->SetCatalogueFile(options.catalogue.c_str());
     writer->WriteInPlaceOn(); // the whole folder is staged
     if (!listener.run(writer, "fabrication package", "specification", report))
     {
       return ExitInternal;
     }
     report["cut_list_rows"] = writer->GetCutList()->GetNumberOfRows();
+    if (!writer->GetWorkshopSummary().empty())
+    {
+      report["workshop"] = nlohmann::json::parse(writer->GetWorkshopSummary());
+    }
     for (const std::string& file : writer->GetWrittenFiles())
     {
       extraOutputs.push_back(file);
@@ -1115,6 +1123,12 @@ int main(int argc, char* argv[])
       "lengths of parts/*.stl, model.obj and markers.vtp: mm, or model (the input's own units)")
     ->check(CLI::IsMember({ "mm", "model" }))
     ->capture_default_str();
+  reformCommand->add_flag("!--no-workshop",
+    options.workshop,
+    "do not write workshop/ (what to buy, cutting diagrams, mass, cost, stability)");
+  reformCommand->add_option("--catalogue",
+    options.catalogue,
+    "the stock to buy, with sizes, densities and prices (JSON, the form of Data/workshop.json)");
   reformCommand->add_option(
     "--stock", options.stock, "a stock table (JSON, the form of Data/stock.json) for fit and check");
   reformCommand->add_flag("!--no-outlines",

@@ -765,7 +765,7 @@ std::string splitJoint(Material m, StockKind kind)
   return kind == StockKind::Sheet ? "a splined or biscuit joint across it" : "a scarf joint";
 }
 
-void assignStock(const Part& part, const Catalogue& c, double mm, WorkshopPart& wp)
+void assignStock(const Part& part, const Catalogue& c, const WorkshopOptions& options, double mm, WorkshopPart& wp)
 {
   double t = 0.0, w = 0.0;
   partSection(part, mm, t, w);
@@ -807,7 +807,11 @@ void assignStock(const Part& part, const Catalogue& c, double mm, WorkshopPart& 
   // Bars, posts, tubes and rods come from stock lengths.
   const bool round = isRound(part) || (bent && std::abs(t - w) < 1e-9);
   const double partWall = part.thickness * mm;
-  const bool hollow = m == Material::Metal && partWall > 0.0 && partWall < 0.35 * t;
+  // A mesh with a wall (its voted thickness well under its section) is drawn
+  // hollow; a metal member thicker than solid bar is made of tube even when
+  // drawn solid.
+  const bool drawnHollow = partWall > 0.0 && partWall < 0.35 * t;
+  const bool hollow = m == Material::Metal && (drawnHollow || t > options.solidBarLimit);
   Profile profile = Profile::Rectangle;
   if (m == Material::Metal)
   {
@@ -828,7 +832,7 @@ void assignStock(const Part& part, const Catalogue& c, double mm, WorkshopPart& 
   {
     const CatalogueLength& l = c.lengths[item];
     section = (l.profile == Profile::RoundTube || l.profile == Profile::RectangularTube)
-      ? nearestTube(l, t, w, partWall)
+      ? nearestTube(l, t, w, drawnHollow ? partWall : 0.0)
       : coveringSection(l, t, w, 0.03);
   }
   if (item >= 0 && section >= 0)
@@ -842,9 +846,11 @@ void assignStock(const Part& part, const Catalogue& c, double mm, WorkshopPart& 
     wp.stock = l.name + " " + sectionText(l, s);
     if (bent)
     {
-      // Developed length: the solid's volume over the section's area.
-      const double area = l.sectionArea(s);
-      const double developed = area > 0.0 ? wp.volume * 1e9 / area : L;
+      // Developed length: the solid's volume over the section it is drawn with.
+      const double inner = drawnHollow ? std::max(0.0, t - 2.0 * partWall) : 0.0;
+      const double drawn = round ? 0.25 * 3.14159265358979323846 * (t * t - inner * inner)
+                                 : t * w - (drawnHollow ? (t - 2.0 * partWall) * (w - 2.0 * partWall) : 0.0);
+      const double developed = drawn > 0.0 ? wp.volume * 1e9 / drawn : L;
       wp.length = std::max(L, developed);
     }
     wp.thickness = s.t;
@@ -928,6 +934,7 @@ void computeStability(const Model& model, const std::vector<WorkshopPart>& parts
     up = detectUpDirection(model);
   }
   up.normalize();
+  st.up = up;
   Eigen::Vector3d e1 = std::abs(up.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   e1 = (e1 - e1.dot(up) * up).normalized();
   const Eigen::Vector3d e2 = up.cross(e1);
@@ -956,7 +963,7 @@ void computeStability(const Model& model, const std::vector<WorkshopPart>& parts
   }
   st.centreOfMass = moment / st.mass;
   st.height = (st.centreOfMass.dot(up) - floor) * mm;
-  const double tolerance = options.groundTolerance / mm;
+  const double tolerance = options.groundTolerance * (roof - floor);
   std::vector<Eigen::Vector2d> ground;
   for (const Part& p : model.parts)
   {
@@ -987,7 +994,7 @@ void computeStability(const Model& model, const std::vector<WorkshopPart>& parts
     st.stable = false;
     st.tippingAngle = 0.0;
     st.tippingDirection = "any way: it stands on a point or a line";
-    warnings.push_back("The model stands on a point or a line of the floor: it tips.");
+    warnings.push_back("The model stands on a point or a line of the floor: it tips");
     return;
   }
   const Eigen::Vector2d c(st.centreOfMass.dot(e1) * mm, st.centreOfMass.dot(e2) * mm);
@@ -1020,26 +1027,36 @@ void computeStability(const Model& model, const std::vector<WorkshopPart>& parts
   const bool seating = model.category.empty() || lowerString(model.category, "chair") ||
     lowerString(model.category, "bench") || lowerString(model.category, "stool") ||
     lowerString(model.category, "sofa");
-  int seat = -1, topBoard = -1;
-  double seatArea = 0.0, topHeight = -std::numeric_limits<double>::infinity();
+  const double modelHeight = (roof - floor) * mm;
+  std::vector<int> horizontal;
+  double largest = 0.0;
   for (std::size_t i = 0; i < model.parts.size(); ++i)
   {
     const Part& p = model.parts[i];
-    if (p.shapeClass != ShapeClass::Planar || std::abs(p.box.axes.col(2).dot(up)) < 0.9)
-    {
-      continue;
-    }
     const double h = (p.box.center.dot(up) + 0.5 * p.box.extent[2] - floor) * mm;
-    const double a = p.box.extent[0] * p.box.extent[1];
-    if (seating && h >= options.seatHeight[0] && h <= options.seatHeight[1] && a > seatArea)
+    if (p.shapeClass == ShapeClass::Planar && std::abs(p.box.axes.col(2).dot(up)) >= 0.9 &&
+      h >= options.seatHeightFraction * modelHeight)
     {
-      seat = static_cast<int>(i);
+      horizontal.push_back(static_cast<int>(i));
+      largest = std::max(largest, p.box.extent[0] * p.box.extent[1]);
+    }
+  }
+  int seat = -1, topBoard = -1;
+  double seatArea = 0.0, topHeight = -std::numeric_limits<double>::infinity();
+  for (int i : horizontal)
+  {
+    const Part& p = model.parts[static_cast<std::size_t>(i)];
+    const double h = p.box.center.dot(up) + 0.5 * p.box.extent[2];
+    const double a = p.box.extent[0] * p.box.extent[1];
+    if (seating && a > seatArea)
+    {
+      seat = i;
       seatArea = a;
     }
-    if (h > topHeight && h >= options.seatHeight[0])
+    if (h > topHeight && a >= 0.25 * largest)
     {
       topHeight = h;
-      topBoard = static_cast<int>(i);
+      topBoard = i;
     }
   }
   auto loadCase = [&](const std::string& name, const Eigen::Vector3d& point, double force)
@@ -1108,7 +1125,7 @@ void computeStability(const Model& model, const std::vector<WorkshopPart>& parts
     s.precision(3);
     s << "The model tips " << st.tippingDirection << " when tilted by " << st.tippingAngle
       << " degrees (under " << options.minimumTippingAngle << "); a push of " << st.tippingForce
-      << " N at its top tips it.";
+      << " N at its top tips it";
     warnings.push_back(s.str());
   }
   for (const LoadCase& lc : st.loads)
@@ -1116,8 +1133,7 @@ void computeStability(const Model& model, const std::vector<WorkshopPart>& parts
     if (lc.tips)
     {
       st.stable = false;
-      warnings.push_back("The model tips " + lc.direction + " under a " + lc.name.substr(0, 1) +
-        lc.name.substr(1) + ".");
+      warnings.push_back("The model tips " + lc.direction + " under a " + lc.name);
     }
   }
 }
@@ -1150,6 +1166,7 @@ Status planWorkshop(const Model& model, const Catalogue& catalogue, const Worksh
   }
   const double mm3ToM3 = 1e-9;
   std::vector<Eigen::Vector3d> centroids(model.parts.size());
+  std::vector<std::string> unplanned; // parts without a material or a section
   for (std::size_t i = 0; i < model.parts.size(); ++i)
   {
     const Part& part = model.parts[i];
@@ -1164,7 +1181,7 @@ Status planWorkshop(const Model& model, const Catalogue& catalogue, const Worksh
       centroids[i] = part.box.center;
     }
     wp.volume = v * mm * mm * mm * mm3ToM3;
-    assignStock(part, catalogue, mm, wp);
+    assignStock(part, catalogue, options, mm, wp);
     double density = 0.0, price = 0.0;
     if (wp.kind == StockKind::Sheet || (wp.kind == StockKind::Block && wp.item >= 0 && part.material == Material::Metal))
     {
@@ -1194,7 +1211,14 @@ Status planWorkshop(const Model& model, const Catalogue& catalogue, const Worksh
     }
     if (wp.kind == StockKind::None)
     {
-      warnings.push_back("Part '" + part.name + "' has " + wp.stock + ": it is left out of the plan.");
+      unplanned.push_back("'" + part.name + "'");
+    }
+    if (wp.kind == StockKind::Length)
+    {
+      // A member weighs what its stock section does over its length (a tube
+      // drawn as a solid rod is hollow when made).
+      const CatalogueLength& l = catalogue.lengths[wp.item];
+      wp.volume = std::min(wp.volume, wp.length * l.sectionArea(l.sections[wp.section]) * mm3ToM3);
     }
     wp.mass = wp.volume * density;
     // The part's share: the stock piece it is cut from (its box in sheet or
@@ -1221,6 +1245,21 @@ Status planWorkshop(const Model& model, const Catalogue& catalogue, const Worksh
     {
       return Status::aborted();
     }
+  }
+
+  if (unplanned.size() == model.parts.size())
+  {
+    warnings.push_back("No part has a material and a section: nothing to plan; run Mesh2Fab "
+                       "Material Suggestion or Reform first");
+  }
+  else if (!unplanned.empty())
+  {
+    std::string list;
+    for (const std::string& name : unplanned)
+    {
+      list += (list.empty() ? "" : ", ") + name;
+    }
+    warnings.push_back("Parts without a material or a section are left out of the plan: " + list);
   }
 
   // Sheets: by sheet good and thickness.
@@ -1443,7 +1482,7 @@ Status planWorkshop(const Model& model, const Catalogue& catalogue, const Worksh
     if (wp.oversize)
     {
       ++plan.oversize;
-      warnings.push_back("Part '" + model.parts[wp.part].name + "' is " + wp.oversizeReason + ".");
+      warnings.push_back("Part '" + model.parts[wp.part].name + "' is " + wp.oversizeReason);
     }
     else if (wp.kind == StockKind::Block)
     {

@@ -25,7 +25,8 @@
 // - Stability: the centre of mass of the parts, the support polygon (the
 //   convex hull of the points on the ground), the angle it may be tilted by
 //   before it tips and the horizontal push at its top that tips it, and
-//   load cases (a 1000 N sitter on a seat, 500 N on the edges of a top): a
+//   load cases (a 1000 N sitter on a seat's centre, 500 N on the edges and
+//   corners of a top): a
 //   case tips when the load and the weight together have their centre
 //   outside the support polygon; the direction it tips is named.
 #pragma once
@@ -120,7 +121,7 @@ struct WorkshopPart
   bool bent = false;   // a bent tube, rod or laminated part: its length is developed
   bool oversize = false;
   std::string oversizeReason; // and the joint that would split it
-  double volume = 0.0; // m3, of the formed solid
+  double volume = 0.0; // m3: of the formed solid; of its stock section over its length for a member
   double mass = 0.0;   // kg
   double cost = 0.0;   // the part's share of material
   // Where it is cut: the layout (index into sheets or bars of the plan) and
@@ -173,6 +174,7 @@ struct LoadCase
 
 struct Stability
 {
+  Eigen::Vector3d up = Eigen::Vector3d::UnitZ(); // the up direction used
   bool known = false; // there are ground points and mass
   std::string reason; // why not, where not known
   double mass = 0.0;  // kg
@@ -206,14 +208,22 @@ struct WorkshopOptions
 {
   double millimetresPerUnit = 0.0; // 0: detected from the model's size
   Eigen::Vector3d up = Eigen::Vector3d::Zero(); // zero: the model's, else detected
-  // Points within this of the lowest point (mm) are on the ground.
-  double groundTolerance = 2.0;
+  // Points within this fraction of the model's height of its lowest point
+  // are on the ground (the design check's floor tolerance): feet a few
+  // millimetres short of the floor still stand on it.
+  double groundTolerance = 0.01;
   // A piece that tilts by less than this (degrees) before it tips is unstable.
   double minimumTippingAngle = 10.0;
   double sitterForce = 1000.0; // N, on the seat's centre
   double topEdgeForce = 500.0; // N, on the midpoints and corners of a top's edges
-  // A horizontal board is a seat when its top face lies this high (mm).
-  double seatHeight[2] = { 300.0, 650.0 };
+  // A seat (of a chair, bench, stool or sofa, or a model of no category) is
+  // the largest horizontal board whose top lies above this fraction of the
+  // model's height; a top the highest horizontal board of at least a quarter
+  // of the largest one's area.
+  double seatHeightFraction = 0.25;
+  // A metal member thicker than this (mm) is made of tube, not solid bar,
+  // even where it is drawn solid.
+  double solidBarLimit = 16.0;
   // Nodes the exact bar packing may visit per group before it keeps the best found.
   int packingNodes = 200000;
 };
@@ -238,8 +248,8 @@ int packBins(const std::vector<double>& items, double capacity, int nodeLimit,
 void meshVolumeAndCentroid(const Part& part, double& volume, Eigen::Vector3d& centroid);
 
 // The cutting diagrams of a plan as SVG (one file: every sheet, then every
-// bar) and PDF (a page per sheet, then the bars), labelled with each part's
-// number and name as in the package's part files and cut list. Either path
+// bar), PDF (a page per sheet, then the bars) and PNG (as the SVG), each
+// part labelled NN_name as its file in the package's parts/ folder. Either path
 // may be empty. `names` are the parts' names.
 Status drawCuttingDiagrams(const WorkshopPlan& plan,
   const std::vector<std::string>& names,

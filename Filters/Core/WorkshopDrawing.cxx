@@ -1,6 +1,8 @@
 // The cutting diagrams of a workshop plan, drawn with cairo.
 #include "Workshop.h"
 
+#include "ObjParts.h"
+
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
@@ -30,10 +32,11 @@ std::string percent(double f)
 
 std::string partLabel(int part, const std::vector<std::string>& names)
 {
+  // As the part's file is named: parts/NN_name.stl.
   std::string label = (part < 10 ? "0" : "") + std::to_string(part);
   if (part >= 0 && part < static_cast<int>(names.size()) && !names[part].empty())
   {
-    label += " " + names[part];
+    label += "_" + fileSafeName(names[part]);
   }
   return label;
 }
@@ -255,6 +258,10 @@ Status drawCuttingDiagrams(const WorkshopPlan& plan, const std::vector<std::stri
   {
     // A page per sheet, then as many bars as fit a page.
     cairo_surface_t* surface = cairo_pdf_surface_create(pdfPath.c_str(), pageWidth, pageHeight);
+    // No creation date: the same plan gives the same file.
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, "");
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, "Cutting diagrams");
+    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "Mesh2Fab");
     cairo_t* cr = cairo_create(surface);
     cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     const double width = pageWidth - 2.0 * margin;

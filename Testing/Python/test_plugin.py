@@ -192,6 +192,28 @@ assert cuts.GetNumberOfRows() > 0
 assert sum(cuts.GetValueByName(r, "Count").ToInt() for r in range(cuts.GetNumberOfRows())) == formed_parts
 assert joint_list.GetNumberOfRows() == jointed.GetFieldData().GetArray("ContactPair").GetNumberOfTuples()
 assert joint_list.GetColumnByName("Status") is not None and joint_list.GetColumnByName("Note") is not None
+# The workshop plan: every part planned is laid out on a sheet or a length,
+# what to buy priced, and the model's stability figured.
+workshop = Mesh2FabWorkshopPlan(Input=forming)
+workshop.CatalogueFile = ""
+workshop.MillimetresPerUnit = 0.0
+workshop.MinimumTippingAngle = 10.0
+workshop.SitterForce = 1000.0
+workshop.TopEdgeForce = 500.0
+workshop.UpdatePipeline()
+layout = sm.Fetch(workshop)
+purchases = sm.Fetch(workshop, idx=1)
+planned = sm.Fetch(workshop, idx=2)
+stability = sm.Fetch(workshop, idx=3)
+assert purchases.GetNumberOfRows() > 0
+assert all(purchases.GetValueByName(r, "Count").ToInt() >= 1 for r in range(purchases.GetNumberOfRows()))
+assert planned.GetNumberOfRows() == formed_parts
+laid_out = {int(layout.GetCellData().GetArray("PartId").GetValue(c)) for c in range(layout.GetNumberOfCells())}
+for r in range(planned.GetNumberOfRows()):
+    if planned.GetValueByName(r, "Kind").ToString() in ("sheet", "length") and not planned.GetValueByName(r, "Oversize").ToInt():
+        assert r in laid_out, r
+assert stability.GetNumberOfRows() >= 1
+assert stability.GetFieldData().GetArray("TippingAngle").GetValue(0) > 0.0
 check = Mesh2FabDesignCheck(Input=forming, Original=source)
 check.HD95Limit = 0.05
 check.BoxTolerance = 0.1
@@ -232,10 +254,12 @@ package = os.path.join(tempfile.mkdtemp(), "chair.m2fab")
 SaveData(package, proxy=forming)
 contents = json.load(open(os.path.join(package, "package.json")))
 assert contents["unit"] == "mm" and len(contents["parts"]) == formed_parts, contents
+assert contents["workshop"]["mass_kg"] > 0.0 and "tipping_angle" in contents["workshop"]["stability"]
+assert os.path.isfile(os.path.join(package, "workshop", "cutting.svg"))
 assert len(os.listdir(os.path.join(package, "parts"))) == formed_parts
 with open(os.path.join(package, "model.obj")) as f:
     assert "lengths in millimetres" in f.readline()
 SaveData(package, proxy=forming, LengthUnit="Model units", Overwrite=1)
 assert json.load(open(os.path.join(package, "package.json")))["unit"] == "model"
 print("furniture source, database, material suggestion, reform, angles, joints, forming, "
-      "specification, design check and fabrication package ok")
+      "specification, workshop plan, design check and fabrication package ok")

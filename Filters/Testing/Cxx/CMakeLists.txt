@@ -9,5 +9,6 @@ vtk_add_test_cxx(mesh2fabFiltersCxxTests tests
   TestMesh2FabMaterialSuggestion.cxx
   TestMesh2FabPartReader.cxx
   TestMesh2FabReform.cxx
-  TestMesh2FabPartAnalysis.cxx)
+  TestMesh2FabPartAnalysis.cxx
+  TestMesh2FabWorkshopPlan.cxx)
 vtk_test_cxx_executable(mesh2fabFiltersCxxTests tests)

@@ -4,6 +4,9 @@
 #define Mesh2FabTestUtilities_h
 
 #include "vtkMesh2FabArrayNames.h"
+#include "vtkMesh2FabFurnitureSource.h"
+#include "vtkMesh2FabJointForming.h"
+#include "vtkMesh2FabJointInference.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkAppendPolyData.h"
@@ -227,6 +230,21 @@ inline vtkSmartPointer<vtkPolyData> LeaningChair(double postAngle, int material)
       return EXIT_FAILURE;                                                                         \
     }                                                                                              \
   } while (false)
+
+// A generated chair of `style` (vtkMesh2FabFurnitureSource's) from `seed`,
+// its joints inferred and formed: the joint forming filter, its pipeline
+// held by its input connections.
+inline vtkSmartPointer<vtkMesh2FabJointForming> FormedChair(int style, int seed)
+{
+  vtkNew<vtkMesh2FabFurnitureSource> chair;
+  chair->SetStyle(style);
+  chair->SetSeed(seed);
+  vtkNew<vtkMesh2FabJointInference> inference;
+  inference->SetInputConnection(chair->GetOutputPort());
+  auto forming = vtkSmartPointer<vtkMesh2FabJointForming>::New();
+  forming->SetInputConnection(inference->GetOutputPort());
+  return forming;
+}
 
 } // namespace mesh2fab_test
 

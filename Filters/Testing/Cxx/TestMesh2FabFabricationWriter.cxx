@@ -75,12 +75,14 @@ int TestMesh2FabFabricationWriter(int, char*[])
   writer->SetFileName(package.c_str());
   std::size_t warnings = 0;
   M2F_CHECK(Run(writer, &warnings) == 0);
-  M2F_CHECK(warnings == 1); // the model has no joints yet
+  // The model has no joints yet, and no materials for the workshop to plan.
+  M2F_CHECK(warnings == 2);
   M2F_CHECK((writer->GetWrittenFiles() ==
-    std::vector<std::string>{ "cutlist.csv", "joints.csv", "model.obj", "parts/", "package.json" }));
+    std::vector<std::string>{ "cutlist.csv", "joints.csv", "workshop/purchases.csv", "workshop/parts.csv",
+      "workshop/stability.csv", "model.obj", "parts/", "package.json" }));
   M2F_CHECK(writer->GetUsedMillimetresPerUnit() == 1000.0); // a table of 0.73: metres
   M2F_CHECK(FileCount(package + "/parts") == 5);
-  M2F_CHECK(FileCount(package) == 6); // and the manifest of the package
+  M2F_CHECK(FileCount(package) == 7); // and the manifest of the package
   // In millimetres, the unit named in the files.
   const auto leg = Extent(package + "/parts/00_part_0.stl");
   M2F_CHECK(Near(leg[0], 50.0, 1e-3) && Near(leg[1], 50.0, 1e-3) && Near(leg[2], 700.0, 1e-3));
@@ -115,13 +117,8 @@ int TestMesh2FabFabricationWriter(int, char*[])
   M2F_CHECK(Near(Extent(package + "/parts/00_part_0.stl")[2], 7.0, 1e-4));
 
   // A formed wooden chair: every part a file, the markers written in millimetres.
-  vtkNew<vtkMesh2FabFurnitureSource> chair;
-  chair->SetStyle(vtkMesh2FabFurnitureSource::WOOD);
-  chair->SetSeed(41);
-  vtkNew<vtkMesh2FabJointInference> inference;
-  inference->SetInputConnection(chair->GetOutputPort());
-  vtkNew<vtkMesh2FabJointForming> forming;
-  forming->SetInputConnection(inference->GetOutputPort());
+  vtkSmartPointer<vtkMesh2FabJointForming> forming =
+    mesh2fab_test::FormedChair(vtkMesh2FabFurnitureSource::WOOD, 41);
   vtkNew<vtkMesh2FabFabricationWriter> chairWriter;
   chairWriter->SetInputConnection(forming->GetOutputPort());
   chairWriter->SetInputConnection(1, forming->GetOutputPort(2));
@@ -144,6 +141,26 @@ int TestMesh2FabFabricationWriter(int, char*[])
     M2F_CHECK(Near(markers->GetOutput()->GetLength(), mm * formedMarkers->GetLength(),
       1e-6 * mm * formedMarkers->GetLength()));
   }
+
+  // The chair's workshop: what to buy, the diagrams, the totals in package.json.
+  for (const char* file : { "purchases.csv", "parts.csv", "stability.csv", "cutting.svg", "cutting.pdf",
+         "cutting.png" })
+  {
+    M2F_CHECK(vtksys::SystemTools::FileExists(chairPackage + "/workshop/" + file));
+  }
+  M2F_CHECK(Text(chairPackage + "/workshop/purchases.csv").rfind("item,size_mm,count,cost,used,optimal", 0) == 0);
+  M2F_CHECK(Text(chairPackage + "/package.json").find("\"tipping_angle\"") != std::string::npos);
+  M2F_CHECK(chairWriter->GetWorkshopSummary().find("\"mass_kg\"") != std::string::npos);
+  // Without it, no workshop folder; a catalogue that cannot be read is an error.
+  chairWriter->WorkshopOff();
+  chairWriter->OverwriteOn();
+  M2F_CHECK(Run(chairWriter) == 0);
+  M2F_CHECK(!vtksys::SystemTools::FileExists(chairPackage + "/workshop/purchases.csv"));
+  M2F_CHECK(chairWriter->GetWorkshopSummary().empty());
+  chairWriter->WorkshopOn();
+  chairWriter->SetCatalogueFile((work + "/no_catalogue.json").c_str());
+  M2F_CHECK(Run(chairWriter, nullptr, &error) == 1);
+  M2F_CHECK(error.find("CatalogueFile: cannot read the catalogue") != std::string::npos);
 
   // Bad input: no folder named, a file named, a model not analysed.
   {
