@@ -116,12 +116,21 @@ bool writeWorkshop(const std::string& base, const mesh2fab::PolyDataModel& read,
     loads.push_back({ { "case", lc.name }, { "force_n", lc.force }, { "tips", lc.tips },
       { "margin_mm", lc.margin }, { "direction", lc.direction } });
   }
-  summary = { { "currency", plan.currency }, { "mass_kg", plan.mass }, { "parts_cost", plan.partsCost },
+  // Parts cut from stock but on no sheet or length and not flagged (none
+  // expected), and parts without stock (no material).
+  int unplaced = 0, unplanned = 0;
+  for (const mesh2fab::WorkshopPart& wp : plan.parts)
+  {
+    const bool cut = wp.kind == mesh2fab::StockKind::Sheet || wp.kind == mesh2fab::StockKind::Length;
+    unplaced += cut && wp.layout < 0 && !wp.oversize ? 1 : 0;
+    unplanned += wp.kind == mesh2fab::StockKind::None ? 1 : 0;
+  }
+  summary = { { "currency", plan.currency }, { "unplaced", unplaced }, { "unplanned", unplanned }, { "mass_kg", plan.mass }, { "parts_cost", plan.partsCost },
     { "bought_cost", plan.boughtCost }, { "sheet_used", plan.sheetUsed }, { "length_used", plan.lengthUsed },
     { "sheets", plan.sheets.size() }, { "lengths", plan.bars.size() }, { "oversize", plan.oversize },
     { "purchases", purchases },
     { "stability",
-      { { "known", st.known }, { "stable", st.known && st.stable },
+      { { "known", st.known }, { "stable", st.known && st.stable }, { "rocks", st.rocks },
         { "up", { st.up.x(), st.up.y(), st.up.z() } },
         { "centre_of_mass", { st.centreOfMass.x(), st.centreOfMass.y(), st.centreOfMass.z() } },
         { "support_polygon", support },

@@ -11,7 +11,11 @@ goals:
   floating part (beyond the input's own); every part closed; every section
   within stock; no touching pair overlapping by more than 0.5% of the smaller
   part; every contact joined or explained (none left unformed or untyped; a
-  pair tagged none counts where other joints hold its parts together).
+  pair tagged none counts where other joints hold its parts together); and
+  the workshop plan (workshop/ of the package): every part cut from stock
+  placed on a sheet or a length or flagged over-size, every part given stock,
+  the stability figures for every model. The over-size parts, the models
+  that tip, and the material used are printed.
 
     Scripts/quality_report.py [DATA] [--fit design paper] [--models chair/stefan ...]
         [--jobs 2] [--gate] [--json out.json] [--keep DIR]
@@ -42,7 +46,7 @@ parser.add_argument("--timeout", type=float, default=600.0)
 parser.add_argument("--gate", action="store_true", help="exit 1 when the first fitting misses a goal")
 parser.add_argument("--shares", help="with --gate: the share of runs each goal needs, as "
                     "shape=0.5,box=0.7,... (goals: shape, box, floor, floating, closed, stock, "
-                    "interference, collision, joined); "
+                    "interference, collision, joined, placed, stability); "
                     "the others keep the report's goals")
 parser.add_argument("--strict", action="store_true",
                     help="with --gate: every run must meet every goal (for one model)")
@@ -78,6 +82,10 @@ GOALS = [
     ("interference", "no pair overlapping > 0.5%", lambda c: c["max_interference"] <= 0.005, 1.0),
     ("collision", "no joints colliding", lambda c: c.get("colliding_pairs", 0) == 0, 1.0),
     ("joined", "every contact joined", lambda c: c.get("unjoined", 0) == 0, 1.0),
+    ("placed", "every part placed/flagged",
+     lambda c: c.get("workshop") is not None and c["workshop"]["unplaced"] == 0 and c["workshop"]["unplanned"] == 0, 1.0),
+    ("stability", "stability figured",
+     lambda c: c.get("workshop") is not None and c["workshop"]["stability"]["known"], 1.0),
 ]
 if arguments.shares:
     shares = dict(item.split("=") for item in arguments.shares.split(","))
@@ -114,6 +122,7 @@ def run(job):
         # Contacts with no joint made: not formed, or tagged none.
         status = report.get("joint_status", {})
         checks["unjoined"] = status.get("not formed", 0) + status.get("none", 0)
+        checks["workshop"] = report.get("workshop")
     angles = report.get("angles") or {}
     return {"model": name, "to": target, "fit": fit, "code": code, "checks": checks,
             "infeasible": [angles.get("infeasible_before"), angles.get("infeasible_after")]
@@ -133,21 +142,26 @@ exit_code = 0
 for fit in arguments.fit:
     rows = [r for r in results if r["fit"] == fit]
     print("\n== fit %s: %d runs ==" % (fit, len(rows)))
-    print("%-26s %-5s %5s %6s %17s %6s %5s %6s %5s %5s %5s %s" % (
+    print("%-26s %-5s %5s %6s %17s %6s %5s %6s %5s %5s %5s %4s %5s %s" % (
         "model", "to", "parts", "hd95", "box x/y/z", "floor", "float", "inter", "open", "stock",
-        "unjn", "failed"))
+        "unjn", "over", "tip", "failed"))
     for r in rows:
         c = r["checks"]
         if not c:
             print("%-26s %-5s  run failed (%s) %s" % (r["model"], r["to"], r["code"], r["error"]))
             continue
         failed = [k for k, v in c["passed"].items() if not v]
-        if c.get("unjoined", 0):
-            failed.append("joined")
-        print("%-26s %-5s %5s %6.3f %17s %6.3f %5d %6.3f %5d %5d %5d %s" % (
+        failed += [key for key, label, test, share in GOALS
+                   if key in ("joined", "placed", "stability") and not test(c)]
+        w = c.get("workshop") or {}
+        st = w.get("stability") or {}
+        tip = ("%5.1f" % st["tipping_angle"]) if st.get("known") else "    -"
+        if st.get("known") and not st.get("stable"):
+            tip += "!"
+        print("%-26s %-5s %5s %6.3f %17s %6.3f %5d %6.3f %5d %5d %5d %4s %5s %s" % (
             r["model"], r["to"], r["parts"], c["hd95"], "/".join("%.2f" % b for b in c["box_ratio"]),
             c["floor_depth"], c["floating_parts"], c["max_interference"], c["open_parts"],
-            c["off_stock_parts"], c.get("unjoined", 0), ",".join(failed)))
+            c["off_stock_parts"], c.get("unjoined", 0), w.get("oversize", "-"), tip, ",".join(failed)))
     good = [r["checks"] for r in rows if r["checks"]]
     if not good:
         continue
@@ -178,6 +192,21 @@ for fit in arguments.fit:
         total = [sum(v[0] for v in counts.values()), sum(v[1] for v in counts.values())]
         print("infeasible contact angles, before / after the angle stage: %d / %d (%s)" % (
             total[0], total[1], ", ".join("%s %d/%d" % (k, v[0], v[1]) for k, v in sorted(counts.items()) if v[0])))
+    # The workshop: what is over-size, what tips, how much material is used.
+    plans = [(r, r["checks"]["workshop"]) for r in rows if r["checks"] and r["checks"].get("workshop")]
+    if plans:
+        oversize = sum(w["oversize"] for r, w in plans)
+        tipping = ["%s to %s (%s, %.1f deg)" % (r["model"], r["to"], w["stability"]["tipping_direction"],
+                                               w["stability"]["tipping_angle"])
+                   for r, w in plans if w["stability"]["known"] and not w["stability"]["stable"]]
+        used = sorted(w["sheet_used"] for r, w in plans if w["sheets"])
+        lengths = sorted(w["length_used"] for r, w in plans if w["lengths"])
+        print("workshop: %d over-size parts in %d runs; sheet material used median %s, lengths %s; "
+              "%d runs tip or fail a load case%s" % (
+                  oversize, sum(1 for r, w in plans if w["oversize"]),
+                  "%.0f%%" % (100 * used[len(used) // 2]) if used else "-",
+                  "%.0f%%" % (100 * lengths[len(lengths) // 2]) if lengths else "-",
+                  len(tipping), (": " + "; ".join(tipping)) if tipping else ""))
     print("runs failed: %d" % sum(1 for r in rows if r["code"] != 0 or not r["checks"]))
 if arguments.json:
     with open(arguments.json, "w") as f:

@@ -963,20 +963,75 @@ void computeStability(const Model& model, const std::vector<WorkshopPart>& parts
   }
   st.centreOfMass = moment / st.mass;
   st.height = (st.centreOfMass.dot(up) - floor) * mm;
-  const double tolerance = options.groundTolerance * (roof - floor);
-  std::vector<Eigen::Vector2d> ground;
-  for (const Part& p : model.parts)
+  const Eigen::Vector2d c(st.centreOfMass.dot(e1) * mm, st.centreOfMass.dot(e2) * mm);
+  // The points on the ground, within `tolerance` of the floor, and the parts they are of.
+  auto groundHull = [&](double tolerance, std::vector<bool>& touching)
   {
-    for (Eigen::Index v = 0; v < p.vertices.rows(); ++v)
+    std::vector<Eigen::Vector2d> ground;
+    touching.assign(model.parts.size(), false);
+    for (std::size_t i = 0; i < model.parts.size(); ++i)
     {
-      const Eigen::Vector3d x = p.vertices.row(v).transpose();
-      if (x.dot(up) - floor <= tolerance)
+      const Part& p = model.parts[i];
+      for (Eigen::Index v = 0; v < p.vertices.rows(); ++v)
       {
-        ground.emplace_back(x.dot(e1) * mm, x.dot(e2) * mm);
+        const Eigen::Vector3d x = p.vertices.row(v).transpose();
+        if (x.dot(up) - floor <= tolerance)
+        {
+          ground.emplace_back(x.dot(e1) * mm, x.dot(e2) * mm);
+          touching[i] = true;
+        }
       }
     }
+    return convexHull(ground);
+  };
+  auto contains = [&](const std::vector<Eigen::Vector2d>& h, const Eigen::Vector2d& p)
+  {
+    if (h.size() < 3)
+    {
+      return false;
+    }
+    for (std::size_t i = 0; i < h.size(); ++i)
+    {
+      const Eigen::Vector2d a = h[i], b = h[(i + 1) % h.size()];
+      if ((b - a).x() * (p - a).y() - (b - a).y() * (p - a).x() < 0.0)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
+  std::vector<bool> touching;
+  std::vector<Eigen::Vector2d> hull = groundHull(options.groundTolerance * (roof - floor), touching);
+  if (!contains(hull, c))
+  {
+    // A foot a little short of the floor: the piece rocks onto it rather
+    // than tipping over. Said, and the polygon with it taken.
+    std::vector<bool> rocking;
+    std::vector<Eigen::Vector2d> wider = groundHull(options.rockingTolerance * (roof - floor), rocking);
+    if (contains(wider, c))
+    {
+      std::string shortParts;
+      for (std::size_t i = 0; i < model.parts.size(); ++i)
+      {
+        if (rocking[i] && !touching[i])
+        {
+          double lowest = std::numeric_limits<double>::infinity();
+          for (Eigen::Index v = 0; v < model.parts[i].vertices.rows(); ++v)
+          {
+            lowest = std::min(lowest, model.parts[i].vertices.row(v).dot(up));
+          }
+          std::ostringstream s;
+          s.precision(3);
+          s << "'" << model.parts[i].name << "' (" << (lowest - floor) * mm << " mm)";
+          shortParts += (shortParts.empty() ? "" : ", ") + s.str();
+        }
+      }
+      warnings.push_back("The model rocks: its centre of mass is outside the feet on the floor, and "
+                         "these stand short of it: " + shortParts);
+      st.rocks = true;
+      hull = wider;
+    }
   }
-  const std::vector<Eigen::Vector2d> hull = convexHull(ground);
   double area = 0.0;
   for (std::size_t i = 0; i < hull.size(); ++i)
   {
@@ -997,7 +1052,6 @@ void computeStability(const Model& model, const std::vector<WorkshopPart>& parts
     warnings.push_back("The model stands on a point or a line of the floor: it tips");
     return;
   }
-  const Eigen::Vector2d c(st.centreOfMass.dot(e1) * mm, st.centreOfMass.dot(e2) * mm);
   auto insideDistance = [&](std::size_t edge, const Eigen::Vector2d& p, Eigen::Vector2d& outward)
   {
     const Eigen::Vector2d& a = hull[edge];

@@ -185,6 +185,7 @@ struct Stability
   std::string tippingDirection;                         // the way it tips at that angle
   double tippingForce = 0.0;                            // N, the least horizontal push at its top that tips it
   std::vector<LoadCase> loads;
+  bool rocks = false;  // it stands on fewer feet than it has and rocks onto a short one
   bool stable = false; // stands, tilts by more than the least angle and no load case tips it
 };
 
@@ -212,6 +213,9 @@ struct WorkshopOptions
   // are on the ground (the design check's floor tolerance): feet a few
   // millimetres short of the floor still stand on it.
   double groundTolerance = 0.01;
+  // Where the centre of mass is outside those feet, points within this
+  // fraction are taken (the piece rocks onto a short foot), and said.
+  double rockingTolerance = 0.05;
   // A piece that tilts by less than this (degrees) before it tips is unstable.
   double minimumTippingAngle = 10.0;
   double sitterForce = 1000.0; // N, on the seat's centre

@@ -20,6 +20,7 @@
 #include "PartAnalysis.h"
 #include "Reform.h"
 #include "Training.h"
+#include "Workshop.h"
 
 #include <chrono>
 #include <cstdio>
@@ -121,6 +122,20 @@ int main(int argc, char* argv[])
       "writing an STL");
   }
   stages.push_back({ "specification and files", since(start), "" });
+  start = Clock::now();
+  WorkshopOptions workshopOptions;
+  workshopOptions.millimetresPerUnit = 1000.0;
+  WorkshopPlan plan;
+  check(planWorkshop(model, defaultCatalogue(), workshopOptions, plan, warnings), "workshop plan");
+  std::vector<std::string> names;
+  for (const Part& part : model.parts)
+  {
+    names.push_back(part.name);
+  }
+  check(drawCuttingDiagrams(plan, names, (folder / "cutting.svg").string(), (folder / "cutting.pdf").string()),
+    "cutting diagrams");
+  const double workshop = since(start);
+  stages.push_back({ "workshop plan, diagrams", workshop, "" });
   const double all = since(total);
 
   std::printf("Whole pipeline on a %zu-part armchair (%zu triangles in, %zu contacts), default "
@@ -136,6 +151,15 @@ int main(int argc, char* argv[])
     std::printf("%-26s %10.4f %10s\n", stage.name, stage.seconds, stage.paper);
   }
   std::printf("%-26s %10.4f %10s   (goal: under 1 s)\n", "file to written outputs", all, "23.8 s");
+  std::printf("workshop: %.4f s (goal: the whole package under 2 s): %zu sheets, %zu lengths, %.1f kg, "
+              "%.0f %s to buy, tipping angle %.1f degrees (up %.0f %.0f %.0f, centre of mass %.0f mm high, %zu support points)\n",
+    workshop,
+    plan.sheets.size(),
+    plan.bars.size(),
+    plan.mass,
+    plan.boughtCost,
+    plan.currency.c_str(),
+    plan.stability.tippingAngle, plan.stability.up.x(), plan.stability.up.y(), plan.stability.up.z(), plan.stability.height, plan.stability.support.size());
   std::printf("(%d joints formed, %zu cut list rows, %d infeasible angles before, %d after)\n",
     formingReport.formed,
     cuts.size(),

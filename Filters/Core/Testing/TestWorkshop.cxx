@@ -303,6 +303,35 @@ TEST(Workshop, ASitterOnTheFrontOfAStoolWithShortLegsTipsIt)
   EXPECT_FALSE(st.stable);
 }
 
+TEST(Workshop, ATableWithAShortLegRocksOntoItAndSaysWhich)
+{
+  // Leg 0 (at -x, -y) 10 mm short of the floor, the top moved 80 mm towards
+  // it along x and y: the centre of mass leaves the other three feet.
+  Model table = testing::makeFiveBoxTable();
+  for (Eigen::Index v = 0; v < table.parts[0].vertices.rows(); ++v)
+  {
+    if (table.parts[0].vertices(v, 2) < 0.35)
+    {
+      table.parts[0].vertices(v, 2) += 0.01;
+    }
+  }
+  table.parts[4].vertices.rowwise() += Eigen::RowVector3d(-0.08, -0.08, 0.0);
+  table.up = Eigen::Vector3d::UnitZ();
+  Warnings warnings;
+  const WorkshopPlan p = plan(analysed(table, Material::Wood, "Table"), warnings);
+  const Stability& st = p.stability;
+  ASSERT_TRUE(st.known);
+  EXPECT_TRUE(st.rocks);
+  EXPECT_EQ(st.support.size(), 4u); // the four feet, the short one with them
+  EXPECT_GT(st.tippingAngle, 0.0);
+  bool said = false;
+  for (const std::string& w : warnings)
+  {
+    said = said || (w.find("The model rocks") != std::string::npos && w.find("'leg0' (10 mm)") != std::string::npos);
+  }
+  EXPECT_TRUE(said);
+}
+
 TEST(Workshop, ASteelTubeIsCutFromTubeOfItsDiameterAndWall)
 {
   Model model;
