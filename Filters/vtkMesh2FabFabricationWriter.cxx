@@ -69,6 +69,7 @@ bool writeWorkshop(const std::string& base, const mesh2fab::PolyDataModel& read,
     { "workshop/purchases.csv", mesh2fab::PurchaseTable(plan) },
     { "workshop/parts.csv", mesh2fab::WorkshopPartTable(plan, read.model) },
     { "workshop/stability.csv", mesh2fab::StabilityTable(plan) },
+    { "workshop/assembly.csv", mesh2fab::AssemblyTable(plan, read.model) },
   };
   for (const auto& [file, table] : tables)
   {
@@ -125,7 +126,18 @@ bool writeWorkshop(const std::string& base, const mesh2fab::PolyDataModel& read,
     unplaced += cut && wp.layout < 0 && !wp.oversize ? 1 : 0;
     unplanned += wp.kind == mesh2fab::StockKind::None ? 1 : 0;
   }
-  summary = { { "currency", plan.currency }, { "unplaced", unplaced }, { "unplanned", unplanned }, { "mass_kg", plan.mass }, { "parts_cost", plan.partsCost },
+  nlohmann::json steps = nlohmann::json::array();
+  for (const mesh2fab::AssemblyStep& a : plan.assembly.steps)
+  {
+    steps.push_back(a.text);
+  }
+  nlohmann::json assembly = { { "complete", plan.assembly.complete }, { "steps", steps } };
+  if (!plan.assembly.complete)
+  {
+    assembly["blocked_reason"] = plan.assembly.reason;
+  }
+  summary = { { "currency", plan.currency }, { "unplaced", unplaced }, { "unplanned", unplanned },
+    { "assembly", assembly }, { "mass_kg", plan.mass }, { "parts_cost", plan.partsCost },
     { "bought_cost", plan.boughtCost }, { "sheet_used", plan.sheetUsed }, { "length_used", plan.lengthUsed },
     { "sheets", plan.sheets.size() }, { "lengths", plan.bars.size() }, { "oversize", plan.oversize },
     { "purchases", purchases },

@@ -13,13 +13,14 @@
  * - `workshop/`, unless Workshop is off: the plan of vtkMesh2FabWorkshopPlan
  *   (the catalogue of CatalogueFile, else the project's), as
  *   `purchases.csv` (what to buy), `parts.csv` (each part's stock, mass, cost
- *   and place in the cutting layout), `stability.csv`, and the cutting
+ *   and place in the cutting layout), `stability.csv`, `assembly.csv` (the
+ *   order of assembly, a step per part), and the cutting
  *   diagrams `cutting.svg`, `cutting.pdf` and `cutting.png` (labelled with the parts'
  *   numbers and names, as in `parts/`); always in millimetres;
  * - `package.json`: the unit, the millimetres per model unit, every part's
  *   name, material and file, how each joint was made (counts of
  *   JointStatus), the workshop's totals (mass, cost, material used,
- *   over-size parts, stability), and the list of files.
+ *   over-size parts, stability, the assembly's steps), and the list of files.
  *
  * Lengths of the meshes and markers are in millimetres unless LengthUnit says
  * the model's own units; the unit is named in the STL headers, the OBJ's first

@@ -1,6 +1,7 @@
 #include "vtkMesh2FabWorkshop.h"
 
 #include "vtkMesh2FabArrayNames.h"
+#include "vtkMesh2FabModel.h"
 
 #include "Stock.h"
 
@@ -173,6 +174,60 @@ vtkSmartPointer<vtkTable> StabilityTable(const WorkshopPlan& plan)
   }
   fd->AddArray(support);
   return table;
+}
+
+vtkSmartPointer<vtkTable> AssemblyTable(const WorkshopPlan& plan, const Model& model)
+{
+  auto table = vtkSmartPointer<vtkTable>::New();
+  auto* step = AddColumn<vtkIntArray>(table, "Step");
+  auto* part = AddColumn<vtkIntArray>(table, "Part");
+  auto* name = AddColumn<vtkStringArray>(table, "Name");
+  auto* direction = AddColumn<vtkStringArray>(table, "Direction");
+  auto* contacts = AddColumn<vtkIntArray>(table, "Contacts");
+  auto* text = AddColumn<vtkStringArray>(table, "Instruction");
+  for (std::size_t s = 0; s < plan.assembly.steps.size(); ++s)
+  {
+    const AssemblyStep& a = plan.assembly.steps[s];
+    step->InsertNextValue(static_cast<int>(s) + 1);
+    part->InsertNextValue(a.part);
+    name->InsertNextValue(model.parts[static_cast<std::size_t>(a.part)].name);
+    direction->InsertNextValue(a.direction.norm() > 0.0 ? axisName(a.direction) : std::string("base"));
+    contacts->InsertNextValue(static_cast<int>(a.contacts.size()));
+    text->InsertNextValue(a.text);
+  }
+  vtkNew<vtkIntArray> complete;
+  complete->SetName("Complete");
+  complete->InsertNextValue(plan.assembly.complete ? 1 : 0);
+  table->GetFieldData()->AddArray(complete);
+  if (!plan.assembly.complete)
+  {
+    vtkNew<vtkStringArray> reason;
+    reason->SetName("BlockedReason");
+    reason->InsertNextValue(plan.assembly.reason);
+    table->GetFieldData()->AddArray(reason);
+  }
+  return table;
+}
+
+vtkSmartPointer<vtkPolyData> ExplodedView(const WorkshopPlan& plan, const Model& model)
+{
+  Model exploded = model;
+  const std::vector<Eigen::Vector3d> offsets = explodedOffsets(model, plan.assembly);
+  for (std::size_t p = 0; p < exploded.parts.size(); ++p)
+  {
+    exploded.parts[p].vertices.rowwise() += offsets[p].transpose();
+  }
+  vtkSmartPointer<vtkPolyData> out = ToPolyData(exploded);
+  vtkNew<vtkIntArray> step;
+  step->SetName("AssemblyStep");
+  step->SetNumberOfValues(static_cast<vtkIdType>(model.parts.size()));
+  step->FillValue(0);
+  for (std::size_t s = 0; s < plan.assembly.steps.size(); ++s)
+  {
+    step->SetValue(plan.assembly.steps[s].part, static_cast<int>(s) + 1);
+  }
+  out->GetFieldData()->AddArray(step);
+  return out;
 }
 
 vtkSmartPointer<vtkPolyData> CuttingLayout(const WorkshopPlan& plan)

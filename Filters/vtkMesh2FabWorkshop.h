@@ -48,6 +48,14 @@ vtkSmartPointer<vtkTable> WorkshopPartTable(const WorkshopPlan& plan, const Mode
 // data holds MassKg, CentreOfMass (model units), CentreOfMassHeightMm,
 // TippingAngle, TippingForceN, Stable and the SupportPolygon's points.
 vtkSmartPointer<vtkTable> StabilityTable(const WorkshopPlan& plan);
+// The assembly order: Step (from 1), Part, Name, Direction (e.g. "+Z", the
+// way it moves into place), Contacts (with parts already in place) and
+// Instruction; the field data holds Complete (1 or 0) and, where not,
+// BlockedReason.
+vtkSmartPointer<vtkTable> AssemblyTable(const WorkshopPlan& plan, const Model& model);
+// The model with every part moved to its place in the exploded view
+// (explodedOffsets), with the arrays of a Mesh2Fab model and AssemblyStep (per part, from 1).
+vtkSmartPointer<vtkPolyData> ExplodedView(const WorkshopPlan& plan, const Model& model);
 // The sheets and bars laid out in the plane z = 0 in millimetres, sheets one
 // above the other, then the bars: a quad per sheet or bar (PartId -1) and
 // per part cut from it (PartId its index), with the cell arrays PartId,

@@ -16,7 +16,7 @@ vtkStandardNewMacro(vtkMesh2FabWorkshopPlan);
 vtkMesh2FabWorkshopPlan::vtkMesh2FabWorkshopPlan()
 {
   this->SetNumberOfInputPorts(1);
-  this->SetNumberOfOutputPorts(4);
+  this->SetNumberOfOutputPorts(6);
 }
 
 vtkMesh2FabWorkshopPlan::~vtkMesh2FabWorkshopPlan()
@@ -32,7 +32,7 @@ int vtkMesh2FabWorkshopPlan::FillInputPortInformation(int, vtkInformation* info)
 
 int vtkMesh2FabWorkshopPlan::FillOutputPortInformation(int port, vtkInformation* info)
 {
-  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkPolyData" : "vtkTable");
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 || port == 5 ? "vtkPolyData" : "vtkTable");
   return 1;
 }
 
@@ -52,6 +52,14 @@ vtkTable* vtkMesh2FabWorkshopPlan::GetStability()
 {
   return vtkTable::SafeDownCast(this->GetOutputDataObject(3));
 }
+vtkTable* vtkMesh2FabWorkshopPlan::GetAssembly()
+{
+  return vtkTable::SafeDownCast(this->GetOutputDataObject(4));
+}
+vtkPolyData* vtkMesh2FabWorkshopPlan::GetExplodedView()
+{
+  return vtkPolyData::SafeDownCast(this->GetOutputDataObject(5));
+}
 
 //------------------------------------------------------------------------------
 int vtkMesh2FabWorkshopPlan::RequestData(
@@ -62,6 +70,8 @@ int vtkMesh2FabWorkshopPlan::RequestData(
   vtkTable* purchases = vtkTable::GetData(outputVector, 1);
   vtkTable* parts = vtkTable::GetData(outputVector, 2);
   vtkTable* stability = vtkTable::GetData(outputVector, 3);
+  vtkTable* assembly = vtkTable::GetData(outputVector, 4);
+  vtkPolyData* exploded = vtkPolyData::GetData(outputVector, 5);
   mesh2fab::StageRun run(this, "plan the workshop");
   mesh2fab::PolyDataModel read;
   if (!run.readAnalysed(input, read, "Mesh2Fab Part Analysis (best: the whole pipeline to Joint Forming)"))
@@ -95,6 +105,8 @@ int vtkMesh2FabWorkshopPlan::RequestData(
   purchases->ShallowCopy(mesh2fab::PurchaseTable(plan));
   parts->ShallowCopy(mesh2fab::WorkshopPartTable(plan, read.model));
   stability->ShallowCopy(mesh2fab::StabilityTable(plan));
+  assembly->ShallowCopy(mesh2fab::AssemblyTable(plan, read.model));
+  exploded->ShallowCopy(mesh2fab::ExplodedView(plan, read.model));
   this->UpdateProgress(1.0);
   return 1;
 }

@@ -24,8 +24,14 @@
  * and its place in the cutting layout.
  * Output 3 (vtkTable): stability, a row for tilting and one per load case,
  * the centre of mass and support polygon in its field data.
+ * Output 4 (vtkTable): the assembly order, a step per part: the part, the
+ * way it moves into place, the instruction (see Filters/Core/Assembly.h);
+ * where no order exists, the parts left and what holds them.
+ * Output 5 (vtkPolyData): the exploded view, every part moved out along its
+ * way into place (AssemblyStep per part in the field data).
  *
- * Over-size parts and load cases that tip the model are reported as warnings.
+ * Over-size parts, load cases that tip the model and a model with no
+ * assembly order are reported as warnings.
  */
 #ifndef vtkMesh2FabWorkshopPlan_h
 #define vtkMesh2FabWorkshopPlan_h
@@ -78,6 +84,8 @@ public:
   vtkTable* GetPurchases();
   vtkTable* GetParts();
   vtkTable* GetStability();
+  vtkTable* GetAssembly();
+  vtkPolyData* GetExplodedView();
 
 protected:
   vtkMesh2FabWorkshopPlan();

@@ -723,7 +723,8 @@
         stock is flagged, with the joint that would split it. Output 0 is the cutting layout in
         millimetres (colour by PartId); outputs 1 to 3 are the tables of what to buy, of the parts
         (stock, mass, cost, place) and of stability (tipping angle, a sitter on the seat, a load on
-        the edges of the top).
+        the edges of the top); output 4 is the assembly order (each part moved into place along a
+        straight line, checked for collisions) and output 5 the exploded view.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
@@ -759,6 +760,8 @@
       <OutputPort name="Purchases" index="1"/>
       <OutputPort name="Parts" index="2"/>
       <OutputPort name="Stability" index="3"/>
+      <OutputPort name="Assembly" index="4"/>
+      <OutputPort name="ExplodedView" index="5"/>
       <PropertyGroup label="Load cases" panel_visibility="advanced">
         <Property name="SitterForce"/>
         <Property name="TopEdgeForce"/>

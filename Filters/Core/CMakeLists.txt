@@ -3,6 +3,7 @@
 # module, the command line and the unit tests.
 set(mesh2fab_core_sources
   AngleOptimization.cxx
+  Assembly.cxx
   BeliefPropagation.cxx
   Fabrication.cxx
   Furniture.cxx
@@ -33,6 +34,7 @@ set(mesh2fab_core_sources
   WorkshopDrawing.cxx)
 set(mesh2fab_core_headers
   AngleOptimization.h
+  Assembly.h
   BeliefPropagation.h
   DisjointSets.h
   Fabrication.h

@@ -153,4 +153,30 @@ bool MeshIndex::nearestHitAlongLine(const Eigen::Vector3d& origin,
   return true;
 }
 
+bool MeshIndex::contains(const Eigen::Vector3d& p) const
+{
+  if (!this->valid())
+  {
+    return false;
+  }
+  const auto& in = *this->Internals;
+  const auto box = in.tree.bbox();
+  const Point origin = toPoint(p);
+  if (p.x() < box.xmin() || p.x() > box.xmax() || p.y() < box.ymin() || p.y() > box.ymax() ||
+    p.z() < box.zmin() || p.z() > box.zmax())
+  {
+    return false;
+  }
+  // Skew directions, so that rays along a box's faces or edges are rare.
+  static const Kernel::Vector_3 directions[3] = { Kernel::Vector_3(0.5773, 0.5917, 0.5627),
+    Kernel::Vector_3(-0.6421, 0.3123, 0.7001), Kernel::Vector_3(0.2213, -0.8179, 0.5311) };
+  int odd = 0;
+  for (const Kernel::Vector_3& d : directions)
+  {
+    const Kernel::Ray_3 ray(origin, d);
+    odd += static_cast<int>(in.tree.number_of_intersected_primitives(ray) % 2);
+  }
+  return odd >= 2;
+}
+
 } // namespace mesh2fab

@@ -40,6 +40,12 @@ public:
     double minDistance,
     double& distance) const;
 
+  // Whether p lies inside the closed mesh: the parity of the mesh's
+  // crossings by three rays from p (fixed, skew directions), the majority of
+  // them, so that a ray grazing an edge does not decide alone. For an open
+  // mesh the answer means little.
+  bool contains(const Eigen::Vector3d& p) const;
+
 private:
   struct Impl;
   std::unique_ptr<Impl> Internals;

@@ -1551,6 +1551,17 @@ Status planWorkshop(const Model& model, const Catalogue& catalogue, const Worksh
   plan.lengthUsed = boughtLength > 0.0 ? usedLength / boughtLength : 0.0;
 
   computeStability(model, plan.parts, centroids, options, mm, plan.stability, warnings);
+  if (options.assembly)
+  {
+    AssemblyOptions assembly;
+    assembly.millimetresPerUnit = mm;
+    const ProgressCallback assemblyProgress = [&](double f) { return range.report(0.85 + 0.15 * f); };
+    if (const Status status = planAssembly(model, assembly, plan.assembly, warnings, assemblyProgress);
+        !status)
+    {
+      return status;
+    }
+  }
   range.report(1.0);
   return Status::success();
 }

@@ -29,8 +29,11 @@
 //   corners of a top): a
 //   case tips when the load and the weight together have their centre
 //   outside the support polygon; the direction it tips is named.
+// - Assembly: the order in which the parts go together, each along a
+//   straight line (Assembly.h).
 #pragma once
 
+#include "Assembly.h"
 #include "Model.h"
 #include "Status.h"
 
@@ -203,6 +206,7 @@ struct WorkshopPlan
   double lengthUsed = 0.0;  // fraction of the bought lengths in parts
   int oversize = 0;
   Stability stability;
+  AssemblyPlan assembly; // Assembly.h
 };
 
 struct WorkshopOptions
@@ -228,6 +232,8 @@ struct WorkshopOptions
   // A metal member thicker than this (mm) is made of tube, not solid bar,
   // even where it is drawn solid.
   double solidBarLimit = 16.0;
+  // Plan the assembly order too (Assembly.h).
+  bool assembly = true;
   // Nodes the exact bar packing may visit per group before it keeps the best found.
   int packingNodes = 200000;
 };

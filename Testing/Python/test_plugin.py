@@ -214,6 +214,11 @@ for r in range(planned.GetNumberOfRows()):
         assert r in laid_out, r
 assert stability.GetNumberOfRows() >= 1
 assert stability.GetFieldData().GetArray("TippingAngle").GetValue(0) > 0.0
+assembly = sm.Fetch(workshop, idx=4)
+assert assembly.GetNumberOfRows() == formed_parts
+assert assembly.GetValueByName(0, "Direction").ToString() == "base"
+exploded = sm.Fetch(workshop, idx=5)
+assert exploded.GetNumberOfCells() == formed.GetNumberOfCells()
 check = Mesh2FabDesignCheck(Input=forming, Original=source)
 check.HD95Limit = 0.05
 check.BoxTolerance = 0.1

@@ -1,6 +1,7 @@
 find_package(GTest REQUIRED)
 add_executable(Mesh2FabCoreTests
   TestAngleOptimization.cxx
+  TestAssembly.cxx
   TestBeliefPropagation.cxx
   TestDesignCheck.cxx
   TestFabrication.cxx

@@ -10,6 +10,11 @@ namespace mesh2fab
 {
 namespace
 {
+using testing::boxPart;
+using testing::joined;
+} // namespace
+namespace
+{
 
 // The five-box table with a mortise-and-tenon joint from each leg (tenon) into
 // the top (mortise).
@@ -162,34 +167,6 @@ TEST(JointForming, FastenersAreMarkedNotCut)
   JointFormingOptions bad;
   bad.clearanceMm = -1.0;
   EXPECT_FALSE(formJoints(table, bad, report, warnings).ok());
-}
-
-Part boxPart(const std::string& name,
-  const Eigen::Vector3d& lo,
-  const Eigen::Vector3d& hi,
-  Material material = Material::Wood)
-{
-  Eigen::Affine3d pose = Eigen::Affine3d::Identity();
-  pose.translation() = 0.5 * (lo + hi);
-  Part part = testing::makePart(name, transformed(makeBox(hi - lo), pose));
-  part.material = material;
-  return part;
-}
-
-// Two parts analysed, their one contact tagged `type`.
-Model joined(Part a, Part b, const std::string& type)
-{
-  Model model;
-  model.parts = { std::move(a), std::move(b) };
-  Warnings warnings;
-  EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
-  EXPECT_EQ(model.contacts.size(), 1u);
-  for (Contact& contact : model.contacts)
-  {
-    contact.jointType = type;
-  }
-  model.jointsInferred = true;
-  return model;
 }
 
 // Two parts analysed and given one screwed contact at `point` (for parts

@@ -20,6 +20,35 @@ Part makePart(const std::string& name, const TriangleMesh& mesh)
   return part;
 }
 
+Part boxPart(const std::string& name,
+  const Eigen::Vector3d& lo,
+  const Eigen::Vector3d& hi,
+  Material material)
+{
+  Eigen::Affine3d pose = Eigen::Affine3d::Identity();
+  pose.translation() = 0.5 * (lo + hi);
+  Part part = makePart(name, transformed(makeBox(hi - lo), pose));
+  part.material = material;
+  return part;
+}
+
+// Two parts analysed, their one contact tagged `type`.
+Model joined(Part a, Part b, const std::string& type)
+{
+  Model model;
+  model.parts = { std::move(a), std::move(b) };
+  Warnings warnings;
+  EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  EXPECT_EQ(model.contacts.size(), 1u);
+  for (Contact& contact : model.contacts)
+  {
+    contact.jointType = type;
+  }
+  model.jointsInferred = true;
+  return model;
+}
+
+
 Eigen::Matrix3d randomRotation(unsigned seed)
 {
   std::mt19937 generator(seed);

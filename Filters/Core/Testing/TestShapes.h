@@ -19,6 +19,15 @@ namespace testing
 // A part named `name` with the given mesh.
 Part makePart(const std::string& name, const TriangleMesh& mesh);
 
+// An axis-aligned box part from `lo` to `hi` of `material`.
+Part boxPart(const std::string& name,
+  const Eigen::Vector3d& lo,
+  const Eigen::Vector3d& hi,
+  Material material = Material::Wood);
+
+// Two parts analysed, their one contact tagged `type`.
+Model joined(Part a, Part b, const std::string& type);
+
 // A random rotation from the given seed (uniform over rotations).
 Eigen::Matrix3d randomRotation(unsigned seed);
 

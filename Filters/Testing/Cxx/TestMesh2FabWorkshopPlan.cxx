@@ -74,6 +74,19 @@ int TestMesh2FabWorkshopPlan(int, char*[])
   }
   M2F_CHECK((placed == std::set<int>{ -1, 0, 1, 2, 3, 4 }));
 
+  // The assembly: the top is the base, the legs go up into it; exploded,
+  // the legs hang below.
+  vtkTable* assembly = plan->GetAssembly();
+  M2F_CHECK(assembly->GetNumberOfRows() == 5);
+  M2F_CHECK(assembly->GetValueByName(0, "Name").ToString() == "part_4");
+  M2F_CHECK(assembly->GetValueByName(0, "Direction").ToString() == "base");
+  M2F_CHECK(assembly->GetValueByName(1, "Direction").ToString() == "+Z");
+  M2F_CHECK(assembly->GetFieldData()->GetArray("Complete")->GetComponent(0, 0) == 1.0);
+  double bounds[6];
+  plan->GetExplodedView()->GetBounds(bounds);
+  M2F_CHECK(bounds[4] < -0.1); // below the floor: the legs moved down
+  M2F_CHECK(plan->GetExplodedView()->GetFieldData()->GetArray("AssemblyStep")->GetNumberOfTuples() == 5);
+
   // A formed wooden chair: every part it plans is laid out, nothing left unplaced.
   vtkSmartPointer<vtkMesh2FabJointForming> forming =
     mesh2fab_test::FormedChair(vtkMesh2FabFurnitureSource::WOOD, 41);
