@@ -102,6 +102,8 @@ int vtkMesh2FabDesignCheck::RequestData(vtkInformation* vtkNotUsed(request),
   box->InsertNextTuple(figures.boxRatio.data());
   fd->AddArray(box);
   addScalar(fd, mesh2fab::arrays::DesignFloorDepth, figures.floorDepth);
+  addScalar(fd, mesh2fab::arrays::DesignFeetLift, figures.feetLift);
+  addScalar(fd, mesh2fab::arrays::DesignLiftedFeet, static_cast<double>(figures.liftedFeet.size()));
   addScalar(fd, mesh2fab::arrays::DesignFloatingParts, static_cast<double>(figures.floating.size()));
   addScalar(fd, mesh2fab::arrays::DesignInputFloatingParts, figures.floatingInput);
   addScalar(fd, mesh2fab::arrays::DesignMaxInterference, figures.maxInterference);
@@ -179,6 +181,8 @@ int vtkMesh2FabDesignCheck::RequestData(vtkInformation* vtkNotUsed(request),
     this->BoxRatio[k] = figures.boxRatio[k];
   }
   this->FloorDepth = figures.floorDepth;
+  this->FeetLift = figures.feetLift;
+  this->LiftedFeet = static_cast<int>(figures.liftedFeet.size());
   this->FloatingParts = static_cast<int>(figures.floating.size());
   this->MaxInterference = figures.maxInterference;
   this->CollidingPairs = static_cast<int>(figures.collisions.size());

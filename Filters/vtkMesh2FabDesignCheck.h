@@ -10,7 +10,11 @@
  * - box: the output's axis-aligned box over the input's per axis
  *   (DesignBoxRatio) within BoxTolerance of 1;
  * - floor: how far the output reaches below the input's lowest point along
- *   the up direction over the height (DesignFloorDepth) at most FloorTolerance;
+ *   the up direction over the height (DesignFloorDepth) at most FloorTolerance,
+ *   and the output standing on every foot of the input (its parts on its
+ *   floor, where they stood): the highest of the feet it does not stand on,
+ *   above its floor over the height (DesignFeetLift), and their number
+ *   (DesignLiftedFeet), zero;
  * - floating: no more parts apart from the main structure than the input had;
  * - interference: the exact intersection volume of every pair of touching
  *   closed parts (CGAL) over the smaller part's (ContactInterference) at most
@@ -89,6 +93,8 @@ public:
   vtkGetMacro(HD95, double);
   vtkGetVector3Macro(BoxRatio, double);
   vtkGetMacro(FloorDepth, double);
+  vtkGetMacro(FeetLift, double);
+  vtkGetMacro(LiftedFeet, int);
   vtkGetMacro(FloatingParts, int);
   vtkGetMacro(MaxInterference, double);
   vtkGetMacro(CollidingPairs, int);
@@ -116,6 +122,8 @@ protected:
   double HD95 = 0.0;
   double BoxRatio[3] = { 1.0, 1.0, 1.0 };
   double FloorDepth = 0.0;
+  double FeetLift = 0.0;
+  int LiftedFeet = 0;
   int FloatingParts = 0;
   double MaxInterference = 0.0;
   int CollidingPairs = 0;

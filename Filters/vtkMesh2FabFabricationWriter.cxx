@@ -40,7 +40,7 @@ namespace
 // cutting diagrams, and its totals in `summary`.
 bool writeWorkshop(const std::string& base, const mesh2fab::PolyDataModel& read, const char* catalogueFile,
   double mm, nlohmann::json& summary, std::vector<std::string>& written, mesh2fab::Warnings& warnings,
-  std::string& error)
+  vtkSmartPointer<vtkTable>& assemblyTable, vtkSmartPointer<vtkPolyData>& exploded, std::string& error)
 {
   mesh2fab::Catalogue storage;
   const mesh2fab::Catalogue* catalogue = nullptr;
@@ -71,6 +71,8 @@ bool writeWorkshop(const std::string& base, const mesh2fab::PolyDataModel& read,
     { "workshop/stability.csv", mesh2fab::StabilityTable(plan) },
     { "workshop/assembly.csv", mesh2fab::AssemblyTable(plan, read.model) },
   };
+  assemblyTable = tables[3].second;
+  exploded = mesh2fab::ExplodedView(plan, read.model);
   for (const auto& [file, table] : tables)
   {
     if (!mesh2fab::writeTableCsv(table, base + file))
@@ -202,6 +204,8 @@ void vtkMesh2FabFabricationWriter::WriteData()
   this->WrittenFiles.clear();
   this->UsedMillimetresPerUnit = 0.0;
   this->WorkshopSummary.clear();
+  this->Assembly = nullptr;
+  this->ExplodedView = nullptr;
   this->CutList = nullptr;
   this->JointList = nullptr;
   auto fail = [this](const std::string& message, unsigned long code = vtkErrorCode::UserError)
@@ -389,7 +393,8 @@ bool vtkMesh2FabFabricationWriter::WritePackage(
   if (this->Workshop)
   {
     mesh2fab::Warnings warnings;
-    if (!writeWorkshop(base, read, this->CatalogueFile, mm, workshop, this->WrittenFiles, warnings, error))
+    if (!writeWorkshop(base, read, this->CatalogueFile, mm, workshop, this->WrittenFiles, warnings,
+          this->Assembly, this->ExplodedView, error))
     {
       return false;
     }

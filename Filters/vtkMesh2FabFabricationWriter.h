@@ -46,6 +46,7 @@
 #include "mesh2fabFiltersModule.h" // For export macro
 
 #include "vtkSmartPointer.h" // For the tables
+#include "vtkPolyData.h"     // For the exploded view
 #include "vtkTable.h"        // For the tables
 #include "vtkWriter.h"
 
@@ -120,6 +121,9 @@ public:
   vtkGetMacro(UsedMillimetresPerUnit, double);
   /** The workshop's totals of the last package, as the JSON text of package.json's "workshop"; empty without one. */
   const std::string& GetWorkshopSummary() const { return this->WorkshopSummary; }
+  /** The assembly order and the exploded view of the last package's workshop (null without one). */
+  vtkTable* GetAssembly() const { return this->Assembly; }
+  vtkPolyData* GetExplodedView() const { return this->ExplodedView; }
   /** The cut list and the joint list of the last package. */
   vtkTable* GetCutList() const { return this->CutList; }
   vtkTable* GetJointList() const { return this->JointList; }
@@ -140,6 +144,8 @@ protected:
   std::vector<std::string> WrittenFiles;
   double UsedMillimetresPerUnit = 0.0;
   std::string WorkshopSummary;
+  vtkSmartPointer<vtkTable> Assembly;
+  vtkSmartPointer<vtkPolyData> ExplodedView;
   vtkSmartPointer<vtkTable> CutList;
   vtkSmartPointer<vtkTable> JointList;
 

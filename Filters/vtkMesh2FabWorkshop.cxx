@@ -182,7 +182,11 @@ vtkSmartPointer<vtkTable> AssemblyTable(const WorkshopPlan& plan, const Model& m
   auto* step = AddColumn<vtkIntArray>(table, "Step");
   auto* part = AddColumn<vtkIntArray>(table, "Part");
   auto* name = AddColumn<vtkStringArray>(table, "Name");
+  auto* moving = AddColumn<vtkStringArray>(table, "Parts");
   auto* direction = AddColumn<vtkStringArray>(table, "Direction");
+  auto* dx = AddColumn<vtkDoubleArray>(table, "DirectionX");
+  auto* dy = AddColumn<vtkDoubleArray>(table, "DirectionY");
+  auto* dz = AddColumn<vtkDoubleArray>(table, "DirectionZ");
   auto* contacts = AddColumn<vtkIntArray>(table, "Contacts");
   auto* text = AddColumn<vtkStringArray>(table, "Instruction");
   for (std::size_t s = 0; s < plan.assembly.steps.size(); ++s)
@@ -191,7 +195,16 @@ vtkSmartPointer<vtkTable> AssemblyTable(const WorkshopPlan& plan, const Model& m
     step->InsertNextValue(static_cast<int>(s) + 1);
     part->InsertNextValue(a.part);
     name->InsertNextValue(model.parts[static_cast<std::size_t>(a.part)].name);
+    std::string parts;
+    for (int p : a.parts)
+    {
+      parts += (parts.empty() ? "" : " ") + std::to_string(p);
+    }
+    moving->InsertNextValue(parts);
     direction->InsertNextValue(a.direction.norm() > 0.0 ? axisName(a.direction) : std::string("base"));
+    dx->InsertNextValue(a.direction.x());
+    dy->InsertNextValue(a.direction.y());
+    dz->InsertNextValue(a.direction.z());
     contacts->InsertNextValue(static_cast<int>(a.contacts.size()));
     text->InsertNextValue(a.text);
   }

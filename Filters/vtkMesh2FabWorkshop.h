@@ -48,8 +48,9 @@ vtkSmartPointer<vtkTable> WorkshopPartTable(const WorkshopPlan& plan, const Mode
 // data holds MassKg, CentreOfMass (model units), CentreOfMassHeightMm,
 // TippingAngle, TippingForceN, Stable and the SupportPolygon's points.
 vtkSmartPointer<vtkTable> StabilityTable(const WorkshopPlan& plan);
-// The assembly order: Step (from 1), Part, Name, Direction (e.g. "+Z", the
-// way it moves into place), Contacts (with parts already in place) and
+// The assembly order: Step (from 1), Part, Name, Parts (the indices of every
+// part that moves, space separated: the part, or a subassembly), Direction (e.g. "+Z", the
+// way it moves into place) and DirectionX, -Y, -Z, Contacts (with parts already in place) and
 // Instruction; the field data holds Complete (1 or 0) and, where not,
 // BlockedReason.
 vtkSmartPointer<vtkTable> AssemblyTable(const WorkshopPlan& plan, const Model& model);

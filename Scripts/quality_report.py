@@ -7,7 +7,8 @@ to metal through the whole pipeline (`mesh2fab reform`), for each fitting
 goals:
 
   hd95 <= 0.05 in at least 90% of runs; the box within 10% on every axis in at
-  least 90%; nothing below the floor by more than 1% of the height; no
+  least 90%; nothing below the floor by more than 1% of the height, and the
+  result standing on every foot the input stood on (within 1% of the height); no
   floating part (beyond the input's own); every part closed; every section
   within stock; no touching pair overlapping by more than 0.5% of the smaller
   part; every contact joined or explained (none left unformed or untyped; a
@@ -75,7 +76,7 @@ os.makedirs(work, exist_ok=True)
 GOALS = [
     ("shape", "hd95 <= 0.05", lambda c: c["hd95"] <= 0.05, 0.90),
     ("box", "box within 10%", lambda c: max(abs(r - 1.0) for r in c["box_ratio"]) <= 0.10, 0.90),
-    ("floor", "floor within 1%", lambda c: c["floor_depth"] <= 0.01, 1.0),
+    ("floor", "floor within 1%, feet kept", lambda c: c["floor_depth"] <= 0.01 and c.get("lifted_feet", 0) == 0, 1.0),
     ("floating", "no floating part", lambda c: c["floating_parts"] <= c["input_floating_parts"], 1.0),
     ("closed", "every part closed", lambda c: c["open_parts"] == 0, 1.0),
     ("stock", "every section in stock", lambda c: c["off_stock_parts"] == 0, 1.0),
@@ -160,7 +161,7 @@ for fit in arguments.fit:
             tip += "!"
         print("%-26s %-5s %5s %6.3f %17s %6.3f %5d %6.3f %5d %5d %5d %4s %5s %s" % (
             r["model"], r["to"], r["parts"], c["hd95"], "/".join("%.2f" % b for b in c["box_ratio"]),
-            c["floor_depth"], c["floating_parts"], c["max_interference"], c["open_parts"],
+            max(c["floor_depth"], c.get("feet_lift", 0.0)), c["floating_parts"], c["max_interference"], c["open_parts"],
             c["off_stock_parts"], c.get("unjoined", 0), w.get("oversize", "-"), tip, ",".join(failed)))
     good = [r["checks"] for r in rows if r["checks"]]
     if not good:

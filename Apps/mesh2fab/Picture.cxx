@@ -5,7 +5,11 @@
 #include "vtkActor.h"
 #include "vtkAxis.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkCellData.h"
+#include "vtkIdList.h"
+#include "vtkIntArray.h"
+#include "vtkPoints.h"
 #include "vtkChartLegend.h"
 #include "vtkChartXY.h"
 #include "vtkContextScene.h"
@@ -31,8 +35,11 @@
 #include "vtkTubeFilter.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <sstream>
 
 namespace mesh2fab
 {
@@ -88,7 +95,16 @@ vtkSmartPointer<vtkRenderWindow> RenderModel(vtkPolyData* model,
   vtkNew<vtkPolyDataMapper> mapper;
   mapper->SetInputConnection(normals->GetOutputPort());
   vtkNew<vtkLookupTable> colors;
-  if (options.colorBy == ColorBy::Material)
+  if (options.colorBy == ColorBy::Role)
+  {
+    colors->SetNumberOfTableValues(2);
+    colors->SetTableValue(0, 0.80, 0.78, 0.74);
+    colors->SetTableValue(1, 0.95, 0.50, 0.10);
+    colors->SetTableRange(0, 1);
+    mapper->SelectColorArray("AssemblyRole");
+    mapper->SetScalarRange(0, 1);
+  }
+  else if (options.colorBy == ColorBy::Material)
   {
     colors->SetNumberOfTableValues(3);
     colors->SetTableValue(0, 0.85, 0.85, 0.80);
@@ -128,6 +144,10 @@ vtkSmartPointer<vtkRenderWindow> RenderModel(vtkPolyData* model,
 
   double bounds[6];
   model->GetBounds(bounds);
+  if (options.fitBounds)
+  {
+    std::copy(options.fitBounds, options.fitBounds + 6, bounds);
+  }
   const double diagonal = std::sqrt(std::pow(bounds[1] - bounds[0], 2) +
     std::pow(bounds[3] - bounds[2], 2) + std::pow(bounds[5] - bounds[4], 2));
   if (options.drawGraph && graph && graph->GetNumberOfCells() > 0)
@@ -166,7 +186,14 @@ vtkSmartPointer<vtkRenderWindow> RenderModel(vtkPolyData* model,
   camera->SetFocalPoint(0, 0, 0);
   camera->SetPosition(direction);
   camera->SetViewUp(upVector);
-  renderer->ResetCamera();
+  if (options.fitBounds)
+  {
+    renderer->ResetCamera(bounds);
+  }
+  else
+  {
+    renderer->ResetCamera();
+  }
   camera->Zoom(options.zoom);
 
   auto window = vtkSmartPointer<vtkRenderWindow>::New();
@@ -212,6 +239,128 @@ bool WritePicture(vtkPolyData* model,
   auto window = RenderModel(model, graph, options);
   window->Render();
   return writeWindow(window, fileName, error);
+}
+
+bool WriteAssemblyPictures(vtkPolyData* model,
+  vtkPolyData* exploded,
+  vtkTable* assembly,
+  const PictureOptions& options,
+  const std::string& folder,
+  std::vector<std::string>& files,
+  std::string& error)
+{
+  if (!CanRender())
+  {
+    error = "no X display to render in (DISPLAY is not set); run under xvfb-run -a for pictures";
+    return false;
+  }
+  PictureOptions look = options;
+  look.drawGraph = false;
+  look.colorBy = ColorBy::Material;
+  look.markers = nullptr;
+  if (!WritePicture(exploded, nullptr, look, folder + "/exploded.png", error))
+  {
+    return false;
+  }
+  files.emplace_back("exploded.png");
+  vtkDataArray* partOf = model->GetCellData()->GetArray(arrays::PartId);
+  if (!partOf || !assembly->GetColumnByName("Parts"))
+  {
+    error = "the model has no PartId or the assembly no Parts column";
+    return false;
+  }
+  double whole[6];
+  model->GetBounds(whole);
+  // The view fits the model with the first part's way in.
+  double fit[6];
+  std::copy(whole, whole + 6, fit);
+  const double size = std::sqrt(std::pow(whole[1] - whole[0], 2) + std::pow(whole[3] - whole[2], 2) +
+    std::pow(whole[5] - whole[4], 2));
+  for (int k = 0; k < 3; ++k)
+  {
+    fit[2 * k] -= 0.2 * size;
+    fit[2 * k + 1] += 0.2 * size;
+  }
+  look.colorBy = ColorBy::Role;
+  look.fitBounds = fit;
+  look.zoom = 1.4 * options.zoom;
+  const vtkIdType steps = assembly->GetNumberOfRows();
+  // The step that puts each part in place, and the parts each step moves.
+  std::vector<int> stepOfPart;
+  std::vector<std::vector<int>> movingOf(static_cast<std::size_t>(steps));
+  for (vtkIdType s = 0; s < steps; ++s)
+  {
+    std::istringstream list(assembly->GetValueByName(s, "Parts").ToString());
+    for (int part; list >> part;)
+    {
+      if (part >= static_cast<int>(stepOfPart.size()))
+      {
+        stepOfPart.resize(part + 1, -1);
+      }
+      stepOfPart[part] = static_cast<int>(s);
+      movingOf[s].push_back(part);
+    }
+  }
+  for (vtkIdType s = 0; s < steps; ++s)
+  {
+    const double d[3] = { assembly->GetValueByName(s, "DirectionX").ToDouble(),
+      assembly->GetValueByName(s, "DirectionY").ToDouble(), assembly->GetValueByName(s, "DirectionZ").ToDouble() };
+    const bool moves = d[0] != 0.0 || d[1] != 0.0 || d[2] != 0.0;
+    const std::vector<int>& moving = movingOf[s];
+    auto movingNow = [&](int part) { return std::find(moving.begin(), moving.end(), part) != moving.end(); };
+    // The parts of steps up to this one; the moving part short of its place.
+    vtkNew<vtkPolyData> scene;
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> polys;
+    vtkNew<vtkIntArray> role;
+    role->SetName("AssemblyRole");
+    std::vector<vtkIdType> map(static_cast<std::size_t>(model->GetNumberOfPoints()), -1);
+    vtkIdList* ids = vtkIdList::New();
+    for (vtkIdType c = 0; c < model->GetNumberOfCells(); ++c)
+    {
+      const int part = static_cast<int>(partOf->GetComponent(c, 0));
+      const int at = part < static_cast<int>(stepOfPart.size()) ? stepOfPart[part] : -1;
+      if (at < 0 || at > s)
+      {
+        continue;
+      }
+      const bool now = movingNow(part) && moves;
+      model->GetCellPoints(c, ids);
+      std::vector<vtkIdType> cell;
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        const vtkIdType id = ids->GetId(k);
+        if (map[id] < 0)
+        {
+          double x[3];
+          model->GetPoint(id, x);
+          if (now)
+          {
+            for (int j = 0; j < 3; ++j)
+            {
+              x[j] -= 0.15 * size * d[j];
+            }
+          }
+          map[id] = points->InsertNextPoint(x);
+        }
+        cell.push_back(map[id]);
+      }
+      polys->InsertNextCell(static_cast<vtkIdType>(cell.size()), cell.data());
+      role->InsertNextValue(movingNow(part) ? 1 : 0);
+    }
+    ids->Delete();
+    scene->SetPoints(points);
+    scene->SetPolys(polys);
+    scene->GetCellData()->AddArray(role);
+    char name[32];
+    std::snprintf(name, sizeof(name), "step_%02d.png", static_cast<int>(s) + 1);
+    if (!WritePicture(scene, nullptr, look, folder + "/" + name, error))
+    {
+      return false;
+    }
+    files.emplace_back(name);
+  }
+  return true;
 }
 
 bool WriteAngleHistograms(const std::array<std::vector<double>, 2>& histograms,

@@ -10,6 +10,7 @@
 
 class vtkPolyData;
 class vtkRenderWindow;
+class vtkTable;
 
 namespace mesh2fab
 {
@@ -18,6 +19,7 @@ enum class ColorBy
 {
   Part,     // one hue per part
   Material, // wood brown, metal grey, unknown pale
+  Role,     // the cell array AssemblyRole: 0 in place (pale), 1 moving into place (orange)
 };
 
 struct PictureOptions
@@ -32,6 +34,9 @@ struct PictureOptions
   // Joint markers (joint forming's output 2: weld seams, fastener axes), drawn
   // as dark orange tubes when given.
   vtkPolyData* markers = nullptr;
+  // The camera fitted to these bounds instead of the model's (the same view
+  // for every step of an assembly), where given.
+  const double* fitBounds = nullptr;
 };
 
 // A render window (offscreen) showing the model and, when given, its graph.
@@ -47,6 +52,20 @@ bool WritePicture(vtkPolyData* model,
   vtkPolyData* graph,
   const PictureOptions& options,
   const std::string& fileName,
+  std::string& error);
+
+// The assembly pictures of a formed model into `folder`: exploded.png (the
+// exploded view, by material) and step_NN.png for every step of the
+// assembly table (vtkMesh2FabWorkshopPlan's), the parts in place pale and the
+// part of the step orange, drawn short of its place along the way it moves
+// in. The files written (relative to `folder`) go to `files`; false with a
+// message when it cannot render.
+bool WriteAssemblyPictures(vtkPolyData* model,
+  vtkPolyData* exploded,
+  vtkTable* assembly,
+  const PictureOptions& options,
+  const std::string& folder,
+  std::vector<std::string>& files,
   std::string& error);
 
 // A bar chart of the wood-wood and metal-metal contact angle histograms of a

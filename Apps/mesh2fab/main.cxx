@@ -16,6 +16,7 @@
 #include "vtkMesh2FabDatabaseReader.h"
 #include "vtkMesh2FabDesignCheck.h"
 #include "vtkMesh2FabFabricationWriter.h"
+#include "Workshop.h"
 #include "vtkMesh2FabFurnitureSource.h"
 #include "vtkMesh2FabJointForming.h"
 #include "vtkMesh2FabJointInference.h"
@@ -306,6 +307,8 @@ nlohmann::json designCheckSummary(vtkMesh2FabDesignCheck* check)
   checks["hd95"] = check->GetHD95();
   checks["box_ratio"] = { box[0], box[1], box[2] };
   checks["floor_depth"] = check->GetFloorDepth();
+  checks["feet_lift"] = check->GetFeetLift();
+  checks["lifted_feet"] = check->GetLiftedFeet();
   checks["floating_parts"] = check->GetFloatingParts();
   checks["input_floating_parts"] =
     fd->GetArray(mesh2fab::arrays::DesignInputFloatingParts)->GetComponent(0, 0);
@@ -654,6 +657,48 @@ int runAnalyze(const CommonOptions& given, Stage stage)
     if (!writer->GetWorkshopSummary().empty())
     {
       report["workshop"] = nlohmann::json::parse(writer->GetWorkshopSummary());
+      // The assembly, pictured: the exploded view, a picture per step, and
+      // the instructions as a PDF.
+      if (options.picture && writer->GetAssembly() && writer->GetExplodedView())
+      {
+        mesh2fab::PictureOptions look;
+        look.upAxis = upAxisFor(options.up, model);
+        std::vector<std::string> pictures;
+        std::string error;
+        const std::string folder = options.out + "/workshop";
+        if (mesh2fab::WriteAssemblyPictures(
+              model, writer->GetExplodedView(), writer->GetAssembly(), look, folder, pictures, error))
+        {
+          vtkTable* steps = writer->GetAssembly();
+          std::vector<std::string> texts, pngs;
+          for (vtkIdType r = 0; r < steps->GetNumberOfRows(); ++r)
+          {
+            texts.push_back(steps->GetValueByName(r, "Instruction").ToString());
+            pngs.push_back(folder + "/" + pictures[static_cast<std::size_t>(r) + 1]);
+          }
+          const bool complete = report["workshop"]["assembly"].value("complete", false);
+          const std::string title = "Assembly of " + std::to_string(texts.size()) + " parts" +
+            (complete ? std::string() : " (no complete order: see the last steps)");
+          for (const std::string& file : pictures)
+          {
+            extraOutputs.push_back("workshop/" + file);
+          }
+          if (const mesh2fab::Status drawn = mesh2fab::drawAssemblyInstructions(
+                title, folder + "/exploded.png", texts, pngs, folder + "/assembly.pdf");
+              drawn)
+          {
+            extraOutputs.push_back("workshop/assembly.pdf");
+          }
+          else
+          {
+            std::cerr << "mesh2fab: no assembly instructions: " << drawn.message() << "\n";
+          }
+        }
+        else
+        {
+          std::cerr << "mesh2fab: no assembly pictures: " << error << "\n";
+        }
+      }
     }
     for (const std::string& file : writer->GetWrittenFiles())
     {

@@ -7,6 +7,9 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <cstdlib>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -51,14 +54,22 @@ struct Sweep
       index[q]->contains(point);
   }
 
-  // Whether part p can leave the parts `rest` along unit d; the part it
-  // would enter where not.
-  bool free(int p, const Eigen::Vector3d& d, const std::vector<int>& rest, int& blocker) const
+  // Whether the parts `group` can leave the parts `rest` together along
+  // unit d; the part they would enter where not.
+  bool free(const std::vector<int>& group, const Eigen::Vector3d& d, const std::vector<int>& rest,
+    int& blocker) const
   {
     blocker = -1;
-    // The parts near the path: their boxes meet the box swept by p until p's
-    // box is past theirs along d.
-    const AlignedBox& bp = boxes[p];
+    // The parts near the path: their boxes meet the box swept by the group
+    // until its box is past theirs along d.
+    AlignedBox bp;
+    double thinnest = std::numeric_limits<double>::infinity();
+    for (int p : group)
+    {
+      bp.extend(boxes[p].min);
+      bp.extend(boxes[p].max);
+      thinnest = std::min(thinnest, thickness[p]);
+    }
     auto extent = [&](const AlignedBox& b, double& lo, double& hi)
     {
       lo = std::numeric_limits<double>::infinity();
@@ -81,7 +92,7 @@ struct Sweep
       extent(boxes[q], qlo, qhi);
       if (qhi <= plo)
       {
-        continue; // behind the part
+        continue; // behind the group
       }
       const double needed = qhi - plo;
       AlignedBox swept = bp;
@@ -93,58 +104,67 @@ struct Sweep
       }
       near.push_back(q);
       travel = std::max(travel, needed);
+      thinnest = std::min(thinnest, thickness[q]);
     }
     if (near.empty())
     {
       return true;
     }
-    // Steps under half of the thinner part's thickness.
-    double thinnest = thickness[p];
-    for (int q : near)
-    {
-      thinnest = std::min(thinnest, thickness[q]);
-    }
+    // Steps under half of the thinnest part's thickness.
     const int steps =
       std::clamp(static_cast<int>(std::ceil(travel / std::max(0.45 * thinnest, 1e-12))), 1, maximumSteps);
-    // Points already inside another part at the start (an overlap left by
-    // forming, a tenon's end against its mortise's floor) do not count.
-    std::vector<std::vector<char>> startInside(near.size());
-    std::vector<std::vector<char>> startInsideP(near.size());
-    for (std::size_t k = 0; k < near.size(); ++k)
+    // Pairs of a moving part and a part near, with the points of each that
+    // start inside the other (an overlap left by forming, a tenon's end
+    // against its mortise's floor), which do not count.
+    struct Pair
     {
-      const int q = near[k];
-      startInside[k].resize(samples[p].size());
-      for (std::size_t s = 0; s < samples[p].size(); ++s)
+      int moving, near;
+      std::vector<char> movingInside, nearInside;
+    };
+    std::vector<Pair> pairs;
+    for (int p : group)
+    {
+      for (int q : near)
       {
-        startInside[k][s] = deepInside(q, samples[p][s]);
-      }
-      startInsideP[k].resize(samples[q].size());
-      for (std::size_t s = 0; s < samples[q].size(); ++s)
-      {
-        startInsideP[k][s] = deepInside(p, samples[q][s]);
+        AlignedBox swept = boxes[p];
+        swept.extend(boxes[p].min + travel * d);
+        swept.extend(boxes[p].max + travel * d);
+        if (!swept.inflated(tolerance).intersects(boxes[q]))
+        {
+          continue;
+        }
+        Pair pair{ p, q, std::vector<char>(samples[p].size()), std::vector<char>(samples[q].size()) };
+        for (std::size_t s = 0; s < samples[p].size(); ++s)
+        {
+          pair.movingInside[s] = deepInside(q, samples[p][s]);
+        }
+        for (std::size_t s = 0; s < samples[q].size(); ++s)
+        {
+          pair.nearInside[s] = deepInside(p, samples[q][s]);
+        }
+        pairs.push_back(std::move(pair));
       }
     }
     for (int step = 1; step <= steps; ++step)
     {
       const Eigen::Vector3d offset = (travel * step / steps) * d;
-      for (std::size_t k = 0; k < near.size(); ++k)
+      for (const Pair& pair : pairs)
       {
-        const int q = near[k];
-        for (std::size_t s = 0; s < samples[p].size(); ++s)
+        for (std::size_t s = 0; s < samples[pair.moving].size(); ++s)
         {
-          if (!startInside[k][s] && deepInside(q, samples[p][s] + offset))
+          if (!pair.movingInside[s] && deepInside(pair.near, samples[pair.moving][s] + offset))
           {
-            blocker = q;
+            blocker = pair.near;
             return false;
           }
         }
-        // The other way round: q's points inside the moved p (a thin part
-        // passing between p's samples).
-        for (std::size_t s = 0; s < samples[q].size(); ++s)
+        // The other way round: the near part's points inside the moved one
+        // (a thin part passing between the moving part's samples).
+        for (std::size_t s = 0; s < samples[pair.near].size(); ++s)
         {
-          if (!startInsideP[k][s] && deepInside(p, samples[q][s] - offset))
+          if (!pair.nearInside[s] && deepInside(pair.moving, samples[pair.near][s] - offset))
           {
-            blocker = q;
+            blocker = pair.near;
             return false;
           }
         }
@@ -154,8 +174,10 @@ struct Sweep
   }
 };
 
-// Directions to try for part p, the likeliest first, without repeats.
-std::vector<Eigen::Vector3d> candidateDirections(const Model& model, int p, const std::vector<char>& present)
+// Directions to try for the parts `group` leaving the parts marked in
+// `rest`, the likeliest first, without repeats.
+std::vector<Eigen::Vector3d> candidateDirections(
+  const Model& model, const std::vector<int>& group, const std::vector<char>& rest)
 {
   std::vector<Eigen::Vector3d> out;
   auto add = [&](Eigen::Vector3d d)
@@ -174,32 +196,40 @@ std::vector<Eigen::Vector3d> candidateDirections(const Model& model, int p, cons
     }
     out.push_back(d);
   };
-  const Part& part = model.parts[p];
-  for (const Contact& c : model.contacts)
+  auto across = [&](const Contact& c, int p)
   {
     const int other = c.parts[0] == p ? c.parts[1] : (c.parts[1] == p ? c.parts[0] : -1);
-    if (other < 0 || !present[other])
+    return other >= 0 && rest[other];
+  };
+  for (int p : group)
+  {
+    for (const Contact& c : model.contacts)
     {
-      continue;
-    }
-    OrientedBox block;
-    if ((c.tenonPart == p || c.mortisePart == p) && tenonBlock(model, c, FabricationOptions(), block))
-    {
-      add(c.tenonPart == p ? Eigen::Vector3d(-block.axes.col(0)) : Eigen::Vector3d(block.axes.col(0)));
+      OrientedBox block;
+      if (across(c, p) && (c.tenonPart == p || c.mortisePart == p) &&
+        tenonBlock(model, c, FabricationOptions(), block))
+      {
+        add(c.tenonPart == p ? Eigen::Vector3d(-block.axes.col(0)) : Eigen::Vector3d(block.axes.col(0)));
+      }
     }
   }
-  for (const Contact& c : model.contacts)
+  for (int p : group)
   {
-    const int other = c.parts[0] == p ? c.parts[1] : (c.parts[1] == p ? c.parts[0] : -1);
-    if (other >= 0 && present[other])
+    for (const Contact& c : model.contacts)
     {
-      add(part.box.center - c.point);
+      if (across(c, p))
+      {
+        add(model.parts[p].box.center - c.point);
+      }
     }
   }
-  for (int k = 0; k < 3; ++k)
+  for (int p : group)
   {
-    add(part.box.axes.col(k));
-    add(-part.box.axes.col(k));
+    for (int k = 0; k < 3; ++k)
+    {
+      add(model.parts[p].box.axes.col(k));
+      add(-model.parts[p].box.axes.col(k));
+    }
   }
   for (int k = 0; k < 3; ++k)
   {
@@ -258,6 +288,160 @@ std::string quoted(const Model& model, int p)
 
 } // namespace
 
+namespace
+{
+
+struct Removal
+{
+  std::vector<int> parts; // one part, or a subassembly
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero(); // its way out
+};
+
+// Takes apart the parts marked in `present` (cleared as they go); the
+// removals in order; false with the parts left when some cannot be.
+bool takeApart(const Model& model, const Sweep& sweep, const std::vector<int>& order, int maximumGroup,
+  std::vector<char>& present, std::vector<Removal>& removed, std::vector<int>& heldGroup, int& heldBy,
+  const ProgressRange& range, bool& aborted)
+{
+  const int n = model.numberOfParts();
+  int left = static_cast<int>(std::count(present.begin(), present.end(), 1));
+  const int all = left;
+  heldGroup.clear();
+  heldBy = -1;
+  aborted = false;
+  while (left > 1)
+  {
+    if (!range.report(static_cast<double>(all - left) / all))
+    {
+      aborted = true;
+      return false;
+    }
+    // A group leaves when some direction is free; the first part that
+    // blocks it otherwise.
+    auto tryGroup = [&](const std::vector<int>& group, int& blocker)
+    {
+      std::vector<char> rest = present;
+      for (int q : group)
+      {
+        rest[q] = 0;
+      }
+      std::vector<int> others;
+      for (int q = 0; q < n; ++q)
+      {
+        if (rest[q])
+        {
+          others.push_back(q);
+        }
+      }
+      blocker = -1;
+      if (others.empty())
+      {
+        return false; // nothing to leave: the last group is the base
+      }
+      for (const Eigen::Vector3d& d : candidateDirections(model, group, rest))
+      {
+        int by = -1;
+        const bool ok = sweep.free(group, d, others, by);
+        if (ok)
+        {
+          removed.push_back(Removal{ group, d });
+          for (int q : group)
+          {
+            present[q] = 0;
+          }
+          left -= static_cast<int>(group.size());
+          return true;
+        }
+        if (blocker < 0)
+        {
+          blocker = by;
+        }
+      }
+      return false;
+    };
+    // A seed grown by what blocks it, up to the bound.
+    auto grow = [&](std::vector<int> group)
+    {
+      while (static_cast<int>(group.size()) <= maximumGroup)
+      {
+        int blocker = -1;
+        if (tryGroup(group, blocker))
+        {
+          return true;
+        }
+        if (blocker < 0 || std::find(group.begin(), group.end(), blocker) != group.end())
+        {
+          return false;
+        }
+        group.push_back(blocker);
+      }
+      return false;
+    };
+    // One part at a time, the smallest first; then the members split from
+    // one part of the design (named "04.1", "04.2": a frame) together; then
+    // a part, or such a frame, with what holds it.
+    bool found = false;
+    heldGroup.clear();
+    heldBy = -1;
+    for (int p : order)
+    {
+      int blocker = -1;
+      if (present[p] && tryGroup({ p }, blocker))
+      {
+        found = true;
+        break;
+      }
+      if (present[p] && heldGroup.empty())
+      {
+        heldGroup = { p };
+        heldBy = blocker;
+      }
+    }
+    std::map<std::string, std::vector<int>> families;
+    for (int p : order)
+    {
+      const std::string& name = model.parts[p].name;
+      const std::size_t dot = name.rfind('.');
+      if (present[p] && dot != std::string::npos && dot + 1 < name.size() &&
+        std::all_of(name.begin() + static_cast<long>(dot) + 1, name.end(), [](char c) { return std::isdigit(static_cast<unsigned char>(c)); }))
+      {
+        families[name.substr(0, dot)].push_back(p);
+      }
+    }
+    for (auto it = families.begin(); !found && it != families.end(); ++it)
+    {
+      int blocker = -1;
+      found = it->second.size() > 1 && static_cast<int>(it->second.size()) < left &&
+        tryGroup(it->second, blocker);
+      if (!found && it->second.size() > 1 && blocker >= 0 && (heldGroup.size() < 2 || heldBy < 0))
+      {
+        // What holds a frame says more than what holds its smallest part.
+        heldGroup = it->second;
+        heldBy = blocker;
+      }
+    }
+    for (int p : order)
+    {
+      if (found)
+      {
+        break;
+      }
+      found = present[p] && grow({ p });
+    }
+    for (auto it = families.begin(); !found && it != families.end(); ++it)
+    {
+      found = it->second.size() > 1 && static_cast<int>(it->second.size()) < left && grow(it->second);
+    }
+    if (!found)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+} // namespace
+
 Status planAssembly(const Model& model, const AssemblyOptions& options, AssemblyPlan& plan, Warnings& warnings,
   const ProgressCallback& progress)
 {
@@ -273,7 +457,7 @@ Status planAssembly(const Model& model, const AssemblyOptions& options, Assembly
     return Status::error("the model is not analysed (run part analysis first)");
   }
   if (!(options.millimetresPerUnit > 0.0) || !(options.penetrationTolerance >= 0.0) ||
-    options.samplesPerPart < 1 || options.maximumSteps < 1)
+    options.samplesPerPart < 1 || options.maximumSteps < 1 || options.maximumSubassembly < 1)
   {
     return Status::error("the assembly options are out of range");
   }
@@ -290,123 +474,90 @@ Status planAssembly(const Model& model, const AssemblyOptions& options, Assembly
   }
   const Sweep sweep{ model, index, boxes, samples, thickness,
     options.penetrationTolerance / options.millimetresPerUnit, options.maximumSteps };
-
-  // Take it apart, the smallest parts first.
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
     [&](int a, int b) { return model.parts[a].box.volume() < model.parts[b].box.volume(); });
+
+  // Take the piece apart; then each subassembly taken off, on its own.
   std::vector<char> present(n, 1);
-  std::vector<std::pair<int, Eigen::Vector3d>> removed; // part, its way out
-  int left = n;
-  while (left > 1)
+  std::vector<Removal> removed;
+  std::vector<int> heldGroup;
+  int heldBy = -1;
+  bool aborted = false;
+  const bool whole = takeApart(model, sweep, order, options.maximumSubassembly, present, removed, heldGroup,
+    heldBy, range.sub(0.0, 0.9), aborted);
+  if (aborted)
   {
-    if (!range.report(0.95 * static_cast<double>(n - left) / n))
-    {
-      return Status::aborted();
-    }
-    std::vector<int> rest;
+    return Status::aborted();
+  }
+  if (!whole)
+  {
     for (int q = 0; q < n; ++q)
     {
       if (present[q])
       {
-        rest.push_back(q);
-      }
-    }
-    bool found = false;
-    int bestPart = -1, bestBlocker = -1;
-    for (int p : order)
-    {
-      if (!present[p])
-      {
-        continue;
-      }
-      std::vector<int> others;
-      for (int q : rest)
-      {
-        if (q != p)
-        {
-          others.push_back(q);
-        }
-      }
-      for (const Eigen::Vector3d& d : candidateDirections(model, p, present))
-      {
-        int blocker = -1;
-        if (sweep.free(p, d, others, blocker))
-        {
-          removed.emplace_back(p, d);
-          present[p] = 0;
-          --left;
-          found = true;
-          break;
-        }
-        if (bestPart < 0)
-        {
-          bestPart = p;
-          bestBlocker = blocker;
-        }
-      }
-      if (found)
-      {
-        break;
-      }
-    }
-    if (!found)
-    {
-      for (int q : rest)
-      {
         plan.blocked.push_back(q);
       }
-      std::string names;
-      for (int q : rest)
+    }
+    std::string names;
+    for (int q : plan.blocked)
+    {
+      names += (names.empty() ? "" : ", ") + quoted(model, q);
+    }
+    plan.reason = "no part of " + names + ", nor a subassembly of up to " +
+      std::to_string(options.maximumSubassembly) + " of them, can be moved out along a straight line";
+    if (!heldGroup.empty() && heldBy >= 0)
+    {
+      // The joint that holds: between the group and its blocker, a tenon first.
+      const Contact* holding = nullptr;
+      for (const Contact& c : model.contacts)
       {
-        names += (names.empty() ? "" : ", ") + quoted(model, q);
-      }
-      plan.reason = "no part of " + names + " can be moved out along a straight line";
-      if (bestPart >= 0 && bestBlocker >= 0)
-      {
-        std::string joint;
-        for (const Contact& c : model.contacts)
+        for (int p : heldGroup)
         {
-          if ((c.parts[0] == bestPart && c.parts[1] == bestBlocker) ||
-            (c.parts[1] == bestPart && c.parts[0] == bestBlocker))
+          if (((c.parts[0] == p && c.parts[1] == heldBy) || (c.parts[1] == p && c.parts[0] == heldBy)) &&
+            (!holding || (holding->tenonPart < 0 && c.tenonPart >= 0)))
           {
-            joint = c.jointType;
+            holding = &c;
           }
         }
-        plan.reason += "; " + quoted(model, bestPart) + " is held by " + quoted(model, bestBlocker) +
-          (joint.empty() ? std::string() : " (" + joint + ")");
       }
-      warnings.push_back("No assembly order: " + plan.reason +
-        "; put them together as one glued or welded block, or change a joint");
-      break;
+      std::string names;
+      for (int p : heldGroup)
+      {
+        names += (names.empty() ? "" : ", ") + quoted(model, p);
+      }
+      plan.reason += "; " + names + (heldGroup.size() > 1 ? " are" : " is") + " held by " + quoted(model, heldBy);
+      if (holding && !holding->jointType.empty())
+      {
+        plan.reason += " (" + holding->jointType +
+          (holding->tenonPart >= 0 ? ", the tenon of " + quoted(model, holding->tenonPart) : std::string()) + ")";
+      }
     }
+    warnings.push_back("No assembly order: " + plan.reason +
+      "; put them together as one glued or welded block, or change a joint");
   }
-  // The base: the part left, or the first of a block left.
-  int base = -1;
-  for (int q = 0; q < n && base < 0; ++q)
-  {
-    if (present[q])
-    {
-      base = q;
-    }
-  }
+
   std::vector<char> placed(n, 0);
-  auto contactsWithPlaced = [&](int p)
+  auto contactsWithPlaced = [&](const std::vector<int>& parts)
   {
     std::vector<int> list;
     for (std::size_t c = 0; c < model.contacts.size(); ++c)
     {
       const Contact& k = model.contacts[c];
-      const int other = k.parts[0] == p ? k.parts[1] : (k.parts[1] == p ? k.parts[0] : -1);
-      if (other >= 0 && placed[other])
+      for (int p : parts)
       {
-        list.push_back(static_cast<int>(c));
+        const int other = k.parts[0] == p ? k.parts[1] : (k.parts[1] == p ? k.parts[0] : -1);
+        if (other >= 0 && placed[other] &&
+          std::find(parts.begin(), parts.end(), other) == parts.end())
+        {
+          list.push_back(static_cast<int>(c));
+        }
       }
     }
     return list;
   };
-  auto describe = [&](AssemblyStep& step)
+  auto describe = [&](AssemblyStep& step, const std::string& prefix)
   {
     std::map<std::string, int> types;
     std::vector<int> onto;
@@ -414,20 +565,31 @@ Status planAssembly(const Model& model, const AssemblyOptions& options, Assembly
     {
       const Contact& k = model.contacts[c];
       ++types[k.jointType.empty() ? std::string("none") : k.jointType];
-      const int other = k.parts[0] == step.part ? k.parts[1] : k.parts[0];
+      const int other =
+        std::find(step.parts.begin(), step.parts.end(), k.parts[0]) != step.parts.end() ? k.parts[1] : k.parts[0];
       if (std::find(onto.begin(), onto.end(), other) == onto.end())
       {
         onto.push_back(other);
       }
     }
     std::ostringstream s;
+    s << prefix;
+    std::string what = quoted(model, step.part);
+    if (step.parts.size() > 1)
+    {
+      what = "the subassembly of ";
+      for (std::size_t k = 0; k < step.parts.size(); ++k)
+      {
+        what += (k ? ", " : "") + quoted(model, step.parts[k]);
+      }
+    }
     if (step.direction.norm() == 0.0)
     {
-      s << "Lay " << quoted(model, step.part) << " down: the base.";
+      s << "Lay " << what << " down: the base.";
     }
     else
     {
-      s << "Move " << quoted(model, step.part) << " along " << axisName(step.direction);
+      s << "Move " << what << " along " << axisName(step.direction);
       if (!onto.empty())
       {
         s << " onto ";
@@ -448,37 +610,110 @@ Status planAssembly(const Model& model, const AssemblyOptions& options, Assembly
     }
     step.text = s.str();
   };
-  if (base >= 0)
-  {
-    AssemblyStep first;
-    first.part = base;
-    placed[base] = 1;
-    describe(first);
-    plan.steps.push_back(first);
-  }
-  // The block left, if any, goes together as it stands, after the base.
-  for (int q = 0; q < n; ++q)
-  {
-    if (present[q] && q != base)
-    {
-      AssemblyStep step;
-      step.part = q;
-      step.contacts = contactsWithPlaced(q);
-      placed[q] = 1;
-      describe(step);
-      step.text += " (with the block: no straight way in)";
-      plan.steps.push_back(step);
-    }
-  }
-  for (auto it = removed.rbegin(); it != removed.rend(); ++it)
+  auto addStep = [&](const std::vector<int>& parts, const Eigen::Vector3d& direction, const std::string& prefix)
   {
     AssemblyStep step;
-    step.part = it->first;
-    step.direction = -it->second;
-    step.contacts = contactsWithPlaced(it->first);
-    placed[it->first] = 1;
-    describe(step);
+    step.part = parts.front();
+    step.parts = parts;
+    step.direction = direction;
+    step.contacts = contactsWithPlaced(parts);
+    for (int p : parts)
+    {
+      placed[p] = 1;
+    }
+    describe(step, prefix);
     plan.steps.push_back(step);
+  };
+  // The base: the last part left (or the block left, as it stands).
+  std::vector<int> base;
+  for (int q = 0; q < n; ++q)
+  {
+    if (present[q])
+    {
+      base.push_back(q);
+    }
+  }
+  if (base.size() == 1)
+  {
+    addStep(base, Eigen::Vector3d::Zero(), "");
+  }
+  else if (!base.empty())
+  {
+    // The block that cannot be taken apart: one step, named as such.
+    addStep(base, Eigen::Vector3d::Zero(), "");
+    std::string names;
+    for (int q : base)
+    {
+      names += (names.empty() ? "" : ", ") + quoted(model, q);
+    }
+    plan.steps.back().text = "Put together at once (no straight way in: glue, weld or clamp them, or change a "
+                             "joint): " + names + ".";
+  }
+  int subassemblies = 0;
+  for (auto it = removed.rbegin(); it != removed.rend(); ++it)
+  {
+    if (it->parts.size() == 1)
+    {
+      addStep(it->parts, -it->direction, "");
+      continue;
+    }
+    // A subassembly: put together first, on its own, then moved in whole.
+    ++subassemblies;
+    const std::string name = "Subassembly " + std::to_string(subassemblies) + ": ";
+    std::vector<char> inGroup(n, 0);
+    for (int p : it->parts)
+    {
+      inGroup[p] = 1;
+    }
+    std::vector<Removal> inner;
+    std::vector<int> innerOrder;
+    for (int p : order)
+    {
+      if (inGroup[p])
+      {
+        innerOrder.push_back(p);
+      }
+    }
+    std::vector<int> innerHeld;
+    int innerBy = -1;
+    const bool apart = takeApart(model, sweep, innerOrder, options.maximumSubassembly, inGroup, inner, innerHeld,
+      innerBy, ProgressRange(ProgressCallback()), aborted);
+    // Its own base and steps, placed apart from the piece (so not "onto" it).
+    std::vector<char> before = placed;
+    std::fill(placed.begin(), placed.end(), 0);
+    std::vector<int> innerBase;
+    for (int q = 0; q < n; ++q)
+    {
+      if (inGroup[q])
+      {
+        innerBase.push_back(q);
+      }
+    }
+    for (int q : innerBase)
+    {
+      addStep({ q }, Eigen::Vector3d::Zero(), name);
+      if (!apart && q != innerBase.front())
+      {
+        plan.steps.back().text += " (glued or welded to it: no straight way in)";
+      }
+    }
+    for (auto jt = inner.rbegin(); jt != inner.rend(); ++jt)
+    {
+      addStep(jt->parts, -jt->direction, name);
+    }
+    for (int q = 0; q < n; ++q)
+    {
+      placed[q] = static_cast<char>(before[q] || placed[q]);
+    }
+    // Its steps moved nothing on the piece: the subassembly's move makes its joints with it.
+    for (int p : it->parts)
+    {
+      placed[p] = 0;
+    }
+    std::vector<int> parts = it->parts;
+    std::sort(parts.begin(), parts.end());
+    addStep(parts, -it->direction, "");
+    plan.steps.back().text.replace(0, 0, "Subassembly " + std::to_string(subassemblies) + " in place: ");
   }
   plan.complete = plan.blocked.empty();
   range.report(1.0);
@@ -490,26 +725,29 @@ std::vector<Eigen::Vector3d> explodedOffsets(const Model& model, const AssemblyP
   const int n = model.numberOfParts();
   std::vector<Eigen::Vector3d> offsets(n, Eigen::Vector3d::Zero());
   std::vector<int> rank(n, -1);
+  const double size = model.scale > 0.0 ? model.scale : 1.0;
   for (std::size_t s = 0; s < plan.steps.size(); ++s)
   {
-    rank[plan.steps[s].part] = static_cast<int>(s);
-  }
-  const double size = model.scale > 0.0 ? model.scale : 1.0;
-  for (const AssemblyStep& step : plan.steps)
-  {
+    const AssemblyStep& step = plan.steps[s];
     // It follows the part placed last among those it is put onto.
     int parent = -1;
     for (int c : step.contacts)
     {
       const Contact& k = model.contacts[c];
-      const int other = k.parts[0] == step.part ? k.parts[1] : k.parts[0];
-      if (rank[other] < rank[step.part] && (parent < 0 || rank[other] > rank[parent]))
+      for (int other : { k.parts[0], k.parts[1] })
       {
-        parent = other;
+        if (std::find(step.parts.begin(), step.parts.end(), other) == step.parts.end() && rank[other] >= 0 &&
+          (parent < 0 || rank[other] > rank[parent]))
+        {
+          parent = other;
+        }
       }
     }
-    offsets[step.part] = (parent >= 0 ? offsets[parent] : Eigen::Vector3d::Zero()) -
-      fraction * size * step.direction;
+    for (int p : step.parts)
+    {
+      offsets[p] = (parent >= 0 ? offsets[parent] : Eigen::Vector3d::Zero()) - fraction * size * step.direction;
+      rank[p] = static_cast<int>(s);
+    }
   }
   return offsets;
 }

@@ -15,11 +15,17 @@
 // joint forming added are parts like the others: a dowel in both parts holds
 // them until one slides off it along its axis.
 //
+// Where no part can leave alone, a part and what holds it leave together,
+// grown part by part (the next part that blocks the group) up to a bound: a
+// subassembly, such as a seat frame whose slats are tenoned into two rails.
+// Its own order is found the same way, on its own.
+//
 // The assembly order is the reverse: the last part left is the base, and
-// each step puts one part in place along the reverse of its way out, making
-// its joints with the parts already there. Where no part can leave, the
-// parts left form a block that cannot be put together by straight moves; the
-// plan names them and what holds the most promising one.
+// each step puts one part (or a subassembly, put together before) in place
+// along the reverse of its way out, making its joints with the parts already
+// there. Where nothing can leave, the parts left form a block that cannot be
+// put together by straight moves; the plan names them and what holds the
+// most promising one.
 #pragma once
 
 #include "Model.h"
@@ -35,7 +41,8 @@ namespace mesh2fab
 
 struct AssemblyStep
 {
-  int part = -1;
+  int part = -1;          // the part put in place (the first of a subassembly)
+  std::vector<int> parts; // every part that moves: the part, or a subassembly put together before
   // The way the part moves into place (unit, model axes); zero for the base.
   Eigen::Vector3d direction = Eigen::Vector3d::Zero();
   // The contacts (indices into Model::contacts) with parts already in place.
@@ -62,6 +69,10 @@ struct AssemblyOptions
   int samplesPerPart = 200;
   // The most sweep steps along one direction.
   int maximumSteps = 48;
+  // The most parts of a subassembly: where no part can leave alone, a part
+  // and the parts that hold it leave together (a frame put together first),
+  // up to this many.
+  int maximumSubassembly = 6;
 };
 
 // Plans the assembly of an analysed (best: formed) model.

@@ -7,6 +7,7 @@
 #include "MeshIndex.h"
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -224,6 +225,84 @@ Status checkDesign(const Model& input,
   const double height = ih.maxCoeff() - ih.minCoeff();
   result.floorDepth =
     height > 0.0 ? std::max(0.0, ih.minCoeff() - oh.minCoeff()) / height : 0.0;
+  // The feet: each input part with points on the input's floor stands where
+  // the centre of those points is; the output must have points on its own
+  // floor near there.
+  if (height > 0.0)
+  {
+    const double tolerance = options.floorTolerance * height;
+    const double radius = options.footRadius * input.scale;
+    const double inFloor = ih.minCoeff(), outFloor = oh.minCoeff();
+    auto planar = [&](const Eigen::Vector3d& x) -> Eigen::Vector3d { return x - x.dot(result.up) * result.up; };
+    for (int p = 0; p < input.numberOfParts(); ++p)
+    {
+      // The part's points on the floor, grouped into feet (a frame with two
+      // legs stands on two): points within half the radius of each other.
+      const Part& part = input.parts[static_cast<std::size_t>(p)];
+      std::vector<Eigen::Vector3d> ground;
+      for (Eigen::Index v = 0; v < part.vertices.rows(); ++v)
+      {
+        const Eigen::Vector3d x = part.vertices.row(v).transpose();
+        if (x.dot(result.up) - inFloor <= tolerance)
+        {
+          ground.push_back(planar(x));
+        }
+      }
+      if (ground.size() > 1500)
+      {
+        // A fine mesh: every k-th point is enough to tell its feet apart.
+        const std::size_t stride = ground.size() / 1000 + 1;
+        std::vector<Eigen::Vector3d> fewer;
+        for (std::size_t a = 0; a < ground.size(); a += stride)
+        {
+          fewer.push_back(ground[a]);
+        }
+        ground.swap(fewer);
+      }
+      DisjointSets feet(static_cast<int>(ground.size()));
+      for (std::size_t a = 0; a < ground.size(); ++a)
+      {
+        for (std::size_t b = a + 1; b < ground.size(); ++b)
+        {
+          if ((ground[a] - ground[b]).norm() <= 0.5 * radius)
+          {
+            feet.unite(static_cast<int>(a), static_cast<int>(b));
+          }
+        }
+      }
+      std::map<int, std::pair<Eigen::Vector3d, int>> centres;
+      for (std::size_t a = 0; a < ground.size(); ++a)
+      {
+        auto& [sum, count] = centres.try_emplace(feet.find(static_cast<int>(a)), Eigen::Vector3d::Zero(), 0)
+                               .first->second;
+        sum += ground[a];
+        ++count;
+      }
+      bool lifted = false;
+      for (const auto& [root, centre] : centres)
+      {
+        const Eigen::Vector3d foot = centre.first / centre.second;
+        double lowest = std::numeric_limits<double>::infinity();
+        for (Eigen::Index v = 0; v < ov.rows(); ++v)
+        {
+          const Eigen::Vector3d x = ov.row(v).transpose();
+          if ((planar(x) - foot).norm() <= radius)
+          {
+            lowest = std::min(lowest, x.dot(result.up) - outFloor);
+          }
+        }
+        if (lowest > tolerance)
+        {
+          lifted = true;
+          result.feetLift = std::max(result.feetLift, std::isfinite(lowest) ? lowest / height : 1.0);
+        }
+      }
+      if (lifted)
+      {
+        result.liftedFeet.push_back(p);
+      }
+    }
+  }
 
   // Floating parts.
   result.floatingInput = static_cast<int>(floatingParts(input, options.touchFraction).size());
@@ -373,11 +452,27 @@ Status checkDesign(const Model& input,
       " x " + fixed(result.boxRatio[1], 2) + " x " + fixed(result.boxRatio[2], 2) +
       " of the input's (within " + fixed(100.0 * options.boxTolerance, 0) + "% wanted)");
   }
-  result.floorKept = result.floorDepth <= options.floorTolerance;
+  result.floorKept = result.floorDepth <= options.floorTolerance && result.liftedFeet.empty();
   if (!result.floorKept)
   {
-    warnings.push_back("design check: parts reach " + fixed(100.0 * result.floorDepth, 1) +
-      "% of the height below the floor");
+    // One warning for the check: below the floor, feet lifted, or both.
+    std::string text = "design check: ";
+    if (result.floorDepth > options.floorTolerance)
+    {
+      text += "parts reach " + fixed(100.0 * result.floorDepth, 1) + "% of the height below the floor";
+    }
+    if (!result.liftedFeet.empty())
+    {
+      std::string names;
+      for (int p : result.liftedFeet)
+      {
+        names += (names.empty() ? "'" : ", '") + input.parts[static_cast<std::size_t>(p)].name + "'";
+      }
+      text += std::string(result.floorDepth > options.floorTolerance ? "; it" : "the result") +
+        " does not stand where the input stood on " + names + " (up to " + fixed(100.0 * result.feetLift, 1) +
+        "% of the height above the floor)";
+    }
+    warnings.push_back(text);
   }
   result.noFloating = static_cast<int>(result.floating.size()) <= result.floatingInput;
   if (!result.noFloating)

@@ -51,7 +51,10 @@ struct DesignCheckOptions
   // Thresholds.
   double hd95Limit = 0.05;          // of the input's ModelScale
   double boxTolerance = 0.10;       // |ratio - 1| on every axis
-  double floorTolerance = 0.01;     // of the input's height
+  double floorTolerance = 0.01;     // of the input's height: below the floor, and feet above it
+  // An output stands on an input's foot when it has points on its floor
+  // within this fraction of ModelScale of where the foot stood.
+  double footRadius = 0.05;
   double interferenceLimit = 0.005; // of the smaller part's volume
   // Parts this close (a fraction of ModelScale) touch, for the floating
   // check, whether or not a stage recorded their contact (the analysis's d_c).
@@ -76,6 +79,12 @@ struct DesignCheckResult
   double hd95 = 0.0;
   Eigen::Vector3d boxRatio = Eigen::Vector3d::Ones();
   double floorDepth = 0.0;
+  // The feet of the input (its parts on its floor, by where they stand)
+  // that the output does not stand on: nothing of it is on its floor there.
+  // feetLift: the highest of them above the output's floor, over the
+  // input's height (0 when every foot stands).
+  std::vector<int> liftedFeet; // input parts
+  double feetLift = 0.0;
   Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
   int floatingInput = 0;
   std::vector<int> floating; // output parts

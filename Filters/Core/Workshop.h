@@ -267,4 +267,13 @@ Status drawCuttingDiagrams(const WorkshopPlan& plan,
   const std::string& pdfPath,
   const std::string& pngPath = std::string());
 
+// The assembly instructions as a PDF: a first page with `title` and the
+// exploded view (a PNG, where given), then a page per step with its picture
+// (a PNG, where given) and its text.
+Status drawAssemblyInstructions(const std::string& title,
+  const std::string& explodedPng,
+  const std::vector<std::string>& stepTexts,
+  const std::vector<std::string>& stepPngs,
+  const std::string& pdfPath);
+
 } // namespace mesh2fab

@@ -300,4 +300,105 @@ Status drawCuttingDiagrams(const WorkshopPlan& plan, const std::vector<std::stri
   return Status::success();
 }
 
+namespace
+{
+// Lines of `text` no wider than `width` at the current font.
+std::vector<std::string> wrapped(cairo_t* cr, const std::string& text, double width)
+{
+  std::vector<std::string> lines;
+  std::istringstream words(text);
+  std::string word, line;
+  while (words >> word)
+  {
+    const std::string candidate = line.empty() ? word : line + " " + word;
+    cairo_text_extents_t e;
+    cairo_text_extents(cr, candidate.c_str(), &e);
+    if (e.x_advance > width && !line.empty())
+    {
+      lines.push_back(line);
+      line = word;
+    }
+    else
+    {
+      line = candidate;
+    }
+  }
+  if (!line.empty())
+  {
+    lines.push_back(line);
+  }
+  return lines;
+}
+
+// A PNG scaled into the box (x, y, w, h), centred; false when it cannot be read.
+bool image(cairo_t* cr, const std::string& png, double x, double y, double w, double h)
+{
+  cairo_surface_t* picture = cairo_image_surface_create_from_png(png.c_str());
+  if (cairo_surface_status(picture) != CAIRO_STATUS_SUCCESS)
+  {
+    cairo_surface_destroy(picture);
+    return false;
+  }
+  const double pw = cairo_image_surface_get_width(picture), ph = cairo_image_surface_get_height(picture);
+  const double scale = std::min(w / pw, h / ph);
+  cairo_save(cr);
+  cairo_translate(cr, x + 0.5 * (w - scale * pw), y + 0.5 * (h - scale * ph));
+  cairo_scale(cr, scale, scale);
+  cairo_set_source_surface(cr, picture, 0.0, 0.0);
+  cairo_paint(cr);
+  cairo_restore(cr);
+  cairo_surface_destroy(picture);
+  return true;
+}
+} // namespace
+
+Status drawAssemblyInstructions(const std::string& title, const std::string& explodedPng,
+  const std::vector<std::string>& stepTexts, const std::vector<std::string>& stepPngs,
+  const std::string& pdfPath)
+{
+  cairo_surface_t* surface = cairo_pdf_surface_create(pdfPath.c_str(), pageWidth, pageHeight);
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, "");
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title.c_str());
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "Mesh2Fab");
+  cairo_t* cr = cairo_create(surface);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  auto heading = [&](const std::string& text)
+  {
+    cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+    cairo_set_font_size(cr, 16.0);
+    cairo_move_to(cr, margin, margin + 12.0);
+    cairo_show_text(cr, text.c_str());
+  };
+  heading(title);
+  if (!explodedPng.empty() && !image(cr, explodedPng, margin, margin + 24.0, pageWidth - 2.0 * margin,
+                                 pageHeight - 2.0 * margin - 24.0))
+  {
+    cairo_destroy(cr);
+    cairo_surface_destroy(surface);
+    return Status::error("cannot read the picture '" + explodedPng + "'");
+  }
+  cairo_show_page(cr);
+  for (std::size_t s = 0; s < stepTexts.size(); ++s)
+  {
+    heading("Step " + std::to_string(s + 1) + " of " + std::to_string(stepTexts.size()));
+    cairo_set_font_size(cr, 11.0);
+    double y = margin + 34.0;
+    for (const std::string& line : wrapped(cr, stepTexts[s], pageWidth - 2.0 * margin))
+    {
+      cairo_move_to(cr, margin, y);
+      cairo_show_text(cr, line.c_str());
+      y += 14.0;
+    }
+    if (s < stepPngs.size() && !stepPngs[s].empty() &&
+      !image(cr, stepPngs[s], margin, y + 4.0, pageWidth - 2.0 * margin, pageHeight - margin - y - 4.0))
+    {
+      cairo_destroy(cr);
+      cairo_surface_destroy(surface);
+      return Status::error("cannot read the picture '" + stepPngs[s] + "'");
+    }
+    cairo_show_page(cr);
+  }
+  return finish(surface, cr, pdfPath);
+}
+
 } // namespace mesh2fab

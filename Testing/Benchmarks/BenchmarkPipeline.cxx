@@ -152,14 +152,17 @@ int main(int argc, char* argv[])
   }
   std::printf("%-26s %10.4f %10s   (goal: under 1 s)\n", "file to written outputs", all, "23.8 s");
   std::printf("workshop: %.4f s (goal: the whole package under 2 s): %zu sheets, %zu lengths, %.1f kg, "
-              "%.0f %s to buy, tipping angle %.1f degrees (up %.0f %.0f %.0f, centre of mass %.0f mm high, %zu support points)\n",
+              "%.0f %s to buy, tipping angle %.1f degrees (up %.0f %.0f %.0f, centre of mass %.0f mm high, %zu support points); "
+              "assembly %s in %zu steps\n",
     workshop,
     plan.sheets.size(),
     plan.bars.size(),
     plan.mass,
     plan.boughtCost,
     plan.currency.c_str(),
-    plan.stability.tippingAngle, plan.stability.up.x(), plan.stability.up.y(), plan.stability.up.z(), plan.stability.height, plan.stability.support.size());
+    plan.stability.tippingAngle, plan.stability.up.x(), plan.stability.up.y(), plan.stability.up.z(),
+    plan.stability.height, plan.stability.support.size(), plan.assembly.complete ? "complete" : "blocked",
+    plan.assembly.steps.size());
   std::printf("(%d joints formed, %zu cut list rows, %d infeasible angles before, %d after)\n",
     formingReport.formed,
     cuts.size(),

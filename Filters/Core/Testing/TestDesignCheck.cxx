@@ -93,7 +93,11 @@ TEST(DesignCheck, ALegPushedIntoTheTopInterferes)
   EXPECT_NEAR(r.maxInterference, 0.02 / 0.7, 1e-6);
   EXPECT_TRUE(r.closed);
   EXPECT_TRUE(r.noFloating);
-  EXPECT_TRUE(r.floorKept);
+  // Nothing goes below the floor, but the table no longer stands on that leg.
+  EXPECT_DOUBLE_EQ(r.floorDepth, 0.0);
+  EXPECT_FALSE(r.floorKept);
+  EXPECT_EQ(r.liftedFeet, std::vector<int>{ 0 });
+  EXPECT_NEAR(r.feetLift, 0.02 / 0.73, 1e-9);
   EXPECT_FALSE(r.passed());
 }
 
@@ -207,6 +211,9 @@ TEST(DesignCheck, ALegThroughTheFloor)
   EXPECT_FALSE(r.floorKept);
   EXPECT_NEAR(r.floorDepth, 0.1, 1e-9);
   EXPECT_NEAR(r.up.z(), 1.0, 1e-12);
+  // It stands on that leg now: the other three are 73 mm off the floor.
+  EXPECT_EQ(r.liftedFeet, (std::vector<int>{ 0, 2, 3 }));
+  EXPECT_NEAR(r.feetLift, 0.073 / 0.73, 1e-9);
 }
 
 TEST(DesignCheck, AThinBoardAndAnOpenPart)
