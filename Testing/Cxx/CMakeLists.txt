@@ -2,7 +2,7 @@
 # looked at before they were committed (Testing/Data/Baseline).
 add_executable(Mesh2FabRenderTests Mesh2FabRenderTests.cxx)
 target_link_libraries(Mesh2FabRenderTests PRIVATE Mesh2FabPicture Mesh2Fab::Filters
-  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonTransforms VTK::RenderingCore VTK::TestingRendering
+  VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersSources VTK::CommonTransforms VTK::RenderingCore VTK::TestingRendering VTK::IOImage
   VTK::RenderingOpenGL2 VTK::InteractionStyle)
 vtk_module_autoinit(TARGETS Mesh2FabRenderTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 target_include_directories(Mesh2FabRenderTests PRIVATE "${CMAKE_SOURCE_DIR}/Filters/Testing/Cxx")
@@ -10,7 +10,8 @@ target_compile_options(Mesh2FabRenderTests PRIVATE ${MESH2FAB_WARNING_FLAGS})
 
 foreach (name IN ITEMS FiveBoxTableGraph LackTableGraph GeneratedFurniture
     ReformWoodChairToMetal ReformMetalChairToWood AngleOptimizationLeaningChair
-    JointFormingExplodedTable MixedTableReformedToWoodFormed StefanToWoodFormedExploded)
+    JointFormingExplodedTable MixedTableReformedToWoodFormed StefanToWoodFormedExploded
+    WorkshopExplodedChair WorkshopCuttingDiagram)
   add_test(NAME Mesh2Fab.Render.${name}
     COMMAND Mesh2FabRenderTests ${name} "${mesh2fab_data}"
       -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/${name}.png"

@@ -13,6 +13,8 @@
 #include "vtkMesh2FabPartAnalysis.h"
 #include "vtkMesh2FabPartReader.h"
 #include "vtkMesh2FabReform.h"
+#include "vtkMesh2FabFabricationWriter.h"
+#include "vtkMesh2FabWorkshopPlan.h"
 
 #include "vtkAppendPolyData.h"
 #include "vtkCellArray.h"
@@ -27,6 +29,11 @@
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 #include "vtkTrivialProducer.h"
+#include "vtkImageData.h"
+#include "vtkPNGReader.h"
+#include "vtkTesting.h"
+
+#include <vtksys/SystemTools.hxx>
 
 #include <array>
 #include <cstdlib>
@@ -44,6 +51,8 @@ struct Scene
   vtkSmartPointer<vtkPolyData> model;
   vtkSmartPointer<vtkPolyData> graph;
   mesh2fab::PictureOptions options;
+  // A picture drawn by the project itself (a cutting diagram), compared as it is.
+  std::string image;
 };
 
 mesh2fab::PictureOptions smallPicture()
@@ -119,7 +128,7 @@ Scene generatedFurniture(const std::string&)
   options.zoom = 1.8;
   options.width = 600;
   options.height = 300;
-  return { row->GetOutput(), nullptr, options };
+  return { row->GetOutput(), nullptr, options, {} };
 }
 
 // The input on the left, the reformed model on the right, coloured by material.
@@ -148,7 +157,7 @@ Scene reformChair(bool toMetal)
   options.drawGraph = false;
   options.frontView = true;
   options.zoom = 1.3;
-  return { pair->GetOutput(), nullptr, options };
+  return { pair->GetOutput(), nullptr, options, {} };
 }
 
 Scene angleOptimizationLeaningChair(const std::string&)
@@ -174,7 +183,7 @@ Scene angleOptimizationLeaningChair(const std::string&)
   pair->Update();
   options.drawGraph = false;
   options.zoom = 1.0;
-  return { pair->GetOutput(), nullptr, options };
+  return { pair->GetOutput(), nullptr, options, {} };
 }
 
 // A generated wooden table (or a mixed one, wooden top on a metal frame,
@@ -261,7 +270,51 @@ Scene formedExploded(const std::string& data, bool chair, bool reformed)
     options.width = 800;
     options.height = 700;
   }
-  return { exploded, nullptr, options };
+  return { exploded, nullptr, options, {} };
+}
+
+// A generated wooden piece of `category`, its joints inferred and formed.
+vtkSmartPointer<vtkMesh2FabJointForming> formedGenerated(int category, int seed)
+{
+  vtkNew<vtkMesh2FabFurnitureSource> source;
+  source->SetCategory(category);
+  source->SetStyle(vtkMesh2FabFurnitureSource::WOOD);
+  source->SetSeed(seed);
+  vtkNew<vtkMesh2FabJointInference> inference;
+  inference->SetInputConnection(source->GetOutputPort());
+  auto forming = vtkSmartPointer<vtkMesh2FabJointForming>::New();
+  forming->SetInputConnection(inference->GetOutputPort());
+  return forming;
+}
+
+// The exploded view of the workshop plan: every part moved out along its way in.
+Scene workshopExplodedChair(const std::string&)
+{
+  vtkNew<vtkMesh2FabWorkshopPlan> plan;
+  plan->SetInputConnection(formedGenerated(vtkMesh2FabFurnitureSource::CHAIR, 41)->GetOutputPort());
+  plan->Update();
+  Scene scene;
+  scene.model = plan->GetExplodedView();
+  scene.options = smallPicture();
+  scene.options.width = 500;
+  scene.options.height = 500;
+  scene.options.drawGraph = false;
+  scene.options.colorBy = mesh2fab::ColorBy::Material;
+  return scene;
+}
+
+// The cutting diagram of a wooden cabinet as the fabrication package draws it.
+Scene workshopCuttingDiagram(const std::string&)
+{
+  const std::string folder = vtksys::SystemTools::GetCurrentWorkingDirectory() + "/mesh2fab-cutting-test";
+  vtksys::SystemTools::RemoveADirectory(folder);
+  vtkNew<vtkMesh2FabFabricationWriter> writer;
+  writer->SetInputConnection(formedGenerated(vtkMesh2FabFurnitureSource::CABINET, 3)->GetOutputPort());
+  writer->SetFileName(folder.c_str());
+  writer->Write();
+  Scene scene;
+  scene.image = folder + "/workshop/cutting.png";
+  return scene;
 }
 
 const std::map<std::string, std::function<Scene(const std::string&)>>& scenes()
@@ -279,6 +332,8 @@ const std::map<std::string, std::function<Scene(const std::string&)>>& scenes()
       [](const std::string& data) { return formedExploded(data, false, true); } },
     { "StefanToWoodFormedExploded",
       [](const std::string& data) { return formedExploded(data, true, true); } },
+    { "WorkshopExplodedChair", workshopExplodedChair },
+    { "WorkshopCuttingDiagram", workshopCuttingDiagram },
   };
   return all;
 }
@@ -298,6 +353,23 @@ int main(int argc, char* argv[])
     return EXIT_FAILURE;
   }
   const Scene drawn = scene->second(argv[2]);
+  if (!drawn.image.empty())
+  {
+    vtkNew<vtkTesting> testing;
+    for (int k = 0; k < argc; ++k)
+    {
+      testing->AddArgument(argv[k]);
+    }
+    vtkNew<vtkPNGReader> reader;
+    reader->SetFileName(drawn.image.c_str());
+    reader->Update();
+    if (reader->GetOutput()->GetNumberOfPoints() == 0)
+    {
+      std::cerr << "no picture at " << drawn.image << "\n";
+      return EXIT_FAILURE;
+    }
+    return testing->RegressionTest(reader, 10.0) == vtkTesting::PASSED ? EXIT_SUCCESS : EXIT_FAILURE;
+  }
   vtkSmartPointer<vtkRenderWindow> window =
     mesh2fab::RenderModel(drawn.model, drawn.graph, drawn.options);
   window->Render();
