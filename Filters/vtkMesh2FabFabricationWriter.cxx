@@ -101,6 +101,23 @@ bool writeWorkshop(const std::string& base, const mesh2fab::PolyDataModel& read,
     written.emplace_back("workshop/cutting.pdf");
     written.emplace_back("workshop/cutting.png");
   }
+  // A drawing per distinct part.
+  const std::string drawings = base + "workshop/drawings";
+  std::vector<std::string> svgs;
+  if (!vtksys::SystemTools::MakeDirectory(drawings))
+  {
+    error = "Cannot make the folder '" + drawings + "'.";
+    return false;
+  }
+  if (const mesh2fab::Status drawn =
+        mesh2fab::drawPartDrawings(read.model, mm, base + "workshop/drawings.pdf", drawings, svgs, drawings);
+      !drawn)
+  {
+    error = "Cannot draw the parts: " + drawn.message() + ".";
+    return false;
+  }
+  written.emplace_back("workshop/drawings.pdf");
+  written.emplace_back("workshop/drawings/");
   nlohmann::json purchases = nlohmann::json::array();
   for (const mesh2fab::Purchase& p : plan.purchases)
   {
@@ -133,7 +150,8 @@ bool writeWorkshop(const std::string& base, const mesh2fab::PolyDataModel& read,
   {
     steps.push_back(a.text);
   }
-  nlohmann::json assembly = { { "complete", plan.assembly.complete }, { "steps", steps } };
+  nlohmann::json assembly = { { "complete", plan.assembly.complete }, { "steps", steps },
+    { "moves_tried", plan.assembly.moves }, { "search_bounded", plan.assembly.bounded } };
   if (!plan.assembly.complete)
   {
     assembly["blocked_reason"] = plan.assembly.reason;

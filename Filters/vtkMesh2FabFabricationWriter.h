@@ -16,7 +16,11 @@
  *   and place in the cutting layout), `stability.csv`, `assembly.csv` (the
  *   order of assembly, a step per part), and the cutting
  *   diagrams `cutting.svg`, `cutting.pdf` and `cutting.png` (labelled with the parts'
- *   numbers and names, as in `parts/`); always in millimetres;
+ *   numbers and names, as in `parts/`), and the part drawings
+ *   (`drawings.pdf`, a page per distinct part, and `drawings/NN_name.svg`
+ *   and `.png`:
+ *   three views, the overall dimensions, every joint's position from the
+ *   reference faces); always in millimetres;
  * - `package.json`: the unit, the millimetres per model unit, every part's
  *   name, material and file, how each joint was made (counts of
  *   JointStatus), the workshop's totals (mass, cost, material used,

@@ -16,7 +16,8 @@ goals:
   the workshop plan (workshop/ of the package): every part cut from stock
   placed on a sheet or a length or flagged over-size, every part given stock,
   the stability figures for every model. The over-size parts, the models
-  that tip, and the material used are printed.
+  that tip, the material used, and how many runs have an assembly order
+  (the others name the joint that holds) are printed.
 
     Scripts/quality_report.py [DATA] [--fit design paper] [--models chair/stefan ...]
         [--jobs 2] [--gate] [--json out.json] [--keep DIR]
@@ -202,6 +203,10 @@ for fit in arguments.fit:
                    for r, w in plans if w["stability"]["known"] and not w["stability"]["stable"]]
         used = sorted(w["sheet_used"] for r, w in plans if w["sheets"])
         lengths = sorted(w["length_used"] for r, w in plans if w["lengths"])
+        assembled = sum(1 for r, w in plans if w.get("assembly", {}).get("complete"))
+        bounded = sum(1 for r, w in plans if w.get("assembly", {}).get("search_bounded"))
+        print("assembly: an order found in %d of %d runs; %d blocked with the joint named, %d of them at the "
+              "search bound" % (assembled, len(plans), len(plans) - assembled, bounded))
         print("workshop: %d over-size parts in %d runs; sheet material used median %s, lengths %s; "
               "%d runs tip or fail a load case%s" % (
                   oversize, sum(1 for r, w in plans if w["oversize"]),

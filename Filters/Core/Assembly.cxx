@@ -46,6 +46,10 @@ struct Sweep
   const std::vector<double>& thickness;
   double tolerance; // model units
   int maximumSteps;
+  int maximumMoves;
+  mutable int moves = 0;
+
+  bool exhausted() const { return this->moves >= this->maximumMoves; }
 
   // Whether `point` lies deeper than the tolerance inside part q.
   bool deepInside(int q, const Eigen::Vector3d& point) const
@@ -60,6 +64,7 @@ struct Sweep
     int& blocker) const
   {
     blocker = -1;
+    ++this->moves;
     // The parts near the path: their boxes meet the box swept by the group
     // until its box is past theirs along d.
     AlignedBox bp;
@@ -340,6 +345,10 @@ bool takeApart(const Model& model, const Sweep& sweep, const std::vector<int>& o
       }
       for (const Eigen::Vector3d& d : candidateDirections(model, group, rest))
       {
+        if (sweep.exhausted())
+        {
+          return false;
+        }
         int by = -1;
         const bool ok = sweep.free(group, d, others, by);
         if (ok)
@@ -457,7 +466,8 @@ Status planAssembly(const Model& model, const AssemblyOptions& options, Assembly
     return Status::error("the model is not analysed (run part analysis first)");
   }
   if (!(options.millimetresPerUnit > 0.0) || !(options.penetrationTolerance >= 0.0) ||
-    options.samplesPerPart < 1 || options.maximumSteps < 1 || options.maximumSubassembly < 1)
+    options.samplesPerPart < 1 || options.maximumSteps < 1 || options.maximumSubassembly < 1 ||
+    options.maximumMoves < 1)
   {
     return Status::error("the assembly options are out of range");
   }
@@ -473,7 +483,7 @@ Status planAssembly(const Model& model, const AssemblyOptions& options, Assembly
     thickness.push_back(std::max(part.box.extent[2], 1e-9));
   }
   const Sweep sweep{ model, index, boxes, samples, thickness,
-    options.penetrationTolerance / options.millimetresPerUnit, options.maximumSteps };
+    options.penetrationTolerance / options.millimetresPerUnit, options.maximumSteps, options.maximumMoves };
   std::vector<int> order(n);
   std::iota(order.begin(), order.end(), 0);
   std::stable_sort(order.begin(), order.end(),
@@ -505,8 +515,11 @@ Status planAssembly(const Model& model, const AssemblyOptions& options, Assembly
     {
       names += (names.empty() ? "" : ", ") + quoted(model, q);
     }
-    plan.reason = "no part of " + names + ", nor a subassembly of up to " +
-      std::to_string(options.maximumSubassembly) + " of them, can be moved out along a straight line";
+    plan.bounded = sweep.exhausted();
+    plan.reason = plan.bounded
+      ? "after " + std::to_string(sweep.moves) + " moves tried, no order was found for " + names
+      : "no part of " + names + ", nor a subassembly of up to " + std::to_string(options.maximumSubassembly) +
+        " of them, can be moved out along a straight line";
     if (!heldGroup.empty() && heldBy >= 0)
     {
       // The joint that holds: between the group and its blocker, a tenon first.
@@ -716,6 +729,7 @@ Status planAssembly(const Model& model, const AssemblyOptions& options, Assembly
     plan.steps.back().text.replace(0, 0, "Subassembly " + std::to_string(subassemblies) + " in place: ");
   }
   plan.complete = plan.blocked.empty();
+  plan.moves = sweep.moves;
   range.report(1.0);
   return Status::success();
 }

@@ -53,6 +53,8 @@ struct AssemblyStep
 struct AssemblyPlan
 {
   bool complete = false;
+  int moves = 0;          // the moves tried
+  bool bounded = false;   // the search stopped at maximumMoves
   std::vector<AssemblyStep> steps; // steps[0] places the base part
   // Where incomplete: the parts that could not be taken apart, and why.
   std::vector<int> blocked;
@@ -66,9 +68,13 @@ struct AssemblyOptions
   // joints' fit clearance and the rounding of the meshes are below it.
   double penetrationTolerance = 1.0;
   // Sample points per part for the sweep.
-  int samplesPerPart = 200;
+  int samplesPerPart = 120;
   // The most sweep steps along one direction.
-  int maximumSteps = 48;
+  int maximumSteps = 32;
+  // The most moves tried in all (each a sweep): the search stops there and
+  // names what it could not take apart, rather than run for minutes on a
+  // large piece that has no order.
+  int maximumMoves = 1500;
   // The most parts of a subassembly: where no part can leave alone, a part
   // and the parts that hold it leave together (a frame put together first),
   // up to this many.

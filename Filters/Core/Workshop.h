@@ -276,4 +276,24 @@ Status drawAssemblyInstructions(const std::string& title,
   const std::vector<std::string>& stepPngs,
   const std::string& pdfPath);
 
+// Part drawings: a page per distinct part (a row of the cut list: identical
+// parts drawn once, their count said), in the part's own frame (its length
+// along x, its width along y, its thickness along z, from the corner of its
+// box: the reference faces): the top view (length by width), the side view
+// (length by thickness) and the end view (thickness by width), each the
+// part's feature edges (where its faces meet at more than 20 degrees: the
+// outline, the mortises, holes and tenons cut into it) projected, with the
+// overall dimensions, and every joint on the part marked and listed with
+// its position from the reference faces (a tenon's or mortise's centre and
+// size, a dowel hole's centre). In millimetres (`millimetresPerUnit`). PDF
+// (a page per part) and, where `svgFolder` is given, one SVG per part there
+// (NN_name.svg, NN the first part's number), and one PNG per part in
+// `pngFolder` where given; the SVG files written go to `svgFiles`.
+Status drawPartDrawings(const Model& model,
+  double millimetresPerUnit,
+  const std::string& pdfPath,
+  const std::string& svgFolder,
+  std::vector<std::string>& svgFiles,
+  const std::string& pngFolder = std::string());
+
 } // namespace mesh2fab

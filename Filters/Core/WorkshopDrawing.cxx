@@ -1,7 +1,10 @@
 // The cutting diagrams of a workshop plan, drawn with cairo.
 #include "Workshop.h"
 
+#include "Fabrication.h"
 #include "ObjParts.h"
+
+#include <Eigen/Geometry>
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
@@ -10,7 +13,9 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <map>
 #include <sstream>
+#include <utility>
 
 namespace mesh2fab
 {
@@ -399,6 +404,307 @@ Status drawAssemblyInstructions(const std::string& title, const std::string& exp
     cairo_show_page(cr);
   }
   return finish(surface, cr, pdfPath);
+}
+
+namespace
+{
+
+// A feature of a part drawing: a joint's box in the part's frame (mm, from
+// the reference corner), what it is, and its label.
+struct DrawnFeature
+{
+  Eigen::Vector3d lo = Eigen::Vector3d::Zero(), hi = Eigen::Vector3d::Zero();
+  std::string text;
+};
+
+// The feature edges of a mesh (faces meeting at more than `angle` degrees,
+// or an edge with one face), as pairs of vertex positions.
+std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> featureEdges(const Part& part, double angle)
+{
+  std::map<std::pair<int, int>, std::vector<int>> faces;
+  for (Eigen::Index f = 0; f < part.faces.rows(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = part.faces(f, k), b = part.faces(f, (k + 1) % 3);
+      faces[{ std::min(a, b), std::max(a, b) }].push_back(static_cast<int>(f));
+    }
+  }
+  auto normal = [&](int f)
+  {
+    const Eigen::Vector3d a = part.vertices.row(part.faces(f, 0)).transpose();
+    const Eigen::Vector3d b = part.vertices.row(part.faces(f, 1)).transpose();
+    const Eigen::Vector3d c = part.vertices.row(part.faces(f, 2)).transpose();
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    return n.norm() > 0.0 ? Eigen::Vector3d(n.normalized()) : n;
+  };
+  const double cosine = std::cos(angle * 3.14159265358979323846 / 180.0);
+  std::vector<std::pair<Eigen::Vector3d, Eigen::Vector3d>> edges;
+  for (const auto& [edge, adjacent] : faces)
+  {
+    const bool sharp = adjacent.size() != 2 || normal(adjacent[0]).dot(normal(adjacent[1])) < cosine;
+    if (sharp)
+    {
+      edges.emplace_back(part.vertices.row(edge.first).transpose(), part.vertices.row(edge.second).transpose());
+    }
+  }
+  return edges;
+}
+
+void dimension(cairo_t* cr, double x0, double y0, double x1, double y1, double offset, const std::string& text)
+{
+  // A dimension line parallel to (x0, y0)-(x1, y1), `offset` away, with ticks and its text.
+  const double dx = x1 - x0, dy = y1 - y0, length = std::hypot(dx, dy);
+  if (!(length > 0.0))
+  {
+    return;
+  }
+  const double nx = -dy / length * offset, ny = dx / length * offset;
+  cairo_set_source_rgb(cr, 0.1, 0.3, 0.6);
+  cairo_set_line_width(cr, 0.5);
+  cairo_move_to(cr, x0 + nx, y0 + ny);
+  cairo_line_to(cr, x1 + nx, y1 + ny);
+  for (const auto& [x, y] : { std::pair{ x0, y0 }, std::pair{ x1, y1 } })
+  {
+    cairo_move_to(cr, x + 0.2 * nx, y + 0.2 * ny);
+    cairo_line_to(cr, x + 1.2 * nx, y + 1.2 * ny);
+  }
+  cairo_stroke(cr);
+  cairo_set_font_size(cr, 8.0);
+  cairo_text_extents_t e;
+  cairo_text_extents(cr, text.c_str(), &e);
+  cairo_save(cr);
+  cairo_translate(cr, 0.5 * (x0 + x1) + 1.6 * nx, 0.5 * (y0 + y1) + 1.6 * ny);
+  cairo_rotate(cr, std::atan2(dy, dx));
+  cairo_move_to(cr, -0.5 * e.width - e.x_bearing, 0.5 * e.height);
+  cairo_show_text(cr, text.c_str());
+  cairo_restore(cr);
+}
+
+// One page: the views of part `p` (its frame `frame`, the box's corner `corner`).
+void drawPartPage(cairo_t* cr, const Model& model, int p, int count, double mm, double width, double height)
+{
+  const Part& part = model.parts[static_cast<std::size_t>(p)];
+  const Eigen::Matrix3d frame = part.box.axes; // columns: length, width, thickness
+  const Eigen::Vector3d corner = part.box.center - frame * (0.5 * part.box.extent);
+  auto local = [&](const Eigen::Vector3d& x) -> Eigen::Vector3d { return frame.transpose() * (x - corner) * mm; };
+  const Eigen::Vector3d size = part.box.extent * mm;
+
+  // The joints on the part, in its frame.
+  std::vector<DrawnFeature> features;
+  auto name = [&](int q) { return "'" + model.parts[static_cast<std::size_t>(q)].name + "'"; };
+  for (std::size_t c = 0; c < model.contacts.size(); ++c)
+  {
+    const Contact& k = model.contacts[c];
+    if (k.parts[0] != p && k.parts[1] != p)
+    {
+      continue;
+    }
+    const int other = k.parts[0] == p ? k.parts[1] : k.parts[0];
+    OrientedBox block;
+    DrawnFeature f;
+    if ((k.tenonPart == p || k.mortisePart == p) && tenonBlock(model, k, FabricationOptions(), block))
+    {
+      f.lo = f.hi = local(block.center);
+      for (int corner8 = 0; corner8 < 8; ++corner8)
+      {
+        Eigen::Vector3d offset;
+        for (int j = 0; j < 3; ++j)
+        {
+          offset[j] = ((corner8 >> j) & 1 ? 0.5 : -0.5) * block.extent[j];
+        }
+        const Eigen::Vector3d x = local(block.center + block.axes * offset);
+        f.lo = f.lo.cwiseMin(x);
+        f.hi = f.hi.cwiseMax(x);
+      }
+      const Eigen::Vector3d centre = 0.5 * (f.lo + f.hi), dims = f.hi - f.lo;
+      std::ostringstream s;
+      s << "J" << c << " " << (k.tenonPart == p ? "tenon into " : "mortise for ") << name(other) << " ("
+        << k.jointType << "): " << number(dims.x()) << " x " << number(dims.y()) << " x " << number(dims.z())
+        << ", centre at " << number(centre.x()) << ", " << number(centre.y()) << ", " << number(centre.z());
+      f.text = s.str();
+    }
+    else
+    {
+      f.lo = f.hi = local(k.point);
+      std::ostringstream s;
+      s << "J" << c << " " << (k.jointType.empty() ? "contact" : k.jointType) << " with " << name(other)
+        << " at " << number(f.lo.x()) << ", " << number(f.lo.y()) << ", " << number(f.lo.z());
+      f.text = s.str();
+    }
+    features.push_back(f);
+  }
+  // Dowels (parts joint forming added) whose box meets the part's.
+  for (std::size_t q = 0; q < model.parts.size(); ++q)
+  {
+    const Part& d = model.parts[q];
+    if (static_cast<int>(q) == p || d.name.rfind("dowel", 0) != 0)
+    {
+      continue;
+    }
+    const Eigen::Vector3d c = local(d.box.center);
+    const Eigen::Vector3d reach = Eigen::Vector3d::Constant(0.5 * d.box.extent[0] * mm);
+    if ((c.array() + reach.array() >= 0.0).all() && (c.array() - reach.array() <= size.array()).all())
+    {
+      DrawnFeature f;
+      f.lo = c - Eigen::Vector3d::Constant(0.5 * d.box.extent[1] * mm);
+      f.hi = c + Eigen::Vector3d::Constant(0.5 * d.box.extent[1] * mm);
+      f.text = "hole for " + name(static_cast<int>(q)) + " (diameter " + number(d.box.extent[1] * mm) +
+        "), centre at " + number(c.x()) + ", " + number(c.y()) + ", " + number(c.z());
+      features.push_back(f);
+    }
+  }
+
+  // Layout: top view (x, y) at the top left, side view (x, z) under it, end
+  // view (z, y) to the right of the top view; a common scale.
+  const double gap = 40.0, top = margin + 40.0, listHeight = 12.0 * std::min<std::size_t>(features.size(), 12) + 20.0;
+  // Room under the side view for its dimension line and text.
+  const double availableW = width - 2.0 * margin - gap, availableH = height - top - margin - gap - listHeight - 26.0;
+  const double scale = std::min(availableW / (size.x() + size.z()), availableH / (size.y() + size.z()));
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  cairo_set_font_size(cr, 14.0);
+  cairo_move_to(cr, margin, margin + 12.0);
+  const std::string heading = std::string(p < 10 ? "0" : "") + std::to_string(p) + "_" + fileSafeName(part.name) +
+    (count > 1 ? "  (" + std::to_string(count) + " off)" : "") + "  " + materialName(part.material) + ", " +
+    number(size.x()) + " x " + number(size.y()) + " x " + number(size.z()) + " mm";
+  cairo_show_text(cr, heading.c_str());
+  cairo_set_font_size(cr, 8.0);
+  cairo_move_to(cr, margin, margin + 26.0);
+  const std::string note = "Positions from the reference corner: x along the length, y across the width, z "
+                           "through the thickness. Scale 1:" +
+    number(1.0 / (scale * 0.352778)) + " on A4.";
+  cairo_show_text(cr, note.c_str());
+  const auto edges = featureEdges(part, 20.0);
+  struct View
+  {
+    int u, v;        // the frame axes drawn across and down
+    double x0, y0;   // the page position of the view's origin
+  };
+  const View views[3] = { { 0, 1, margin, top }, { 0, 2, margin, top + size.y() * scale + gap },
+    { 2, 1, margin + size.x() * scale + gap, top } };
+  const char* names[3] = { "top", "side", "end" };
+  for (int k = 0; k < 3; ++k)
+  {
+    const View& view = views[k];
+    auto at = [&](const Eigen::Vector3d& x) { return std::pair{ view.x0 + x[view.u] * scale, view.y0 + x[view.v] * scale }; };
+    cairo_set_source_rgb(cr, 0.15, 0.15, 0.15);
+    cairo_set_line_width(cr, 0.4);
+    for (const auto& [a, b] : edges)
+    {
+      const auto [ax, ay] = at(local(a));
+      const auto [bx, by] = at(local(b));
+      cairo_move_to(cr, ax, ay);
+      cairo_line_to(cr, bx, by);
+    }
+    cairo_stroke(cr);
+    // The joints: dashed boxes, numbered.
+    const double dash[2] = { 2.0, 1.5 };
+    cairo_set_dash(cr, dash, 2, 0.0);
+    cairo_set_source_rgb(cr, 0.8, 0.3, 0.0);
+    for (std::size_t f = 0; f < features.size(); ++f)
+    {
+      const auto [x0, y0] = at(features[f].lo);
+      const auto [x1, y1] = at(features[f].hi);
+      cairo_rectangle(cr, std::min(x0, x1) - 1.0, std::min(y0, y1) - 1.0, std::abs(x1 - x0) + 2.0, std::abs(y1 - y0) + 2.0);
+    }
+    cairo_stroke(cr);
+    cairo_set_dash(cr, nullptr, 0, 0.0);
+    const double su = size[view.u] * scale, sv = size[view.v] * scale;
+    dimension(cr, view.x0, view.y0 + sv, view.x0 + su, view.y0 + sv, 10.0, number(size[view.u]));
+    dimension(cr, view.x0, view.y0, view.x0, view.y0 + sv, 10.0, number(size[view.v]));
+    cairo_set_source_rgb(cr, 0.3, 0.3, 0.3);
+    cairo_set_font_size(cr, 8.0);
+    cairo_move_to(cr, view.x0, view.y0 - 4.0);
+    cairo_show_text(cr, names[k]);
+  }
+  // The joint list.
+  cairo_set_source_rgb(cr, 0.1, 0.1, 0.1);
+  cairo_set_font_size(cr, 8.0);
+  double y = height - margin - listHeight + 14.0;
+  for (std::size_t f = 0; f < features.size() && f < 12; ++f)
+  {
+    cairo_move_to(cr, margin, y);
+    cairo_show_text(cr, features[f].text.c_str());
+    y += 12.0;
+  }
+  if (features.size() > 12)
+  {
+    cairo_move_to(cr, margin, y);
+    cairo_show_text(cr, ("and " + std::to_string(features.size() - 12) + " more: see joints.csv").c_str());
+  }
+}
+
+} // namespace
+
+Status drawPartDrawings(const Model& model, double millimetresPerUnit, const std::string& pdfPath,
+  const std::string& svgFolder, std::vector<std::string>& svgFiles, const std::string& pngFolder)
+{
+  svgFiles.clear();
+  if (!model.analysed || model.parts.empty())
+  {
+    return Status::error("the model is not analysed or has no parts");
+  }
+  if (!(millimetresPerUnit > 0.0))
+  {
+    return Status::error("the millimetres per model unit must be above 0");
+  }
+  const std::vector<CutListRow> rows = cutList(model);
+  cairo_surface_t* pdf = cairo_pdf_surface_create(pdfPath.c_str(), pageWidth, pageHeight);
+  cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATE_DATE, "");
+  cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_TITLE, "Part drawings");
+  cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATOR, "Mesh2Fab");
+  cairo_t* cr = cairo_create(pdf);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  for (const CutListRow& row : rows)
+  {
+    const int p = row.parts.front();
+    const int count = static_cast<int>(row.parts.size());
+    drawPartPage(cr, model, p, count, millimetresPerUnit, pageWidth, pageHeight);
+    cairo_show_page(cr);
+    if (!svgFolder.empty())
+    {
+      const std::string file = std::string(p < 10 ? "0" : "") + std::to_string(p) + "_" +
+        fileSafeName(model.parts[static_cast<std::size_t>(p)].name) + ".svg";
+      cairo_surface_t* svg = cairo_svg_surface_create((svgFolder + "/" + file).c_str(), pageWidth, pageHeight);
+      cairo_t* scr = cairo_create(svg);
+      cairo_set_source_rgb(scr, 1, 1, 1);
+      cairo_paint(scr);
+      cairo_select_font_face(scr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+      drawPartPage(scr, model, p, count, millimetresPerUnit, pageWidth, pageHeight);
+      if (Status st = finish(svg, scr, svgFolder + "/" + file); !st)
+      {
+        cairo_destroy(cr);
+        cairo_surface_destroy(pdf);
+        return st;
+      }
+      svgFiles.push_back(file);
+    }
+    if (!pngFolder.empty())
+    {
+      const std::string file = pngFolder + "/" + std::string(p < 10 ? "0" : "") + std::to_string(p) + "_" +
+        fileSafeName(model.parts[static_cast<std::size_t>(p)].name) + ".png";
+      const double zoom = 1.5;
+      cairo_surface_t* png = cairo_image_surface_create(
+        CAIRO_FORMAT_RGB24, static_cast<int>(pageWidth * zoom), static_cast<int>(pageHeight * zoom));
+      cairo_t* pcr = cairo_create(png);
+      cairo_scale(pcr, zoom, zoom);
+      cairo_set_source_rgb(pcr, 1, 1, 1);
+      cairo_paint(pcr);
+      cairo_select_font_face(pcr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+      drawPartPage(pcr, model, p, count, millimetresPerUnit, pageWidth, pageHeight);
+      cairo_surface_flush(png);
+      const cairo_status_t written = cairo_surface_write_to_png(png, file.c_str());
+      cairo_destroy(pcr);
+      cairo_surface_destroy(png);
+      if (written != CAIRO_STATUS_SUCCESS)
+      {
+        cairo_destroy(cr);
+        cairo_surface_destroy(pdf);
+        return Status::error("cannot write '" + file + "'");
+      }
+    }
+  }
+  return finish(pdf, cr, pdfPath);
 }
 
 } // namespace mesh2fab

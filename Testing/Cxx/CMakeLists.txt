@@ -11,7 +11,7 @@ target_compile_options(Mesh2FabRenderTests PRIVATE ${MESH2FAB_WARNING_FLAGS})
 foreach (name IN ITEMS FiveBoxTableGraph LackTableGraph GeneratedFurniture
     ReformWoodChairToMetal ReformMetalChairToWood AngleOptimizationLeaningChair
     JointFormingExplodedTable MixedTableReformedToWoodFormed StefanToWoodFormedExploded
-    WorkshopExplodedChair WorkshopCuttingDiagram)
+    WorkshopExplodedChair WorkshopCuttingDiagram WorkshopPartDrawing)
   add_test(NAME Mesh2Fab.Render.${name}
     COMMAND Mesh2FabRenderTests ${name} "${mesh2fab_data}"
       -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/${name}.png"

@@ -33,6 +33,7 @@
 #include "vtkPNGReader.h"
 #include "vtkTesting.h"
 
+#include <vtksys/Directory.hxx>
 #include <vtksys/SystemTools.hxx>
 
 #include <array>
@@ -317,6 +318,30 @@ Scene workshopCuttingDiagram(const std::string&)
   return scene;
 }
 
+// The drawing of a generated wooden chair's first part (a leg, its
+// mortises marked and listed), as the fabrication package draws it.
+Scene workshopPartDrawing(const std::string&)
+{
+  const std::string folder = vtksys::SystemTools::GetCurrentWorkingDirectory() + "/mesh2fab-drawing-test";
+  vtksys::SystemTools::RemoveADirectory(folder);
+  vtkNew<vtkMesh2FabFabricationWriter> writer;
+  writer->SetInputConnection(formedGenerated(vtkMesh2FabFurnitureSource::CHAIR, 41)->GetOutputPort());
+  writer->SetFileName(folder.c_str());
+  writer->Write();
+  vtksys::Directory drawings;
+  drawings.Load(folder + "/workshop/drawings");
+  Scene scene;
+  for (unsigned long k = 0; k < drawings.GetNumberOfFiles(); ++k)
+  {
+    const std::string file = drawings.GetFile(k);
+    if (file.rfind("00_", 0) == 0 && file.size() > 4 && file.substr(file.size() - 4) == ".png")
+    {
+      scene.image = folder + "/workshop/drawings/" + file;
+    }
+  }
+  return scene;
+}
+
 const std::map<std::string, std::function<Scene(const std::string&)>>& scenes()
 {
   static const std::map<std::string, std::function<Scene(const std::string&)>> all = {
@@ -334,6 +359,7 @@ const std::map<std::string, std::function<Scene(const std::string&)>>& scenes()
       [](const std::string& data) { return formedExploded(data, true, true); } },
     { "WorkshopExplodedChair", workshopExplodedChair },
     { "WorkshopCuttingDiagram", workshopCuttingDiagram },
+    { "WorkshopPartDrawing", workshopPartDrawing },
   };
   return all;
 }
@@ -353,7 +379,7 @@ int main(int argc, char* argv[])
     return EXIT_FAILURE;
   }
   const Scene drawn = scene->second(argv[2]);
-  if (!drawn.image.empty())
+  if (!drawn.image.empty() || !drawn.model)
   {
     vtkNew<vtkTesting> testing;
     for (int k = 0; k < argc; ++k)
@@ -363,7 +389,7 @@ int main(int argc, char* argv[])
     vtkNew<vtkPNGReader> reader;
     reader->SetFileName(drawn.image.c_str());
     reader->Update();
-    if (reader->GetOutput()->GetNumberOfPoints() == 0)
+    if (drawn.image.empty() || reader->GetOutput()->GetNumberOfPoints() == 0)
     {
       std::cerr << "no picture at " << drawn.image << "\n";
       return EXIT_FAILURE;

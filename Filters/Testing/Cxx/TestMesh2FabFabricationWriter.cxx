@@ -79,7 +79,8 @@ int TestMesh2FabFabricationWriter(int, char*[])
   M2F_CHECK(warnings == 2);
   M2F_CHECK((writer->GetWrittenFiles() ==
     std::vector<std::string>{ "cutlist.csv", "joints.csv", "workshop/purchases.csv", "workshop/parts.csv",
-      "workshop/stability.csv", "workshop/assembly.csv", "model.obj", "parts/", "package.json" }));
+      "workshop/stability.csv", "workshop/assembly.csv", "workshop/drawings.pdf", "workshop/drawings/",
+      "model.obj", "parts/", "package.json" }));
   M2F_CHECK(writer->GetUsedMillimetresPerUnit() == 1000.0); // a table of 0.73: metres
   M2F_CHECK(FileCount(package + "/parts") == 5);
   M2F_CHECK(FileCount(package) == 7); // and the manifest of the package
@@ -144,7 +145,7 @@ int TestMesh2FabFabricationWriter(int, char*[])
 
   // The chair's workshop: what to buy, the diagrams, the totals in package.json.
   for (const char* file : { "purchases.csv", "parts.csv", "stability.csv", "assembly.csv", "cutting.svg",
-         "cutting.pdf", "cutting.png" })
+         "cutting.pdf", "cutting.png", "drawings.pdf" })
   {
     M2F_CHECK(vtksys::SystemTools::FileExists(chairPackage + "/workshop/" + file));
   }
