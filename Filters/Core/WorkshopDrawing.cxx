@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <functional>
 #include <map>
 #include <sstream>
 #include <utility>
@@ -195,6 +196,41 @@ Status finish(cairo_surface_t* surface, cairo_t* cr, const std::string& path)
   return Status::success();
 }
 
+// A PDF surface of A4 landscape pages, titled, with no creation date (the
+// same plan gives the same file).
+cairo_surface_t* pdfSurface(const std::string& path, const std::string& title)
+{
+  cairo_surface_t* surface = cairo_pdf_surface_create(path.c_str(), pageWidth, pageHeight);
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, "");
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title.c_str());
+  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "Mesh2Fab");
+  return surface;
+}
+
+// Paints a white page of width x height points by `draw` into a PNG at 1.5
+// pixels per point.
+Status writePng(const std::string& path, double width, double height, const std::function<void(cairo_t*)>& draw)
+{
+  const double zoom = 1.5;
+  cairo_surface_t* surface = cairo_image_surface_create(
+    CAIRO_FORMAT_RGB24, static_cast<int>(width * zoom), static_cast<int>(std::ceil(height * zoom)));
+  cairo_t* cr = cairo_create(surface);
+  cairo_scale(cr, zoom, zoom);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  draw(cr);
+  cairo_surface_flush(surface);
+  const cairo_status_t written = cairo_surface_write_to_png(surface, path.c_str());
+  cairo_destroy(cr);
+  cairo_surface_destroy(surface);
+  if (written != CAIRO_STATUS_SUCCESS)
+  {
+    return Status::error("cannot write '" + path + "': " + cairo_status_to_string(written));
+  }
+  return Status::success();
+}
+
 } // namespace
 
 Status drawCuttingDiagrams(const WorkshopPlan& plan, const std::vector<std::string>& names,
@@ -244,29 +280,15 @@ Status drawCuttingDiagrams(const WorkshopPlan& plan, const std::vector<std::stri
   }
   if (!pngPath.empty())
   {
-    const double zoom = 1.5;
-    cairo_surface_t* surface = cairo_image_surface_create(
-      CAIRO_FORMAT_RGB24, static_cast<int>(pageWidth * zoom), static_cast<int>(std::ceil(height * zoom)));
-    cairo_t* cr = cairo_create(surface);
-    cairo_scale(cr, zoom, zoom);
-    paint(cr);
-    cairo_surface_flush(surface);
-    const cairo_status_t written = cairo_surface_write_to_png(surface, pngPath.c_str());
-    cairo_destroy(cr);
-    cairo_surface_destroy(surface);
-    if (written != CAIRO_STATUS_SUCCESS)
+    if (Status st = writePng(pngPath, pageWidth, height, [&](cairo_t* cr) { drawAll(cr, d, false); }); !st)
     {
-      return Status::error("cannot write '" + pngPath + "': " + cairo_status_to_string(written));
+      return st;
     }
   }
   if (!pdfPath.empty())
   {
     // A page per sheet, then as many bars as fit a page.
-    cairo_surface_t* surface = cairo_pdf_surface_create(pdfPath.c_str(), pageWidth, pageHeight);
-    // No creation date: the same plan gives the same file.
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, "");
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, "Cutting diagrams");
-    cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "Mesh2Fab");
+    cairo_surface_t* surface = pdfSurface(pdfPath, "Cutting diagrams");
     cairo_t* cr = cairo_create(surface);
     cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     const double width = pageWidth - 2.0 * margin;
@@ -361,10 +383,7 @@ Status drawAssemblyInstructions(const std::string& title, const std::string& exp
   const std::vector<std::string>& stepTexts, const std::vector<std::string>& stepPngs,
   const std::string& pdfPath)
 {
-  cairo_surface_t* surface = cairo_pdf_surface_create(pdfPath.c_str(), pageWidth, pageHeight);
-  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATE_DATE, "");
-  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_TITLE, title.c_str());
-  cairo_pdf_surface_set_metadata(surface, CAIRO_PDF_METADATA_CREATOR, "Mesh2Fab");
+  cairo_surface_t* surface = pdfSurface(pdfPath, title);
   cairo_t* cr = cairo_create(surface);
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   auto heading = [&](const std::string& text)
@@ -649,10 +668,7 @@ Status drawPartDrawings(const Model& model, double millimetresPerUnit, const std
     return Status::error("the millimetres per model unit must be above 0");
   }
   const std::vector<CutListRow> rows = cutList(model);
-  cairo_surface_t* pdf = cairo_pdf_surface_create(pdfPath.c_str(), pageWidth, pageHeight);
-  cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATE_DATE, "");
-  cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_TITLE, "Part drawings");
-  cairo_pdf_surface_set_metadata(pdf, CAIRO_PDF_METADATA_CREATOR, "Mesh2Fab");
+  cairo_surface_t* pdf = pdfSurface(pdfPath, "Part drawings");
   cairo_t* cr = cairo_create(pdf);
   cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   for (const CutListRow& row : rows)
@@ -683,24 +699,13 @@ Status drawPartDrawings(const Model& model, double millimetresPerUnit, const std
     {
       const std::string file = pngFolder + "/" + std::string(p < 10 ? "0" : "") + std::to_string(p) + "_" +
         fileSafeName(model.parts[static_cast<std::size_t>(p)].name) + ".png";
-      const double zoom = 1.5;
-      cairo_surface_t* png = cairo_image_surface_create(
-        CAIRO_FORMAT_RGB24, static_cast<int>(pageWidth * zoom), static_cast<int>(pageHeight * zoom));
-      cairo_t* pcr = cairo_create(png);
-      cairo_scale(pcr, zoom, zoom);
-      cairo_set_source_rgb(pcr, 1, 1, 1);
-      cairo_paint(pcr);
-      cairo_select_font_face(pcr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-      drawPartPage(pcr, model, p, count, millimetresPerUnit, pageWidth, pageHeight);
-      cairo_surface_flush(png);
-      const cairo_status_t written = cairo_surface_write_to_png(png, file.c_str());
-      cairo_destroy(pcr);
-      cairo_surface_destroy(png);
-      if (written != CAIRO_STATUS_SUCCESS)
+      if (Status st = writePng(file, pageWidth, pageHeight,
+            [&](cairo_t* pcr) { drawPartPage(pcr, model, p, count, millimetresPerUnit, pageWidth, pageHeight); });
+          !st)
       {
         cairo_destroy(cr);
         cairo_surface_destroy(pdf);
-        return Status::error("cannot write '" + file + "'");
+        return st;
       }
     }
   }
