@@ -97,6 +97,13 @@ if arguments.shares:
     GOALS = [(key, label, test, float(shares.get(key, share))) for key, label, test, share in GOALS]
 
 
+def lastError(stderr):
+    """The last lines of a failed run's messages that say something (colour codes dropped)."""
+    import re
+    lines = [re.sub(r"\x1b\[[0-9;]*m", "", l).strip() for l in stderr.splitlines()]
+    return " | ".join([l for l in lines if l][-3:])
+
+
 def run(job):
     folder, target, fit = job
     name = os.path.relpath(folder, arguments.data)
@@ -130,7 +137,7 @@ def run(job):
             "infeasible": [angles.get("infeasible_before"), angles.get("infeasible_after")]
             if "infeasible_before" in angles else None,
             "parts": report.get("parts"), "split": report.get("split_parts"),
-            "error": stderr.strip().splitlines()[-1] if code != 0 and stderr.strip() else ""}
+            "error": lastError(stderr) if code != 0 else ""}
 
 
 jobs = [(f, t, fit) for fit in arguments.fit for f in folders for t in arguments.to]

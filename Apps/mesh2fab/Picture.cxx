@@ -31,6 +31,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkRendererCollection.h"
 #include "vtkThreshold.h"
 #include "vtkTubeFilter.h"
 #include "vtkWindowToImageFilter.h"
@@ -83,7 +84,8 @@ bool CanRender()
 
 vtkSmartPointer<vtkRenderWindow> RenderModel(vtkPolyData* model,
   vtkPolyData* graph,
-  const PictureOptions& options)
+  const PictureOptions& options,
+  vtkRenderWindow* reuse)
 {
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(1.0, 1.0, 1.0);
@@ -196,9 +198,20 @@ vtkSmartPointer<vtkRenderWindow> RenderModel(vtkPolyData* model,
   }
   camera->Zoom(options.zoom);
 
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
+  vtkSmartPointer<vtkRenderWindow> window = reuse;
+  if (window)
+  {
+    while (vtkRenderer* old = window->GetRenderers()->GetFirstRenderer())
+    {
+      window->RemoveRenderer(old);
+    }
+  }
+  else
+  {
+    window = vtkSmartPointer<vtkRenderWindow>::New();
+    window->SetOffScreenRendering(1);
+    window->SetMultiSamples(0);
+  }
   window->SetSize(options.width, options.height);
   window->AddRenderer(renderer);
   return window;
@@ -229,14 +242,15 @@ bool WritePicture(vtkPolyData* model,
   vtkPolyData* graph,
   const PictureOptions& options,
   const std::string& fileName,
-  std::string& error)
+  std::string& error,
+  vtkRenderWindow* reuse)
 {
   if (!CanRender())
   {
     error = "no X display to render in (DISPLAY is not set); run under xvfb-run -a for a picture";
     return false;
   }
-  auto window = RenderModel(model, graph, options);
+  auto window = RenderModel(model, graph, options, reuse);
   window->Render();
   return writeWindow(window, fileName, error);
 }
@@ -258,7 +272,11 @@ bool WriteAssemblyPictures(vtkPolyData* model,
   look.drawGraph = false;
   look.colorBy = ColorBy::Material;
   look.markers = nullptr;
-  if (!WritePicture(exploded, nullptr, look, folder + "/exploded.png", error))
+  // One window for every picture.
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  if (!WritePicture(exploded, nullptr, look, folder + "/exploded.png", error, window))
   {
     return false;
   }
@@ -354,7 +372,7 @@ bool WriteAssemblyPictures(vtkPolyData* model,
     scene->GetCellData()->AddArray(role);
     char name[32];
     std::snprintf(name, sizeof(name), "step_%02d.png", static_cast<int>(s) + 1);
-    if (!WritePicture(scene, nullptr, look, folder + "/" + name, error))
+    if (!WritePicture(scene, nullptr, look, folder + "/" + name, error, window))
     {
       return false;
     }

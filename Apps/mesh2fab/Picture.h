@@ -39,20 +39,25 @@ struct PictureOptions
   const double* fitBounds = nullptr;
 };
 
-// A render window (offscreen) showing the model and, when given, its graph.
+// A render window (offscreen) showing the model and, when given, its graph;
+// `reuse`, where given, is cleared and used instead of a new window (many
+// pictures from one window: one connection to the X server, not one each).
 vtkSmartPointer<vtkRenderWindow> RenderModel(vtkPolyData* model,
   vtkPolyData* graph,
-  const PictureOptions& options);
+  const PictureOptions& options,
+  vtkRenderWindow* reuse = nullptr);
 
 // Whether an X display is available to render in (VTK needs one here).
 bool CanRender();
 
-// Renders and writes a PNG; returns false with a message when it cannot.
+// Renders and writes a PNG (in `reuse` where given); returns false with a
+// message when it cannot.
 bool WritePicture(vtkPolyData* model,
   vtkPolyData* graph,
   const PictureOptions& options,
   const std::string& fileName,
-  std::string& error);
+  std::string& error,
+  vtkRenderWindow* reuse = nullptr);
 
 // The assembly pictures of a formed model into `folder`: exploded.png (the
 // exploded view, by material) and step_NN.png for every step of the
