@@ -13,7 +13,7 @@ packages=(
   cmake g++ make pkg-config
   paraview paraview-dev python3-paraview
   libeigen3-dev libceres-dev libcgal-dev libgmp-dev libmpfr-dev libboost-dev
-  nlohmann-json3-dev libcairo2-dev libcli11-dev libgtest-dev libbenchmark-dev
+  nlohmann-json3-dev libcairo2-dev fonts-dejavu-core libcli11-dev libgtest-dev libbenchmark-dev
   xvfb xauth
   qtbase5-dev qttools5-dev libqt5svg5-dev libqt5opengl5-dev
   qtxmlpatterns5-dev-tools libqt5x11extras5-dev
