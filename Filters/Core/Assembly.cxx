@@ -368,21 +368,54 @@ bool takeApart(const Model& model, const Sweep& sweep, const std::vector<int>& o
       }
       return false;
     };
-    // A seed grown by what blocks it, up to the bound.
-    auto grow = [&](std::vector<int> group)
+    // A seed grown, for one direction at a time, by what blocks it along
+    // that direction, until it is free or past the bound: the smallest
+    // subassembly with the seed that can leave that way (a chair's front
+    // frame: its apron, both legs and the stretcher slide forward off the
+    // side aprons' tenons together).
+    auto grow = [&](const std::vector<int>& seed)
     {
-      while (static_cast<int>(group.size()) <= maximumGroup)
+      std::vector<char> rest = present;
+      for (int q : seed)
       {
-        int blocker = -1;
-        if (tryGroup(group, blocker))
+        rest[q] = 0;
+      }
+      std::vector<Eigen::Vector3d> directions = candidateDirections(model, seed, rest);
+      directions.resize(std::min<std::size_t>(directions.size(), 9));
+      for (const Eigen::Vector3d& d : directions)
+      {
+        std::vector<int> group = seed;
+        while (static_cast<int>(group.size()) <= maximumGroup && !sweep.exhausted())
         {
-          return true;
+          std::vector<int> others;
+          for (int q = 0; q < n; ++q)
+          {
+            if (present[q] && std::find(group.begin(), group.end(), q) == group.end())
+            {
+              others.push_back(q);
+            }
+          }
+          if (others.empty())
+          {
+            break;
+          }
+          int blocker = -1;
+          if (sweep.free(group, d, others, blocker))
+          {
+            removed.push_back(Removal{ group, d });
+            for (int q : group)
+            {
+              present[q] = 0;
+            }
+            left -= static_cast<int>(group.size());
+            return true;
+          }
+          if (blocker < 0)
+          {
+            break;
+          }
+          group.push_back(blocker);
         }
-        if (blocker < 0 || std::find(group.begin(), group.end(), blocker) != group.end())
-        {
-          return false;
-        }
-        group.push_back(blocker);
       }
       return false;
     };
@@ -583,6 +616,30 @@ Status planAssembly(const Model& model, const AssemblyOptions& options, Assembly
       if (std::find(onto.begin(), onto.end(), other) == onto.end())
       {
         onto.push_back(other);
+      }
+    }
+    if (onto.empty() && step.direction.norm() > 0.0)
+    {
+      // A part with no contacts (a dowel joint forming added): into the
+      // parts in place whose boxes meet its own.
+      for (int q = 0; q < n; ++q)
+      {
+        if (placed[q] && std::find(step.parts.begin(), step.parts.end(), q) == step.parts.end())
+        {
+          for (int p : step.parts)
+          {
+            if (boxes[p].inflated(sweep.tolerance).intersects(boxes[q]) &&
+              std::find(onto.begin(), onto.end(), q) == onto.end())
+            {
+              onto.push_back(q);
+            }
+          }
+        }
+      }
+      if (!onto.empty())
+      {
+        types[step.parts.size() == 1 && model.parts[step.part].name.rfind("dowel", 0) == 0 ? "dowel hole"
+                                                                                            : "resting"] = 1;
       }
     }
     std::ostringstream s;

@@ -15,9 +15,11 @@
 // joint forming added are parts like the others: a dowel in both parts holds
 // them until one slides off it along its axis.
 //
-// Where no part can leave alone, a part and what holds it leave together,
-// grown part by part (the next part that blocks the group) up to a bound: a
-// subassembly, such as a seat frame whose slats are tenoned into two rails.
+// Where no part can leave alone, the members split from one part of the
+// design leave together, or a part and what holds it: for one direction at
+// a time, the part grown by each part that blocks the group along it, up to
+// a bound: a subassembly, such as a chair's front frame (its legs, apron and
+// stretcher slide forward off the side aprons' tenons together).
 // Its own order is found the same way, on its own.
 //
 // The assembly order is the reverse: the last part left is the base, and
@@ -74,11 +76,11 @@ struct AssemblyOptions
   // The most moves tried in all (each a sweep): the search stops there and
   // names what it could not take apart, rather than run for minutes on a
   // large piece that has no order.
-  int maximumMoves = 1500;
+  int maximumMoves = 2500;
   // The most parts of a subassembly: where no part can leave alone, a part
   // and the parts that hold it leave together (a frame put together first),
   // up to this many.
-  int maximumSubassembly = 6;
+  int maximumSubassembly = 10;
 };
 
 // Plans the assembly of an analysed (best: formed) model.

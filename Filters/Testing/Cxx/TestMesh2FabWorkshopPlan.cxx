@@ -104,6 +104,19 @@ int TestMesh2FabWorkshopPlan(int, char*[])
     }
   }
   M2F_CHECK(plan->GetStability()->GetNumberOfRows() >= 2); // tilting and the sitter
+  // It goes together as a woodworker would: the front frame (legs, apron,
+  // stretcher) glued up on its own, then slid onto the side aprons' tenons.
+  assembly = plan->GetAssembly();
+  M2F_CHECK(assembly->GetFieldData()->GetArray("Complete")->GetComponent(0, 0) == 1.0);
+  M2F_CHECK(assembly->GetNumberOfRows() == parts->GetNumberOfRows() + 1); // and the subassembly's move
+  bool frame = false;
+  for (vtkIdType r = 0; r < assembly->GetNumberOfRows(); ++r)
+  {
+    const std::string text = assembly->GetValueByName(r, "Instruction").ToString();
+    frame = frame || (text.rfind("Subassembly 1 in place: Move the subassembly of ", 0) == 0 &&
+                       text.find("'front_apron'") != std::string::npos);
+  }
+  M2F_CHECK(frame);
 
   // Bad input: a catalogue that cannot be read, a model not analysed.
   std::string error;
