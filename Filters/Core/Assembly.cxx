@@ -321,6 +321,17 @@ bool takeApart(const Model& model, const Sweep& sweep, const std::vector<int>& o
       aborted = true;
       return false;
     }
+    // The group taken off along d.
+    auto take = [&](const std::vector<int>& group, const Eigen::Vector3d& d)
+    {
+      removed.push_back(Removal{ group, d });
+      for (int q : group)
+      {
+        present[q] = 0;
+      }
+      left -= static_cast<int>(group.size());
+      return true;
+    };
     // A group leaves when some direction is free; the first part that
     // blocks it otherwise.
     auto tryGroup = [&](const std::vector<int>& group, int& blocker)
@@ -350,16 +361,9 @@ bool takeApart(const Model& model, const Sweep& sweep, const std::vector<int>& o
           return false;
         }
         int by = -1;
-        const bool ok = sweep.free(group, d, others, by);
-        if (ok)
+        if (sweep.free(group, d, others, by))
         {
-          removed.push_back(Removal{ group, d });
-          for (int q : group)
-          {
-            present[q] = 0;
-          }
-          left -= static_cast<int>(group.size());
-          return true;
+          return take(group, d);
         }
         if (blocker < 0)
         {
@@ -402,13 +406,7 @@ bool takeApart(const Model& model, const Sweep& sweep, const std::vector<int>& o
           int blocker = -1;
           if (sweep.free(group, d, others, blocker))
           {
-            removed.push_back(Removal{ group, d });
-            for (int q : group)
-            {
-              present[q] = 0;
-            }
-            left -= static_cast<int>(group.size());
-            return true;
+            return take(group, d);
           }
           if (blocker < 0)
           {
