@@ -798,15 +798,22 @@ std::vector<Eigen::Vector3d> explodedOffsets(const Model& model, const AssemblyP
   for (std::size_t s = 0; s < plan.steps.size(); ++s)
   {
     const AssemblyStep& step = plan.steps[s];
-    // It follows the part placed last among those it is put onto.
+    // It follows the part, among those it is put onto, that stays nearest
+    // its place (the latest of them on a tie): a seat put onto the legs and
+    // the aprons rises over the frame, not over whichever leg went in last.
     int parent = -1;
     for (int c : step.contacts)
     {
       const Contact& k = model.contacts[c];
       for (int other : { k.parts[0], k.parts[1] })
       {
-        if (std::find(step.parts.begin(), step.parts.end(), other) == step.parts.end() && rank[other] >= 0 &&
-          (parent < 0 || rank[other] > rank[parent]))
+        if (std::find(step.parts.begin(), step.parts.end(), other) != step.parts.end() || rank[other] < 0)
+        {
+          continue;
+        }
+        const double mine = offsets[other].norm();
+        const double best = parent >= 0 ? offsets[parent].norm() : 0.0;
+        if (parent < 0 || mine < best - 1e-9 * size || (mine <= best + 1e-9 * size && rank[other] > rank[parent]))
         {
           parent = other;
         }

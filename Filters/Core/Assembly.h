@@ -92,8 +92,8 @@ Status planAssembly(const Model& model,
 
 // Each part's offset in an exploded view (model units): along the reverse of
 // the way it moves into place, by `fraction` of the model's size, and the
-// offsets of the parts it was put onto added, so that a part follows what it
-// sits on.
+// offset of the part it was put onto added (of those, the one exploded
+// least), so that a part follows what it sits on.
 std::vector<Eigen::Vector3d> explodedOffsets(const Model& model, const AssemblyPlan& plan, double fraction = 0.25);
 
 // "+X", "-Z", or the direction's components where it is not along an axis.
