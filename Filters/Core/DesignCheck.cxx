@@ -6,10 +6,13 @@
 #include "JointForming.h"
 #include "MeshIndex.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <map>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <random>
 #include <set>
@@ -38,6 +41,86 @@ void wholeMesh(const Model& model, Eigen::MatrixX3d& vertices, Eigen::MatrixX3i&
     v += p.vertices.rows();
     f += p.faces.rows();
   }
+}
+
+// The lowest point of a mesh's surface (its height along `up` less `floor`)
+// over the disc of `radius` about `centre` in the plane across `up`: exact
+// over each triangle, whose height is linear on the convex piece the disc
+// cuts from it (its lowest is at a corner inside the disc, where an edge
+// leaves the disc, or where the disc's rim is lowest inside the triangle).
+// Infinity where no triangle reaches into the disc.
+double lowestOverDisc(const Eigen::MatrixX3d& vertices,
+  const Eigen::MatrixX3i& faces,
+  const Eigen::Vector3d& up,
+  double floor,
+  const Eigen::Vector3d& centre,
+  double radius)
+{
+  const Eigen::Vector3d u = up.unitOrthogonal(), w = up.cross(u);
+  const Eigen::Vector2d f(centre.dot(u), centre.dot(w));
+  const double r2 = radius * radius;
+  double lowest = std::numeric_limits<double>::infinity();
+  for (Eigen::Index t = 0; t < faces.rows(); ++t)
+  {
+    std::array<Eigen::Vector2d, 3> q;
+    std::array<double, 3> h;
+    Eigen::Vector2d lo = Eigen::Vector2d::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+    for (int k = 0; k < 3; ++k)
+    {
+      const Eigen::Vector3d x = vertices.row(faces(t, k)).transpose();
+      q[k] = Eigen::Vector2d(x.dot(u), x.dot(w)) - f;
+      h[k] = x.dot(up) - floor;
+      lo = lo.cwiseMin(q[k]);
+      hi = hi.cwiseMax(q[k]);
+    }
+    if ((lo.array() > radius).any() || (hi.array() < -radius).any() ||
+      *std::min_element(h.begin(), h.end()) >= lowest)
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const Eigen::Vector2d& a = q[k];
+      const Eigen::Vector2d d = q[(k + 1) % 3] - a;
+      if (a.squaredNorm() <= r2)
+      {
+        lowest = std::min(lowest, h[k]);
+      }
+      // Where the edge crosses the rim: |a + s d|^2 = r^2.
+      const double A = d.squaredNorm(), B = a.dot(d), C = a.squaredNorm() - r2;
+      const double disc = B * B - A * C;
+      if (A > 0.0 && disc >= 0.0)
+      {
+        for (double s : { (-B - std::sqrt(disc)) / A, (-B + std::sqrt(disc)) / A })
+        {
+          if (s >= 0.0 && s <= 1.0)
+          {
+            lowest = std::min(lowest, h[k] + s * (h[(k + 1) % 3] - h[k]));
+          }
+        }
+      }
+    }
+    // Inside the triangle: its height's planar gradient says where on the
+    // disc it is lowest (the centre where the triangle is level).
+    const Eigen::Vector2d e1 = q[1] - q[0], e2 = q[2] - q[0];
+    const double det = e1.x() * e2.y() - e1.y() * e2.x();
+    if (std::abs(det) <= 1e-14 * (e1.squaredNorm() + e2.squaredNorm()))
+    {
+      continue; // seen edge-on from above: its edges said all
+    }
+    // h(p) = h0 + g . (p - q0), with g from the two edges.
+    const Eigen::Vector2d g((e2.y() * (h[1] - h[0]) - e1.y() * (h[2] - h[0])) / det,
+      (e1.x() * (h[2] - h[0]) - e2.x() * (h[1] - h[0])) / det);
+    const Eigen::Vector2d p = g.squaredNorm() > 0.0 ? Eigen::Vector2d(-radius * g.normalized())
+                                                   : Eigen::Vector2d::Zero();
+    const Eigen::Vector2d x = p - q[0];
+    const double b1 = (x.x() * e2.y() - x.y() * e2.x()) / det, b2 = (e1.x() * x.y() - e1.y() * x.x()) / det;
+    if (b1 >= 0.0 && b2 >= 0.0 && b1 + b2 <= 1.0)
+    {
+      lowest = std::min(lowest, h[0] + g.dot(x));
+    }
+  }
+  return lowest;
 }
 
 double percentile95(std::vector<double>& values)
@@ -208,9 +291,9 @@ Status checkDesign(const Model& input,
     return Status::aborted();
   }
   Eigen::MatrixX3d iv, ov;
-  Eigen::MatrixX3i unused;
+  Eigen::MatrixX3i unused, of;
   wholeMesh(input, iv, unused);
-  wholeMesh(output, ov, unused);
+  wholeMesh(output, ov, of);
   const AlignedBox ib = boundingBox(iv), ob = boundingBox(ov);
   for (int k = 0; k < 3; ++k)
   {
@@ -226,7 +309,7 @@ Status checkDesign(const Model& input,
   result.floorDepth =
     height > 0.0 ? std::max(0.0, ih.minCoeff() - oh.minCoeff()) / height : 0.0;
   // The feet: each input part with points on the input's floor stands where
-  // the centre of those points is; the output must have points on its own
+  // the centre of those points is; the output's surface must reach its own
   // floor near there.
   if (height > 0.0)
   {
@@ -282,15 +365,9 @@ Status checkDesign(const Model& input,
       for (const auto& [root, centre] : centres)
       {
         const Eigen::Vector3d foot = centre.first / centre.second;
-        double lowest = std::numeric_limits<double>::infinity();
-        for (Eigen::Index v = 0; v < ov.rows(); ++v)
-        {
-          const Eigen::Vector3d x = ov.row(v).transpose();
-          if ((planar(x) - foot).norm() <= radius)
-          {
-            lowest = std::min(lowest, x.dot(result.up) - outFloor);
-          }
-        }
+        // The output's surface over the foot, not only its corners: a
+        // replaced leg's few vertices may all lie off the foot's disc.
+        const double lowest = lowestOverDisc(ov, of, result.up, outFloor, foot, radius);
         if (lowest > tolerance)
         {
           lifted = true;

@@ -101,6 +101,46 @@ TEST(DesignCheck, ALegPushedIntoTheTopInterferes)
   EXPECT_FALSE(r.passed());
 }
 
+// A bench of two side panels on their long edges under a seat, meshed
+// finely in the input and as bare boxes in the output: each panel stands
+// on one long foot in the middle of its edge, where the box has no corner,
+// and the output still stands on it (its surface is there, not its vertices).
+TEST(DesignCheck, APanelMeshedCoarselyStillStandsOnItsFoot)
+{
+  auto bench = [](int levels) {
+    Model model;
+    for (double x : { 0.0, 0.98 })
+    {
+      Part side = testing::boxPart(x == 0.0 ? "left" : "right", Eigen::Vector3d(x, 0.0, 0.0),
+        Eigen::Vector3d(x + 0.02, 0.8, 0.42));
+      TriangleMesh mesh{ side.vertices, side.faces };
+      mesh = subdivided(mesh, levels);
+      side.vertices = mesh.vertices;
+      side.faces = mesh.faces;
+      model.parts.push_back(side);
+    }
+    model.parts.push_back(
+      testing::boxPart("seat", Eigen::Vector3d(0.0, 0.0, 0.42), Eigen::Vector3d(1.0, 0.8, 0.45)));
+    model.up = Eigen::Vector3d::UnitZ();
+    Warnings warnings;
+    EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+    return model;
+  };
+  const Model fine = bench(4), coarse = bench(0);
+  ASSERT_EQ(coarse.parts[0].vertices.rows(), 8);
+  const DesignCheckResult r = check(fine, coarse);
+  EXPECT_TRUE(r.liftedFeet.empty());
+  EXPECT_DOUBLE_EQ(r.feetLift, 0.0);
+  EXPECT_TRUE(r.floorKept);
+  // Raised 10 mm, the left panel no longer stands: by that much over the height.
+  Model raised = coarse;
+  move(raised.parts[0], Eigen::Vector3d(0.0, 0.0, 0.01));
+  raised.parts[0].vertices.col(2).array() = raised.parts[0].vertices.col(2).array().min(0.42);
+  const DesignCheckResult lifted = check(fine, raised);
+  EXPECT_EQ(lifted.liftedFeet, std::vector<int>{ 0 });
+  EXPECT_NEAR(lifted.feetLift, 0.01 / 0.45, 1e-9);
+}
+
 TEST(DesignCheck, ALegMovedAwayFloats)
 {
   const Model table = analysedTable();
