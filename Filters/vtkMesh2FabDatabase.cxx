@@ -3,9 +3,12 @@
 #include "vtkMesh2FabModel.h"
 #include "vtkMesh2FabPartReader.h"
 
+#include "BinaryFile.h"
 #include "Furniture.h"
+#include "ModelFile.h"
 #include "PartAnalysis.h"
 #include "TagFile.h"
+#include "Training.h"
 
 #include "vtkCallbackCommand.h"
 #include "vtkCommand.h"
@@ -27,6 +30,7 @@
 #include <filesystem>
 #include <stdlib.h>
 #include <sys/stat.h>
+#include <utime.h>
 
 #include <algorithm>
 #include <array>
@@ -44,6 +48,9 @@ namespace mesh2fab
 
 namespace
 {
+// The largest index (.vtpc) file read: VTK allocates up to its entries' indices.
+constexpr long long largestDatabaseIndex = 64ll << 20;
+
 // Collects the messages a VTK object reports.
 class Messages : public vtkCommand
 {
@@ -127,16 +134,15 @@ bool ReadDatabaseFile(const std::string& fileName,
   // whose indices count its own entries (VTK allocates up to the largest).
   {
     struct stat info;
-    constexpr long long largestIndex = 64ll << 20;
     if (stat(fileName.c_str(), &info) != 0 || !S_ISREG(info.st_mode))
     {
       error = "the database '" + fileName + "' is not a regular file";
       return false;
     }
-    if (static_cast<long long>(info.st_size) > largestIndex)
+    if (static_cast<long long>(info.st_size) > largestDatabaseIndex)
     {
       error = "the database '" + fileName + "' is " + std::to_string(info.st_size) +
-        " bytes, more than an index file can be (" + std::to_string(largestIndex) + ")";
+        " bytes, more than an index file can be (" + std::to_string(largestDatabaseIndex) + ")";
       return false;
     }
     std::ifstream in(fileName);
@@ -397,6 +403,107 @@ std::map<std::string, std::shared_ptr<const std::vector<Model>>>& modelsByIdenti
   return cache;
 }
 
+// What a database file's converted models are cached under: its path, the
+// size and modification time (to the nanosecond) of the index and of every
+// piece it names, and the version of the conversion. Empty where the index
+// cannot be read (the file is then read as it is, and its errors reported).
+std::string databaseFileKey(const std::string& path)
+{
+  const std::string full = vtksys::SystemTools::CollapseFullPath(path);
+  struct stat index;
+  if (stat(full.c_str(), &index) != 0 || !S_ISREG(index.st_mode) || index.st_size > largestDatabaseIndex)
+  {
+    return std::string(); // not an index file: ReadDatabaseFile says why
+  }
+  std::ifstream in(full);
+  if (!in)
+  {
+    return std::string();
+  }
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ostringstream key;
+  key << "models 1|" << full;
+  auto stamp = [&key](const std::string& file) {
+    struct stat info;
+    if (stat(file.c_str(), &info) != 0)
+    {
+      return false;
+    }
+    key << "|" << info.st_size << ":" << info.st_mtim.tv_sec << "." << info.st_mtim.tv_nsec;
+    return true;
+  };
+  if (!stamp(full))
+  {
+    return std::string();
+  }
+  const std::string folder = vtksys::SystemTools::GetFilenamePath(full);
+  for (std::size_t at = text.find("file=\""); at != std::string::npos; at = text.find("file=\"", at + 1))
+  {
+    const std::size_t begin = at + 6;
+    const std::size_t end = text.find('"', begin);
+    if (end == std::string::npos)
+    {
+      return std::string();
+    }
+    const std::string piece = text.substr(begin, end - begin);
+    if (!stamp(vtksys::SystemTools::FileIsFullPath(piece) ? piece : folder + "/" + piece))
+    {
+      return std::string();
+    }
+  }
+  return key.str();
+}
+
+// The models of a database file: from the binary cache in `cacheDirectory`
+// where it holds them for this very file, else read and converted, and
+// cached for the next process.
+bool ModelsOfDatabaseFile(const std::string& path,
+  const std::string& cacheDirectory,
+  std::vector<Model>& models,
+  std::string& error,
+  Warnings& warnings)
+{
+  const std::string key = cacheDirectory.empty() ? std::string() : databaseFileKey(path);
+  std::string cached;
+  if (!key.empty())
+  {
+    Hasher h;
+    h.text(key);
+    std::ostringstream name;
+    name << cacheDirectory << "/models-" << std::hex << h.value << ".bin";
+    cached = name.str();
+    struct stat info;
+    if (stat(cached.c_str(), &info) == 0)
+    {
+      const Status status = loadModels(cached, key, models);
+      if (status)
+      {
+        utime(cached.c_str(), nullptr); // pruning keeps the most recently used
+        return true;
+      }
+      warnings.push_back("database cache refused: " + status.message() + "; read again and rewritten");
+    }
+  }
+  vtkSmartPointer<vtkPartitionedDataSetCollection> file;
+  if (!ReadDatabaseFile(path, file, error) || !ModelsFromDatabase(file, models, error, warnings))
+  {
+    return false;
+  }
+  if (!cached.empty())
+  {
+    if (!makeDirectories(cacheDirectory) || !saveModels(models, key, cached).ok())
+    {
+      warnings.push_back("cannot write the database cache in '" + cacheDirectory +
+        "': the database will be read again in the next session");
+    }
+    else
+    {
+      pruneTrainingCache(cacheDirectory, maximumCacheFiles);
+    }
+  }
+  return true;
+}
+
 std::string trim(const std::string& s)
 {
   const auto begin = s.find_first_not_of(" \t\r\n");
@@ -448,18 +555,13 @@ bool DatabaseFor(vtkDataObject* connected,
   }
   if (!all)
   {
-    vtkSmartPointer<vtkPartitionedDataSetCollection> file;
-    vtkDataObject* source = connected;
-    if (!connected)
-    {
-      if (!ReadDatabaseFile(path, file, error))
-      {
-        return false;
-      }
-      source = file;
-    }
     auto models = std::make_shared<std::vector<Model>>();
-    if (!ModelsFromDatabase(source, *models, error, warnings))
+    if (connected ? !ModelsFromDatabase(connected, *models, error, warnings)
+                  : !ModelsOfDatabaseFile(path,
+                      cacheDirectory.empty() ? defaultCacheDirectory() : cacheDirectory,
+                      *models,
+                      error,
+                      warnings))
     {
       return false;
     }

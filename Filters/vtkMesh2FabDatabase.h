@@ -105,9 +105,11 @@ struct DatabaseHandle
 // The database a data-driven filter uses: the one connected to its database
 // input, or the default database when `connected` is null, restricted to
 // `subset`. Reading happens once per input (cached by the input's identity and
-// modification time, or the default file's path, size and time); training once
-// per content (in memory, and on disk in `cacheDirectory`, empty for
-// defaultCacheDirectory()).
+// modification time, or the default file's path, size and time), and the
+// default file's models, once converted, are kept on disk in
+// `cacheDirectory` (empty for defaultCacheDirectory()) for the next process,
+// under the sizes and times of its index and pieces; training once per
+// content (in memory, and on disk in the same folder).
 bool DatabaseFor(vtkDataObject* connected,
   const std::string& cacheDirectory,
   const DatabaseSubset& subset,

@@ -13,7 +13,6 @@
 #include "vtkMesh2FabAngleOptimization.h"
 #include "vtkMesh2FabArrayNames.h"
 #include "vtkMesh2FabDatabase.h"
-#include "vtkMesh2FabDatabaseReader.h"
 #include "vtkMesh2FabDesignCheck.h"
 #include "vtkMesh2FabFabricationWriter.h"
 #include "Workshop.h"
@@ -482,17 +481,18 @@ int runAnalyze(const CommonOptions& given, Stage stage)
       model->GetFieldData()->GetArray(mesh2fab::arrays::ModelScale)->GetComponent(0, 0));
   }
   report["millimetres_per_unit"] = millimetresPerUnit;
+  // A database named here is found as the default one is, so that its
+  // models come from the disk cache where an earlier run converted them
+  // (its errors are the stages': missing, damaged, not a database).
+  if (!options.database.empty())
+  {
+    setenv("MESH2FAB_DATABASE", vtksys::SystemTools::CollapseFullPath(options.database).c_str(), 1);
+    options.database.clear();
+  }
   vtkNew<vtkMesh2FabMaterialSuggestion> suggestion;
-  vtkNew<vtkMesh2FabDatabaseReader> database;
   if (suggest)
   {
     suggestion->SetInputConnection(analysis->GetOutputPort());
-    if (!options.database.empty())
-    {
-      database->SetFileName(options.database.c_str());
-      suggestion->SetInputConnection(1, database->GetOutputPort());
-      listener.watch(database);
-    }
     suggestion->SetFixedMaterials(options.fixed.c_str());
     // A tagged input keeps its materials; the others are suggested.
     suggestion->SetUseInputMaterials(stage == Stage::Reform);
@@ -507,15 +507,6 @@ int runAnalyze(const CommonOptions& given, Stage stage)
   if (stage == Stage::Reform)
   {
     reform->SetInputConnection(suggest ? suggestion->GetOutputPort() : analysis->GetOutputPort());
-    if (!options.database.empty())
-    {
-      if (!suggest)
-      {
-        database->SetFileName(options.database.c_str());
-        listener.watch(database);
-      }
-      reform->SetInputConnection(1, database->GetOutputPort());
-    }
     reform->SetTarget(options.to == "wood" ? vtkMesh2FabReform::TO_WOOD
         : options.to == "metal"            ? vtkMesh2FabReform::TO_METAL
                                            : vtkMesh2FabReform::FLIP);
@@ -541,10 +532,6 @@ int runAnalyze(const CommonOptions& given, Stage stage)
   if (stage == Stage::Reform && options.angles)
   {
     angles->SetInputConnection(reform->GetOutputPort());
-    if (!options.database.empty())
-    {
-      angles->SetInputConnection(1, database->GetOutputPort());
-    }
     angles->SetFeasibilityThreshold(options.angleThreshold);
     angles->SetUpAxis(options.up == "x" ? vtkMesh2FabAngleOptimization::UP_PLUS_X
         : options.up == "y"             ? vtkMesh2FabAngleOptimization::UP_PLUS_Y
@@ -589,10 +576,6 @@ int runAnalyze(const CommonOptions& given, Stage stage)
   if (stage == Stage::Reform)
   {
     joints->SetInputConnection(beforeJoints->GetOutputPort());
-    if (!options.database.empty())
-    {
-      joints->SetInputConnection(1, database->GetOutputPort());
-    }
     if (!listener.run(joints, "joint inference", "joints", report))
     {
       return ExitInternal;
@@ -704,8 +687,7 @@ int runAnalyze(const CommonOptions& given, Stage stage)
     {
       extraOutputs.push_back(file);
     }
-    report["database"] =
-      options.database.empty() ? mesh2fab::DefaultDatabasePath() : options.database;
+    report["database"] = mesh2fab::DefaultDatabasePath();
     // The design check: the result against the model given.
     if (options.check)
     {

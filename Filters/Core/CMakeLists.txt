@@ -5,6 +5,7 @@ set(mesh2fab_core_sources
   AngleOptimization.cxx
   Assembly.cxx
   BeliefPropagation.cxx
+  BinaryFile.cxx
   Fabrication.cxx
   Furniture.cxx
   Geometry.cxx
@@ -16,6 +17,7 @@ set(mesh2fab_core_sources
   MeshIndex.cxx
   MaterialSuggestion.cxx
   Model.cxx
+  ModelFile.cxx
   ObjParts.cxx
   Outline.cxx
   OrientedBoxFit.cxx
@@ -36,6 +38,7 @@ set(mesh2fab_core_headers
   AngleOptimization.h
   Assembly.h
   BeliefPropagation.h
+  BinaryFile.h
   DisjointSets.h
   Fabrication.h
   Furniture.h
@@ -47,6 +50,7 @@ set(mesh2fab_core_headers
   MeshIndex.h
   MaterialSuggestion.h
   Model.h
+  ModelFile.h
   ObjParts.h
   Outline.h
   OrientedBoxFit.h

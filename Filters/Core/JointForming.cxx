@@ -190,9 +190,47 @@ Mesh boxMesh(const Eigen::Vector3d& center,
   return mesh;
 }
 
+// The volume enclosed, from the corners' double approximations. PMP::volume
+// sums exact lazy numbers, and reading their sum as a double makes CGAL
+// evaluate the whole sum in rationals wherever the interval is wide (a
+// corefined solid, faces that cancel): most of the forming stage's time for
+// figures that are compared to a tolerance of a fraction of a percent.
 double volumeOf(const Mesh& mesh)
 {
-  return std::abs(CGAL::to_double(PMP::volume(mesh)));
+  if (mesh.is_empty())
+  {
+    return 0.0;
+  }
+  // The middle of each coordinate's interval: to_double would refine a
+  // coordinate near zero exactly, to_interval never does.
+  auto middle = [](const Kernel::FT& x) {
+    const std::pair<double, double> i = CGAL::to_interval(x);
+    return 0.5 * (i.first + i.second);
+  };
+  auto approx = [&](Mesh::Vertex_index v) {
+    const Point& p = mesh.point(v);
+    return Eigen::Vector3d(middle(p.x()), middle(p.y()), middle(p.z()));
+  };
+  const Eigen::Vector3d origin = approx(*mesh.vertices().begin());
+  double sixfold = 0.0;
+  for (const auto f : mesh.faces())
+  {
+    std::array<Eigen::Vector3d, 3> corner;
+    int k = 0;
+    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+    {
+      if (k < 3)
+      {
+        corner[static_cast<std::size_t>(k)] = approx(v) - origin;
+      }
+      ++k;
+    }
+    if (k == 3)
+    {
+      sixfold += corner[0].dot(corner[1].cross(corner[2]));
+    }
+  }
+  return std::abs(sixfold) / 6.0;
 }
 
 // A solid in double precision with a search tree, and points spread over its

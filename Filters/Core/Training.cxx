@@ -1,5 +1,6 @@
 #include "Training.h"
 
+#include "BinaryFile.h"
 #include "Geometry.h"
 
 #include <Eigen/SparseCore>
@@ -40,34 +41,6 @@ double TrainedDatabase::feasibility(Material material, double angle) const
   return histogram[static_cast<std::size_t>(bin)];
 }
 
-namespace
-{
-
-// FNV-1a over bytes.
-struct Hasher
-{
-  std::uint64_t value = 1469598103934665603ull;
-  void bytes(const void* data, std::size_t size)
-  {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i)
-    {
-      value = (value ^ p[i]) * 1099511628211ull;
-    }
-  }
-  template <class T>
-  void pod(const T& v)
-  {
-    bytes(&v, sizeof v);
-  }
-  void text(const std::string& s)
-  {
-    pod(s.size());
-    bytes(s.data(), s.size());
-  }
-};
-
-} // namespace
 
 std::string databaseKey(const std::vector<Model>& models, const TrainingOptions& options)
 {
@@ -424,75 +397,16 @@ Status trainDatabase(const std::vector<Model>& models,
 
 namespace
 {
-// Format 02: the payload is followed by its FNV-1a checksum (8 bytes).
+// The tag of the trained database's file (BinaryFile.h), with its version.
 constexpr char magic[8] = { 'M', '2', 'F', 'T', 'R', 'N', '0', '4' };
 
-struct Writer
-{
-  std::ostream& out;
-  template <class T>
-  void pod(const T& v)
-  {
-    out.write(reinterpret_cast<const char*>(&v), sizeof v);
-  }
-  void text(const std::string& s)
-  {
-    pod(static_cast<std::uint64_t>(s.size()));
-    out.write(s.data(), static_cast<std::streamsize>(s.size()));
-  }
-  void matrix(const Eigen::MatrixXd& m)
-  {
-    pod(static_cast<std::int64_t>(m.rows()));
-    pod(static_cast<std::int64_t>(m.cols()));
-    out.write(reinterpret_cast<const char*>(m.data()),
-      static_cast<std::streamsize>(sizeof(double) * m.size()));
-  }
-};
-
-struct Reader
-{
-  std::istream& in;
-  bool ok = true;
-  template <class T>
-  void pod(T& v)
-  {
-    ok = ok && static_cast<bool>(in.read(reinterpret_cast<char*>(&v), sizeof v));
-  }
-  void text(std::string& s)
-  {
-    std::uint64_t n = 0;
-    pod(n);
-    if (!ok || n > (1u << 20))
-    {
-      ok = false;
-      return;
-    }
-    s.resize(n);
-    ok = ok && static_cast<bool>(in.read(&s[0], static_cast<std::streamsize>(n)));
-  }
-  void matrix(Eigen::MatrixXd& m)
-  {
-    std::int64_t rows = 0, cols = 0;
-    pod(rows);
-    pod(cols);
-    if (!ok || rows < 0 || cols < 0 || rows * cols > (1 << 26))
-    {
-      ok = false;
-      return;
-    }
-    m.resize(rows, cols);
-    ok = ok &&
-      static_cast<bool>(in.read(reinterpret_cast<char*>(m.data()),
-        static_cast<std::streamsize>(sizeof(double) * m.size())));
-  }
-};
 } // namespace
 
 Status saveTrainedDatabase(const TrainedDatabase& t, const std::string& fileName)
 {
   std::ostringstream out(std::ios::binary);
   {
-    Writer w{ out };
+    BinaryWriter w{ out };
     w.text(t.key);
     w.pod(t.numberOfModels);
     w.pod(static_cast<std::uint64_t>(t.categories.size()));
@@ -548,72 +462,19 @@ Status saveTrainedDatabase(const TrainedDatabase& t, const std::string& fileName
     }
     w.pod(t.tableSimilarity);
   }
-  const std::string payload = out.str();
-  Hasher h;
-  h.bytes(payload.data(), payload.size());
-  // A temporary name of this writer's own (processes that train the same
-  // database at once each write their own file), moved into place in one step.
-  std::string temporary = fileName + ".XXXXXX";
-  const int descriptor = mkstemp(&temporary[0]);
-  if (descriptor < 0)
-  {
-    return Status::error("cannot write '" + fileName + "': " + std::strerror(errno));
-  }
-  close(descriptor);
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    file.write(magic, sizeof magic);
-    file.write(payload.data(), static_cast<std::streamsize>(payload.size()));
-    file.write(reinterpret_cast<const char*>(&h.value), sizeof h.value);
-    file.flush();
-    if (!file)
-    {
-      file.close();
-      std::remove(temporary.c_str());
-      return Status::error("cannot write '" + temporary + "'");
-    }
-  }
-  chmod(temporary.c_str(), 0644);
-  if (std::rename(temporary.c_str(), fileName.c_str()) != 0)
-  {
-    std::remove(temporary.c_str());
-    return Status::error("cannot move the cache file to '" + fileName + "'");
-  }
-  return Status::success();
+  return writeCheckedFile(fileName, magic, out.str());
 }
 
 Status loadTrainedDatabase(const std::string& fileName, TrainedDatabase& t)
 {
-  std::string bytes;
+  std::string payload;
+  const Status read = readCheckedFile(fileName, magic, "a trained database", payload);
+  if (!read)
   {
-    std::ifstream file(fileName, std::ios::binary);
-    if (!file)
-    {
-      return Status::error("cannot open '" + fileName + "'");
-    }
-    bytes.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
-    if (file.bad())
-    {
-      return Status::error("cannot read '" + fileName + "'");
-    }
+    return read;
   }
-  std::uint64_t stored = 0;
-  if (bytes.size() < sizeof magic + sizeof stored ||
-    std::memcmp(bytes.data(), magic, sizeof magic) != 0)
-  {
-    return Status::error("'" + fileName + "' is not a trained database of this version");
-  }
-  const std::size_t payloadSize = bytes.size() - sizeof magic - sizeof stored;
-  std::memcpy(&stored, bytes.data() + sizeof magic + payloadSize, sizeof stored);
-  Hasher h;
-  h.bytes(bytes.data() + sizeof magic, payloadSize);
-  if (h.value != stored)
-  {
-    return Status::error("'" + fileName + "' fails its checksum (damaged or changed)");
-  }
-  std::istringstream in(bytes.substr(sizeof magic, payloadSize), std::ios::binary);
   t = TrainedDatabase();
-  Reader r{ in };
+  BinaryReader r{ payload.data(), payload.size() };
   r.text(t.key);
   r.pod(t.numberOfModels);
   std::uint64_t n = 0;
@@ -758,31 +619,6 @@ std::map<std::string, std::shared_ptr<const TrainedDatabase>>& memoryCache()
   return cache;
 }
 
-// mkdir -p; false when the folder cannot be made.
-bool makeDirectories(const std::string& path)
-{
-  std::string partial;
-  std::stringstream parts(path);
-  std::string piece;
-  if (!path.empty() && path[0] == '/')
-  {
-    partial = "/";
-  }
-  while (std::getline(parts, piece, '/'))
-  {
-    if (piece.empty())
-    {
-      continue;
-    }
-    partial += piece + "/";
-    struct stat info;
-    if (stat(partial.c_str(), &info) != 0 && mkdir(partial.c_str(), 0755) != 0)
-    {
-      return false;
-    }
-  }
-  return true;
-}
 } // namespace
 
 void pruneTrainingCache(const std::string& cacheDirectory, int keep)
@@ -793,13 +629,16 @@ void pruneTrainingCache(const std::string& cacheDirectory, int keep)
     return;
   }
   // (modification time, name) of the cache's files; a writer's temporary
-  // (trained-KEY.bin.XXXXXX) older than an hour is a crashed writer's.
-  std::vector<std::pair<std::int64_t, std::string>> files;
+  // (trained-KEY.bin.XXXXXX, models-KEY.bin.XXXXXX) older than an hour is a crashed writer's.
+  std::vector<std::pair<std::int64_t, std::string>> trainedFiles, modelFiles;
   const std::int64_t now = static_cast<std::int64_t>(std::time(nullptr));
   while (const dirent* entry = readdir(dir))
   {
     const std::string name = entry->d_name;
-    if (name.rfind("trained-", 0) != 0)
+    const std::string kind = name.rfind("trained-", 0) == 0 ? "trained"
+      : name.rfind("models-", 0) == 0                       ? "models"
+                                                            : "";
+    if (kind.empty())
     {
       continue;
     }
@@ -813,7 +652,7 @@ void pruneTrainingCache(const std::string& cacheDirectory, int keep)
     const bool complete = name.size() > 4 && name.compare(name.size() - 4, 4, ".bin") == 0;
     if (complete)
     {
-      files.emplace_back(modified, path);
+      (kind == "trained" ? trainedFiles : modelFiles).emplace_back(modified, path);
     }
     else if (now - modified > 3600)
     {
@@ -821,10 +660,13 @@ void pruneTrainingCache(const std::string& cacheDirectory, int keep)
     }
   }
   closedir(dir);
-  std::sort(files.begin(), files.end(), std::greater<>());
-  for (std::size_t i = static_cast<std::size_t>(std::max(keep, 0)); i < files.size(); ++i)
+  for (auto* files : { &trainedFiles, &modelFiles })
   {
-    std::remove(files[i].second.c_str());
+    std::sort(files->begin(), files->end(), std::greater<>());
+    for (std::size_t i = static_cast<std::size_t>(std::max(keep, 0)); i < files->size(); ++i)
+    {
+      std::remove((*files)[i].second.c_str());
+    }
   }
 }
 

@@ -141,9 +141,10 @@ Status cachedTraining(const std::vector<Model>& models,
   Warnings& warnings);
 
 // The disk cache keeps the `keep` most recently used trained databases
-// (each is a few megabytes) and removes the rest, and writers' temporaries
-// left for over an hour. cachedTraining prunes to maximumCacheFiles after
-// each write.
+// (each is a few megabytes) and as many files of database models
+// (ModelFile.h, the size of the database's meshes), and removes the rest,
+// and writers' temporaries left for over an hour. cachedTraining prunes to
+// maximumCacheFiles after each write, and so does the models' cache.
 constexpr int maximumCacheFiles = 8;
 void pruneTrainingCache(const std::string& cacheDirectory, int keep);
 

@@ -391,6 +391,30 @@ check(code == 0 and "1 models, 6 parts (2 wood, 4 metal)" in text and "screw: 1"
 check("trained in" in text, "first info trains: %s" % text)
 code, text = run("database", "info", database, env=env)
 check(code == 0 and "training from cache" in text, "second info uses the cache: %s" % text)
+# A stage keeps the database's converted models in the same cache, under the
+# sizes and times of its files: used again, refused (and rewritten) when
+# damaged, and a rebuilt database gets a file of its own.
+cache = os.path.join(work, "cache")
+def model_files():
+    return sorted(f for f in os.listdir(cache) if f.startswith("models-") and f.endswith(".bin"))
+code, text = run("suggest", os.path.join(data, "ikea", "table_lack"), "--database", database,
+                 "--out", os.path.join(work, "c1"), "--no-picture", env=env)
+check(code == 0 and len(model_files()) == 1, "models cached: %d %s %s" % (code, text, model_files()))
+cached = os.path.join(cache, model_files()[0])
+good = open(cached, "rb").read()
+with open(cached, "wb") as f:
+    f.write(good[:len(good) // 2])
+code, text = run("suggest", os.path.join(data, "ikea", "table_lack"), "--database", database,
+                 "--out", os.path.join(work, "c2"), "--no-picture", env=env)
+check(code == 0 and "database cache refused" in text and open(cached, "rb").read() == good,
+      "damaged models cache: %d %s" % (code, text))
+check(open(os.path.join(work, "c1", "parts.csv")).read() == open(os.path.join(work, "c2", "parts.csv")).read(),
+      "same suggestion from the cache and from the file")
+code, text = run("database", "build", "--overwrite", "--out", database, folder)
+check(code == 0, "database rebuilt: %d %s" % (code, text))
+code, text = run("suggest", os.path.join(data, "ikea", "table_lack"), "--database", database,
+                 "--out", os.path.join(work, "c3"), "--no-picture", env=env)
+check(code == 0 and len(model_files()) == 2, "rebuilt database cached anew: %d %s %s" % (code, text, model_files()))
 # The angle histograms as a picture: a PNG of the chart's size.
 histograms = os.path.join(work, "angles.png")
 code, text = run("database", "info", database, "--picture", histograms, env=env)

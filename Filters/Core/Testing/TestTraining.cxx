@@ -1,5 +1,7 @@
-// Training of a database: k-means, histograms, pair tables, and the cache.
+// Training of a database: k-means, histograms, pair tables, and the cache
+// (trained databases and database models).
 #include "Furniture.h"
+#include "ModelFile.h"
 #include "PartAnalysis.h"
 #include "TestShapes.h"
 #include "Training.h"
@@ -375,6 +377,115 @@ TEST(Training, TheDiskCacheKeepsTheMostRecentlyUsedFiles)
   EXPECT_FALSE(exists(stale));
   EXPECT_TRUE(exists(fresh)); // a writer may be at work on it
   EXPECT_TRUE(exists(other)); // not the cache's
+
+  // Files of database models are kept by the same count, apart from the
+  // trained ones: three more of them leave the four trained files be.
+  for (int i = 0; i < 6; ++i)
+  {
+    const std::string name = folder + "/models-" + std::to_string(i) + ".bin";
+    writeBytes(name, "x");
+    utimbuf times{ now - (6 - i) * 60, now - (6 - i) * 60 };
+    utime(name.c_str(), &times);
+  }
+  pruneTrainingCache(folder, 4);
+  for (int i = 0; i < 10; ++i)
+  {
+    EXPECT_EQ(exists(folder + "/trained-" + std::to_string(i) + ".bin"), i >= 6) << i;
+  }
+  for (int i = 0; i < 6; ++i)
+  {
+    EXPECT_EQ(exists(folder + "/models-" + std::to_string(i) + ".bin"), i >= 2) << i;
+  }
+}
+
+// Every field the stages read, equal after the binary round trip.
+void expectSameModels(const std::vector<Model>& a, const std::vector<Model>& b)
+{
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t m = 0; m < a.size(); ++m)
+  {
+    const Model &x = a[m], &y = b[m];
+    ASSERT_EQ(x.parts.size(), y.parts.size());
+    for (std::size_t p = 0; p < x.parts.size(); ++p)
+    {
+      const Part &u = x.parts[p], &v = y.parts[p];
+      EXPECT_EQ(u.name, v.name);
+      EXPECT_EQ(u.vertices, v.vertices);
+      EXPECT_EQ(u.faces, v.faces);
+      EXPECT_EQ(u.material, v.material);
+      EXPECT_EQ(u.materialConfidence, v.materialConfidence);
+      EXPECT_EQ(u.box.center, v.box.center);
+      EXPECT_EQ(u.box.axes, v.box.axes);
+      EXPECT_EQ(u.box.extent, v.box.extent);
+      EXPECT_EQ(u.area, v.area);
+      EXPECT_EQ(u.areaRatio, v.areaRatio);
+      EXPECT_EQ(u.thickness, v.thickness);
+      EXPECT_EQ(u.shapeClass, v.shapeClass);
+      EXPECT_EQ(u.sourceModel, v.sourceModel);
+      EXPECT_EQ(u.sourcePart, v.sourcePart);
+    }
+    ASSERT_EQ(x.contacts.size(), y.contacts.size());
+    for (std::size_t c = 0; c < x.contacts.size(); ++c)
+    {
+      const Contact &u = x.contacts[c], &v = y.contacts[c];
+      EXPECT_EQ(u.parts, v.parts);
+      EXPECT_EQ(u.point, v.point);
+      EXPECT_EQ(u.distance, v.distance);
+      EXPECT_TRUE(u.angle == v.angle || (std::isnan(u.angle) && std::isnan(v.angle)));
+      EXPECT_EQ(u.jointType, v.jointType);
+      EXPECT_EQ(u.tenonPart, v.tenonPart);
+      EXPECT_EQ(u.mortisePart, v.mortisePart);
+    }
+    EXPECT_EQ(x.repetitions, y.repetitions);
+    EXPECT_EQ(x.brokenContacts.size(), y.brokenContacts.size());
+    EXPECT_EQ(x.scale, y.scale);
+    EXPECT_EQ(x.category, y.category);
+    EXPECT_EQ(x.analysed, y.analysed);
+    EXPECT_EQ(x.jointsInferred, y.jointsInferred);
+    EXPECT_EQ(x.anglesOptimized, y.anglesOptimized);
+    EXPECT_EQ(x.up, y.up);
+  }
+  EXPECT_EQ(databaseKey(a, TrainingOptions()), databaseKey(b, TrainingOptions()));
+}
+
+TEST(ModelFile, ModelsComeBackWholeAndADamagedOrForeignFileIsRefused)
+{
+  char pattern[] = "/tmp/mesh2fab-cache-XXXXXX";
+  const std::string folder = mkdtemp(pattern);
+  std::vector<Model> models = smallDatabase(1);
+  models[0].contacts[0].jointType = "dowel";
+  models[0].contacts[0].tenonPart = 1;
+  models[0].brokenContacts.push_back(models[0].contacts[0]);
+  models[1].up = Eigen::Vector3d::UnitY();
+  const std::string file = folder + "/models-test.bin";
+  ASSERT_TRUE(saveModels(models, "database A", file).ok());
+  std::vector<Model> loaded;
+  ASSERT_TRUE(loadModels(file, "database A", loaded).ok());
+  expectSameModels(models, loaded);
+
+  // Another database's file.
+  const Status foreign = loadModels(file, "database B", loaded);
+  EXPECT_FALSE(foreign.ok());
+  EXPECT_NE(foreign.message().find("another database"), std::string::npos) << foreign.message();
+  EXPECT_TRUE(loaded.empty());
+  // One byte of a vertex changed: the checksum fails.
+  const std::string good = readBytes(file);
+  std::string edited = good;
+  edited[good.size() / 2] = static_cast<char>(edited[good.size() / 2] ^ 0x10);
+  writeBytes(file, edited);
+  const Status damaged = loadModels(file, "database A", loaded);
+  EXPECT_FALSE(damaged.ok());
+  EXPECT_NE(damaged.message().find("checksum"), std::string::npos) << damaged.message();
+  // Cut short, empty, or of another kind (a trained database's tag).
+  writeBytes(file, good.substr(0, good.size() / 3));
+  EXPECT_FALSE(loadModels(file, "database A", loaded).ok());
+  writeBytes(file, "");
+  EXPECT_FALSE(loadModels(file, "database A", loaded).ok());
+  std::string other = good;
+  other[3] = 'T';
+  writeBytes(file, other);
+  EXPECT_FALSE(loadModels(file, "database A", loaded).ok());
+  EXPECT_FALSE(loadModels(folder + "/none.bin", "database A", loaded).ok());
 }
 
 } // namespace

@@ -1,0 +1,141 @@
+// The binary files of the disk cache (trained databases, database models):
+// an 8-byte tag naming the kind and its version, a payload, and the payload's
+// FNV-1a checksum. Written to a temporary of the writer's own and moved into
+// place in one step, so processes that write the same file at once never
+// share one, and a reader sees a whole file or none.
+#pragma once
+
+#include "Status.h"
+
+#include <Eigen/Core>
+
+#include <cstdint>
+#include <cstring>
+#include <ostream>
+#include <string>
+
+namespace mesh2fab
+{
+
+// FNV-1a over bytes.
+struct Hasher
+{
+  std::uint64_t value = 1469598103934665603ull;
+  void bytes(const void* data, std::size_t size)
+  {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i)
+    {
+      value = (value ^ p[i]) * 1099511628211ull;
+    }
+  }
+  template <class T>
+  void pod(const T& v)
+  {
+    bytes(&v, sizeof v);
+  }
+  void text(const std::string& s)
+  {
+    pod(s.size());
+    bytes(s.data(), s.size());
+  }
+};
+
+struct BinaryWriter
+{
+  std::ostream& out;
+  template <class T>
+  void pod(const T& v)
+  {
+    out.write(reinterpret_cast<const char*>(&v), sizeof v);
+  }
+  void raw(const void* data, std::size_t size)
+  {
+    out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
+  }
+  void text(const std::string& s)
+  {
+    pod(static_cast<std::uint64_t>(s.size()));
+    raw(s.data(), s.size());
+  }
+  // Any Eigen matrix of plain scalars, column-major with its shape.
+  template <class Matrix>
+  void matrix(const Matrix& m)
+  {
+    pod(static_cast<std::int64_t>(m.rows()));
+    pod(static_cast<std::int64_t>(m.cols()));
+    raw(m.data(), sizeof(typename Matrix::Scalar) * static_cast<std::size_t>(m.size()));
+  }
+};
+
+// Reads from memory; `ok` turns false at the first read past the end or of
+// an implausible size, and stays false.
+struct BinaryReader
+{
+  const char* data = nullptr;
+  std::size_t size = 0;
+  std::size_t at = 0;
+  bool ok = true;
+
+  bool raw(void* into, std::size_t n)
+  {
+    ok = ok && n <= size - at;
+    if (ok)
+    {
+      std::memcpy(into, data + at, n);
+      at += n;
+    }
+    return ok;
+  }
+  template <class T>
+  void pod(T& v)
+  {
+    raw(&v, sizeof v);
+  }
+  void text(std::string& s)
+  {
+    std::uint64_t n = 0;
+    pod(n);
+    if (!ok || n > (1u << 20) || n > size - at)
+    {
+      ok = false;
+      return;
+    }
+    s.assign(data + at, static_cast<std::size_t>(n));
+    at += static_cast<std::size_t>(n);
+  }
+  // A matrix written by BinaryWriter::matrix; a fixed dimension of the
+  // matrix type must match the file's.
+  template <class Matrix>
+  void matrix(Matrix& m, std::int64_t largest = (1 << 26))
+  {
+    std::int64_t rows = 0, cols = 0;
+    pod(rows);
+    pod(cols);
+    if (!ok || rows < 0 || cols < 0 || rows * cols > largest ||
+      (Matrix::RowsAtCompileTime != Eigen::Dynamic && rows != Matrix::RowsAtCompileTime) ||
+      (Matrix::ColsAtCompileTime != Eigen::Dynamic && cols != Matrix::ColsAtCompileTime))
+    {
+      ok = false;
+      return;
+    }
+    m.resize(rows, cols);
+    raw(m.data(), sizeof(typename Matrix::Scalar) * static_cast<std::size_t>(m.size()));
+  }
+};
+
+// Writes tag, payload and checksum to `fileName` through a temporary of its
+// own (mode 0644).
+Status writeCheckedFile(const std::string& fileName, const char (&tag)[8], const std::string& payload);
+
+// Reads a file written by writeCheckedFile into `payload` (without tag and
+// checksum). `what` names the kind in the messages ("a trained database").
+Status readCheckedFile(const std::string& fileName,
+  const char (&tag)[8],
+  const char* what,
+  std::string& payload);
+
+// mkdir -p; false when the folder cannot be made.
+bool makeDirectories(const std::string& path);
+
+} // namespace mesh2fab
