@@ -51,10 +51,18 @@ using Mesh = CGAL::Surface_mesh<Point>;
 namespace PMP = CGAL::Polygon_mesh_processing;
 
 // A part's triangles as a solid: coincident vertices merged, oriented to bound
-// its volume. False with the reason when it is not one.
+// its volume. False with the reason when it is not one. The part's corners
+// are doubles, so the checks (repair, orientation, self-intersection, the
+// volume bounded) run in the kernel of exact predicates over doubles, whose
+// answers on them are the exact kernel's, without its lazy rationals (two
+// triangles of one box face are coplanar, a case where every filter fails
+// and the exact kernel computes in rationals); only the solid found is made
+// exact, for the Boolean operations.
 bool toSolid(const Part& part, Mesh& mesh, std::string& reason)
 {
-  std::vector<Point> points;
+  using Fast = CGAL::Exact_predicates_inexact_constructions_kernel;
+  using FastMesh = CGAL::Surface_mesh<Fast::Point_3>;
+  std::vector<Fast::Point_3> points;
   points.reserve(static_cast<std::size_t>(part.vertices.rows()));
   for (Eigen::Index v = 0; v < part.vertices.rows(); ++v)
   {
@@ -79,24 +87,46 @@ bool toSolid(const Part& part, Mesh& mesh, std::string& reason)
     reason = "is not manifold";
     return false;
   }
-  mesh.clear();
-  PMP::polygon_soup_to_polygon_mesh(points, polygons, mesh);
-  if (!CGAL::is_closed(mesh))
+  FastMesh fast;
+  PMP::polygon_soup_to_polygon_mesh(points, polygons, fast);
+  if (!CGAL::is_closed(fast))
   {
     reason = "is not closed";
     return false;
   }
-  if (PMP::does_self_intersect(mesh))
+  if (PMP::does_self_intersect(fast))
   {
     reason = "intersects itself";
     return false;
   }
-  if (!PMP::does_bound_a_volume(mesh))
+  if (!PMP::does_bound_a_volume(fast))
   {
     reason = "does not bound a volume";
     return false;
   }
-  PMP::orient_to_bound_a_volume(mesh);
+  PMP::orient_to_bound_a_volume(fast);
+  // The same vertices and faces, in the same order, in the exact kernel.
+  mesh.clear();
+  mesh.reserve(fast.number_of_vertices(), fast.number_of_edges(), fast.number_of_faces());
+  std::vector<Mesh::Vertex_index> vertex(fast.num_vertices());
+  for (const auto v : fast.vertices())
+  {
+    const Fast::Point_3& p = fast.point(v);
+    vertex[static_cast<std::size_t>(v)] = mesh.add_vertex(Point(p.x(), p.y(), p.z()));
+  }
+  for (const auto f : fast.faces())
+  {
+    std::vector<Mesh::Vertex_index> corners;
+    for (const auto v : CGAL::vertices_around_face(fast.halfedge(f), fast))
+    {
+      corners.push_back(vertex[static_cast<std::size_t>(v)]);
+    }
+    if (mesh.add_face(corners) == Mesh::null_face())
+    {
+      reason = "is not manifold";
+      return false;
+    }
+  }
   return true;
 }
 
