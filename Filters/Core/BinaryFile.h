@@ -17,14 +17,22 @@
 namespace mesh2fab
 {
 
-// FNV-1a over bytes.
+// FNV-1a over 8-byte words (then the bytes left over): a checksum and a
+// key, not a cryptographic hash, at several bytes per cycle.
 struct Hasher
 {
   std::uint64_t value = 1469598103934665603ull;
   void bytes(const void* data, std::size_t size)
   {
     const auto* p = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i)
+    std::size_t i = 0;
+    for (; i + 8 <= size; i += 8)
+    {
+      std::uint64_t word;
+      std::memcpy(&word, p + i, 8);
+      value = (value ^ word) * 1099511628211ull;
+    }
+    for (; i < size; ++i)
     {
       value = (value ^ p[i]) * 1099511628211ull;
     }

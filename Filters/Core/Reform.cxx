@@ -843,11 +843,14 @@ std::vector<std::vector<int>> partMembers(const Part& part, bool frames)
 
 int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings)
 {
-  std::vector<Part> parts;
-  origin.clear();
-  int split = 0;
-  for (std::size_t i = 0; i < model.parts.size(); ++i)
-  {
+  // Each part on its own (in parallel): its members, or itself, and what
+  // it has to say; then all of them in the parts' order.
+  const std::size_t count = model.parts.size();
+  std::vector<std::vector<Part>> pieces(count);
+  std::vector<Warnings> said(count);
+  std::vector<char> wasSplit(count, 0);
+  auto one = [&](std::size_t i) {
+    std::vector<Part>& out = pieces[i];
     // Long triangles (a frame's side drawn as one polygon fanned across its
     // members) are bisected first, so that each face lies in one member.
     // A face whose pieces all go to one member stays whole.
@@ -932,7 +935,7 @@ int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings)
             std::ostringstream text;
             text << "part '" << given.name << "': a flat piece of no thickness (" << groups[g].size()
                  << " faces), " << distance << " from its members, is no member and is left out";
-            warnings->push_back(text.str());
+            said[i].push_back(text.str());
             dropped = true;
           }
           else
@@ -984,11 +987,10 @@ int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings)
     }
     if (groups.size() < 2 && !dropped)
     {
-      parts.push_back(given);
-      origin.push_back(static_cast<int>(i));
-      continue;
+      out.push_back(given);
+      return;
     }
-    ++split; // (or only cleared of a stray sheet: one member, the part's name)
+    wasSplit[i] = 1; // (or only cleared of a stray sheet: one member, the part's name)
     // Faces of no area (a stray, collapsed triangle) are no surface of any
     // member; left in, one would stretch its member's box to wherever it is.
     const double negligible = 1e-12 * box.extent.squaredNorm();
@@ -1021,8 +1023,24 @@ int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings)
       {
         member.vertices.row(id) = refined.vertices.row(v);
       }
-      parts.push_back(std::move(member));
+      out.push_back(std::move(member));
+    }
+  };
+  parallelFor(static_cast<int>(count), [&](int i) { one(static_cast<std::size_t>(i)); }, ProgressRange(ProgressCallback()));
+  std::vector<Part> parts;
+  origin.clear();
+  int split = 0;
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    for (Part& piece : pieces[i])
+    {
+      parts.push_back(std::move(piece));
       origin.push_back(static_cast<int>(i));
+    }
+    split += wasSplit[i];
+    if (warnings)
+    {
+      warnings->insert(warnings->end(), said[i].begin(), said[i].end());
     }
   }
   if (split > 0)

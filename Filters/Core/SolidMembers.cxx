@@ -103,6 +103,54 @@ struct Component
     outer += o.outer;
   }
 };
+// Whether every corner of the part lies on the inner side of every face's
+// plane (within `tolerance`), the faces turned as most of them are: a convex
+// solid, which is one member whatever its shape. Stops at the first corner
+// outside.
+bool isConvex(const Part& part, double tolerance)
+{
+  const Eigen::Index nf = part.faces.rows();
+  std::vector<Eigen::Vector3d> normal(static_cast<std::size_t>(nf));
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double area = 0.0;
+  for (Eigen::Index f = 0; f < nf; ++f)
+  {
+    const Eigen::Vector3d a = part.vertices.row(part.faces(f, 0)).transpose();
+    const Eigen::Vector3d b = part.vertices.row(part.faces(f, 1)).transpose();
+    const Eigen::Vector3d c = part.vertices.row(part.faces(f, 2)).transpose();
+    normal[static_cast<std::size_t>(f)] = (b - a).cross(c - a);
+    const double w = normal[static_cast<std::size_t>(f)].norm();
+    centre += w * (a + b + c) / 3.0;
+    area += w;
+  }
+  if (!(area > 0.0))
+  {
+    return false;
+  }
+  centre /= area; // inside a convex solid, whichever way its faces turn
+  for (Eigen::Index f = 0; f < nf; ++f)
+  {
+    const double length = normal[static_cast<std::size_t>(f)].norm();
+    if (length <= 0.0)
+    {
+      continue; // no plane
+    }
+    Eigen::Vector3d n = normal[static_cast<std::size_t>(f)] / length;
+    const Eigen::Vector3d a = part.vertices.row(part.faces(f, 0)).transpose();
+    if (n.dot(centre - a) > 0.0)
+    {
+      n = -n; // outward
+    }
+    for (Eigen::Index v = 0; v < part.vertices.rows(); ++v)
+    {
+      if (n.dot(part.vertices.row(v).transpose() - a) > tolerance)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
 } // namespace
 
 std::vector<std::vector<int>> solidFrameMembers(const Part& part)
@@ -118,6 +166,10 @@ std::vector<std::vector<int>> solidFrameMembers(const Part& part)
   if (!(box.extent[1] > 0.0) || !(box.extent[2] > 0.35 * box.extent[1]))
   {
     return none; // flat: skeletonFrameMembers' domain
+  }
+  if (nf <= 4096 && isConvex(part, 1e-6 * box.diagonal()))
+  {
+    return none; // a turned leg, a prism, a block: one member, without voxels
   }
   // The grid follows the model's axes when the part's box does (furniture is
   // drawn upright and square), else the box's.

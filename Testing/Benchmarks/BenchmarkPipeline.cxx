@@ -6,8 +6,12 @@
 // analysed, its materials suggested, reformed to metal, its angles optimized,
 // its joints inferred and formed, and its cut list, OBJ and STL files written.
 // The database is trained once beforehand (the filters cache the training).
-// With the path of the mesh2fab command line as argument, the same file is
-// also run through `mesh2fab reform` and its wall time printed.
+// With the path of the mesh2fab command line as argument, the chair and the
+// project's STEFAN chair (Data/ikea/chair_stefan) are also run as new
+// processes, as a user runs them: `mesh2fab analyze` and `mesh2fab reform
+// --to metal` (no picture, with and without the workshop plan), seven times
+// each, and the median wall times printed with reform's over analyze's
+// (the goal: reform under 1 s, at most 3 times analyze).
 //
 //   BenchmarkPipeline [path/to/mesh2fab]
 #include "AngleOptimization.h"
@@ -26,8 +30,10 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <algorithm>
 #include <fstream>
 #include <string>
+#include <vector>
 
 using namespace mesh2fab;
 
@@ -171,14 +177,37 @@ int main(int argc, char* argv[])
 
   if (argc > 1)
   {
-    const std::string command = std::string(argv[1]) + " reform " + input +
-      " --to metal --no-picture --overwrite --out " + (folder / "cli").string() + " > /dev/null";
-    start = Clock::now();
-    const int code = std::system(command.c_str());
-    std::printf("mesh2fab reform (a new process: VTK start-up, the database read and its cached "
-                "training loaded): %.3f s, exit %d\n",
-      since(start),
-      code);
+    // The median of seven runs of a command (its output thrown away).
+    auto median = [](const std::string& command) {
+      std::vector<double> times;
+      for (int run = 0; run < 7; ++run)
+      {
+        const auto begin = Clock::now();
+        if (std::system((command + " > /dev/null 2>&1").c_str()) != 0)
+        {
+          std::fprintf(stderr, "failed: %s\n", command.c_str());
+          std::exit(EXIT_FAILURE);
+        }
+        times.push_back(since(begin));
+      }
+      std::sort(times.begin(), times.end());
+      return times[times.size() / 2];
+    };
+    const std::string tool = argv[1];
+    const std::string out = (folder / "cli").string();
+    std::printf("\nnew processes (median of 7 wall times; VTK start-up, the database's models and "
+                "training loaded from the disk cache):\n");
+    std::printf("%-28s %10s %10s %10s %8s\n", "model", "analyze", "reform", "+workshop", "ratio");
+    for (const auto& [name, path] : { std::pair<std::string, std::string>{ "27-part armchair", input },
+           { "STEFAN chair (6 parts)", std::string(MESH2FAB_DATA_DIR) + "/ikea/chair_stefan" } })
+    {
+      const double analyze = median(tool + " analyze " + path + " --no-picture --overwrite --out " + out);
+      const double reform =
+        median(tool + " reform " + path + " --to metal --no-picture --no-workshop --overwrite --out " + out);
+      const double workshop = median(tool + " reform " + path + " --to metal --no-picture --overwrite --out " + out);
+      std::printf("%-28s %9.3fs %9.3fs %9.3fs %7.1fx\n", name.c_str(), analyze, reform, workshop, reform / analyze);
+    }
+    std::printf("(goal: reform under 1 s, at most 3x analyze)\n");
   }
   return EXIT_SUCCESS;
 }

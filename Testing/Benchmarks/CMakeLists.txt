@@ -36,6 +36,7 @@ add_test(NAME Mesh2Fab.Benchmark.AngleOptimizationRuns COMMAND BenchmarkAngleOpt
 add_executable(BenchmarkPipeline BenchmarkPipeline.cxx)
 target_link_libraries(BenchmarkPipeline PRIVATE Mesh2FabBenchmarkModels)
 target_compile_options(BenchmarkPipeline PRIVATE ${MESH2FAB_WARNING_FLAGS})
+target_compile_definitions(BenchmarkPipeline PRIVATE MESH2FAB_DATA_DIR="${PROJECT_SOURCE_DIR}/Data")
 add_test(NAME Mesh2Fab.Benchmark.PipelineRuns COMMAND BenchmarkPipeline)
 
 add_executable(BenchmarkManyParts BenchmarkManyParts.cxx)
