@@ -16,6 +16,7 @@
 #include <memory>
 #include <random>
 #include <set>
+#include <tuple>
 
 namespace mesh2fab
 {
@@ -308,9 +309,8 @@ Status checkDesign(const Model& input,
   const double height = ih.maxCoeff() - ih.minCoeff();
   result.floorDepth =
     height > 0.0 ? std::max(0.0, ih.minCoeff() - oh.minCoeff()) / height : 0.0;
-  // The feet: each input part with points on the input's floor stands where
-  // the centre of those points is; the output's surface must reach its own
-  // floor near there.
+  // The feet: each input part with points on the input's floor stands on
+  // them; the output's surface must reach its own floor near there.
   if (height > 0.0)
   {
     const double tolerance = options.floorTolerance * height;
@@ -353,21 +353,38 @@ Status checkDesign(const Model& input,
           }
         }
       }
-      std::map<int, std::pair<Eigen::Vector3d, int>> centres;
+      // Each foot in cells of the disc's radius across the floor, a point
+      // where the foot is in each (the mean of its ground points there): a
+      // long foot (a runner, a U-shaped base) has points along it, where
+      // its mean may lie off the part. The foot stands where the output
+      // reaches the floor over half of them (the lower median): a runner a little
+      // shorter still stands, one lifted off, or tipped up, does not.
+      const Eigen::Vector3d across = result.up.unitOrthogonal(), along = result.up.cross(across);
+      std::map<std::tuple<int, long long, long long>, std::pair<Eigen::Vector3d, int>> cells;
       for (std::size_t a = 0; a < ground.size(); ++a)
       {
-        auto& [sum, count] = centres.try_emplace(feet.find(static_cast<int>(a)), Eigen::Vector3d::Zero(), 0)
-                               .first->second;
+        const auto key = std::make_tuple(feet.find(static_cast<int>(a)),
+          static_cast<long long>(std::floor(ground[a].dot(across) / radius)),
+          static_cast<long long>(std::floor(ground[a].dot(along) / radius)));
+        auto& [sum, count] = cells.try_emplace(key, Eigen::Vector3d::Zero(), 0).first->second;
         sum += ground[a];
         ++count;
       }
-      bool lifted = false;
-      for (const auto& [root, centre] : centres)
+      std::map<int, std::vector<double>> lows; // per foot, over its cells
+      for (const auto& [key, cell] : cells)
       {
-        const Eigen::Vector3d foot = centre.first / centre.second;
-        // The output's surface over the foot, not only its corners: a
-        // replaced leg's few vertices may all lie off the foot's disc.
-        const double lowest = lowestOverDisc(ov, of, result.up, outFloor, foot, radius);
+        // The output's surface over the point, not only its corners: a
+        // replaced leg's few vertices may all lie off the disc.
+        lows[std::get<0>(key)].push_back(
+          lowestOverDisc(ov, of, result.up, outFloor, cell.first / cell.second, radius));
+      }
+      bool lifted = false;
+      for (auto& [root, low] : lows)
+      {
+        // The lower median: a foot of two cells stands on either.
+        const std::size_t middle = (low.size() - 1) / 2;
+        std::nth_element(low.begin(), low.begin() + static_cast<std::ptrdiff_t>(middle), low.end());
+        const double lowest = low[middle];
         if (lowest > tolerance)
         {
           lifted = true;

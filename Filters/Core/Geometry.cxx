@@ -549,6 +549,35 @@ double levelOnFloor(Eigen::MatrixX3d& vertices, const Eigen::Vector3d& axis, con
   return below;
 }
 
+double reachFloor(Eigen::MatrixX3d& vertices, const Eigen::Vector3d& axis, const Eigen::Vector3d& up,
+  double floorHeight, double largestGap)
+{
+  if (vertices.rows() == 0)
+  {
+    return 0.0;
+  }
+  const double c = axis.dot(up);
+  const double gap = (vertices * up).minCoeff() - floorHeight;
+  if (std::abs(c) < 0.5 || !(gap > 0.0) || gap > largestGap)
+  {
+    return 0.0;
+  }
+  const Eigen::Vector3d a = c > 0.0 ? axis : Eigen::Vector3d(-axis); // pointing up
+  const Eigen::VectorXd s = vertices * a;
+  const double top = s.maxCoeff(), bottom = s.minCoeff();
+  if (!(top > bottom))
+  {
+    return 0.0;
+  }
+  // Along the length, the bottom end by gap / cos, the top end not at all.
+  const double reach = gap / std::abs(c);
+  for (Eigen::Index v = 0; v < vertices.rows(); ++v)
+  {
+    vertices.row(v) -= (reach * (top - s[v]) / (top - bottom)) * a.transpose();
+  }
+  return gap;
+}
+
 bool isClosedSurface(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces)
 {
   if (faces.rows() == 0)

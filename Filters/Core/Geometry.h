@@ -144,6 +144,14 @@ void offsetSurface(Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, do
 double levelOnFloor(Eigen::MatrixX3d& vertices, const Eigen::Vector3d& axis, const Eigen::Vector3d& up,
   double floorHeight);
 
+// A part that runs up and down (its `axis` within 60 degrees of `up`) and
+// whose lowest point is above the floor by at most `largestGap` is
+// stretched down onto it, its top end staying where it is (a leg left short
+// by reform is made to reach the floor again). Returns the gap closed (0:
+// untouched: lying across, on the floor already, or too far above it).
+double reachFloor(Eigen::MatrixX3d& vertices, const Eigen::Vector3d& axis, const Eigen::Vector3d& up,
+  double floorHeight, double largestGap);
+
 // Whether a surface is closed: every edge (vertices welded by position)
 // bounds exactly two faces. False for no faces.
 bool isClosedSurface(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces);

@@ -4,6 +4,7 @@
 #include "DisjointSets.h"
 #include "Geometry.h"
 #include "Joints.h"
+#include "OrientedBoxFit.h"
 
 #include <CGAL/Gmpzf.h>
 #include <CGAL/QP_functions.h>
@@ -427,6 +428,8 @@ Status refineParts(Model& model,
   // leg grown to reach into the part above grows upwards, not through the
   // floor (the part above then trims it to butt); any other scaled part that
   // would reach below the floor (a leg standing on a runner) is lifted onto it.
+  // A standing part that the scaling lifts off the floor, and that runs up
+  // and down, is stretched back down onto it.
   const Eigen::Vector3d up = model.up.squaredNorm() > 0.0 ? Eigen::Vector3d(model.up.normalized()) : Eigen::Vector3d::Zero();
   double floor = std::numeric_limits<double>::infinity(), top = -floor;
   for (const Part& part : model.parts)
@@ -461,6 +464,14 @@ Status refineParts(Model& model,
     {
       part.vertices.rowwise() += lift * up.transpose();
       part.box.center += lift * up;
+    }
+    else if (standing && lift < 0.0 &&
+      reachFloor(part.vertices, part.box.axes.col(0), up, before, std::numeric_limits<double>::infinity()) > 0.0)
+    {
+      // Shrunk off the floor (a raked leg made slimmer about its centre
+      // lifts its lowest corner): its foot is stretched back down onto it,
+      // its top end staying in the joint above.
+      part.box = fitOrientedBox(part.vertices, OrientedBoxOptions());
     }
     report.refinedParts.push_back(p);
     report.scales.push_back(scale);

@@ -1813,9 +1813,32 @@ Status reformParts(Model& model,
   // Nothing below the floor: the solves keep the standing parts' lowest
   // points on it in the least-squares sense only, and a straight replacement
   // of a raked leg has a square end whose corner reaches below.
+  // And nothing that stood on it left above it: a standing leg that the
+  // solves left short of the floor (by at most reachFloorFraction of the
+  // height, within its stretch) is stretched down onto it, so that the
+  // piece stands on every foot it stood on, not on three and a gap.
   if (!standing.empty())
   {
     const double slack = 1e-4 * model.scale;
+    double top = -std::numeric_limits<double>::infinity();
+    for (const Part& part : model.parts)
+    {
+      if (part.vertices.rows() > 0)
+      {
+        top = std::max(top, (part.vertices * up).maxCoeff());
+      }
+    }
+    for (int i : standing)
+    {
+      const Part& original = model.parts[static_cast<std::size_t>(i)];
+      const double room = std::max(0.0, 1.0 + options.maxStretch - stretched[static_cast<std::size_t>(i)]) *
+        original.box.extent[0] * std::abs(original.box.axes.col(0).dot(up));
+      reachFloor(reformed.parts[static_cast<std::size_t>(i)].vertices,
+        original.box.axes.col(0),
+        up,
+        floorHeight,
+        std::min(options.reachFloorFraction * (top - floorHeight), room));
+    }
     for (int i = 0; i < n; ++i)
     {
       levelOnFloor(reformed.parts[static_cast<std::size_t>(i)].vertices,

@@ -90,6 +90,10 @@ struct ReformOptions
   // floor is one more contact of the solves that stretch (where the model
   // says which way is up). Off, as the paper: only the parts' contacts.
   bool keepFloor = true;
+  // With keepFloor, a standing part running up and down that the solves
+  // leave above the floor by at most this fraction of the model's height is
+  // stretched down onto it (0: never).
+  double reachFloorFraction = 0.05;
   // Design fitting: the labels belief propagation ranks highest and the
   // closest boxes, this many of each, are fitted and the closest to the
   // original surface taken (belief propagation's own choice unless another

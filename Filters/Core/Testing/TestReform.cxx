@@ -3,6 +3,7 @@
 #include "DesignCheck.h"
 #include "JointForming.h"
 #include "PartAnalysis.h"
+#include "Geometry.h"
 #include "Reform.h"
 #include "TestShapes.h"
 #include "Training.h"
@@ -133,6 +134,41 @@ TEST(ContactSolve, NothingIsLeftBelowTheFloor)
   EXPECT_NEAR(levelOnFloor(rail.vertices, Eigen::Vector3d::UnitX(), up, 0.0), 0.01, 1e-12);
   EXPECT_NEAR((rail.vertices * up).minCoeff(), 0.0, 1e-12);
   EXPECT_NEAR((rail.vertices * up).maxCoeff(), 0.04, 1e-12);
+}
+
+TEST(ContactSolve, ALegLeftShortReachesTheFloorAgain)
+{
+  // A leg 0.5 long raked 30 degrees, its lowest corner 0.01 above the floor:
+  // stretched down along its length onto it, its top end where it was. One
+  // farther up than allowed, and a bar lying across, are left alone.
+  const double angle = 30.0 * 3.14159265358979 / 180.0;
+  const Eigen::Vector3d axis(std::sin(angle), 0.0, std::cos(angle)), up(0.0, 0.0, 1.0);
+  Eigen::Affine3d pose = Eigen::Affine3d::Identity();
+  pose.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  pose.translation() = axis * 0.25;
+  TriangleMesh leg = transformed(makeBox(Eigen::Vector3d(0.04, 0.04, 0.5)), pose);
+  leg.vertices.rowwise() += (0.01 - (leg.vertices * up).minCoeff()) * up.transpose();
+  const TriangleMesh before = leg;
+  EXPECT_NEAR(reachFloor(leg.vertices, -axis, up, 0.0, 0.02), 0.01, 1e-12); // either way along
+  EXPECT_NEAR((leg.vertices * up).minCoeff(), 0.0, 1e-9);
+  const Eigen::VectorXd s0 = before.vertices * axis, s1 = leg.vertices * axis;
+  Eigen::Index top = 0;
+  s0.maxCoeff(&top);
+  EXPECT_LT((leg.vertices.row(top) - before.vertices.row(top)).norm(), 1e-12);
+  // Along the length only: the section is the same.
+  for (Eigen::Index v = 0; v < leg.vertices.rows(); ++v)
+  {
+    const Eigen::Vector3d d = (leg.vertices.row(v) - before.vertices.row(v)).transpose();
+    EXPECT_LT((d - d.dot(axis) * axis).norm(), 1e-12);
+  }
+  EXPECT_NEAR(s1.maxCoeff() - s1.minCoeff(), 0.5 + 0.01 / std::cos(angle), 1e-9);
+  EXPECT_EQ(reachFloor(leg.vertices, axis, up, 0.0, 0.02), 0.0); // on it now
+  TriangleMesh high = before;
+  high.vertices.rowwise() += Eigen::RowVector3d(0.0, 0.0, 0.05);
+  EXPECT_EQ(reachFloor(high.vertices, axis, up, 0.0, 0.02), 0.0);
+  TriangleMesh rail = transformed(makeBox(Eigen::Vector3d(0.5, 0.04, 0.04)),
+    Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, 0.03)));
+  EXPECT_EQ(reachFloor(rail.vertices, Eigen::Vector3d::UnitX(), up, 0.0, 0.02), 0.0);
 }
 
 TEST(ContactSolve, ALegPulledDownByTheTopShortensAboveTheFloor)
