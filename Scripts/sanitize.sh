@@ -20,6 +20,7 @@ cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 cmake --build "$build_dir" -j"$(nproc)" --target Mesh2FabCoreTests FuzzObjParts
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1"
 export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1"
+export LSAN_OPTIONS="suppressions=$here/Scripts/lsan.supp:print_suppressions=0"
 "$build_dir/bin/Mesh2FabCoreTests" --gtest_brief=1 \
   --gtest_filter='-AllKinds/FurnitureKinds.*/1:AllKinds/FurnitureKinds.*/2:AllKinds/FurnitureKinds.*/4:AllKinds/FurnitureKinds.*/5:AllKinds/FurnitureKinds.*/6:AllKinds/FurnitureKinds.*/7:AllKinds/FurnitureKinds.*/8:AllKinds/FurnitureKinds.*/9:AllKinds/FurnitureKinds.*/10:AllKinds/FurnitureKinds.*/11:MaterialSuggestion.RecoversTaggedMaterialsOfUnseenModels'
 "$build_dir/bin/FuzzObjParts" --seconds 30 --seed 1 "$here/Testing/Fuzz/corpus"

@@ -93,7 +93,7 @@ struct ReformOptions
   // With keepFloor, a standing part running up and down that the solves
   // leave above the floor by at most this fraction of the model's height is
   // stretched down onto it (0: never).
-  double reachFloorFraction = 0.05;
+  double reachFloorFraction = 0.10;
   // Design fitting: the labels belief propagation ranks highest and the
   // closest boxes, this many of each, are fitted and the closest to the
   // original surface taken (belief propagation's own choice unless another
