@@ -1,5 +1,6 @@
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(X11 REQUIRED)
 
 # Offscreen pictures, shared by the command line and the image tests.
 add_library(Mesh2FabPicture STATIC Picture.cxx Picture.h)
@@ -9,7 +10,8 @@ target_link_libraries(Mesh2FabPicture
   PUBLIC Mesh2Fab::Filters VTK::CommonCore VTK::CommonDataModel
   PRIVATE VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersGeometry VTK::IOImage
           VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
-          VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2)
+          VTK::ChartsCore VTK::ViewsContext2D VTK::RenderingContext2D VTK::RenderingContextOpenGL2
+          X11::X11)
 vtk_module_autoinit(TARGETS Mesh2FabPicture MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::RenderingContextOpenGL2)
 target_compile_options(Mesh2FabPicture PRIVATE ${MESH2FAB_WARNING_FLAGS})

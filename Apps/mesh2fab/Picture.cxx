@@ -36,8 +36,12 @@
 #include "vtkTubeFilter.h"
 #include "vtkWindowToImageFilter.h"
 
+#include <X11/Xlib.h>
+
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <thread>
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -74,12 +78,72 @@ vtkSmartPointer<vtkActor> graphActor(vtkPolyData* graph,
   actor->GetProperty()->SetColor(color[0], color[1], color[2]);
   return actor;
 }
+// The X display every picture is drawn in: opened once for the process and
+// held open to its end. An X server that resets when its last client
+// leaves (xvfb-run without -noreset, as two runs share it) cannot then reset
+// between two pictures or while VTK connects, which made VTK abort the
+// process; and a display that does not answer (tried for two seconds) is
+// said, where VTK would abort.
+struct SharedDisplay
+{
+  Display* display = nullptr;
+  std::string problem;
+  SharedDisplay()
+  {
+    const char* name = std::getenv("DISPLAY");
+    if (!name || !*name)
+    {
+      problem = "no X display to render in (DISPLAY is not set); run under xvfb-run -a";
+      return;
+    }
+    for (int attempt = 0; attempt < 20 && !display; ++attempt)
+    {
+      display = XOpenDisplay(name);
+      if (!display)
+      {
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      }
+    }
+    if (!display)
+    {
+      problem = std::string("cannot connect to the X display '") + name + "' (tried for 2 s)";
+    }
+  }
+  ~SharedDisplay()
+  {
+    if (display)
+    {
+      XCloseDisplay(display);
+    }
+  }
+  SharedDisplay(const SharedDisplay&) = delete;
+  SharedDisplay& operator=(const SharedDisplay&) = delete;
+};
+
+SharedDisplay& sharedDisplay()
+{
+  static SharedDisplay shared;
+  return shared;
+}
+
+// A new offscreen window on the shared display.
+void useSharedDisplay(vtkRenderWindow* window)
+{
+  if (Display* display = sharedDisplay().display)
+  {
+    window->SetDisplayId(display);
+  }
+}
 } // namespace
 
-bool CanRender()
+bool CanRender(std::string* problem)
 {
-  const char* display = std::getenv("DISPLAY");
-  return display && *display;
+  const SharedDisplay& shared = sharedDisplay();
+  if (problem)
+  {
+    *problem = shared.problem;
+  }
+  return shared.display != nullptr;
 }
 
 vtkSmartPointer<vtkRenderWindow> RenderModel(vtkPolyData* model,
@@ -209,6 +273,7 @@ vtkSmartPointer<vtkRenderWindow> RenderModel(vtkPolyData* model,
   else
   {
     window = vtkSmartPointer<vtkRenderWindow>::New();
+    useSharedDisplay(window);
     window->SetOffScreenRendering(1);
     window->SetMultiSamples(0);
   }
@@ -245,9 +310,9 @@ bool WritePicture(vtkPolyData* model,
   std::string& error,
   vtkRenderWindow* reuse)
 {
-  if (!CanRender())
+  if (!CanRender(&error))
   {
-    error = "no X display to render in (DISPLAY is not set); run under xvfb-run -a for a picture";
+    error += error.rfind("xvfb-run -a") != std::string::npos ? " for a picture" : "";
     return false;
   }
   auto window = RenderModel(model, graph, options, reuse);
@@ -263,9 +328,9 @@ bool WriteAssemblyPictures(vtkPolyData* model,
   std::vector<std::string>& files,
   std::string& error)
 {
-  if (!CanRender())
+  if (!CanRender(&error))
   {
-    error = "no X display to render in (DISPLAY is not set); run under xvfb-run -a for pictures";
+    error += error.rfind("xvfb-run -a") != std::string::npos ? " for pictures" : "";
     return false;
   }
   PictureOptions look = options;
@@ -274,6 +339,7 @@ bool WriteAssemblyPictures(vtkPolyData* model,
   look.markers = nullptr;
   // One window for every picture.
   vtkNew<vtkRenderWindow> window;
+  useSharedDisplay(window);
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
   if (!WritePicture(exploded, nullptr, look, folder + "/exploded.png", error, window))
@@ -388,9 +454,9 @@ bool WriteAngleHistograms(const std::array<std::vector<double>, 2>& histograms,
   const std::string& fileName,
   std::string& error)
 {
-  if (!CanRender())
+  if (!CanRender(&error))
   {
-    error = "no X display to render in (DISPLAY is not set); run under xvfb-run -a for a picture";
+    error += error.rfind("xvfb-run -a") != std::string::npos ? " for a picture" : "";
     return false;
   }
   const std::size_t bins = std::max(histograms[0].size(), histograms[1].size());
@@ -421,6 +487,7 @@ bool WriteAngleHistograms(const std::array<std::vector<double>, 2>& histograms,
     table->SetValue(row, 3, threshold);
   }
   vtkNew<vtkContextView> view;
+  useSharedDisplay(view->GetRenderWindow());
   view->GetRenderWindow()->SetOffScreenRendering(1);
   view->GetRenderWindow()->SetSize(900, 450);
   view->GetRenderer()->SetBackground(1.0, 1.0, 1.0);

@@ -47,8 +47,10 @@ vtkSmartPointer<vtkRenderWindow> RenderModel(vtkPolyData* model,
   const PictureOptions& options,
   vtkRenderWindow* reuse = nullptr);
 
-// Whether an X display is available to render in (VTK needs one here).
-bool CanRender();
+// Whether an X display is available to render in (VTK needs one here),
+// with what is wrong where it is not. The display is opened once, held for
+// the process, and every window of this file draws in it.
+bool CanRender(std::string* problem = nullptr);
 
 // Renders and writes a PNG (in `reuse` where given); returns false with a
 // message when it cannot.

@@ -39,6 +39,14 @@ check(report["parts"] == 6 and report["contacts"] > 0, "report: %s" % report)
 with open(os.path.join(out, "parts.csv")) as f:
     rows = f.read().splitlines()
 check(len(rows) == 7 and rows[0].startswith("part,name,material,length"), "parts.csv: %s" % rows[:2])
+# An X display that does not answer: the picture is left out and said, the
+# rest written (VTK alone would abort the process).
+gone = dict(os.environ)
+gone["DISPLAY"] = ":7531"
+code, text = run("analyze", chair, "--out", os.path.join(work, "nodisplay"), env=gone)
+check(code == 0 and "cannot connect to the X display ':7531'" in text and
+      not os.path.exists(os.path.join(work, "nodisplay", "model.png")) and
+      os.path.isfile(os.path.join(work, "nodisplay", "report.json")), "unanswering display: %d %s" % (code, text))
 
 # A non-empty output folder is not overwritten unless asked.
 before = {f: os.path.getmtime(os.path.join(out, f)) for f in os.listdir(out)}
