@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <limits>
 #include <array>
 #include <cmath>
 #include <map>
@@ -576,6 +577,84 @@ double reachFloor(Eigen::MatrixX3d& vertices, const Eigen::Vector3d& axis, const
     vertices.row(v) -= (reach * (top - s[v]) / (top - bottom)) * a.transpose();
   }
   return gap;
+}
+
+namespace
+{
+// The lowest height (along `up`) of the points in each end's tenth of the
+// length along `axis`, and where the ends are along it.
+struct EndHeights
+{
+  double low[2] = { std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() };
+  double from = 0.0, to = 0.0;
+};
+EndHeights endHeights(const Eigen::MatrixX3d& vertices, const Eigen::Vector3d& axis, const Eigen::Vector3d& up)
+{
+  EndHeights e;
+  const Eigen::VectorXd s = vertices * axis, h = vertices * up;
+  e.from = s.minCoeff();
+  e.to = s.maxCoeff();
+  const double reach = 0.1 * (e.to - e.from);
+  for (Eigen::Index v = 0; v < vertices.rows(); ++v)
+  {
+    if (s[v] <= e.from + reach)
+    {
+      e.low[0] = std::min(e.low[0], h[v]);
+    }
+    if (s[v] >= e.to - reach)
+    {
+      e.low[1] = std::min(e.low[1], h[v]);
+    }
+  }
+  return e;
+}
+} // namespace
+
+double settleOnFloor(Eigen::MatrixX3d& vertices,
+  const Eigen::MatrixX3d& original,
+  const Eigen::Vector3d& axis,
+  const Eigen::Vector3d& up,
+  double floorHeight,
+  double tolerance,
+  double largestGap)
+{
+  if (vertices.rows() == 0 || original.rows() == 0 || std::abs(axis.dot(up)) >= 0.5)
+  {
+    return 0.0;
+  }
+  // The axis across: its part along up taken out.
+  Eigen::Vector3d along = axis - axis.dot(up) * up;
+  if (!(along.norm() > 0.0))
+  {
+    return 0.0;
+  }
+  along.normalize();
+  const EndHeights now = endHeights(vertices, along, up), before = endHeights(original, along, up);
+  if (!(now.to > now.from))
+  {
+    return 0.0;
+  }
+  double drop[2] = { 0.0, 0.0 };
+  for (int k = 0; k < 2; ++k)
+  {
+    const bool stood = before.low[k] <= floorHeight + tolerance;
+    if (stood && now.low[k] > floorHeight + 1e-12)
+    {
+      drop[k] = now.low[k] - floorHeight;
+    }
+  }
+  const double largest = std::max(drop[0], drop[1]);
+  if (!(largest > tolerance * 1e-3) || largest > largestGap)
+  {
+    return 0.0;
+  }
+  const Eigen::VectorXd s = vertices * along;
+  for (Eigen::Index v = 0; v < vertices.rows(); ++v)
+  {
+    const double t = (s[v] - now.from) / (now.to - now.from);
+    vertices.row(v) -= ((1.0 - t) * drop[0] + t * drop[1]) * up.transpose();
+  }
+  return largest;
 }
 
 bool isClosedSurface(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces)

@@ -152,6 +152,22 @@ double levelOnFloor(Eigen::MatrixX3d& vertices, const Eigen::Vector3d& axis, con
 double reachFloor(Eigen::MatrixX3d& vertices, const Eigen::Vector3d& axis, const Eigen::Vector3d& up,
   double floorHeight, double largestGap);
 
+// A part lying across the floor (its `axis` more than 60 degrees from
+// `up`) whose ends stood on it in the `original` (the lowest point of each
+// end's tenth of the length within `tolerance` of `floorHeight`) and now
+// stand higher, by at most `largestGap`, is sheared down along `up`, each
+// point by the two ends' heights interpolated along the axis, so that both
+// ends stand again (a runner whose straight replacement tilts up at one
+// end). An end that did not stand is not moved. Returns the larger of the
+// two ends' drops (0: untouched).
+double settleOnFloor(Eigen::MatrixX3d& vertices,
+  const Eigen::MatrixX3d& original,
+  const Eigen::Vector3d& axis,
+  const Eigen::Vector3d& up,
+  double floorHeight,
+  double tolerance,
+  double largestGap);
+
 // Whether a surface is closed: every edge (vertices welded by position)
 // bounds exactly two faces. False for no faces.
 bool isClosedSurface(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces);

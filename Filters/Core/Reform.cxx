@@ -1815,8 +1815,10 @@ Status reformParts(Model& model,
   // of a raked leg has a square end whose corner reaches below.
   // And nothing that stood on it left above it: a standing leg that the
   // solves left short of the floor (by at most reachFloorFraction of the
-  // height, within its stretch) is stretched down onto it, so that the
-  // piece stands on every foot it stood on, not on three and a gap.
+  // height, within its stretch) is stretched down onto it, and a runner
+  // tilted up off it at an end where the original stood is sheared back
+  // down, so that the piece stands on every foot it stood on, not on three
+  // and a gap.
   if (!standing.empty())
   {
     const double slack = 1e-4 * model.scale;
@@ -1838,6 +1840,14 @@ Status reformParts(Model& model,
         up,
         floorHeight,
         std::min(options.reachFloorFraction * (top - floorHeight), room));
+      // One lying across it, on both ends where the original stood on both.
+      settleOnFloor(reformed.parts[static_cast<std::size_t>(i)].vertices,
+        original.vertices,
+        original.box.axes.col(0),
+        up,
+        floorHeight,
+        0.01 * (top - floorHeight),
+        options.reachFloorFraction * (top - floorHeight));
     }
     for (int i = 0; i < n; ++i)
     {

@@ -171,6 +171,44 @@ TEST(ContactSolve, ALegLeftShortReachesTheFloorAgain)
   EXPECT_EQ(reachFloor(rail.vertices, Eigen::Vector3d::UnitX(), up, 0.0, 0.02), 0.0);
 }
 
+TEST(ContactSolve, ARunnerTiltedOffTheFloorIsShearedBackOntoIt)
+{
+  // A runner 0.9 long that stood on the floor at both ends, replaced by one
+  // whose back end is 0.03 up: sheared down, the front end staying, the
+  // section and length as they were. Where the original stood only at its
+  // front (its back end up on a block), the back is left up. A leg standing
+  // upright is not this function's.
+  const Eigen::Vector3d up(0.0, 0.0, 1.0);
+  const TriangleMesh original = transformed(makeBox(Eigen::Vector3d(0.9, 0.04, 0.03)),
+    Eigen::Affine3d(Eigen::Translation3d(0.45, 0.0, 0.015)));
+  TriangleMesh tilted = original;
+  for (Eigen::Index v = 0; v < tilted.vertices.rows(); ++v)
+  {
+    tilted.vertices(v, 2) += 0.03 * tilted.vertices(v, 0) / 0.9;
+  }
+  TriangleMesh settled = tilted;
+  EXPECT_NEAR(settleOnFloor(settled.vertices, original.vertices, Eigen::Vector3d::UnitX(), up, 0.0, 0.005, 0.05),
+    0.03, 1e-12);
+  EXPECT_LT((settled.vertices - original.vertices).cwiseAbs().maxCoeff(), 1e-12);
+  // Farther up than allowed: left alone.
+  TriangleMesh high = tilted;
+  EXPECT_EQ(settleOnFloor(high.vertices, original.vertices, Eigen::Vector3d::UnitX(), up, 0.0, 0.005, 0.02), 0.0);
+  // The original's back end was up on a block: only a front end off the
+  // floor would be moved, and it is on it.
+  TriangleMesh onBlock = original;
+  for (Eigen::Index v = 0; v < onBlock.vertices.rows(); ++v)
+  {
+    onBlock.vertices(v, 2) += 0.03 * onBlock.vertices(v, 0) / 0.9;
+  }
+  TriangleMesh same = tilted;
+  EXPECT_EQ(settleOnFloor(same.vertices, onBlock.vertices, Eigen::Vector3d::UnitX(), up, 0.0, 0.005, 0.05), 0.0);
+  EXPECT_EQ(same.vertices, tilted.vertices);
+  const TriangleMesh leg = transformed(makeBox(Eigen::Vector3d(0.04, 0.04, 0.7)),
+    Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, 0.36)));
+  TriangleMesh legCopy = leg;
+  EXPECT_EQ(settleOnFloor(legCopy.vertices, leg.vertices, Eigen::Vector3d::UnitZ(), up, 0.0, 0.005, 0.05), 0.0);
+}
+
 TEST(ContactSolve, ALegPulledDownByTheTopShortensAboveTheFloor)
 {
   // A leg 0.72 long standing on the floor (z = 0, up z) whose head is 0.02
