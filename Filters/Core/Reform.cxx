@@ -1830,6 +1830,19 @@ Status reformParts(Model& model,
         top = std::max(top, (part.vertices * up).maxCoeff());
       }
     }
+    // The floor they now stand on: the original's, or, where the solves
+    // lifted the whole piece (every standing part higher), the lowest of
+    // them (the piece stands where it stands; it is not stretched down).
+    double ground = std::numeric_limits<double>::infinity();
+    for (int i : standing)
+    {
+      const Eigen::MatrixX3d& v = reformed.parts[static_cast<std::size_t>(i)].vertices;
+      if (v.rows() > 0)
+      {
+        ground = std::min(ground, (v * up).minCoeff());
+      }
+    }
+    ground = std::isfinite(ground) ? std::max(ground, floorHeight) : floorHeight;
     for (int i : standing)
     {
       const Part& original = model.parts[static_cast<std::size_t>(i)];
@@ -1838,14 +1851,16 @@ Status reformParts(Model& model,
       reachFloor(reformed.parts[static_cast<std::size_t>(i)].vertices,
         original.box.axes.col(0),
         up,
-        floorHeight,
+        ground,
         std::min(options.reachFloorFraction * (top - floorHeight), room));
-      // One lying across it, on both ends where the original stood on both.
+      // One lying across it, on both ends where the original stood on both
+      // (the original's ends measured on the original's floor).
+      const Eigen::MatrixX3d lifted = original.vertices.rowwise() + (ground - floorHeight) * up.transpose();
       settleOnFloor(reformed.parts[static_cast<std::size_t>(i)].vertices,
-        original.vertices,
+        lifted,
         original.box.axes.col(0),
         up,
-        floorHeight,
+        ground,
         0.01 * (top - floorHeight),
         options.reachFloorFraction * (top - floorHeight));
     }
