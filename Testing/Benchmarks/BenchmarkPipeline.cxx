@@ -193,18 +193,20 @@ int main(int argc, char* argv[])
       std::sort(times.begin(), times.end());
       return times[times.size() / 2];
     };
-    const std::string tool = argv[1];
-    const std::string out = (folder / "cli").string();
+    // Paths quoted for the shell (a folder may hold spaces).
+    auto quoted = [](const std::string& path) { return "'" + path + "'"; };
+    const std::string tool = quoted(argv[1]);
+    const std::string out = quoted((folder / "cli").string());
     std::printf("\nnew processes (median of 7 wall times; VTK start-up, the database's models and "
                 "training loaded from the disk cache):\n");
     std::printf("%-28s %10s %10s %10s %8s\n", "model", "analyze", "reform", "+workshop", "ratio");
     for (const auto& [name, path] : { std::pair<std::string, std::string>{ "27-part armchair", input },
            { "STEFAN chair (6 parts)", std::string(MESH2FAB_DATA_DIR) + "/ikea/chair_stefan" } })
     {
-      const double analyze = median(tool + " analyze " + path + " --no-picture --overwrite --out " + out);
+      const double analyze = median(tool + " analyze " + quoted(path) + " --no-picture --overwrite --out " + out);
       const double reform =
-        median(tool + " reform " + path + " --to metal --no-picture --no-workshop --overwrite --out " + out);
-      const double workshop = median(tool + " reform " + path + " --to metal --no-picture --overwrite --out " + out);
+        median(tool + " reform " + quoted(path) + " --to metal --no-picture --no-workshop --overwrite --out " + out);
+      const double workshop = median(tool + " reform " + quoted(path) + " --to metal --no-picture --overwrite --out " + out);
       std::printf("%-28s %9.3fs %9.3fs %9.3fs %7.1fx\n", name.c_str(), analyze, reform, workshop, reform / analyze);
     }
     std::printf("(goal: reform under 1 s, at most 3x analyze)\n");
