@@ -34,6 +34,10 @@ int vtkMesh2FabReform::RequestData(vtkInformation* vtkNotUsed(request),
   vtkPolyData* graph = vtkPolyData::GetData(outputVector, 1);
 
   mesh2fab::StageRun run(this, "reform");
+  // The figures of this request only (none where it fails).
+  this->SplitParts = 0;
+  this->KeptSections = 0;
+  this->MouldedParts = 0;
   mesh2fab::PolyDataModel read;
   if (!run.readAnalysed(input, read, "Mesh2Fab Part Analysis (and Material Suggestion)"))
   {
@@ -131,6 +135,7 @@ int vtkMesh2FabReform::RequestData(vtkInformation* vtkNotUsed(request),
   }
   this->SplitParts = report.splitParts;
   this->KeptSections = report.keptSections;
+  this->MouldedParts = static_cast<int>(report.mouldedParts.size());
   this->UsedMillimetresPerUnit = report.millimetresPerUnit;
   // New geometry: the output is built from the reformed model (the input's own
   // point and cell arrays belonged to the old parts).

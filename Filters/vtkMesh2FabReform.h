@@ -85,9 +85,11 @@ public:
   vtkGetStringMacro(StockFile);
   ///@}
   ///@{
-  /** After an update: parts split into members, and the parts that kept their own section. */
+  /** After an update: parts split into members, the parts that kept their
+   * own section, and the shells that kept their own form, to be moulded. */
   vtkGetMacro(SplitParts, int);
   vtkGetMacro(KeptSections, int);
+  vtkGetMacro(MouldedParts, int);
   vtkGetMacro(UsedMillimetresPerUnit, double);
   ///@}
   ///@{
@@ -177,6 +179,7 @@ protected:
   char* StockFile = nullptr;
   int SplitParts = 0;
   int KeptSections = 0;
+  int MouldedParts = 0;
   double UsedMillimetresPerUnit = 1000.0;
   char* PartTargets = nullptr;
   bool UseAllParts = false;

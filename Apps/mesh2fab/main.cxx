@@ -523,6 +523,7 @@ int runAnalyze(const CommonOptions& given, Stage stage)
     report["fit"] = options.fit;
     report["split_parts"] = reform->GetSplitParts();
     report["kept_sections"] = reform->GetKeptSections();
+    report["moulded_parts"] = reform->GetMouldedParts();
     report["target"] = options.to;
     model = reform->GetOutput();
     graph = vtkPolyData::SafeDownCast(reform->GetOutputDataObject(1));

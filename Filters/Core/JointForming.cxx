@@ -202,6 +202,27 @@ bool solidOnceRounded(const Mesh& mesh, std::string& reason)
   return toSolid(rounded, again, reason);
 }
 
+// The solid grown by `distance` on every side of its box: scaled about the
+// box's centre along its axes (exactly, in the solid's kernel).
+Mesh inflated(const Mesh& mesh, const OrientedBox& box, double distance)
+{
+  Eigen::Vector3d factor;
+  for (int k = 0; k < 3; ++k)
+  {
+    factor[k] = box.extent[k] > 0.0 ? 1.0 + 2.0 * distance / box.extent[k] : 1.0;
+  }
+  const Eigen::Matrix3d m = box.axes * factor.asDiagonal() * box.axes.transpose();
+  const Eigen::Vector3d t = box.center - m * box.center;
+  const CGAL::Aff_transformation_3<Kernel> map(m(0, 0), m(0, 1), m(0, 2), t.x(), m(1, 0), m(1, 1), m(1, 2), t.y(),
+    m(2, 0), m(2, 1), m(2, 2), t.z());
+  Mesh out = mesh;
+  for (const auto v : out.vertices())
+  {
+    out.point(v) = map.transform(out.point(v));
+  }
+  return out;
+}
+
 // A box mesh: `size` along the columns of `axes`, centred at `center`.
 Mesh boxMesh(const Eigen::Vector3d& center,
   const Eigen::Matrix3d& axes,
@@ -822,6 +843,89 @@ bool isSolid(const Part& part, std::string& reason)
   return toSolid(part, mesh, reason);
 }
 
+bool unitePieces(Part& part, std::string& reason)
+{
+  Mesh whole;
+  if (toSolid(part, whole, reason))
+  {
+    return true;
+  }
+  // Its pieces: faces joined across edges that two faces share (vertices
+  // at the same position are one), so that pieces that only touch along an
+  // edge or at a corner stay apart.
+  std::map<std::array<double, 3>, int> byPosition;
+  std::vector<int> vertexOf(static_cast<std::size_t>(part.vertices.rows()));
+  for (Eigen::Index v = 0; v < part.vertices.rows(); ++v)
+  {
+    const std::array<double, 3> key{ part.vertices(v, 0), part.vertices(v, 1), part.vertices(v, 2) };
+    vertexOf[static_cast<std::size_t>(v)] =
+      byPosition.emplace(key, static_cast<int>(byPosition.size())).first->second;
+  }
+  std::map<std::pair<int, int>, std::vector<int>> facesOnEdge;
+  for (Eigen::Index f = 0; f < part.faces.rows(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = vertexOf[static_cast<std::size_t>(part.faces(f, k))];
+      const int b = vertexOf[static_cast<std::size_t>(part.faces(f, (k + 1) % 3))];
+      facesOnEdge[{ std::min(a, b), std::max(a, b) }].push_back(static_cast<int>(f));
+    }
+  }
+  DisjointSets pieces(static_cast<std::size_t>(part.faces.rows()));
+  for (const auto& [edge, faces] : facesOnEdge)
+  {
+    if (faces.size() == 2)
+    {
+      pieces.unite(faces[0], faces[1]);
+    }
+  }
+  std::map<int, std::vector<Eigen::Index>> facesOf;
+  for (Eigen::Index f = 0; f < part.faces.rows(); ++f)
+  {
+    facesOf[pieces.find(static_cast<int>(f))].push_back(f);
+  }
+  if (facesOf.size() < 2)
+  {
+    return false; // one piece that is no solid: the reason stands
+  }
+  std::optional<Mesh> united;
+  for (const auto& [root, faces] : facesOf)
+  {
+    Part piece;
+    piece.vertices = part.vertices;
+    piece.faces.resize(static_cast<Eigen::Index>(faces.size()), 3);
+    for (std::size_t f = 0; f < faces.size(); ++f)
+    {
+      piece.faces.row(static_cast<Eigen::Index>(f)) = part.faces.row(faces[f]);
+    }
+    Mesh solid;
+    if (!toSolid(piece, solid, reason))
+    {
+      reason = "a piece of it is no solid: " + reason;
+      return false;
+    }
+    if (!united)
+    {
+      united = std::move(solid);
+      continue;
+    }
+    Mesh out;
+    if (!PMP::corefine_and_compute_union(*united, solid, out) || !CGAL::is_closed(out))
+    {
+      reason = "the union of its pieces failed";
+      return false;
+    }
+    united = std::move(out);
+  }
+  if (!solidOnceRounded(*united, reason))
+  {
+    reason = "the union of its pieces is no solid once rounded: " + reason;
+    return false;
+  }
+  toPart(*united, part);
+  return true;
+}
+
 double solidVolume(const Part& part)
 {
   Mesh mesh;
@@ -1225,6 +1329,7 @@ Status formJoints(Model& model,
   if (options.trimOverlaps)
   {
     const double margin = 1e-6 * model.scale;
+    const double hair = 1e-5 * model.scale;
     const std::size_t total = model.contacts.size();
     for (std::size_t c = 0; c < total; ++c)
     {
@@ -1282,7 +1387,22 @@ Status formJoints(Model& model,
         PMP::keep_largest_connected_components(out, 1);
         if (std::string why; !solidOnceRounded(out, why))
         {
-          continue;
+          // Faces of the two that are coplanar but for rounding (two boards
+          // of one thickness laid edge to edge) leave slivers that cross
+          // once rounded: cut again by the other grown a hair, which puts
+          // its faces clear of them.
+          Mesh grown = inflated(*solid(keep), model.parts[static_cast<std::size_t>(keep)].box, hair);
+          a = *solid(yield);
+          out.clear();
+          if (!PMP::corefine_and_compute_difference(a, grown, out) || !CGAL::is_closed(out) || out.is_empty())
+          {
+            continue;
+          }
+          PMP::keep_largest_connected_components(out, 1);
+          if (!solidOnceRounded(out, why))
+          {
+            continue;
+          }
         }
         const double kept = volumeOf(out);
         // A hollow (a part inside the other) is no trim: the overlap must go.
@@ -2082,19 +2202,24 @@ Status formJoints(Model& model,
           faceBox, model.parts[static_cast<std::size_t>(end)], contact.point, faceSize);
         const double intoEnd = std::min(3.0 * faceSize, 0.5 * sizeAlong(endBox, normal));
         const double radius = std::min(faceSize, endBox.extent[2]) / 6.0;
-        Eigen::Vector3d entry = contact.point - faceSize * normal;
+        // In from the face part's far side: across its wall where it is
+        // thinner than its box (a moulded shell's box is as deep as the seat
+        // is curved).
+        const double wall = model.parts[static_cast<std::size_t>(face)].thickness;
+        const double across = wall > 0.0 ? std::min(faceSize, wall) : faceSize;
+        Eigen::Vector3d entry = contact.point - across * normal;
         Eigen::Vector3d tip = contact.point + intoEnd * normal;
         // The axis runs only where it is inside the two parts: a face part's
         // box can be deeper than the part is where the fastener goes in (a
         // slanted rail, a curved back), and an axis standing in the air reads
         // as a pin sticking out. Kept whole where either part is no solid or
         // the clipped axis would be short.
-        if (solid(face) && solid(end) && faceSize + intoEnd > 0.0)
+        if (solid(face) && solid(end) && across + intoEnd > 0.0)
         {
           const int steps = 48;
           auto at = [&](double t) { return Eigen::Vector3d(entry + t * (tip - entry)); };
           auto inside = [&](double t) { return probe(face).contains(at(t)) || probe(end).contains(at(t)); };
-          const double middle = faceSize / (faceSize + intoEnd); // the contact point
+          const double middle = across / (across + intoEnd); // the contact point
           double lo = middle, hi = middle;
           for (int k = 1; k <= steps && inside(middle - middle * k / steps); ++k)
           {
@@ -2132,7 +2257,8 @@ Status formJoints(Model& model,
       default:
         ++report.otherTypes;
         report.status[c] = "fitted";
-        report.notes[c] = "hardware fitted at assembly, not cut";
+        report.notes[c] = report.notes[c].empty() ? "hardware fitted at assembly, not cut"
+                                                  : report.notes[c] + "; hardware fitted at assembly, not cut";
         done = true;
         continue;
     }

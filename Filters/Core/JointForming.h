@@ -147,6 +147,13 @@ Status formJoints(Model& model,
 // bounds a volume; the reason otherwise. Coincident vertices are merged first.
 bool isSolid(const Part& part, std::string& reason);
 
+// A part made of closed pieces that enter each other (a moulded shell and
+// the bosses on its underside, each a mesh of its own) as one solid: their
+// union (CGAL corefinement). True and the part replaced where the pieces are
+// solids and their union is one; false with the reason, the part untouched,
+// otherwise (a part that is a solid already is left as it is, true).
+bool unitePieces(Part& part, std::string& reason);
+
 // The volume enclosed by a closed mesh (absolute), and the volume of the
 // intersection of two closed meshes (0 where they do not overlap).
 double solidVolume(const Part& part);

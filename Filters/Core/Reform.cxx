@@ -2,6 +2,7 @@
 
 #include "DisjointSets.h"
 #include "Geometry.h"
+#include "JointForming.h"
 #include "Members.h"
 #include "Outline.h"
 #include "MeshIndex.h"
@@ -1056,6 +1057,99 @@ int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings)
 
 namespace
 {
+// The outward normal of the face of `box` nearest `p` (from inside, the
+// face it is least deep under; from outside, the side it lies out of most),
+// and in `out` how far outside that face p is (negative inside).
+Eigen::Vector3d nearestBoxFace(const OrientedBox& box, const Eigen::Vector3d& p, double& out)
+{
+  const Eigen::Vector3d local = box.axes.transpose() * (p - box.center);
+  int face = 0;
+  out = -std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k)
+  {
+    const double s = std::abs(local[k]) - 0.5 * box.extent[k];
+    if (s > out)
+    {
+      out = s;
+      face = k;
+    }
+  }
+  return (local[face] < 0.0 ? -1.0 : 1.0) * box.axes.col(face);
+}
+
+// The direction across a contact at `p` on a board's face, from part a to
+// part b: the normal of the box face nearest p of the part whose surface it
+// is on (or nearer to: a rail sunk into a seat's underside has the contact
+// point on the seat's face, inside the rail), where the other part lies that
+// way and it is a board's face (within 30 degrees of the thin axis of a flat
+// part of the two: a seat on its rails, a top on its legs, two boards edge
+// to edge); zero elsewhere (a splayed leg set into a deep apron, whose
+// nearest face is its own side).
+Eigen::Vector3d contactNormal(const Part& a, const Part& b, const Eigen::Vector3d& p)
+{
+  double outA = 0.0, outB = 0.0;
+  const Eigen::Vector3d na = nearestBoxFace(a.box, p, outA), nb = nearestBoxFace(b.box, p, outB);
+  const Eigen::Vector3d n = outB >= outA ? Eigen::Vector3d(-nb) : na;
+  auto boardFace = [&](const Part& part)
+  { return part.shapeClass == ShapeClass::Planar && std::abs(n.dot(part.box.axes.col(2))) > std::cos(M_PI / 6.0); };
+  if (!boardFace(a) && !boardFace(b))
+  {
+    return Eigen::Vector3d::Zero();
+  }
+  return (b.box.center - a.box.center).dot(n) > 0.0 ? n : Eigen::Vector3d::Zero();
+}
+
+// Where a part's surface faces `direction` on the line through `point`
+// along it: the first hit coming from beyond the part (its vertices'
+// `centre` and `radius`). False where the line misses the part.
+bool facingSurface(const MeshIndex& index,
+  const Eigen::Vector3d& point,
+  const Eigen::Vector3d& direction,
+  const Eigen::Vector3d& centre,
+  double radius,
+  Eigen::Vector3d& surface)
+{
+  const double reach = (point - centre).norm() + radius;
+  const Eigen::Vector3d origin = point + reach * direction;
+  double hit = 0.0;
+  if (!index.nearestHitAlongLine(origin, -direction, -1, 0.0, hit))
+  {
+    return false;
+  }
+  surface = origin - hit * direction;
+  return true;
+}
+
+// The feet of a contact at `point` on two parts. Across a known `normal`
+// (from a to b): a's surface facing b and b's facing a on the line through
+// the point along it, so that parts that have come to overlap are pushed
+// apart by their depth, and parts apart are brought together by their gap.
+// Else (the normal unknown, the line missing a part or meeting it farther
+// than `farthest` from the point, as down the bore of a tube) their points
+// nearest it, the paper's. `across` says which.
+std::array<Eigen::Vector3d, 2> contactFeet(const MeshIndex& a,
+  const MeshIndex& b,
+  const Eigen::Vector3d& point,
+  const Eigen::Vector3d& normal,
+  const std::array<Eigen::Vector3d, 2>& centres,
+  const std::array<double, 2>& radii,
+  double farthest,
+  bool& across)
+{
+  std::array<Eigen::Vector3d, 2> feet{ point, point };
+  across = normal.squaredNorm() > 0.0 && facingSurface(a, point, normal, centres[0], radii[0], feet[0]) &&
+    facingSurface(b, point, -normal, centres[1], radii[1], feet[1]) &&
+    (feet[0] - point).norm() <= farthest && (feet[1] - point).norm() <= farthest;
+  if (across)
+  {
+    return feet;
+  }
+  feet = { point, point };
+  a.closestPoint(point, feet[0]);
+  b.closestPoint(point, feet[1]);
+  return feet;
+}
+
 // The size of the contact points' spread, the length against which a
 // solve's residual is judged (a model may be in any unit).
 double feetSize(const std::vector<std::array<Eigen::Vector3d, 2>>& feet)
@@ -1178,12 +1272,16 @@ Status solveContactMotions(int parts,
   Eigen::MatrixX3d& translations,
   Eigen::VectorXd& stretches,
   const std::vector<FloorFoot>& floor,
-  const Eigen::Vector3d& up)
+  const Eigen::Vector3d& up,
+  const std::vector<Eigen::Vector3d>& normals,
+  double normalWeight,
+  double tangentWeight)
 {
   translations = Eigen::MatrixX3d::Zero(parts, 3);
   stretches = Eigen::VectorXd::Zero(parts);
   if (contacts.size() != feet.size() || static_cast<int>(centers.size()) != parts ||
-    static_cast<int>(axes.size()) != parts || static_cast<int>(lengths.size()) != parts)
+    static_cast<int>(axes.size()) != parts || static_cast<int>(lengths.size()) != parts ||
+    !(normals.empty() || normals.size() == contacts.size()))
   {
     return Status::error(
       "the contact system needs feet per contact and a centre, axis and length per part");
@@ -1230,8 +1328,22 @@ Status solveContactMotions(int parts,
   int row = 0;
   for (std::size_t c = 0; c < contacts.size(); ++c)
   {
+    // The residual in a frame of the contact's normal (normalWeight) and two
+    // tangents (tangentWeight), or in the world axes where it has none.
+    Eigen::Matrix3d frame = Eigen::Matrix3d::Identity();
+    if (!normals.empty() && normals[c].squaredNorm() > 0.0)
+    {
+      const Eigen::Vector3d n = normals[c].normalized();
+      Eigen::Index least = 0;
+      n.cwiseAbs().minCoeff(&least);
+      const Eigen::Vector3d u = n.cross(Eigen::Vector3d::Unit(least)).normalized();
+      frame.row(0) = normalWeight * n.transpose();
+      frame.row(1) = tangentWeight * u.transpose();
+      frame.row(2) = tangentWeight * n.cross(u).transpose();
+    }
     for (int k = 0; k < 3; ++k, ++row)
     {
+      const Eigen::Vector3d e = frame.row(k).transpose();
       for (int side = 0; side < 2; ++side)
       {
         const int p = contacts[c][static_cast<std::size_t>(side)];
@@ -1241,11 +1353,17 @@ Status solveContactMotions(int parts,
           (feet[c][static_cast<std::size_t>(side)] - centers[static_cast<std::size_t>(p)]).dot(a);
         if (tIndex[static_cast<std::size_t>(p)] >= 0)
         {
-          jacobian.emplace_back(row, tIndex[static_cast<std::size_t>(p)] + k, sign);
+          for (int m = 0; m < 3; ++m)
+          {
+            if (e[m] != 0.0)
+            {
+              jacobian.emplace_back(row, tIndex[static_cast<std::size_t>(p)] + m, sign * e[m]);
+            }
+          }
         }
-        jacobian.emplace_back(row, sIndex[static_cast<std::size_t>(p)], sign * along * a[k]);
+        jacobian.emplace_back(row, sIndex[static_cast<std::size_t>(p)], sign * along * a.dot(e));
       }
-      target.push_back(feet[c][1][k] - feet[c][0][k]);
+      target.push_back(e.dot(feet[c][1] - feet[c][0]));
     }
   }
   for (const FloorFoot& f : floor)
@@ -1314,9 +1432,11 @@ Status reformParts(Model& model,
   const ReformOptions& options,
   ReformReport& report,
   Warnings& warnings,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress,
+  const std::vector<int>& origin = {})
 {
-  // reformModel has checked the model and the targets.
+  // reformModel has checked the model and the targets; `origin`, where
+  // given, is the part each member (each part of `model`) was split from.
   report = ReformReport();
   const int n = model.numberOfParts();
   if (static_cast<int>(databaseModels.size()) != database.numberOfModels)
@@ -1475,6 +1595,8 @@ Status reformParts(Model& model,
       std::to_string(options.propagation.maxIterations) + " iterations");
   }
 
+  // Shells that keep their own form (ReformOptions::mouldedShellDistance).
+  std::vector<char> moulded(static_cast<std::size_t>(n), 0);
   // Design fitting: among the labels belief propagation ranks highest and the
   // closest boxes of the target material, each congruence class takes the one
   // that, fitted, lies closest to the original surface (the paper's choice
@@ -1499,6 +1621,7 @@ Status reformParts(Model& model,
       }
     }
     std::vector<int> chosenOf(static_cast<std::size_t>(n), -1);
+    std::vector<double> fitOf(static_cast<std::size_t>(n), 0.0);
     const bool fitted = parallelFor(
       static_cast<int>(representatives.size()),
       [&](int r)
@@ -1571,6 +1694,7 @@ Status reformParts(Model& model,
           }
         }
         chosenOf[static_cast<std::size_t>(i)] = firstScore <= 1.1 * bestScore ? first : bestLabel;
+        fitOf[static_cast<std::size_t>(i)] = firstScore <= 1.1 * bestScore ? firstScore : bestScore;
       },
       range.sub(0.5, 0.6),
       options.analysis.threads);
@@ -1580,8 +1704,28 @@ Status reformParts(Model& model,
     }
     for (int i = 0; i < n; ++i)
     {
-      result.labels[static_cast<std::size_t>(i)] =
-        chosenOf[static_cast<std::size_t>(firstOf[static_cast<std::size_t>(classes.find(i))])];
+      const int first = firstOf[static_cast<std::size_t>(classes.find(i))];
+      result.labels[static_cast<std::size_t>(i)] = chosenOf[static_cast<std::size_t>(first)];
+      const Part& original = model.parts[static_cast<std::size_t>(i)];
+      const bool shell = original.shapeClass != ShapeClass::Linear &&
+        original.shapeClass != ShapeClass::Curvilinear && original.shapeClass != ShapeClass::Planar &&
+        original.thickness > 0.0 && original.thickness < 0.25 * original.box.extent[2];
+      if (shell && options.mouldedShellDistance > 0.0 &&
+        fitOf[static_cast<std::size_t>(first)] > options.mouldedShellDistance * model.scale)
+      {
+        moulded[static_cast<std::size_t>(i)] = 1;
+        if (i == first)
+        {
+          std::ostringstream said;
+          said << "part '" << original.name << "' keeps its own form, to be moulded in "
+               << materialName(target[static_cast<std::size_t>(i)]) << ": no "
+               << materialName(target[static_cast<std::size_t>(i)])
+               << " part of the database is a shell that fits it (the nearest lies "
+               << std::lround(1000.0 * fitOf[static_cast<std::size_t>(first)] / model.scale) / 10.0
+               << "% of the model's size from it)";
+          warnings.push_back(said.str());
+        }
+      }
     }
   }
 
@@ -1601,6 +1745,22 @@ Status reformParts(Model& model,
     const Part& original = model.parts[static_cast<std::size_t>(i)];
     Part& part = reformed.parts[static_cast<std::size_t>(i)];
     const Model& sourceModel = databaseModels[static_cast<std::size_t>(source.model)];
+    if (moulded[static_cast<std::size_t>(i)])
+    {
+      // Its own surface, made of the target material: no database part; the
+      // pieces it is drawn in (bosses on a shell) moulded as one.
+      std::string why;
+      if (!unitePieces(part, why))
+      {
+        warnings.push_back("part '" + part.name + "', kept in its own form, is no solid to cut joints into: " + why);
+      }
+      part.material = target[static_cast<std::size_t>(i)];
+      part.materialConfidence = 1.0;
+      part.sourceModel = -1;
+      part.sourcePart = -1;
+      report.mouldedParts.push_back(i);
+      continue;
+    }
     if (placeReplacement(replacement,
           original,
           target[static_cast<std::size_t>(i)],
@@ -1696,6 +1856,52 @@ Status reformParts(Model& model,
       }
     }
   }
+  // The direction across each contact, from the original parts (beyond the
+  // paper; see ReformOptions::contactNormals), and the feet of contact c on
+  // the parts as they now are.
+  std::vector<Eigen::Vector3d> normals(pairs.size(), Eigen::Vector3d::Zero());
+  if (options.contactNormals)
+  {
+    for (std::size_t c = 0; c < pairs.size(); ++c)
+    {
+      // Two members of one part meet where the part's mesh ran on from one
+      // into the other, inside each other: not across a face.
+      if (!origin.empty() && origin[static_cast<std::size_t>(pairs[c][0])] == origin[static_cast<std::size_t>(pairs[c][1])])
+      {
+        continue;
+      }
+      normals[c] = contactNormal(model.parts[static_cast<std::size_t>(pairs[c][0])],
+        model.parts[static_cast<std::size_t>(pairs[c][1])],
+        points[c]);
+    }
+  }
+  // Per contact, its normal where the last feet were found across it (the
+  // solves weigh those along it), else zero.
+  std::vector<Eigen::Vector3d> acrossNormals(pairs.size(), Eigen::Vector3d::Zero());
+  auto footOf = [&](const std::vector<MeshIndex>& indices, std::size_t c)
+  {
+    std::array<Eigen::Vector3d, 2> centres;
+    std::array<double, 2> radii{ 0.0, 0.0 };
+    for (int side = 0; side < 2; ++side)
+    {
+      const Eigen::MatrixX3d& v = reformed.parts[static_cast<std::size_t>(pairs[c][static_cast<std::size_t>(side)])].vertices;
+      centres[static_cast<std::size_t>(side)] = v.rows() > 0 ? Eigen::Vector3d(v.colwise().mean().transpose()) : points[c];
+      radii[static_cast<std::size_t>(side)] =
+        v.rows() > 0 ? (v.rowwise() - centres[static_cast<std::size_t>(side)].transpose()).rowwise().norm().maxCoeff() : 0.0;
+    }
+    bool across = false;
+    const auto feet = contactFeet(indices[static_cast<std::size_t>(pairs[c][0])],
+      indices[static_cast<std::size_t>(pairs[c][1])],
+      points[c],
+      normals[c],
+      centres,
+      radii,
+      std::max(model.parts[static_cast<std::size_t>(pairs[c][0])].box.extent[2],
+        model.parts[static_cast<std::size_t>(pairs[c][1])].box.extent[2]),
+      across);
+    acrossNormals[c] = across ? normals[c] : Eigen::Vector3d::Zero();
+    return feet;
+  };
   // Each part's stretch so far, as a factor: maxStretch bounds the total over
   // all the solves, not each solve's (five solves of 15% each shrank a side
   // rail to half its length).
@@ -1712,13 +1918,7 @@ Status reformParts(Model& model,
     double gap = 0.0;
     for (std::size_t c = 0; c < pairs.size(); ++c)
     {
-      for (int side = 0; side < 2; ++side)
-      {
-        Eigen::Vector3d foot = points[c];
-        indices[static_cast<std::size_t>(pairs[c][static_cast<std::size_t>(side)])].closestPoint(
-          points[c], foot);
-        feet[c][static_cast<std::size_t>(side)] = foot;
-      }
+      feet[c] = footOf(indices, c);
       gap = std::max(gap, (feet[c][0] - feet[c][1]).norm());
     }
     report.largestGap = gap;
@@ -1765,7 +1965,10 @@ Status reformParts(Model& model,
           translations,
           stretches,
           floor,
-          up)
+          up,
+          acrossNormals,
+          options.normalWeight,
+          options.tangentWeight)
       : solveContactTranslations(n, pairs, feet, fixed, translations);
     if (!status)
     {
@@ -1882,10 +2085,8 @@ Status reformParts(Model& model,
     double gap = 0.0;
     for (std::size_t c = 0; c < pairs.size(); ++c)
     {
-      Eigen::Vector3d a = points[c], b = points[c];
-      indices[static_cast<std::size_t>(pairs[c][0])].closestPoint(points[c], a);
-      indices[static_cast<std::size_t>(pairs[c][1])].closestPoint(points[c], b);
-      gap = std::max(gap, (a - b).norm());
+      const auto foot = footOf(indices, c);
+      gap = std::max(gap, (foot[0] - foot[1]).norm());
     }
     report.largestGap = gap;
   }
@@ -2030,7 +2231,8 @@ Status reformModel(Model& model,
     options,
     report,
     warnings,
-    [sub = range.sub(0.15, 1.0)](double f) { return sub.report(f); });
+    [sub = range.sub(0.15, 1.0)](double f) { return sub.report(f); },
+    origin);
   if (!status)
   {
     return status;

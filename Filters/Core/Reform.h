@@ -99,6 +99,14 @@ struct ReformOptions
   // original surface taken (belief propagation's own choice unless another
   // lies more than 10% closer); 1 keeps belief propagation's choice.
   int fitCandidates = 8;
+  // Design fitting, beyond the paper: a shell (a moulded seat: a wall
+  // thinner than a quarter of its box's depth, neither a bar nor a bent
+  // frame) that no candidate of its target material fits within this
+  // fraction of the model's size keeps its own form, to be moulded in that
+  // material (bent plywood, pressed steel) at the nearest stock wall, and is
+  // said; the paper's replacement (a block as deep as the shell's box, or a
+  // sheet bent the database's way) changes the design. 0: never.
+  double mouldedShellDistance = 0.03;
   // The most parts (after splitting into members) reform takes: past it a
   // model is refused with its count, not left running for minutes (10,000
   // loose parts take about 40 s on two cores; BenchmarkManyParts).
@@ -117,6 +125,26 @@ struct ReformOptions
   // of ModelScale).
   int restoreIterations = 5;
   double contactTolerance = 0.002;
+  // Beyond the paper, whose foot points are the two parts' points nearest
+  // the contact point: where a contact is on a board's face (a seat on its
+  // rails, a top on its legs, boards edge to edge; between parts that were
+  // not one part before splitting into members), the feet are the two
+  // surfaces facing each other on the line through the contact point across
+  // it, so that a replacement that has come into another (a rail that was
+  // sunk into a thick seat, now a thin board) is pushed back out by its
+  // depth, and one that has come apart is brought back by the gap; elsewhere,
+  // and off, the paper's.
+  bool contactNormals = true;
+  // With contactNormals, the factors of a contact's offset along its normal
+  // and across it in the solves that stretch (1 for other contacts' offsets;
+  // their squares weigh the least squares). Along: meeting a board's face
+  // outweighs being carried along by a neighbour (a rail sunk into a seat
+  // goes down to the seat's new underside even while the legs it butts
+  // against stretch up to it). Across, below 1, parts slide over each other,
+  // but a shelf then slides up its legs as readily: 1 keeps where along each
+  // other parts meet, as drawn.
+  double normalWeight = 4.0;
+  double tangentWeight = 1.0;
   // Beyond the paper: let each replacement also stretch along its longest axis
   // in the contact solve (still linear least squares), so that a bar between
   // two thinner or thicker neighbours reaches both; the stretch is kept small by
@@ -139,6 +167,7 @@ struct ReformReport
   int solves = 0;
   double millimetresPerUnit = 1000.0; // of the model, as used
   int keptSections = 0;               // Design: parts that kept their own section
+  std::vector<int> mouldedParts;      // Design: shells that kept their own form (mouldedShellDistance)
   int splitParts = 0;                 // parts split into members
   int members = 0;                    // the members they became
 };
@@ -237,7 +266,9 @@ struct FloorFoot
 // height of its foot along `up` less its height (the floor is one more
 // contact: a leg whose top is pulled down stretches less, not through the
 // floor). Fixed parts do not translate but may stretch. Sparse Cholesky on
-// the normal equations.
+// the normal equations. Where `normals` (one per contact, or empty) gives a
+// contact's direction, its residual is weighted `normalWeight` along it and
+// `tangentWeight` across it (below 1: the parts may slide over each other).
 Status solveContactMotions(int parts,
   const std::vector<std::array<int, 2>>& contacts,
   const std::vector<std::array<Eigen::Vector3d, 2>>& feet,
@@ -249,7 +280,10 @@ Status solveContactMotions(int parts,
   Eigen::MatrixX3d& translations,
   Eigen::VectorXd& stretches,
   const std::vector<FloorFoot>& floor = {},
-  const Eigen::Vector3d& up = Eigen::Vector3d::Zero());
+  const Eigen::Vector3d& up = Eigen::Vector3d::Zero(),
+  const std::vector<Eigen::Vector3d>& normals = {},
+  double normalWeight = 1.0,
+  double tangentWeight = 1.0);
 
 // The part's OBB with axis signs chosen so that the third central moment of
 // its surface along each axis is non-negative (right-handed kept): the same

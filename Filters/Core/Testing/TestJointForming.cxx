@@ -691,6 +691,55 @@ TEST(JointForming, PartsThatEnterEachOtherAreTrimmedToButt)
   EXPECT_EQ(report.overlappingContacts, std::vector<int>{ 0 });
 }
 
+// Two boards of one thickness laid edge to edge, one 47 mm over the other
+// and turned a ten-millionth of a radian about its length (two boards placed
+// one by one, whose faces are coplanar but for rounding): trimmed, the
+// slivers between their faces would cross once rounded to doubles; the trim
+// clears them, and the boards butt.
+TEST(JointForming, BoardsEdgeToEdgeWhoseFacesAlmostMeetAreTrimmedToButt)
+{
+  Part wide = boxPart("wide", { -0.72, -0.176, 0.203 }, { 0.72, 0.33, 0.225 });
+  Part flap = boxPart("flap", { -0.72, -0.33, 0.203 }, { 0.72, -0.129, 0.225 });
+  const Eigen::Affine3d turn = Eigen::Translation3d(0.0, -0.2, 0.214) *
+    Eigen::AngleAxisd(1e-7, Eigen::Vector3d::UnitX()) * Eigen::Translation3d(0.0, 0.2, -0.214);
+  flap.vertices = (flap.vertices * turn.linear().transpose()).rowwise() + turn.translation().transpose();
+  Model model = givenContact(std::move(wide), std::move(flap), Eigen::Vector3d(0.0, -0.176, 0.214));
+  JointFormingReport report;
+  Warnings warnings;
+  ASSERT_TRUE(formUnrefined(model, report, warnings));
+  EXPECT_TRUE(report.overlappingContacts.empty());
+  ASSERT_EQ(report.trimmedParts.size(), 1u);
+  EXPECT_NEAR(report.trimmedVolume, 1.44 * 0.047 * 0.022, 1e-6);
+  EXPECT_NE(report.notes[0].find("trimmed to butt against"), std::string::npos) << report.notes[0];
+  expectSolidsApart(model);
+}
+
+// A part drawn as two closed boxes that enter each other (a boss on a
+// shell) is united into one solid of their union's volume; a solid is left
+// as it is; a part with an open piece is refused with the reason.
+TEST(JointForming, PiecesThatEnterEachOtherAreUnited)
+{
+  const Part a = boxPart("a", { 0.0, 0.0, 0.0 }, { 0.4, 0.3, 0.02 });
+  const Part b = boxPart("b", { 0.1, 0.1, -0.03 }, { 0.15, 0.15, 0.01 });
+  Part two = testing::makePart("two", merged({ a.vertices, a.faces }, { b.vertices, b.faces }));
+  std::string reason;
+  ASSERT_FALSE(isSolid(two, reason));
+  ASSERT_TRUE(unitePieces(two, reason)) << reason;
+  EXPECT_TRUE(isSolid(two, reason)) << reason;
+  EXPECT_NEAR(solidVolume(two), 0.4 * 0.3 * 0.02 + 0.05 * 0.05 * 0.03, 1e-12);
+
+  Part one = a;
+  ASSERT_TRUE(unitePieces(one, reason));
+  EXPECT_EQ(one.vertices, a.vertices);
+
+  Part withOpen = testing::makePart(
+    "open", merged({ a.vertices, a.faces }, { b.vertices, Eigen::MatrixX3i(b.faces.topRows(b.faces.rows() - 1)) }));
+  const Part before = withOpen;
+  EXPECT_FALSE(unitePieces(withOpen, reason));
+  EXPECT_NE(reason.find("no solid"), std::string::npos) << reason;
+  EXPECT_EQ(withOpen.vertices, before.vertices);
+}
+
 TEST(JointForming, IntersectionVolumesOfManyPairs)
 {
   Model model;

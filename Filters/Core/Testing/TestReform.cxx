@@ -107,6 +107,37 @@ TEST(ContactSolve, ABarStretchesToReachBothWalls)
   EXPECT_DOUBLE_EQ(t.row(0).norm(), 0.0);
 }
 
+TEST(ContactSolve, PartsMeetAlongTheNormalAndSlideAcrossIt)
+{
+  // A bar whose end is 0.5 short of a fixed wall (contact normal x) and 1
+  // above where it met it, resting on a fixed block (normal z, met exactly).
+  // Across their normals the contacts weigh a tenth: the bar closes the gap
+  // to the wall almost whole and stays on the block, t = (0.5, 0, 0.01) /
+  // 1.01; without normals both contacts pull alike, t = (0.25, 0, 0.5).
+  const std::vector<std::array<int, 2>> contacts{ { { 0, 1 } }, { { 1, 2 } } };
+  const std::vector<std::array<Eigen::Vector3d, 2>> feet{
+    { { Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(-0.5, 0, -1) } },
+    { { Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(1, 0, 0) } }
+  };
+  const std::vector<Eigen::Vector3d> centers{ Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0),
+    Eigen::Vector3d(1, 0, -1) };
+  const std::vector<Eigen::Vector3d> axes{ Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX(),
+    Eigen::Vector3d::UnitY() };
+  const std::vector<Eigen::Vector3d> normals{ Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitZ() };
+  Eigen::MatrixX3d t;
+  Eigen::VectorXd s;
+  ASSERT_TRUE(solveContactMotions(
+    3, contacts, feet, { 0, 2 }, centers, axes, { 1.0, 1.0, 1.0 }, 1e8, t, s, {}, Eigen::Vector3d::Zero(), normals, 1.0, 0.1)
+                .ok());
+  EXPECT_NEAR(t(1, 0), 0.5 / 1.01, 1e-6);
+  EXPECT_NEAR(t(1, 1), 0.0, 1e-9);
+  EXPECT_NEAR(t(1, 2), 0.01 / 1.01, 1e-6);
+  EXPECT_NEAR(s[1], 0.0, 1e-6);
+  ASSERT_TRUE(solveContactMotions(3, contacts, feet, { 0, 2 }, centers, axes, { 1.0, 1.0, 1.0 }, 1e8, t, s).ok());
+  EXPECT_NEAR(t(1, 0), 0.25, 1e-6);
+  EXPECT_NEAR(t(1, 2), 0.5, 1e-6);
+}
+
 TEST(ContactSolve, NothingIsLeftBelowTheFloor)
 {
   // A bar 0.5 long raked 30 degrees from upright, its lower end 0.02 below
@@ -510,6 +541,163 @@ TEST(ReformFit, BentFramesBecomeWoodenMembers)
                 .ok());
   EXPECT_EQ(whole.parts.size(), chair.parts.size());
   EXPECT_EQ(report.splitParts, 0);
+}
+
+// A stool whose seat is a slab 50 mm thick (z 0.40 to 0.45) on four legs,
+// with two rails between the legs sunk 20 mm into the seat's underside, as a
+// moulded seat wraps its rails. To metal the seat becomes a plate thinner
+// than the slab, within it: the rails, pushed out of it along their contact's
+// normal, lie under it, not through it, and still meet it.
+TEST(ReformFit, AThickSeatMadeOfAPlateLiesOnItsRailsNotThroughThem)
+{
+  auto box = [](const char* name, const Eigen::Vector3d& size, const Eigen::Vector3d& centre)
+  {
+    return testing::makePart(
+      name, transformed(subdivided(makeBox(size), 2), Eigen::Affine3d(Eigen::Translation3d(centre))));
+  };
+  Model stool;
+  stool.parts.push_back(box("seat", Eigen::Vector3d(0.46, 0.46, 0.05), Eigen::Vector3d(0.0, 0.0, 0.425)));
+  int leg = 0;
+  for (const double x : { -0.2, 0.2 })
+  {
+    for (const double y : { -0.2, 0.2 })
+    {
+      stool.parts.push_back(box(
+        leg++ % 2 ? "leg_b" : "leg_a", Eigen::Vector3d(0.04, 0.04, 0.4), Eigen::Vector3d(x, y, 0.2)));
+    }
+  }
+  for (const double x : { -0.2, 0.2 })
+  {
+    stool.parts.push_back(box("rail", Eigen::Vector3d(0.03, 0.36, 0.03), Eigen::Vector3d(x, 0.0, 0.405)));
+  }
+  for (auto& part : stool.parts)
+  {
+    part.material = Material::Wood;
+  }
+  stool.up = Eigen::Vector3d::UnitZ();
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(stool, PartAnalysisOptions(), warnings).ok());
+  Model steel = stool;
+  ReformOptions options;
+  options.splitMembers = false;
+  ReformReport report;
+  ASSERT_TRUE(reformModel(steel, std::vector<Material>(stool.parts.size(), Material::Metal), fixture().models,
+    fixture().trained, options, report, warnings)
+                .ok());
+  ASSERT_EQ(steel.parts.size(), stool.parts.size());
+  const Eigen::VectorXd seat = steel.parts[0].vertices.col(2);
+  EXPECT_LT(seat.maxCoeff() - seat.minCoeff(), 0.03); // a plate, not the slab
+  EXPECT_GT(seat.minCoeff(), 0.399);
+  EXPECT_LT(seat.maxCoeff(), 0.45);
+  // The solves leave the rails in the plate, level with its top at most
+  // (the legs they butt against stretch up to the plate and take them
+  // along); joint forming then trims them to butt against its underside.
+  for (const std::size_t rail : { 5u, 6u })
+  {
+    EXPECT_LT(steel.parts[rail].vertices.col(2).maxCoeff(), seat.maxCoeff() + 0.001) << rail;
+  }
+  for (Contact& contact : steel.contacts)
+  {
+    contact.jointType = "weld";
+  }
+  steel.jointsInferred = true;
+  JointFormingReport formed;
+  ASSERT_TRUE(formJoints(steel, JointFormingOptions(), formed, warnings).ok());
+  for (const std::size_t rail : { 5u, 6u })
+  {
+    EXPECT_NEAR(steel.parts[rail].vertices.col(2).maxCoeff(), seat.minCoeff(), 0.001) << rail;
+  }
+  DesignCheckResult result;
+  ASSERT_TRUE(checkDesign(stool, steel, DesignCheckOptions(), result, warnings).ok());
+  EXPECT_TRUE(result.noInterference) << result.maxInterference;
+  EXPECT_TRUE(result.noFloating);
+  EXPECT_TRUE(result.floorKept);
+  // The paper's feet (the points of each part nearest the contact point)
+  // take the rails' far sides to the plate's underside: through the plate.
+  Model paper = stool;
+  options.contactNormals = false;
+  ASSERT_TRUE(reformModel(paper, std::vector<Material>(stool.parts.size(), Material::Metal), fixture().models,
+    fixture().trained, options, report, warnings)
+                .ok());
+  EXPECT_GT(paper.parts[5].vertices.col(2).maxCoeff(), paper.parts[0].vertices.col(2).maxCoeff());
+}
+
+// A moulded tub 500 x 400 x 300 mm with walls 10 mm thick, drawn as five
+// overlapping boards in one mesh (as moulded parts are drawn, with their
+// bosses), on four legs. No database part is such a shell: to wood it keeps
+// its own form, to be moulded, its five pieces united into one solid, and
+// is said; the legs are replaced.
+TEST(ReformFit, AShellNoDatabasePartFitsKeepsItsOwnForm)
+{
+  auto box = [](const Eigen::Vector3d& size, const Eigen::Vector3d& centre)
+  { return transformed(subdivided(makeBox(size), 1), Eigen::Affine3d(Eigen::Translation3d(centre))); };
+  const double z = 0.45;
+  TriangleMesh tray = box(Eigen::Vector3d(0.5, 0.4, 0.01), Eigen::Vector3d(0.0, 0.0, z + 0.005));
+  for (const double s : { -1.0, 1.0 })
+  {
+    // Each wall set into the bottom and into the walls across it.
+    tray = merged(tray, box(Eigen::Vector3d(0.484, 0.01, 0.296), Eigen::Vector3d(0.0, s * 0.19, z + 0.152)));
+    tray = merged(tray, box(Eigen::Vector3d(0.01, 0.396, 0.296), Eigen::Vector3d(s * 0.24, 0.0, z + 0.152)));
+  }
+  Model model;
+  model.parts.push_back(testing::makePart("tray", tray));
+  for (const double x : { -0.2, 0.2 })
+  {
+    for (const double y : { -0.15, 0.15 })
+    {
+      model.parts.push_back(testing::makePart(
+        "leg", box(Eigen::Vector3d(0.04, 0.04, z), Eigen::Vector3d(x, y, 0.5 * z))));
+    }
+  }
+  for (auto& part : model.parts)
+  {
+    part.material = Material::Metal;
+  }
+  model.up = Eigen::Vector3d::UnitZ();
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  ASSERT_EQ(model.parts[0].shapeClass, ShapeClass::Other);
+  ASSERT_LT(model.parts[0].thickness, 0.25 * model.parts[0].box.extent[2]);
+  std::string reason;
+  ASSERT_FALSE(isSolid(model.parts[0], reason)); // its boards cross
+  Model wood = model;
+  ReformOptions options;
+  options.splitMembers = false;
+  ReformReport report;
+  warnings.clear();
+  ASSERT_TRUE(reformModel(wood, std::vector<Material>(model.parts.size(), Material::Wood), fixture().models,
+    fixture().trained, options, report, warnings)
+                .ok());
+  ASSERT_EQ(report.mouldedParts, std::vector<int>{ 0 });
+  EXPECT_EQ(wood.parts[0].material, Material::Wood);
+  EXPECT_EQ(wood.parts[0].sourceModel, -1);
+  EXPECT_TRUE(isSolid(wood.parts[0], reason)) << reason;
+  // The union of the five boards, exactly: the bottom, the four walls above
+  // it (0.29 high), less the four corners where the walls cross (7 x 10 mm);
+  // 10 mm is a wooden stock thickness, so the wall is kept.
+  const double united = 0.5 * 0.4 * 0.01 + 2 * 0.484 * 0.01 * 0.29 + 2 * 0.396 * 0.01 * 0.29 - 4 * 0.007 * 0.01 * 0.29;
+  EXPECT_NEAR(solidVolume(wood.parts[0]), united, 1e-9);
+  const Eigen::Vector3d size = wood.parts[0].vertices.colwise().maxCoeff() - wood.parts[0].vertices.colwise().minCoeff();
+  EXPECT_NEAR(size.x(), 0.5, 0.02);
+  EXPECT_NEAR(size.y(), 0.4, 0.02);
+  bool said = false;
+  for (const std::string& w : warnings)
+  {
+    said = said || w.find("'tray' keeps its own form, to be moulded in wood") != std::string::npos;
+  }
+  EXPECT_TRUE(said);
+  for (std::size_t leg = 1; leg < wood.parts.size(); ++leg)
+  {
+    EXPECT_GE(wood.parts[leg].sourceModel, 0);
+  }
+  // Off, it is replaced from the database like any part.
+  Model replaced = model;
+  options.mouldedShellDistance = 0.0;
+  ASSERT_TRUE(reformModel(replaced, std::vector<Material>(model.parts.size(), Material::Wood), fixture().models,
+    fixture().trained, options, report, warnings)
+                .ok());
+  EXPECT_TRUE(report.mouldedParts.empty());
+  EXPECT_GE(replaced.parts[0].sourceModel, 0);
 }
 
 TEST(Reform, BadInput)
