@@ -579,12 +579,27 @@ bool placeOn(const Part& replacement,
   // Coarse to fine: every map on a quarter of the samples each way, then
   // the few best (those within half again of the best, four to eight) on
   // all of them.
+  // Only the maps that take a clearly longest side to the longest, and a
+  // clearly thinnest to the thinnest, where both boxes have one (half again
+  // the next side) and neither part is bent (whose box says little of its
+  // shape): a bar's length goes along the member, a board's thickness
+  // across the panel. 8 or 16 of the 48 where both do.
   static const std::vector<Eigen::Matrix3d> maps = signedPermutations();
+  constexpr double distinct = 1.5;
+  const bool straight = fit.shapeClass != ShapeClass::Curvilinear && replacement.shapeClass != ShapeClass::Curvilinear;
+  const bool longest =
+    straight && from.extent[0] > distinct * from.extent[1] && to.extent[0] > distinct * to.extent[1];
+  const bool thinnest =
+    straight && from.extent[1] > distinct * from.extent[2] && to.extent[1] > distinct * to.extent[2];
   std::vector<std::pair<double, std::size_t>> coarse;
   coarse.reserve(maps.size());
   Eigen::Matrix3d linear;
   for (std::size_t m = 0; m < maps.size(); ++m)
   {
+    if ((longest && maps[m](0, 0) == 0.0) || (thinnest && maps[m](2, 2) == 0.0))
+    {
+      continue;
+    }
     coarse.emplace_back(scoreOf(maps[m], 4, linear), m);
   }
   std::sort(coarse.begin(), coarse.end());
