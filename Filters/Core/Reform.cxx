@@ -1875,7 +1875,7 @@ Status reformParts(Model& model,
   // paper; see ReformOptions::contactNormals), and the feet of contact c on
   // the parts as they now are.
   std::vector<Eigen::Vector3d> normals(pairs.size(), Eigen::Vector3d::Zero());
-  if (options.contactNormals)
+  if (options.contactNormals && options.fit == ReformFit::Design)
   {
     for (std::size_t c = 0; c < pairs.size(); ++c)
     {

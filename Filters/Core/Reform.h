@@ -133,7 +133,7 @@ struct ReformOptions
   // it, so that a replacement that has come into another (a rail that was
   // sunk into a thick seat, now a thin board) is pushed back out by its
   // depth, and one that has come apart is brought back by the gap; elsewhere,
-  // and off, the paper's.
+  // off, and with the paper's fitting, the paper's.
   bool contactNormals = true;
   // With contactNormals, the factors of a contact's offset along its normal
   // and across it in the solves that stretch (1 for other contacts' offsets;

@@ -7,11 +7,13 @@ set_tests_properties(Mesh2Fab.App.CommandLine PROPERTIES LABELS "render" RESOURC
 # The design check on real models (Scripts/quality_report.py), each reformed
 # with the default fitting: the README's demo (the STEFAN chair to metal) on
 # every goal of the report; and a fixed subset of the shared IKEA set (chairs,
-# tables, desks, a shelf, a bench, a plant stand), to wood and to metal, on the
-# shares of runs this build reaches (measured over the subset: all 28 runs
-# pass every goal: shape, box, floor, floating, closed, stock, no pair
-# overlapping by more than 0.5%, no joints colliding, every contact
-# joined), less one run, so that a change that loses designs fails. The
+# tables, desks, a shelf, a bench, a plant stand; STIG, whose rails went
+# through its seat, and GLENN, whose moulded shell became a block), to wood
+# and to metal, on the shares of runs this build reaches (measured over the
+# subset: 31 of the 32 runs pass every goal: shape, box, floor and feet,
+# floating, closed, stock, no pair overlapping by more than 0.5%, no joints
+# colliding, every contact joined; APPLARO_3's chair to wood leaves its box
+# by 13%), so that a change that loses designs fails. The
 # report's own goals (hd95 and box in 90% of runs, the rest in all) are not
 # all met yet; the whole report over all models is
 # the script's, not the suite's.
@@ -24,5 +26,6 @@ add_test(NAME Mesh2Fab.Quality.RealModels
     --mesh2fab "$<TARGET_FILE:mesh2fab>" --fit design --gate --skip-missing --jobs 2
     --shares shape=0.96,box=0.96,floor=0.96,floating=0.96,closed=0.96,stock=0.96,interference=0.96,collision=0.96,joined=0.96
     --models Chair/stefan Chair/skogsta_2 Chair/norraker Chair/sigurd Chair/applaro_3 Table/jokkmokk Table/lack
-      Table/bjorkudden Table/nesna Desk/fredrik Desk/alex Shelf/laiva Bench/sjalland Misc/satsumas)
+      Table/bjorkudden Table/nesna Desk/fredrik Desk/alex Shelf/laiva Bench/sjalland Misc/satsumas
+      Chair/stig Chair/glenn)
 set_tests_properties(Mesh2Fab.Quality.RealModels PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 1200)
