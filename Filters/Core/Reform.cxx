@@ -1395,6 +1395,26 @@ Status solveContactMotions(int parts,
     jacobian.emplace_back(row, sIndex[p], (f.foot - centers[p]).dot(axes[p]) * axes[p].dot(up));
     target.push_back(f.height - f.foot.dot(up));
     ++row;
+    if (f.anchor > 0.0)
+    {
+      // Across the floor: two directions square to up.
+      Eigen::Index least = 0;
+      up.cwiseAbs().minCoeff(&least);
+      const Eigen::Vector3d u = up.cross(Eigen::Vector3d::Unit(least)).normalized(), v = up.cross(u).normalized();
+      for (const Eigen::Vector3d& e : { u, v })
+      {
+        for (int k = 0; k < 3 && tIndex[p] >= 0; ++k)
+        {
+          if (e[k] != 0.0)
+          {
+            jacobian.emplace_back(row, tIndex[p] + k, f.anchor * e[k]);
+          }
+        }
+        jacobian.emplace_back(row, sIndex[p], f.anchor * (f.at - centers[p]).dot(axes[p]) * axes[p].dot(e));
+        target.push_back(f.anchor * (f.stand - f.at).dot(e));
+        ++row;
+      }
+    }
   }
   for (int p = 0; p < parts; ++p)
   {
@@ -1953,7 +1973,7 @@ Status reformParts(Model& model,
       axes.push_back(model.parts[static_cast<std::size_t>(i)].box.axes.col(0));
       lengths.push_back(model.parts[static_cast<std::size_t>(i)].box.extent[0]);
     }
-    // Where each standing part's lowest point now is.
+    // Where each standing part's lowest point now is, and where it stood.
     std::vector<FloorFoot> floor;
     for (int i : standing)
     {
@@ -1964,7 +1984,35 @@ Status reformParts(Model& model,
       }
       Eigen::Index lowest = 0;
       (v * up).minCoeff(&lowest);
-      floor.push_back({ i, v.row(lowest).transpose(), floorHeight });
+      FloorFoot foot{ i, v.row(lowest).transpose(), floorHeight };
+      // A leg (its length within 45 degrees of upright), not a runner lying
+      // along the floor, whose replacement's foot is all of its length.
+      const bool leg = std::abs(model.parts[static_cast<std::size_t>(i)].box.axes.col(0).dot(up)) > std::cos(M_PI / 4.0);
+      if (options.footAnchorWeight > 0.0 && solve > 0 && leg)
+      {
+        // The centres of the two feet's lowest points (within 1% of the
+        // height of each one's lowest), now and in the original.
+        auto centre = [&](const Eigen::MatrixX3d& points)
+        {
+          const Eigen::VectorXd h = points * up;
+          const double low = h.minCoeff(), reach = 0.01 * (h.maxCoeff() - low);
+          Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+          int count = 0;
+          for (Eigen::Index r = 0; r < points.rows(); ++r)
+          {
+            if (h[r] <= low + reach)
+            {
+              sum += points.row(r).transpose();
+              ++count;
+            }
+          }
+          return Eigen::Vector3d(sum / std::max(1, count));
+        };
+        foot.at = centre(v);
+        foot.stand = centre(model.parts[static_cast<std::size_t>(i)].vertices);
+        foot.anchor = std::sqrt(options.footAnchorWeight);
+      }
+      floor.push_back(foot);
     }
     // The first solve is the paper's (translations only); later ones may also
     // stretch each part a little to close the gaps translations cannot.

@@ -90,6 +90,12 @@ struct ReformOptions
   // floor is one more contact of the solves that stretch (where the model
   // says which way is up). Off, as the paper: only the parts' contacts.
   bool keepFloor = true;
+  // With keepFloor, the weight that keeps a standing leg's foot (a part
+  // within 45 degrees of upright) where the original's stood, across the
+  // floor, in the solves that stretch (the floor's own term holds its
+  // height): the piece keeps its footprint, not a leg drawn 100 mm in by the
+  // rails it meets. 0: free to slide.
+  double footAnchorWeight = 0.25;
   // With keepFloor, a standing part running up and down that the solves
   // leave above the floor by at most this fraction of the model's height is
   // stretched down onto it (0: never).
@@ -257,6 +263,12 @@ struct FloorFoot
   int part = -1;
   Eigen::Vector3d foot = Eigen::Vector3d::Zero();
   double height = 0.0;
+  // The centre of its foot now, where on the floor that stood on the
+  // original, and the weight that keeps it there across the floor (0: free
+  // to slide).
+  Eigen::Vector3d at = Eigen::Vector3d::Zero();
+  Eigen::Vector3d stand = Eigen::Vector3d::Zero();
+  double anchor = 0.0;
 };
 
 // equ:contact with a stretch per part: part i moves by t_i and stretches by
@@ -265,7 +277,8 @@ struct FloorFoot
 // plus sum_i (weight * lengths[i]^2) s_i^2, and, for each of `floor`, the
 // height of its foot along `up` less its height (the floor is one more
 // contact: a leg whose top is pulled down stretches less, not through the
-// floor). Fixed parts do not translate but may stretch. Sparse Cholesky on
+// floor), and its foot's offset across the floor from where it stood, times
+// its anchor weight. Fixed parts do not translate but may stretch. Sparse Cholesky on
 // the normal equations. Where `normals` (one per contact, or empty) gives a
 // contact's direction, its residual is weighted `normalWeight` along it and
 // `tangentWeight` across it (below 1: the parts may slide over each other).

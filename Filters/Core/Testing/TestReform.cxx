@@ -138,6 +138,38 @@ TEST(ContactSolve, PartsMeetAlongTheNormalAndSlideAcrossIt)
   EXPECT_NEAR(t(1, 2), 0.5, 1e-6);
 }
 
+TEST(ContactSolve, ALegsFootKeepsWhereItStood)
+{
+  // A leg standing at the origin, pulled 0.1 along x at its top by a fixed
+  // wall: free, it moves the whole 0.1; with its foot anchored where it
+  // stood (weight 1, as a contact's), half of it, t_x = 0.05, exactly.
+  const std::vector<std::array<int, 2>> contacts{ { { 0, 1 } } };
+  const std::vector<std::array<Eigen::Vector3d, 2>> feet{
+    { { Eigen::Vector3d(0.1, 0, 0.8), Eigen::Vector3d(0, 0, 0.8) } }
+  };
+  const std::vector<Eigen::Vector3d> centers{ Eigen::Vector3d(0.2, 0, 0.8), Eigen::Vector3d(0, 0, 0.4) };
+  const std::vector<Eigen::Vector3d> axes{ Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ() };
+  FloorFoot foot;
+  foot.part = 1;
+  foot.foot = Eigen::Vector3d::Zero();
+  foot.height = 0.0;
+  Eigen::MatrixX3d t;
+  Eigen::VectorXd s;
+  ASSERT_TRUE(solveContactMotions(2, contacts, feet, { 0 }, centers, axes, { 1.0, 0.8 }, 1e8, t, s, { foot },
+    Eigen::Vector3d::UnitZ())
+                .ok());
+  EXPECT_NEAR(t(1, 0), 0.1, 1e-6);
+  foot.at = Eigen::Vector3d::Zero();
+  foot.stand = Eigen::Vector3d::Zero();
+  foot.anchor = 1.0;
+  ASSERT_TRUE(solveContactMotions(2, contacts, feet, { 0 }, centers, axes, { 1.0, 0.8 }, 1e8, t, s, { foot },
+    Eigen::Vector3d::UnitZ())
+                .ok());
+  EXPECT_NEAR(t(1, 0), 0.05, 1e-6);
+  EXPECT_NEAR(t(1, 1), 0.0, 1e-9);
+  EXPECT_NEAR(t(1, 2), 0.0, 1e-6);
+}
+
 TEST(ContactSolve, NothingIsLeftBelowTheFloor)
 {
   // A bar 0.5 long raked 30 degrees from upright, its lower end 0.02 below
