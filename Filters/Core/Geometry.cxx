@@ -610,6 +610,13 @@ EndHeights endHeights(const Eigen::MatrixX3d& vertices, const Eigen::Vector3d& a
 }
 } // namespace
 
+Eigen::Vector3d anyNormal(const Eigen::Vector3d& axis)
+{
+  const Eigen::Vector3d other =
+    std::abs(axis.x()) < 0.9 * axis.norm() ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  return axis.cross(other).normalized();
+}
+
 double settleOnFloor(Eigen::MatrixX3d& vertices,
   const Eigen::MatrixX3d& original,
   const Eigen::Vector3d& axis,

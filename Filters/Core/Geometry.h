@@ -152,6 +152,11 @@ double levelOnFloor(Eigen::MatrixX3d& vertices, const Eigen::Vector3d& axis, con
 double reachFloor(Eigen::MatrixX3d& vertices, const Eigen::Vector3d& axis, const Eigen::Vector3d& up,
   double floorHeight, double largestGap);
 
+// A unit vector square to `axis` (any one: the tangent planes of contacts
+// and of the floor need a basis, whose choice does not change an equally
+// weighted least-squares answer).
+Eigen::Vector3d anyNormal(const Eigen::Vector3d& axis);
+
 // A part lying across the floor (its `axis` more than 60 degrees from
 // `up`) whose ends stood on it in the `original` (the lowest point of each
 // end's tenth of the length within `tolerance` of `floorHeight`) and now

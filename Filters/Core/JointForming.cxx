@@ -828,13 +828,6 @@ double distanceToChain(const std::vector<Eigen::Vector3d>& chain, const Eigen::V
   return best;
 }
 
-Eigen::Vector3d anyNormal(const Eigen::Vector3d& axis)
-{
-  const Eigen::Vector3d other =
-    std::abs(axis.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  return axis.cross(other).normalized();
-}
-
 } // namespace
 
 bool isSolid(const Part& part, std::string& reason)

@@ -1349,9 +1349,7 @@ Status solveContactMotions(int parts,
     if (!normals.empty() && normals[c].squaredNorm() > 0.0)
     {
       const Eigen::Vector3d n = normals[c].normalized();
-      Eigen::Index least = 0;
-      n.cwiseAbs().minCoeff(&least);
-      const Eigen::Vector3d u = n.cross(Eigen::Vector3d::Unit(least)).normalized();
+      const Eigen::Vector3d u = anyNormal(n);
       frame.row(0) = normalWeight * n.transpose();
       frame.row(1) = tangentWeight * u.transpose();
       frame.row(2) = tangentWeight * n.cross(u).transpose();
@@ -1398,9 +1396,7 @@ Status solveContactMotions(int parts,
     if (f.anchor > 0.0)
     {
       // Across the floor: two directions square to up.
-      Eigen::Index least = 0;
-      up.cwiseAbs().minCoeff(&least);
-      const Eigen::Vector3d u = up.cross(Eigen::Vector3d::Unit(least)).normalized(), v = up.cross(u).normalized();
+      const Eigen::Vector3d u = anyNormal(up), v = up.cross(u).normalized();
       for (const Eigen::Vector3d& e : { u, v })
       {
         for (int k = 0; k < 3 && tIndex[p] >= 0; ++k)
