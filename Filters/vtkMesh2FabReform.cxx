@@ -113,6 +113,11 @@ int vtkMesh2FabReform::RequestData(vtkInformation* vtkNotUsed(request),
   options.millimetresPerUnit = this->MillimetresPerUnit;
   options.splitMembers = this->SplitMembers;
   options.cutOutlines = this->CutOutlines;
+  options.mouldedShellDistance = this->MouldedShellDistance;
+  options.contactNormals = this->ContactNormals;
+  options.normalWeight = this->NormalWeight;
+  options.keepFloor = this->KeepFloor;
+  options.footAnchorWeight = this->FootAnchorWeight;
   mesh2fab::StockTable stock;
   if (!run.stockTable(this->StockFile, stock, options.stock))
   {
@@ -153,6 +158,11 @@ void vtkMesh2FabReform::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MillimetresPerUnit: " << this->MillimetresPerUnit << "\n";
   os << indent << "SplitMembers: " << this->SplitMembers << "\n";
   os << indent << "CutOutlines: " << this->CutOutlines << "\n";
+  os << indent << "MouldedShellDistance: " << this->MouldedShellDistance << "\n";
+  os << indent << "ContactNormals: " << this->ContactNormals << "\n";
+  os << indent << "NormalWeight: " << this->NormalWeight << "\n";
+  os << indent << "KeepFloor: " << this->KeepFloor << "\n";
+  os << indent << "FootAnchorWeight: " << this->FootAnchorWeight << "\n";
   os << indent << "StockFile: " << (this->StockFile ? this->StockFile : "") << "\n";
   os << indent << "PartTargets: " << (this->PartTargets ? this->PartTargets : "") << "\n";
   os << indent << "UseAllParts: " << this->UseAllParts << "\n";

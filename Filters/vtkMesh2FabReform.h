@@ -80,6 +80,52 @@ public:
   vtkBooleanMacro(CutOutlines, bool);
   ///@}
   ///@{
+  /**
+   * With FIT_DESIGN, shells (moulded seats) that no database part of their
+   * target material fits within this fraction of the model's size keep their
+   * own form, to be moulded, and are said (default 0.03); 0: always replaced.
+   */
+  vtkSetClampMacro(MouldedShellDistance, double, 0.0, 1.0);
+  vtkGetMacro(MouldedShellDistance, double);
+  ///@}
+  ///@{
+  /**
+   * With FIT_DESIGN, contacts on a board's face are restored between the two
+   * surfaces facing each other across the contact (a rail sunk into a thick
+   * seat is pushed back out by its depth; default on); off, and with
+   * FIT_PAPER, between the parts' points nearest the contact point, as the
+   * paper.
+   */
+  vtkSetMacro(ContactNormals, bool);
+  vtkGetMacro(ContactNormals, bool);
+  vtkBooleanMacro(ContactNormals, bool);
+  ///@}
+  ///@{
+  /** With ContactNormals, the weight of a contact's offset along its normal
+   * against 1 across it (default 4). */
+  vtkSetClampMacro(NormalWeight, double, 0.0, 1000.0);
+  vtkGetMacro(NormalWeight, double);
+  ///@}
+  ///@{
+  /**
+   * Parts that stand on the floor are kept there: the floor is one more
+   * contact of the contact solves (default on); off, as the paper, only the
+   * parts' contacts.
+   */
+  vtkSetMacro(KeepFloor, bool);
+  vtkGetMacro(KeepFloor, bool);
+  vtkBooleanMacro(KeepFloor, bool);
+  ///@}
+  ///@{
+  /**
+   * With KeepFloor, the weight (against 1 for a contact) that keeps a
+   * standing leg's foot where the original's stood across the floor
+   * (default 0.25); 0: free to slide.
+   */
+  vtkSetClampMacro(FootAnchorWeight, double, 0.0, 1000.0);
+  vtkGetMacro(FootAnchorWeight, double);
+  ///@}
+  ///@{
   /** A stock table (the form of Data/stock.json); empty: the project's. */
   vtkSetStringMacro(StockFile);
   vtkGetStringMacro(StockFile);
@@ -176,6 +222,11 @@ protected:
   double MillimetresPerUnit = 0.0;
   bool SplitMembers = true;
   bool CutOutlines = true;
+  double MouldedShellDistance = 0.03;
+  bool ContactNormals = true;
+  double NormalWeight = 4.0;
+  bool KeepFloor = true;
+  double FootAnchorWeight = 0.25;
   char* StockFile = nullptr;
   int SplitParts = 0;
   int KeptSections = 0;

@@ -355,6 +355,26 @@
         <BooleanDomain name="bool"/>
         <Documentation>With Design fitting, cut a board or sheet replacing a flat part to that part's outline (a round top stays round, a shaped back keeps its shape) where it is not a rectangle; off, it is the database part's rectangle.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="MouldedShellDistance" command="SetMouldedShellDistance" number_of_elements="1" default_values="0.03">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>With Design fitting, a shell (a moulded seat) that no database part of its target material fits within this fraction of the model's size keeps its own form, to be moulded, with a warning; 0: always replaced.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="ContactNormals" command="SetContactNormals" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>With Design fitting, restore contacts on a board's face between the two surfaces that face each other across the contact, so that a part sunk into another is pushed back out; off, between the parts' nearest points, as the paper.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="NormalWeight" command="SetNormalWeight" number_of_elements="1" default_values="4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="100"/>
+        <Documentation>With ContactNormals, the weight of a contact's offset along its normal, against 1 across it.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="KeepFloor" command="SetKeepFloor" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep the parts that stand on the floor there (the floor is one more contact of the contact solves); off, only the parts' contacts, as the paper.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FootAnchorWeight" command="SetFootAnchorWeight" number_of_elements="1" default_values="0.25" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="10"/>
+        <Documentation>With KeepFloor, the weight (1 for a contact) that keeps a standing leg's foot where the original's stood across the floor; 0: free to slide.</Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="StockFile" command="SetStockFile" number_of_elements="1" default_values="">
         <FileListDomain name="files"/>
         <Documentation>A stock table (JSON, the form of Data/stock.json); empty: the project's.</Documentation>
@@ -422,6 +442,13 @@
         <Property name="Beta"/>
         <Property name="SigmaObb"/>
         <Property name="SigmaAreaRatio"/>
+      </PropertyGroup>
+      <PropertyGroup label="Contacts, floor and shells (beyond the paper)">
+        <Property name="MouldedShellDistance"/>
+        <Property name="ContactNormals"/>
+        <Property name="NormalWeight"/>
+        <Property name="KeepFloor"/>
+        <Property name="FootAnchorWeight"/>
       </PropertyGroup>
       <PropertyGroup label="Candidates and solver" panel_visibility="advanced">
         <Property name="UseAllParts"/>

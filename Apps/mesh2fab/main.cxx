@@ -352,6 +352,11 @@ struct CommonOptions
   bool forming = true;
   bool refine = true;
   bool outlines = true;
+  bool splitMembers = true;
+  bool contactNormals = true;
+  bool mouldedShells = true;
+  bool keepFloor = true;
+  double footAnchor = 0.25;
   double clearanceMm = 0.0; // the filter's default (main)
   std::string meshUnits = "mm";
   bool workshop = true;
@@ -514,6 +519,14 @@ int runAnalyze(const CommonOptions& given, Stage stage)
     reform->SetFit(options.fit == "paper" ? vtkMesh2FabReform::FIT_PAPER : vtkMesh2FabReform::FIT_DESIGN);
     reform->SetMillimetresPerUnit(millimetresPerUnit);
     reform->SetCutOutlines(options.outlines);
+    reform->SetSplitMembers(options.splitMembers);
+    reform->SetContactNormals(options.contactNormals);
+    if (!options.mouldedShells)
+    {
+      reform->SetMouldedShellDistance(0.0);
+    }
+    reform->SetKeepFloor(options.keepFloor);
+    reform->SetFootAnchorWeight(options.footAnchor);
     reform->SetStockFile(options.stock.c_str());
     if (!listener.run(reform, "reform", "reform", report))
     {
@@ -521,6 +534,12 @@ int runAnalyze(const CommonOptions& given, Stage stage)
     }
     millimetresPerUnit = reform->GetUsedMillimetresPerUnit();
     report["fit"] = options.fit;
+    report["reform_options"] = { { "split_members", options.splitMembers },
+      { "cut_outlines", options.outlines },
+      { "contact_normals", options.contactNormals },
+      { "moulded_shells", options.mouldedShells },
+      { "keep_floor", options.keepFloor },
+      { "foot_anchor", options.footAnchor } };
     report["split_parts"] = reform->GetSplitParts();
     report["kept_sections"] = reform->GetKeptSections();
     report["moulded_parts"] = reform->GetMouldedParts();
@@ -1163,6 +1182,26 @@ int main(int argc, char* argv[])
     options.outlines,
     "boards and sheets replacing flat parts are the database's rectangles, not cut to the parts' "
     "outlines (round tops squared)");
+  reformCommand->add_flag("!--no-split-members",
+    options.splitMembers,
+    "reform a part made of several members in one mesh (a side frame) whole, not member by member");
+  reformCommand->add_flag("!--no-contact-normals",
+    options.contactNormals,
+    "restore contacts on a board's face between the parts' nearest points, as the paper, not "
+    "between the surfaces that face each other across the contact");
+  reformCommand->add_flag("!--no-moulded-shells",
+    options.mouldedShells,
+    "replace a shell (a moulded seat) that no database part fits, instead of keeping its form");
+  reformCommand->add_flag("!--no-floor",
+    options.keepFloor,
+    "restore the contacts only, as the paper, not keeping the parts that stand on the floor there");
+  reformCommand
+    ->add_option("--foot-anchor",
+      options.footAnchor,
+      "weight (1 for a contact) keeping a standing leg's foot where it stood across the floor; 0: free")
+    ->check(finiteNumber)
+    ->check(CLI::Range(0.0, 1000.0))
+    ->capture_default_str();
   reformCommand->add_flag(
     "!--no-check", options.check, "skip the design check of the result against the input");
   reformCommand->add_flag(

@@ -539,6 +539,20 @@ check(code == 0 and len(now) == 7 and "my_own_part.stl" in now and not (earlier 
       "stale part files after --overwrite: %d %s %s" % (code, text, sorted(now)))
 check("angles" in report and report["angles"]["infeasible_after"] <= report["angles"]["infeasible_before"] + 0,
       "angles report: %s" % report.get("angles"))
+check(report["reform_options"] == {"split_members": True, "cut_outlines": True, "contact_normals": True,
+                                   "moulded_shells": True, "keep_floor": True, "foot_anchor": 0.25},
+      "reform options: %s" % report.get("reform_options"))
+# The design fitting's departures from the paper, each switched off: said in
+# the report; a table of boards keeps its parts (nothing to split or mould).
+code, text = run("reform", os.path.join(data, "ikea", "table_lack"), "--to", "metal", "--out",
+                 os.path.join(work, "r5"), "--no-picture", "--no-workshop", "--no-split-members",
+                 "--no-contact-normals", "--no-moulded-shells", "--no-floor", "--foot-anchor", "0")
+r5 = json.load(open(os.path.join(work, "r5", "report.json"))) if code == 0 else {}
+check(code == 0 and r5["reform_options"] == {"split_members": False, "cut_outlines": True, "contact_normals": False,
+                                            "moulded_shells": False, "keep_floor": False, "foot_anchor": 0.0}
+      and r5["parts"] == 6 and r5["split_parts"] == 0, "reform with the paper's switches: %d %s %s" % (code, text, r5))
+code, text = run("reform", os.path.join(data, "ikea", "table_lack"), "--foot-anchor", "-1", "--out", os.path.join(work, "r6"))
+check(code == 2 and "foot-anchor" in text, "negative foot anchor: %d %s" % (code, text))
 code, text = run("reform", os.path.join(data, "ikea", "chair_skogsta_2"), "--out", os.path.join(work, "r2"))
 check(code == 0, "reform real model: %d %s" % (code, text))
 code, text = run("reform", os.path.join(work, "wchair", "model.vtp"), "--to", "plastic", "--out", os.path.join(work, "r3"))

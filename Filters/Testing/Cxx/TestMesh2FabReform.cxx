@@ -3,7 +3,11 @@
 
 #include "vtkMesh2FabFurnitureSource.h"
 #include "vtkMesh2FabMaterialSuggestion.h"
+#include "vtkMesh2FabPartAnalysis.h"
 #include "vtkMesh2FabReform.h"
+
+#include "vtkAppendPolyData.h"
+#include "vtkIntArray.h"
 
 #include "vtkFieldData.h"
 #include "vtkPartitionedDataSet.h"
@@ -27,6 +31,45 @@ std::size_t ErrorsFor(vtkMesh2FabReform* filter, std::string* first = nullptr)
     *first = messages->Errors.front();
   }
   return messages->Errors.size();
+}
+
+// A metal tub 500 x 400 x 300 mm, walls 10 mm, drawn as five crossing boards
+// in one part, on four 40 mm legs 450 mm tall (part 0 the tub).
+vtkSmartPointer<vtkPolyData> TubOnLegs()
+{
+  using mesh2fab_test::Box;
+  const double z = 0.45;
+  vtkNew<vtkAppendPolyData> append;
+  append->AddInputData(Box(-0.25, -0.2, z, 0.25, 0.2, z + 0.01, 0));
+  for (const double s : { -1.0, 1.0 })
+  {
+    append->AddInputData(Box(-0.242, s * 0.19 - 0.005, z + 0.004, 0.242, s * 0.19 + 0.005, z + 0.3, 0));
+    append->AddInputData(Box(s * 0.24 - 0.005, -0.198, z + 0.004, s * 0.24 + 0.005, 0.198, z + 0.3, 0));
+  }
+  vtkNew<vtkStringArray> names;
+  names->SetName(mesh2fab::arrays::PartName);
+  names->InsertNextValue("tub");
+  vtkIdType id = 1;
+  for (const double x : { -0.2, 0.2 })
+  {
+    for (const double y : { -0.15, 0.15 })
+    {
+      append->AddInputData(Box(x - 0.02, y - 0.02, 0.0, x + 0.02, y + 0.02, z, id++));
+      names->InsertNextValue("leg");
+    }
+  }
+  append->Update();
+  auto tub = vtkSmartPointer<vtkPolyData>::New();
+  tub->ShallowCopy(append->GetOutput());
+  vtkNew<vtkIntArray> materials;
+  materials->SetName(mesh2fab::arrays::PartMaterial);
+  for (vtkIdType p = 0; p < id; ++p)
+  {
+    materials->InsertNextValue(2);
+  }
+  tub->GetFieldData()->AddArray(names);
+  tub->GetFieldData()->AddArray(materials);
+  return tub;
 }
 } // namespace
 
@@ -117,5 +160,33 @@ int TestMesh2FabReform(int, char*[])
   variation->SetSubsetSeed(1);
   M2F_CHECK(ErrorsFor(variation) == 0);
   M2F_CHECK(variation->GetOutput()->GetFieldData()->GetArray(a::PartMaterial)->GetRange()[0] == 2);
+
+  // Beyond the paper, each with its property: a moulded tub no database part
+  // fits keeps its own form to wood (MouldedShellDistance), and is replaced
+  // with it 0; the switches of the contact solve reach it. (Its five boards
+  // are five members: split, it is a box of boards.)
+  vtkNew<vtkMesh2FabPartAnalysis> tubAnalysis;
+  tubAnalysis->SetInputData(TubOnLegs());
+  vtkNew<vtkMesh2FabReform> tub;
+  tub->SetInputConnection(tubAnalysis->GetOutputPort());
+  tub->SetTarget(vtkMesh2FabReform::TO_WOOD);
+  tub->SplitMembersOff();
+  M2F_CHECK(tub->GetMouldedShellDistance() == 0.03 && tub->GetContactNormals() && tub->GetKeepFloor());
+  M2F_CHECK(tub->GetNormalWeight() == 4.0 && tub->GetFootAnchorWeight() == 0.25);
+  M2F_CHECK(ErrorsFor(tub) == 0);
+  M2F_CHECK(tub->GetMouldedParts() == 1);
+  fd = tub->GetOutput()->GetFieldData();
+  M2F_CHECK(fd->GetArray(a::PartSourceModel)->GetComponent(0, 0) == -1);
+  M2F_CHECK(fd->GetArray(a::PartMaterial)->GetComponent(0, 0) == 1);
+  tub->SetMouldedShellDistance(0.0);
+  M2F_CHECK(ErrorsFor(tub) == 0);
+  M2F_CHECK(tub->GetMouldedParts() == 0);
+  M2F_CHECK(tub->GetOutput()->GetFieldData()->GetArray(a::PartSourceModel)->GetComponent(0, 0) >= 0);
+  tub->SetMouldedShellDistance(0.03);
+  tub->ContactNormalsOff();
+  tub->KeepFloorOff();
+  tub->SetFootAnchorWeight(0.0);
+  M2F_CHECK(ErrorsFor(tub) == 0);
+  M2F_CHECK(tub->GetMouldedParts() == 1);
   return EXIT_SUCCESS;
 }
