@@ -25,6 +25,7 @@ int vtkMesh2FabAngleOptimization::RequestData(vtkInformation* vtkNotUsed(request
 {
   this->InfeasibleBefore = this->InfeasibleAfter = this->AssignmentsSolved = 0;
   this->Truncated = false;
+  this->Undone = false;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkDataObject* databaseInput = vtkDataObject::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -55,6 +56,9 @@ int vtkMesh2FabAngleOptimization::RequestData(vtkInformation* vtkNotUsed(request
   options.repulsionSigma = this->RepulsionSigma;
   options.fixGrounded = this->FixGrounded;
   options.turnMidSpan = this->TurnMidSpan;
+  options.paperTargets = this->PaperTargets;
+  options.feasibleMargin = this->FeasibleMargin;
+  options.feasibleGainOnly = this->FeasibleGainOnly;
   if (this->UpAxis != UP_AUTOMATIC)
   {
     const int axis = (this->UpAxis - 1) % 3;
@@ -74,6 +78,7 @@ int vtkMesh2FabAngleOptimization::RequestData(vtkInformation* vtkNotUsed(request
   this->InfeasibleAfter = report.infeasibleAfter;
   this->AssignmentsSolved = report.assignmentsSolved;
   this->Truncated = report.truncated;
+  this->Undone = report.revertedNoGain;
   if (report.movedParts.empty())
   {
     mesh2fab::WriteStageOutputs(read, output, graph);
@@ -100,4 +105,7 @@ void vtkMesh2FabAngleOptimization::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RepulsionSigma: " << this->RepulsionSigma << "\n";
   os << indent << "FixGrounded: " << this->FixGrounded << "\n";
   os << indent << "TurnMidSpan: " << this->TurnMidSpan << "\n";
+  os << indent << "PaperTargets: " << this->PaperTargets << "\n";
+  os << indent << "FeasibleMargin: " << this->FeasibleMargin << "\n";
+  os << indent << "FeasibleGainOnly: " << this->FeasibleGainOnly << "\n";
 }

@@ -93,6 +93,29 @@ public:
   vtkGetMacro(TurnMidSpan, bool);
   vtkBooleanMacro(TurnMidSpan, bool);
   ///@}
+  ///@{
+  /**
+   * Ask each contact for the paper's target (an infeasible one the centre of
+   * the nearest feasible bin, the others their own angle; default off: each
+   * is asked to lie within a range of feasible angles, FeasibleMargin degrees
+   * inside its edges, and is free within it).
+   */
+  vtkSetMacro(PaperTargets, bool);
+  vtkGetMacro(PaperTargets, bool);
+  vtkBooleanMacro(PaperTargets, bool);
+  vtkSetClampMacro(FeasibleMargin, double, 0.0, 45.0);
+  vtkGetMacro(FeasibleMargin, double);
+  ///@}
+  ///@{
+  /**
+   * Undo a result that leaves no fewer contacts infeasible than there were
+   * (default on: it would change the design without making it more
+   * buildable); off, the paper's least objective is kept.
+   */
+  vtkSetMacro(FeasibleGainOnly, bool);
+  vtkGetMacro(FeasibleGainOnly, bool);
+  vtkBooleanMacro(FeasibleGainOnly, bool);
+  ///@}
 
   ///@{
   /** After an update: infeasible contacts before and after, assignments solved. */
@@ -100,6 +123,8 @@ public:
   vtkGetMacro(InfeasibleAfter, int);
   vtkGetMacro(AssignmentsSolved, int);
   vtkGetMacro(Truncated, bool);
+  /** The solution found was undone, as it made no contact feasible (FeasibleGainOnly). */
+  vtkGetMacro(Undone, bool);
   ///@}
 
 protected:
@@ -115,10 +140,14 @@ protected:
   double RepulsionSigma = 0.05;
   bool FixGrounded = false;
   bool TurnMidSpan = true;
+  bool PaperTargets = false;
+  double FeasibleMargin = 2.0;
+  bool FeasibleGainOnly = true;
   int InfeasibleBefore = 0;
   int InfeasibleAfter = 0;
   int AssignmentsSolved = 0;
   bool Truncated = false;
+  bool Undone = false;
 
 private:
   vtkMesh2FabAngleOptimization(const vtkMesh2FabAngleOptimization&) = delete;

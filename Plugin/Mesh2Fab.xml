@@ -539,6 +539,18 @@
         <BooleanDomain name="bool"/>
         <Documentation>Let a part met by an infeasible contact in the middle of its span turn about it (off: only parts met at an end move, as in the paper).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="PaperTargets" command="SetPaperTargets" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Ask an infeasible contact for the centre of the nearest feasible bin and every other contact for its own angle, as the paper (off: each contact is asked to lie within a range of feasible angles, FeasibleMargin inside its edges, and is free within it).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="FeasibleMargin" command="SetFeasibleMargin" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="45"/>
+        <Documentation>Degrees inside the edges of a feasible range that a contact is asked for (without PaperTargets).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="FeasibleGainOnly" command="SetFeasibleGainOnly" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Undo a result that leaves no fewer contacts infeasible than there were, which would change the design without making it more buildable (off: the paper's least objective is kept).</Documentation>
+      </IntVectorProperty>
       <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="" panel_visibility="advanced">
         <Documentation>Folder of the training cache; empty for the default (~/.cache/mesh2fab).</Documentation>
       </StringVectorProperty>
@@ -551,6 +563,9 @@
         <Property name="RepulsionSigma"/>
         <Property name="FixGrounded"/>
         <Property name="TurnMidSpan"/>
+        <Property name="PaperTargets"/>
+        <Property name="FeasibleMargin"/>
+        <Property name="FeasibleGainOnly"/>
         <Property name="CacheDirectory"/>
       </PropertyGroup>
       <Hints>

@@ -344,6 +344,7 @@ struct CommonOptions
   bool tags = true;
   bool angles = true;
   double angleThreshold = 0.0; // the filter's default (main)
+  bool paperAngles = false;
   double millimetresPerUnit = 0.0; // 0: from --units
   std::string units = "auto";
   std::string fit = "design";
@@ -553,6 +554,8 @@ int runAnalyze(const CommonOptions& given, Stage stage)
   {
     angles->SetInputConnection(reform->GetOutputPort());
     angles->SetFeasibilityThreshold(options.angleThreshold);
+    angles->SetPaperTargets(options.paperAngles);
+    angles->SetFeasibleGainOnly(!options.paperAngles);
     angles->SetUpAxis(options.up == "x" ? vtkMesh2FabAngleOptimization::UP_PLUS_X
         : options.up == "y"             ? vtkMesh2FabAngleOptimization::UP_PLUS_Y
         : options.up == "z"             ? vtkMesh2FabAngleOptimization::UP_PLUS_Z
@@ -567,6 +570,8 @@ int runAnalyze(const CommonOptions& given, Stage stage)
     summary["assignments_solved"] = angles->GetAssignmentsSolved();
     summary["enumeration_cut"] = angles->GetTruncated();
     summary["threshold"] = options.angleThreshold;
+    summary["paper_targets"] = options.paperAngles;
+    summary["undone"] = angles->GetUndone();
     vtkFieldData* afd = angles->GetOutput()->GetFieldData();
     auto* partNames =
       vtkStringArray::SafeDownCast(afd->GetAbstractArray(mesh2fab::arrays::PartName));
@@ -1140,6 +1145,10 @@ int main(int argc, char* argv[])
   reformCommand->add_flag("!--no-angles",
     options.angles,
     "skip the angle optimization (contact angles made feasible for the material)");
+  reformCommand->add_flag("--paper-angles",
+    options.paperAngles,
+    "the paper's angle stage: infeasible angles asked for the nearest feasible bin's centre, the "
+    "others held, and the least objective kept even where it makes no contact feasible");
   reformCommand
     ->add_option("--angle-threshold",
       options.angleThreshold,

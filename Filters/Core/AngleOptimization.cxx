@@ -75,6 +75,79 @@ double targetAngle(const TrainedDatabase& database,
   return best;
 }
 
+std::array<double, 2> feasibleRange(const TrainedDatabase& database,
+  Material material,
+  double angle,
+  double threshold,
+  double margin)
+{
+  const std::array<double, 2> keep{ { angle, angle } };
+  if (std::isnan(angle) || (material != Material::Wood && material != Material::Metal))
+  {
+    return keep;
+  }
+  const auto& histogram = database.angleHistograms[material == Material::Wood ? 0 : 1];
+  const double width = database.angleBinWidth;
+  const int bins = static_cast<int>(histogram.size());
+  // The runs of feasible bins, in degrees.
+  std::vector<std::array<double, 2>> runs;
+  for (int b = 0; b < bins; ++b)
+  {
+    if (histogram[static_cast<std::size_t>(b)] < threshold)
+    {
+      continue;
+    }
+    const double lo = b * width, hi = std::min(90.0, (b + 1) * width);
+    if (!runs.empty() && std::abs(runs.back()[1] - lo) < 1e-9)
+    {
+      runs.back()[1] = hi;
+    }
+    else
+    {
+      runs.push_back({ { lo, hi } });
+    }
+  }
+  if (runs.empty())
+  {
+    return keep;
+  }
+  std::size_t nearest = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t r = 0; r < runs.size(); ++r)
+  {
+    const double distance =
+      angle < runs[r][0] ? runs[r][0] - angle : (angle > runs[r][1] ? angle - runs[r][1] : 0.0);
+    if (distance < best - 1e-12)
+    {
+      best = distance;
+      nearest = r;
+    }
+  }
+  std::array<double, 2> range = runs[nearest];
+  const double lo = range[0] > 1e-9 ? range[0] + margin : range[0];
+  const double hi = range[1] < 90.0 - 1e-9 ? range[1] - margin : range[1];
+  // The first and last bins alone hold the exact 0 and 90 degrees of
+  // parallel and orthogonal parts (targetAngle).
+  if (range[1] - range[0] <= width + 1e-9 && (range[0] < 1e-9 || range[1] > 90.0 - 1e-9))
+  {
+    range[0] = range[1] = range[0] < 1e-9 ? 0.0 : 90.0;
+  }
+  else if (lo > hi)
+  {
+    range = { { 0.5 * (range[0] + range[1]), 0.5 * (range[0] + range[1]) } };
+  }
+  else
+  {
+    range = { { lo, hi } };
+  }
+  if (best == 0.0)
+  {
+    range[0] = std::min(range[0], angle);
+    range[1] = std::max(range[1], angle);
+  }
+  return range;
+}
+
 Material contactMaterial(const Model& model, const Contact& contact)
 {
   const Material a = model.parts[static_cast<std::size_t>(contact.parts[0])].material;
@@ -159,7 +232,7 @@ using Vec3 = Eigen::Vector3d;
 // theta(s_i, s_j) - theta*: the angle of two lines, in [0, pi/2].
 struct AngleCost
 {
-  double target;
+  double lo, hi; // the range asked for (lo == hi: a target)
   template <typename T>
   bool operator()(const T* a1, const T* b1, const T* a2, const T* b2, T* r) const
   {
@@ -174,7 +247,19 @@ struct AngleCost
     const T cz = d1[0] * d2[1] - d1[1] * d2[0];
     const T cross = sqrt(cx * cx + cy * cy + cz * cz + T(1e-18));
     const T dot = d1[0] * d2[0] + d1[1] * d2[1] + d1[2] * d2[2];
-    r[0] = atan2(cross, sqrt(dot * dot + T(1e-18))) - T(target);
+    const T angle = atan2(cross, sqrt(dot * dot + T(1e-18)));
+    if (angle < T(lo))
+    {
+      r[0] = angle - T(lo);
+    }
+    else if (angle > T(hi))
+    {
+      r[0] = angle - T(hi);
+    }
+    else
+    {
+      r[0] = T(0.0);
+    }
     return true;
   }
 };
@@ -349,6 +434,7 @@ struct ContactInfo
   Material material = Material::Unknown;
   bool infeasible = false;
   double target = notApplicable; // degrees
+  std::array<double, 2> range{ { notApplicable, notApplicable } }; // asked for, degrees
   std::array<bool, 2> mover{ { false, false } };
   int group = -1; // class of symmetric infeasible contacts
   int side0 = 0;  // which of parts[0], parts[1] is side 0 of the class
@@ -460,6 +546,11 @@ public:
       info.infeasible = !std::isnan(contact.angle) && (info.segment[0] || info.segment[1]) &&
         database.feasibility(info.material, contact.angle) < options.feasibilityThreshold &&
         std::abs(info.target - contact.angle) > 1e-9;
+      info.range = options.paperTargets
+        ? std::array<double, 2>{ { info.infeasible ? info.target : contact.angle,
+            info.infeasible ? info.target : contact.angle } }
+        : feasibleRange(database, info.material, contact.angle, options.feasibilityThreshold,
+            options.feasibleMargin);
     }
 
     // Repetition classes; which parts may move (section 4.4: parts with no
@@ -931,9 +1022,8 @@ public:
       // The angle term, for every kept contact between two segments.
       if (info.segment[0] && info.segment[1] && !std::isnan(contact.angle))
       {
-        const double target = (info.infeasible ? info.target : contact.angle) * M_PI / 180.0;
-        auto* cost =
-          new ceres::AutoDiffCostFunction<AngleCost, 1, 3, 3, 3, 3>(new AngleCost{ target });
+        auto* cost = new ceres::AutoDiffCostFunction<AngleCost, 1, 3, 3, 3, 3>(
+          new AngleCost{ info.range[0] * M_PI / 180.0, info.range[1] * M_PI / 180.0 });
         problem.AddResidualBlock(
           cost, nullptr, block(p0, 0), block(p0, 1), block(p1, 0), block(p1, 1));
       }
@@ -1489,6 +1579,7 @@ Status optimizeAngles(Model& model,
   const std::vector<int> identity = problem.identity();
   Problem::Solution still = problem.solve(identity);
   const double stillScore = scoreOf(still);
+
   struct GroupBest
   {
     std::vector<int> assignment;
@@ -1724,6 +1815,30 @@ Status optimizeAngles(Model& model,
     {
       model = before;
       return status;
+    }
+    // With feasibleGainOnly, a result that leaves no fewer contacts
+    // infeasible, found anew, than there were is not kept: the model stays
+    // as it was.
+    auto infeasibleIn = [&](const Model& m)
+    {
+      int count = 0;
+      for (const Contact& contact : m.contacts)
+      {
+        count += database.feasibility(contactMaterial(m, contact), contact.angle) <
+            options.feasibilityThreshold
+          ? 1
+          : 0;
+      }
+      return count;
+    };
+    if (options.feasibleGainOnly && infeasibleIn(model) >= infeasibleIn(before))
+    {
+      model = before;
+      report.movedParts.clear();
+      std::fill(report.relaxations.begin(), report.relaxations.end(), AngleRelaxation::Keep);
+      std::fill(report.movers.begin(), report.movers.end(), -1);
+      report.objective = report.objectiveBefore;
+      report.revertedNoGain = true;
     }
   }
 

@@ -44,6 +44,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,12 @@ struct AngleOptimizationOptions
   // equally good angles the one that changes the model less wins.
   double brokenContactWeight = 1e-4;
   double movementWeight = 1e-3;
+  // Beyond the paper: the chosen solution, applied and the model analysed
+  // again, is undone where it leaves no fewer contacts infeasible than there
+  // were, since it would change the design without making it any more
+  // buildable (it only brings angles nearer their feasible ranges). Off: the
+  // paper's least objective is kept, whatever it makes feasible.
+  bool feasibleGainOnly = true;
   // Parts that stand on the ground stay (their feet then never move). Off by
   // default: the paper counts the ground as one more contact, and a splayed
   // wooden leg can only be stood upright if it may turn on its foot.
@@ -104,6 +111,18 @@ struct AngleOptimizationOptions
   // problem (the paper's rule); off, only where more of them have none than
   // have one, since after reform unrelated parts are often congruent.
   bool paperSymmetry = false;
+  // Beyond the paper, which asks an infeasible contact for the centre of the
+  // nearest feasible bin and every other contact of a moving part for the
+  // angle it has: each contact is asked to lie within a range of feasible
+  // angles (the run of feasible bins it is in, or the nearest one, this many
+  // degrees inside its inner edges; a feasible contact's range reaches its own
+  // angle), and is free within it. So a member turned to make one contact
+  // feasible may change the angles of its other contacts as long as they stay
+  // feasible, and an infeasible angle is moved just inside the feasible range,
+  // not to a bin's centre. Off (0 and paperTargets), the paper's targets.
+  bool paperTargets = false;
+  double feasibleMargin = 2.0;
+
   // Assignments solved at most per group of interacting contacts. A group of
   // no more is enumerated whole (the paper's search); a larger one is
   // searched locally (beyond the paper): sweeps of single-class changes from
@@ -150,6 +169,7 @@ struct AngleOptimizationReport
   std::vector<int> movers;
   int brokenContacts = 0;
   int newContacts = 0;
+  bool revertedNoGain = false; // the solution was undone (feasibleGainOnly)
   double seconds = 0.0;
 };
 
@@ -161,6 +181,21 @@ double targetAngle(const TrainedDatabase& database,
   Material material,
   double angle,
   double threshold);
+
+// The range of angles [lo, hi] (degrees) a contact of `material` at `angle`
+// is asked to lie in (AngleOptimizationOptions::paperTargets off): the run of
+// contiguous bins whose histogram value is at least `threshold` that holds the
+// angle, or else the nearest such run, `margin` degrees inside its edges other
+// than 0 and 90 (a run narrower than twice the margin: its centre; the first
+// or the last bin alone, which hold exact parallels and right angles: 0 or
+// 90); a
+// feasible angle's range reaches the angle itself. [angle, angle] where the
+// material's histogram does not judge it, or no bin is feasible.
+std::array<double, 2> feasibleRange(const TrainedDatabase& database,
+  Material material,
+  double angle,
+  double threshold,
+  double margin);
 
 // The material whose histogram judges a contact: that of both parts when they
 // agree (wood or metal), Unknown otherwise (mixed contacts are not judged).

@@ -7,8 +7,11 @@
 // and per tagged contact; parts tagged unknown and untagged contacts are not
 // counted.
 //
-//   BenchmarkRealData REAL.vtpc [--quick]
+//   BenchmarkRealData REAL.vtpc [--quick] [--misses]
 //
+// --misses prints every tagged contact that joint inference, each model left
+// out, gets wrong (the model's index in the set, its category, the two parts
+// with their materials, the tag and the guess).
 // REAL.vtpc: `mesh2fab database build --out REAL.vtpc --tags-root Data/real
 // ../shared/data/ikea-manuals-at-work` (the build writes it as
 // share/mesh2fab/database-real.vtpc when the models are there).
@@ -94,7 +97,8 @@ Score suggest(const TrainedDatabase& trained, const std::vector<Model>& tests,
 
 // Joint inference on a model (materials as tagged) from `trained`, over its tagged contacts.
 void inferTagged(const TrainedDatabase& trained, const Model& truth,
-  std::map<std::string, Score>& perType, std::map<std::string, std::map<std::string, int>>& confusion)
+  std::map<std::string, Score>& perType, std::map<std::string, std::map<std::string, int>>& confusion,
+  int printMisses = -1)
 {
   Model query = truth;
   Warnings warnings;
@@ -125,6 +129,14 @@ void inferTagged(const TrainedDatabase& trained, const Model& truth,
     perType[tagged].right += guess == tagged;
     ++perType[tagged].total;
     ++confusion[tagged][guess.empty() ? "(none)" : guess];
+    if (printMisses >= 0 && guess != tagged)
+    {
+      const Part& a = truth.parts[static_cast<std::size_t>(truth.contacts[c].parts[0])];
+      const Part& b = truth.parts[static_cast<std::size_t>(truth.contacts[c].parts[1])];
+      std::printf("  miss: model %d (%s) %s (%s) - %s (%s): tagged %s, inferred %s\n", printMisses,
+        truth.category.c_str(), a.name.c_str(), materialName(a.material), b.name.c_str(),
+        materialName(b.material), tagged.c_str(), guess.c_str());
+    }
   }
 }
 
@@ -171,10 +183,15 @@ int main(int argc, char* argv[])
 {
   if (argc < 2)
   {
-    std::fprintf(stderr, "usage: BenchmarkRealData REAL.vtpc [--quick]\n");
+    std::fprintf(stderr, "usage: BenchmarkRealData REAL.vtpc [--quick] [--misses]\n");
     return 2;
   }
-  const bool quick = argc > 2 && std::strcmp(argv[2], "--quick") == 0;
+  bool quick = false, misses = false;
+  for (int a = 2; a < argc; ++a)
+  {
+    quick = quick || std::strcmp(argv[a], "--quick") == 0;
+    misses = misses || std::strcmp(argv[a], "--misses") == 0;
+  }
   vtkSmartPointer<vtkPartitionedDataSetCollection> file;
   std::string error;
   std::vector<Model> real;
@@ -293,7 +310,7 @@ int main(int argc, char* argv[])
           others.push_back(real[o]);
         }
       }
-      inferTagged(train(others), real[m], perType, confusion);
+      inferTagged(train(others), real[m], perType, confusion, misses ? static_cast<int>(m) : -1);
     }
     printJoints("Joint inference within the real set, each model left out (goal 0.85):", perType, confusion);
   }

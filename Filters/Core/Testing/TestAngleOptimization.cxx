@@ -141,6 +141,62 @@ TEST(AngleOptimization, TargetIsTheNearestFeasibleBin)
   EXPECT_DOUBLE_EQ(targetAngle(inner, Material::Wood, 60.0, 0.2), 47.5);
 }
 
+TEST(AngleOptimization, TheRangeAskedForIsTheFeasibleRunJustInsideItsEdges)
+{
+  TrainedDatabase database = histograms(); // wood: 0-5 and 85-90 alone
+  // The first or last bin alone holds exact parallels and right angles.
+  EXPECT_EQ(feasibleRange(database, Material::Wood, 70.0, 0.2, 2.0), (std::array<double, 2>{ { 90.0, 90.0 } }));
+  EXPECT_EQ(feasibleRange(database, Material::Wood, 20.0, 0.2, 2.0), (std::array<double, 2>{ { 0.0, 0.0 } }));
+  // A feasible angle's range reaches it.
+  EXPECT_EQ(feasibleRange(database, Material::Wood, 88.0, 0.2, 2.0), (std::array<double, 2>{ { 88.0, 90.0 } }));
+  // Metal is feasible at every angle; a mixed contact is not judged.
+  EXPECT_EQ(feasibleRange(database, Material::Metal, 40.0, 0.2, 2.0), (std::array<double, 2>{ { 0.0, 90.0 } }));
+  EXPECT_EQ(feasibleRange(database, Material::Unknown, 40.0, 0.2, 2.0), (std::array<double, 2>{ { 40.0, 40.0 } }));
+  // Splays of 75 to 90 degrees: a run of three bins, asked for 2 degrees
+  // inside its inner edge (the paper's target is the nearest bin's centre).
+  for (int b = 15; b < 18; ++b)
+  {
+    database.angleHistograms[0][static_cast<std::size_t>(b)] = 0.5;
+  }
+  EXPECT_EQ(feasibleRange(database, Material::Wood, 64.8, 0.2, 2.0), (std::array<double, 2>{ { 77.0, 90.0 } }));
+  EXPECT_DOUBLE_EQ(targetAngle(database, Material::Wood, 64.8, 0.2), 77.5);
+  EXPECT_EQ(feasibleRange(database, Material::Wood, 80.0, 0.2, 2.0), (std::array<double, 2>{ { 77.0, 90.0 } }));
+  EXPECT_EQ(feasibleRange(database, Material::Wood, 75.5, 0.2, 2.0), (std::array<double, 2>{ { 75.5, 90.0 } }));
+  // A run narrower than the margins: its centre.
+  database.angleHistograms[0][9] = 0.5; // 45-50
+  EXPECT_EQ(feasibleRange(database, Material::Wood, 52.0, 0.2, 3.0), (std::array<double, 2>{ { 47.5, 47.5 } }));
+}
+
+// Where wood is built at splays of 75 to 90 degrees, back posts leaning at
+// 70 degrees are raised just into the feasible range, keeping most of their
+// rake (77 degrees: the range asked for begins 2 degrees inside its edge);
+// the paper's targets raise them to the nearest bin's centre, 77.5.
+TEST(AngleOptimization, LeaningPostsAreRaisedJustIntoTheFeasibleRange)
+{
+  TrainedDatabase database = histograms();
+  for (int b = 15; b < 18; ++b)
+  {
+    database.angleHistograms[0][static_cast<std::size_t>(b)] = 0.5;
+  }
+  for (const bool paper : { false, true })
+  {
+    Model model = makeLeaningChair(70.0, Material::Wood);
+    const int leftPost = partNamed(model, "left_post");
+    const int leftRail = partNamed(model, "left_rail");
+    AngleOptimizationOptions options;
+    options.paperTargets = paper;
+    options.feasibleGainOnly = !paper;
+    AngleOptimizationReport report;
+    Warnings warnings;
+    ASSERT_TRUE(optimizeAngles(model, database, options, report, warnings).ok());
+    EXPECT_EQ(report.infeasibleBefore, 2);
+    EXPECT_EQ(report.infeasibleAfter, 0) << paper;
+    const Contact* after = contactBetween(model, leftPost, leftRail);
+    ASSERT_NE(after, nullptr);
+    EXPECT_NEAR(after->angle, paper ? 77.5 : 77.0, 0.2) << paper;
+  }
+}
+
 TEST(AngleOptimization, UpDirectionIsDetectedFromTheFeet)
 {
   Model table = testing::makeFiveBoxTable();
