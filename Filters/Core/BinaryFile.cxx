@@ -7,6 +7,7 @@
 #include <sstream>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <utility>
 
 namespace mesh2fab
 {
@@ -82,8 +83,17 @@ Status readCheckedFile(const std::string& fileName,
     {
       return Status::error("cannot open '" + fileName + "'");
     }
-    bytes.assign(std::istreambuf_iterator<char>(file), std::istreambuf_iterator<char>());
-    if (file.bad())
+    // In one read of the file's size (a stream iterator reads a character
+    // at a time: a tenth of a second for the default database's models).
+    file.seekg(0, std::ios::end);
+    const std::streamoff size = file.tellg();
+    file.seekg(0, std::ios::beg);
+    if (size < 0 || !file)
+    {
+      return Status::error("cannot read '" + fileName + "'");
+    }
+    bytes.resize(static_cast<std::size_t>(size));
+    if (size > 0 && !file.read(&bytes[0], size))
     {
       return Status::error("cannot read '" + fileName + "'");
     }
@@ -101,7 +111,9 @@ Status readCheckedFile(const std::string& fileName,
   {
     return Status::error("'" + fileName + "' fails its checksum (damaged or changed)");
   }
-  payload = bytes.substr(sizeof tag, payloadSize);
+  bytes.resize(sizeof tag + payloadSize);
+  bytes.erase(0, sizeof tag);
+  payload = std::move(bytes);
   return Status::success();
 }
 
