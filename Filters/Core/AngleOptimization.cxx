@@ -1579,7 +1579,6 @@ Status optimizeAngles(Model& model,
   const std::vector<int> identity = problem.identity();
   Problem::Solution still = problem.solve(identity);
   const double stillScore = scoreOf(still);
-
   struct GroupBest
   {
     std::vector<int> assignment;
@@ -1831,7 +1830,7 @@ Status optimizeAngles(Model& model,
       }
       return count;
     };
-    if (options.feasibleGainOnly && infeasibleIn(model) >= infeasibleIn(before))
+    if (options.feasibleGainOnly && infeasibleIn(model) >= report.infeasibleBefore)
     {
       model = before;
       report.movedParts.clear();

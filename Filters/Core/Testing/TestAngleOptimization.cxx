@@ -197,6 +197,43 @@ TEST(AngleOptimization, LeaningPostsAreRaisedJustIntoTheFeasibleRange)
   }
 }
 
+// Where wood is built with parallel contacts only, no move of the leaning
+// chair makes a contact feasible: the stage's best solution only brings
+// angles nearer, and would change the design for nothing. By default it is
+// undone and the chair kept as it was; the paper's choice applies it.
+TEST(AngleOptimization, AMoveThatMakesNoContactFeasibleIsUndone)
+{
+  TrainedDatabase database = histograms();
+  database.angleHistograms[0][17] = 0.0; // wood: parallel contacts only
+  for (const bool paper : { false, true })
+  {
+    Model model = makeLeaningChair(70.0, Material::Wood);
+    const Model before = model;
+    AngleOptimizationOptions options;
+    options.feasibleGainOnly = !paper;
+    AngleOptimizationReport report;
+    Warnings warnings;
+    ASSERT_TRUE(optimizeAngles(model, database, options, report, warnings).ok());
+    EXPECT_EQ(report.revertedNoGain, !paper);
+    if (paper)
+    {
+      EXPECT_FALSE(report.movedParts.empty());
+      EXPECT_GE(report.infeasibleAfter, report.infeasibleBefore);
+    }
+    else
+    {
+      EXPECT_TRUE(report.movedParts.empty());
+      EXPECT_EQ(report.infeasibleAfter, report.infeasibleBefore);
+      EXPECT_TRUE(model.brokenContacts.empty());
+      ASSERT_EQ(model.parts.size(), before.parts.size());
+      for (std::size_t p = 0; p < model.parts.size(); ++p)
+      {
+        EXPECT_TRUE(model.parts[p].vertices.isApprox(before.parts[p].vertices)) << model.parts[p].name;
+      }
+    }
+  }
+}
+
 TEST(AngleOptimization, UpDirectionIsDetectedFromTheFeet)
 {
   Model table = testing::makeFiveBoxTable();
