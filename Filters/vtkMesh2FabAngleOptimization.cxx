@@ -26,6 +26,7 @@ int vtkMesh2FabAngleOptimization::RequestData(vtkInformation* vtkNotUsed(request
   this->InfeasibleBefore = this->InfeasibleAfter = this->AssignmentsSolved = 0;
   this->Truncated = false;
   this->Undone = false;
+  this->SawnContacts = this->SawnParts = 0;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkDataObject* databaseInput = vtkDataObject::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -59,6 +60,7 @@ int vtkMesh2FabAngleOptimization::RequestData(vtkInformation* vtkNotUsed(request
   options.paperTargets = this->PaperTargets;
   options.feasibleMargin = this->FeasibleMargin;
   options.feasibleGainOnly = this->FeasibleGainOnly;
+  options.sawnKinkAngle = this->SawnKinkAngle;
   if (this->UpAxis != UP_AUTOMATIC)
   {
     const int axis = (this->UpAxis - 1) % 3;
@@ -79,14 +81,16 @@ int vtkMesh2FabAngleOptimization::RequestData(vtkInformation* vtkNotUsed(request
   this->AssignmentsSolved = report.assignmentsSolved;
   this->Truncated = report.truncated;
   this->Undone = report.revertedNoGain;
-  if (report.movedParts.empty())
+  this->SawnContacts = report.sawnContacts;
+  this->SawnParts = static_cast<int>(report.sawnParts.size());
+  if (report.movedParts.empty() && report.sawnParts.empty())
   {
     mesh2fab::WriteStageOutputs(read, output, graph);
   }
   else
   {
-    // Parts moved: the output is built from the model (the input's own point
-    // arrays belonged to the old positions).
+    // Parts moved or sawn as one: the output is built from the model (the
+    // input's own point arrays belonged to the old parts).
     output->ShallowCopy(mesh2fab::ToPolyData(read.model));
     graph->ShallowCopy(mesh2fab::ToGraph(read.model));
   }
@@ -108,4 +112,5 @@ void vtkMesh2FabAngleOptimization::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PaperTargets: " << this->PaperTargets << "\n";
   os << indent << "FeasibleMargin: " << this->FeasibleMargin << "\n";
   os << indent << "FeasibleGainOnly: " << this->FeasibleGainOnly << "\n";
+  os << indent << "SawnKinkAngle: " << this->SawnKinkAngle << "\n";
 }

@@ -116,6 +116,16 @@ public:
   vtkGetMacro(FeasibleGainOnly, bool);
   vtkBooleanMacro(FeasibleGainOnly, bool);
   ///@}
+  ///@{
+  /**
+   * Wooden linear parts that meet end to end at an infeasible kink of at
+   * most this many degrees, in one plane (a bent back leg split into its
+   * members), are made one part, sawn from one board to their outline
+   * (default 20; 0: off, as in the paper).
+   */
+  vtkSetClampMacro(SawnKinkAngle, double, 0.0, 45.0);
+  vtkGetMacro(SawnKinkAngle, double);
+  ///@}
 
   ///@{
   /** After an update: infeasible contacts before and after, assignments solved. */
@@ -125,6 +135,9 @@ public:
   vtkGetMacro(Truncated, bool);
   /** The solution found was undone, as it made no contact feasible (FeasibleGainOnly). */
   vtkGetMacro(Undone, bool);
+  /** Contacts sawn through (SawnKinkAngle), and the parts they made. */
+  vtkGetMacro(SawnContacts, int);
+  vtkGetMacro(SawnParts, int);
   ///@}
 
 protected:
@@ -143,11 +156,14 @@ protected:
   bool PaperTargets = false;
   double FeasibleMargin = 2.0;
   bool FeasibleGainOnly = true;
+  double SawnKinkAngle = 20.0;
   int InfeasibleBefore = 0;
   int InfeasibleAfter = 0;
   int AssignmentsSolved = 0;
   bool Truncated = false;
   bool Undone = false;
+  int SawnContacts = 0;
+  int SawnParts = 0;
 
 private:
   vtkMesh2FabAngleOptimization(const vtkMesh2FabAngleOptimization&) = delete;

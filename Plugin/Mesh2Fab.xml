@@ -551,6 +551,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Undo a result that leaves no fewer contacts infeasible than there were, which would change the design without making it more buildable (off: the paper's least objective is kept).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="SawnKinkAngle" command="SetSawnKinkAngle" number_of_elements="1" default_values="20" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="45"/>
+        <Documentation>Wooden bars that meet end to end at an infeasible kink of at most this many degrees, in one plane (a bent back leg split into its members), become one part sawn from one board to their outline (0: off, as in the paper).</Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="" panel_visibility="advanced">
         <Documentation>Folder of the training cache; empty for the default (~/.cache/mesh2fab).</Documentation>
       </StringVectorProperty>
@@ -566,6 +570,7 @@
         <Property name="PaperTargets"/>
         <Property name="FeasibleMargin"/>
         <Property name="FeasibleGainOnly"/>
+        <Property name="SawnKinkAngle"/>
         <Property name="CacheDirectory"/>
       </PropertyGroup>
       <Hints>

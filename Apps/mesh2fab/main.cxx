@@ -345,6 +345,7 @@ struct CommonOptions
   bool angles = true;
   double angleThreshold = 0.0; // the filter's default (main)
   bool paperAngles = false;
+  double sawnKinkAngle = 20.0;
   double millimetresPerUnit = 0.0; // 0: from --units
   std::string units = "auto";
   std::string fit = "design";
@@ -556,6 +557,7 @@ int runAnalyze(const CommonOptions& given, Stage stage)
     angles->SetFeasibilityThreshold(options.angleThreshold);
     angles->SetPaperTargets(options.paperAngles);
     angles->SetFeasibleGainOnly(!options.paperAngles);
+    angles->SetSawnKinkAngle(options.paperAngles ? 0.0 : options.sawnKinkAngle);
     angles->SetUpAxis(options.up == "x" ? vtkMesh2FabAngleOptimization::UP_PLUS_X
         : options.up == "y"             ? vtkMesh2FabAngleOptimization::UP_PLUS_Y
         : options.up == "z"             ? vtkMesh2FabAngleOptimization::UP_PLUS_Z
@@ -572,6 +574,9 @@ int runAnalyze(const CommonOptions& given, Stage stage)
     summary["threshold"] = options.angleThreshold;
     summary["paper_targets"] = options.paperAngles;
     summary["undone"] = angles->GetUndone();
+    summary["sawn_contacts"] = angles->GetSawnContacts();
+    summary["sawn_parts"] = angles->GetSawnParts();
+    summary["sawn_kink_angle"] = options.paperAngles ? 0.0 : options.sawnKinkAngle;
     vtkFieldData* afd = angles->GetOutput()->GetFieldData();
     auto* partNames =
       vtkStringArray::SafeDownCast(afd->GetAbstractArray(mesh2fab::arrays::PartName));
@@ -1148,7 +1153,16 @@ int main(int argc, char* argv[])
   reformCommand->add_flag("--paper-angles",
     options.paperAngles,
     "the paper's angle stage: infeasible angles asked for the nearest feasible bin's centre, the "
-    "others held, and the least objective kept even where it makes no contact feasible");
+    "others held, the least objective kept even where it makes no contact feasible, and no kink "
+    "sawn through");
+  reformCommand
+    ->add_option("--sawn-kink-angle",
+      options.sawnKinkAngle,
+      "wooden bars meeting end to end at an infeasible kink of at most this many degrees, in one "
+      "plane, become one part sawn from one board to their outline (0: off)")
+    ->check(finiteNumber)
+    ->check(CLI::Range(0.0, 45.0))
+    ->capture_default_str();
   reformCommand
     ->add_option("--angle-threshold",
       options.angleThreshold,

@@ -1,6 +1,8 @@
 #include "AngleOptimization.h"
 
 #include "DisjointSets.h"
+#include "OrientedBoxFit.h"
+#include "Outline.h"
 
 #include <ceres/ceres.h>
 
@@ -13,6 +15,7 @@
 #include <limits>
 #include <map>
 #include <memory>
+#include <numeric>
 #include <set>
 
 namespace mesh2fab
@@ -1465,6 +1468,400 @@ std::array<int, 2> pairKey(const Contact& contact)
     std::max(contact.parts[0], contact.parts[1]) } };
 }
 
+// Where a contact point lies along a linear part: within `endFraction` of
+// its length of one of its ends.
+bool atAnEnd(const Part& part, const Eigen::Vector3d& point, double endFraction)
+{
+  const double half = 0.5 * part.box.extent[0];
+  if (!(half > 0.0))
+  {
+    return false;
+  }
+  const double s = (point - part.box.center).dot(part.box.axes.col(0)) / half; // in [-1, 1]
+  return std::abs(s) >= 1.0 - 2.0 * endFraction;
+}
+
+// The faces of several parts as one mesh.
+TriangleMesh stacked(const Model& model, const std::vector<int>& parts)
+{
+  Eigen::Index nv = 0, nf = 0;
+  for (int p : parts)
+  {
+    nv += model.parts[static_cast<std::size_t>(p)].vertices.rows();
+    nf += model.parts[static_cast<std::size_t>(p)].faces.rows();
+  }
+  TriangleMesh mesh;
+  mesh.vertices.resize(nv, 3);
+  mesh.faces.resize(nf, 3);
+  Eigen::Index v = 0, f = 0;
+  for (int p : parts)
+  {
+    const Part& part = model.parts[static_cast<std::size_t>(p)];
+    mesh.vertices.middleRows(v, part.vertices.rows()) = part.vertices;
+    mesh.faces.middleRows(f, part.faces.rows()) = part.faces.array() + static_cast<int>(v);
+    v += part.vertices.rows();
+    f += part.faces.rows();
+  }
+  return mesh;
+}
+
+// The board `parts` are sawn from, to their outline: the outline of their
+// faces seen along the thinnest axis of their box, with the elbow of each
+// kink filled (the convex hull of their corners within one and a half widths
+// of the kink's contact point, so that the outer corner has no notch and the
+// inner no step, as a joiner draws it), extruded through the depth of the
+// deepest of them along that axis, about the box's middle (a member fitted a
+// little twisted against the next does not make the board thicker; a bar
+// kinked across its thickness is sawn from a board as thick as it is wide).
+// False where they do not lie in one plane (the box deeper than
+// `depthFactor` times the deepest of them), are not square to it (a side of
+// each one's section within 15 degrees of facing its normal) or do not make
+// one piece.
+struct Kink
+{
+  Eigen::Vector3d point; // the contact's
+  std::array<int, 2> parts;
+};
+
+bool sawnBoard(const Model& model,
+  const std::vector<int>& parts,
+  const std::vector<Kink>& kinks,
+  double depthFactor,
+  TriangleMesh& board)
+{
+  TriangleMesh all = stacked(model, parts);
+  if (all.faces.rows() == 0)
+  {
+    return false;
+  }
+  // Each part's depth through the board (a bar kinked across its
+  // thickness is sawn from a board as thick as the bar is wide).
+  // The board's plane: that of the parts' box, or that of each kink's two
+  // axes (their cross product its normal; the box of the parts may lie
+  // across it where they are about as deep as wide), whichever is thinner
+  // against the parts' depth through it; its length along the longest
+  // part's axis in that plane.
+  std::vector<OrientedBox> frames{ fitOrientedBox(all.vertices) };
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  for (const Kink& kink : kinks)
+  {
+    Eigen::Vector3d n = model.parts[static_cast<std::size_t>(kink.parts[0])].box.axes.col(0).cross(
+      model.parts[static_cast<std::size_t>(kink.parts[1])].box.axes.col(0));
+    if (n.norm() > 1e-6)
+    {
+      n.normalize();
+      normal += normal.dot(n) < 0.0 ? -n : n;
+    }
+  }
+  if (normal.norm() > 0.0)
+  {
+    normal.normalize();
+    int longest = parts.front();
+    for (int p : parts)
+    {
+      if (model.parts[static_cast<std::size_t>(p)].box.extent[0] >
+        model.parts[static_cast<std::size_t>(longest)].box.extent[0])
+      {
+        longest = p;
+      }
+    }
+    Eigen::Vector3d along = model.parts[static_cast<std::size_t>(longest)].box.axes.col(0);
+    along = (along - along.dot(normal) * normal).normalized();
+    OrientedBox plane;
+    plane.axes.col(0) = along;
+    plane.axes.col(1) = normal.cross(along);
+    plane.axes.col(2) = normal;
+    const Eigen::MatrixX3d local = all.vertices * plane.axes;
+    const Eigen::RowVector3d lo = local.colwise().minCoeff(), hi = local.colwise().maxCoeff();
+    plane.extent = (hi - lo).transpose();
+    plane.center = plane.axes * (0.5 * (lo + hi)).transpose();
+    frames.push_back(plane);
+  }
+  // Each part's depth through the board (its section seen along the
+  // board's normal: a bar kinked across its thickness is sawn from a board
+  // as thick as the bar is wide; its length, tilted out of the plane, does
+  // not count).
+  auto depthThrough = [&](const OrientedBox& frame) {
+    double depth = 0.0;
+    for (int p : parts)
+    {
+      const OrientedBox& b = model.parts[static_cast<std::size_t>(p)].box;
+      const Eigen::Vector3d n = frame.axes.col(2);
+      depth = std::max(depth, b.extent[1] * std::abs(b.axes.col(1).dot(n)) + b.extent[2] * std::abs(b.axes.col(2).dot(n)));
+    }
+    return depth;
+  };
+  std::size_t chosen = 0;
+  for (std::size_t k = 1; k < frames.size(); ++k)
+  {
+    if (frames[k].extent[2] * depthThrough(frames[chosen]) < frames[chosen].extent[2] * depthThrough(frames[k]))
+    {
+      chosen = k;
+    }
+  }
+  const OrientedBox box = frames[chosen];
+  const double deepest = depthThrough(box);
+  double widest = 0.0;
+  for (int p : parts)
+  {
+    widest = std::max(widest, model.parts[static_cast<std::size_t>(p)].box.extent[1]);
+  }
+  if (!(box.extent[2] > 0.0) || box.extent[2] > depthFactor * deepest)
+  {
+    return false;
+  }
+  // Each part square to the board: a side of its section faces the board's
+  // normal (a bar turned about its axis would be sawn with its corners cut).
+  // A round one (a turned leg: its section about as deep as wide, its
+  // surface short of its box's) faces every way.
+  for (int p : parts)
+  {
+    const Part& part = model.parts[static_cast<std::size_t>(p)];
+    const OrientedBox& b = part.box;
+    const bool round = b.extent[1] <= 1.1 * b.extent[2] && part.areaRatio < 0.9;
+    if (!round && std::max(std::abs(b.axes.col(1).dot(box.axes.col(2))), std::abs(b.axes.col(2).dot(box.axes.col(2)))) <
+      std::cos(15.0 * M_PI / 180.0))
+    {
+      return false;
+    }
+  }
+  std::vector<Eigen::Vector3d> fill;
+  std::vector<Eigen::Vector3i> fan;
+  for (const Kink& elbow : kinks)
+  {
+    const Eigen::Vector3d& kink = elbow.point;
+    const double r2 = std::pow(1.5 * widest, 2);
+    // Points along the edges (a bar's silhouette lies on them), a quarter
+    // of a width apart.
+    std::vector<Eigen::Vector2d> near;
+    for (Eigen::Index f = 0; f < all.faces.rows(); ++f)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const Eigen::Vector3d a = all.vertices.row(all.faces(f, k)).transpose();
+        const Eigen::Vector3d b = all.vertices.row(all.faces(f, (k + 1) % 3)).transpose();
+        const int steps = std::clamp(static_cast<int>(std::ceil((b - a).norm() / (0.25 * widest))), 1, 256);
+        for (int t = 0; t < steps; ++t)
+        {
+          const Eigen::Vector3d x = a + (b - a) * (static_cast<double>(t) / steps);
+          if ((x - kink).squaredNorm() <= r2)
+          {
+            near.push_back((box.axes.leftCols<2>().transpose() * (x - box.center)));
+          }
+        }
+      }
+    }
+    const std::vector<Eigen::Vector2d> hull = convexHull2(near);
+    const int first = static_cast<int>(all.vertices.rows() + static_cast<Eigen::Index>(fill.size()));
+    for (std::size_t k = 0; hull.size() >= 3 && k < hull.size(); ++k)
+    {
+      fill.push_back(box.center + box.axes.leftCols<2>() * hull[k]);
+      if (k >= 2)
+      {
+        fan.emplace_back(first, first + static_cast<int>(k) - 1, first + static_cast<int>(k));
+      }
+    }
+  }
+  if (!fill.empty())
+  {
+    const Eigen::Index nv = all.vertices.rows(), nf = all.faces.rows();
+    all.vertices.conservativeResize(nv + static_cast<Eigen::Index>(fill.size()), 3);
+    all.faces.conservativeResize(nf + static_cast<Eigen::Index>(fan.size()), 3);
+    for (std::size_t k = 0; k < fill.size(); ++k)
+    {
+      all.vertices.row(nv + static_cast<Eigen::Index>(k)) = fill[k].transpose();
+    }
+    for (std::size_t k = 0; k < fan.size(); ++k)
+    {
+      all.faces.row(nf + static_cast<Eigen::Index>(k)) = fan[k].transpose();
+    }
+  }
+  OutlineOptions outlining;
+  outlining.grow = outlineTolerance(box.extent[0], outlining);
+  const Outline outline = partOutline(all.vertices, all.faces, box, outlining);
+  return !outline.loops.empty() &&
+    extrudedOutline(outline, box, -0.5 * deepest, 0.5 * deepest, board);
+}
+
+// Beyond the paper: wooden linear parts that meet end to end (the contact
+// within half of options.endFraction of an end of each: butted, not lapped
+// along each other) at an infeasible kink of at most options.sawnKinkAngle,
+// in one plane, become one part sawn from a board to their outline
+// (sawnBoard; a round member's blank is sawn square, to be rounded by
+// hand). `partMap` gets, per
+// part given, the part it is in now. Returns the contacts sawn through; the
+// model is analysed again where there are any.
+int sawKinks(Model& model,
+  const TrainedDatabase& database,
+  const AngleOptimizationOptions& options,
+  std::vector<int>& partMap,
+  Warnings& warnings,
+  Status& status)
+{
+  const std::size_t n = model.parts.size();
+  partMap.resize(n);
+  std::iota(partMap.begin(), partMap.end(), 0);
+  status = Status::success();
+  if (!(options.sawnKinkAngle > 0.0))
+  {
+    return 0;
+  }
+  // The kinks, gentlest first.
+  std::vector<std::size_t> kinks;
+  for (std::size_t e = 0; e < model.contacts.size(); ++e)
+  {
+    const Contact& contact = model.contacts[e];
+    const Part& a = model.parts[static_cast<std::size_t>(contact.parts[0])];
+    const Part& b = model.parts[static_cast<std::size_t>(contact.parts[1])];
+    if (a.material == Material::Wood && b.material == Material::Wood && a.shapeClass == ShapeClass::Linear &&
+      b.shapeClass == ShapeClass::Linear && !std::isnan(contact.angle) && contact.angle <= options.sawnKinkAngle &&
+      database.feasibility(Material::Wood, contact.angle) < options.feasibilityThreshold &&
+      atAnEnd(a, contact.point, 0.5 * options.endFraction) && atAnEnd(b, contact.point, 0.5 * options.endFraction))
+    {
+      kinks.push_back(e);
+    }
+  }
+  std::sort(kinks.begin(), kinks.end(), [&](std::size_t x, std::size_t y) {
+    return model.contacts[x].angle < model.contacts[y].angle;
+  });
+  DisjointSets groups(n);
+  std::map<int, std::vector<int>> members; // of each merged group, by representative
+  std::map<int, TriangleMesh> boards;
+  std::map<int, std::vector<Kink>> elbows; // the kinks sawn through
+  int sawn = 0;
+  for (std::size_t e : kinks)
+  {
+    const int a = groups.find(model.contacts[e].parts[0]);
+    const int b = groups.find(model.contacts[e].parts[1]);
+    if (a == b)
+    {
+      ++sawn; // a contact of parts already sawn as one
+      continue;
+    }
+    auto of = [&](int root) {
+      const auto it = members.find(root);
+      return it == members.end() ? std::vector<int>{ root } : it->second;
+    };
+    std::vector<int> together = of(a);
+    const std::vector<int> other = of(b);
+    together.insert(together.end(), other.begin(), other.end());
+    std::sort(together.begin(), together.end());
+    std::vector<Kink> points = elbows[a];
+    points.insert(points.end(), elbows[b].begin(), elbows[b].end());
+    points.push_back(Kink{ model.contacts[e].point, model.contacts[e].parts });
+    TriangleMesh board;
+    if (!sawnBoard(model, together, points, options.sawnDepthFactor, board))
+    {
+      continue;
+    }
+    members.erase(a);
+    members.erase(b);
+    boards.erase(a);
+    boards.erase(b);
+    elbows.erase(a);
+    elbows.erase(b);
+    groups.unite(a, b);
+    const int root = groups.find(a);
+    members[root] = together;
+    boards[root] = std::move(board);
+    elbows[root] = std::move(points);
+    ++sawn;
+  }
+  if (members.empty())
+  {
+    return 0;
+  }
+  // The parts as they are now: each sawn group at its first part's place.
+  std::vector<Part> parts;
+  std::vector<int> placed(n, -1);
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    const int root = groups.find(static_cast<int>(p));
+    const auto group = members.find(root);
+    if (group == members.end())
+    {
+      placed[p] = static_cast<int>(parts.size());
+      parts.push_back(model.parts[p]);
+      continue;
+    }
+    const std::vector<int>& together = group->second;
+    if (static_cast<int>(p) != together.front())
+    {
+      continue;
+    }
+    Part board;
+    const Part& first = model.parts[p];
+    board.material = Material::Wood;
+    board.materialConfidence = first.materialConfidence;
+    board.sourceModel = first.sourceModel;
+    board.sourcePart = first.sourcePart;
+    // Members of one part ("07.1", "07.2") that are all of it take its
+    // name; others are named together ("07.1+12").
+    std::string prefix;
+    bool common = true;
+    for (int q : together)
+    {
+      const std::string& name = model.parts[static_cast<std::size_t>(q)].name;
+      const std::string head = name.substr(0, name.rfind('.'));
+      common = common && name.rfind('.') != std::string::npos && (prefix.empty() || head == prefix);
+      prefix = head;
+      board.thickness = std::max(board.thickness, model.parts[static_cast<std::size_t>(q)].thickness);
+    }
+    for (std::size_t r = 0; r < n && common; ++r)
+    {
+      const std::string& name = model.parts[r].name;
+      common = std::binary_search(together.begin(), together.end(), static_cast<int>(r)) ||
+        name.rfind(prefix + ".", 0) != 0;
+    }
+    if (common)
+    {
+      board.name = prefix;
+    }
+    else
+    {
+      for (int q : together)
+      {
+        board.name += (board.name.empty() ? "" : "+") + model.parts[static_cast<std::size_t>(q)].name;
+      }
+    }
+    const TriangleMesh& mesh = boards.at(root);
+    board.vertices = mesh.vertices;
+    board.faces = mesh.faces;
+    std::string names;
+    for (int q : together)
+    {
+      names += (names.empty() ? "'" : ", '") + model.parts[static_cast<std::size_t>(q)].name + "'";
+    }
+    warnings.push_back("wooden parts " + names + " meet at kinks wood is not joined at: they are sawn as one part, '" +
+      board.name + "', from one board to their outline");
+    for (int q : together)
+    {
+      placed[static_cast<std::size_t>(q)] = static_cast<int>(parts.size());
+    }
+    parts.push_back(std::move(board));
+  }
+  // Contacts (and the joint tags they carry) follow their parts; those
+  // inside a sawn part are gone.
+  std::vector<Contact> contacts;
+  std::set<std::array<int, 2>> seen;
+  for (Contact contact : model.contacts)
+  {
+    contact.parts = { { placed[static_cast<std::size_t>(contact.parts[0])],
+      placed[static_cast<std::size_t>(contact.parts[1])] } };
+    if (contact.parts[0] != contact.parts[1] && seen.insert(pairKey(contact)).second)
+    {
+      contacts.push_back(contact);
+    }
+  }
+  model.parts = std::move(parts);
+  model.contacts = std::move(contacts);
+  partMap = placed;
+  PartAnalysisOptions analysis = options.analysis;
+  analysis.keepThickness = true;
+  status = analyzeModel(model, analysis, warnings);
+  return sawn;
+}
+
 } // namespace
 
 Status optimizeAngles(Model& model,
@@ -1521,6 +1918,36 @@ Status optimizeAngles(Model& model,
   report.up = up;
 
   const ProgressRange range(progress);
+  auto infeasibleIn = [&](const Model& m)
+  {
+    int count = 0;
+    for (const Contact& contact : m.contacts)
+    {
+      count += database.feasibility(contactMaterial(m, contact), contact.angle) <
+          options.feasibilityThreshold
+        ? 1
+        : 0;
+    }
+    return count;
+  };
+  report.infeasibleBefore = infeasibleIn(model);
+  // Gentle wooden kinks sawn through first (sawnKinkAngle).
+  const Model given = model;
+  {
+    Status status = Status::success();
+    report.sawnContacts = sawKinks(model, database, options, report.partMap, warnings, status);
+    if (!status)
+    {
+      model = given;
+      return status;
+    }
+  }
+  const int infeasibleSawn = infeasibleIn(model);
+  if (!range.report(0.05))
+  {
+    model = given;
+    return Status::aborted();
+  }
   const Problem problem(model, database, options, up);
   const auto& info = problem.info();
   for (std::size_t e = 0; e < info.size(); ++e)
@@ -1528,12 +1955,6 @@ Status optimizeAngles(Model& model,
     if (info[e].infeasible)
     {
       report.infeasibleContacts.push_back(static_cast<int>(e));
-    }
-    const Contact& contact = model.contacts[e];
-    if (database.feasibility(contactMaterial(model, contact), contact.angle) <
-      options.feasibilityThreshold)
-    {
-      ++report.infeasibleBefore;
     }
   }
   const auto& choices = problem.choices();
@@ -1816,21 +2237,9 @@ Status optimizeAngles(Model& model,
       return status;
     }
     // With feasibleGainOnly, a result that leaves no fewer contacts
-    // infeasible, found anew, than there were is not kept: the model stays
-    // as it was.
-    auto infeasibleIn = [&](const Model& m)
-    {
-      int count = 0;
-      for (const Contact& contact : m.contacts)
-      {
-        count += database.feasibility(contactMaterial(m, contact), contact.angle) <
-            options.feasibilityThreshold
-          ? 1
-          : 0;
-      }
-      return count;
-    };
-    if (options.feasibleGainOnly && infeasibleIn(model) >= report.infeasibleBefore)
+    // infeasible, found anew, than there were (after sawing) is not kept:
+    // the model stays as it was.
+    if (options.feasibleGainOnly && infeasibleIn(model) >= infeasibleSawn)
     {
       model = before;
       report.movedParts.clear();
@@ -1841,18 +2250,67 @@ Status optimizeAngles(Model& model,
     }
   }
 
-  // Compare the contacts after with those before.
-  std::map<std::array<int, 2>, const Contact*> old;
-  for (const Contact& contact : before.contacts)
+  // Kinks the solve has made gentle enough are sawn through too.
   {
-    old.emplace(pairKey(contact), &contact);
+    std::vector<int> second;
+    Status status = Status::success();
+    const int more = sawKinks(model, database, options, second, warnings, status);
+    if (!status)
+    {
+      model = given;
+      return status;
+    }
+    if (more > 0)
+    {
+      report.sawnContacts += more;
+      for (int& p : report.partMap)
+      {
+        p = second[static_cast<std::size_t>(p)];
+      }
+      std::set<int> moved;
+      for (int p : report.movedParts)
+      {
+        moved.insert(second[static_cast<std::size_t>(p)]);
+      }
+      report.movedParts.assign(moved.begin(), moved.end());
+      for (int& m : report.movers)
+      {
+        m = m >= 0 ? second[static_cast<std::size_t>(m)] : m;
+      }
+    }
+    std::vector<int> size(model.parts.size(), 0);
+    for (int p : report.partMap)
+    {
+      ++size[static_cast<std::size_t>(p)];
+    }
+    for (std::size_t p = 0; p < size.size(); ++p)
+    {
+      if (size[p] > 1)
+      {
+        report.sawnParts.push_back(static_cast<int>(p));
+      }
+    }
   }
-  std::set<std::array<int, 2>> now;
+
+  // Compare the contacts after with those given (their parts where they
+  // are now; those inside a sawn part are neither kept nor broken).
+  auto now = [&](const Contact& contact) {
+    Contact moved = contact;
+    moved.parts = { { report.partMap[static_cast<std::size_t>(contact.parts[0])],
+      report.partMap[static_cast<std::size_t>(contact.parts[1])] } };
+    return moved;
+  };
+  std::map<std::array<int, 2>, const Contact*> old;
+  for (const Contact& contact : given.contacts)
+  {
+    old.emplace(pairKey(now(contact)), &contact);
+  }
+  std::set<std::array<int, 2>> found;
   computeFeasibility(model, database);
   for (Contact& contact : model.contacts)
   {
     const auto key = pairKey(contact);
-    now.insert(key);
+    found.insert(key);
     const auto it = old.find(key);
     contact.isNew = it == old.end();
     contact.angleBefore = contact.isNew ? notApplicable : it->second->angle;
@@ -1863,11 +2321,12 @@ Status optimizeAngles(Model& model,
     }
   }
   model.brokenContacts.clear();
-  for (const Contact& contact : before.contacts)
+  for (const Contact& contact : given.contacts)
   {
-    if (now.count(pairKey(contact)) == 0)
+    const Contact moved = now(contact);
+    if (moved.parts[0] != moved.parts[1] && found.count(pairKey(moved)) == 0)
     {
-      model.brokenContacts.push_back(contact);
+      model.brokenContacts.push_back(moved);
     }
   }
   report.brokenContacts = static_cast<int>(model.brokenContacts.size());

@@ -16,6 +16,9 @@
 //     rail meets, one of the bars of an X brace) turns about the contact
 //     point, its ends kept on their other contacts and on the ground.
 // Linear parts that touch a moving part follow it (beyond the paper).
+// Before the solve, and after it, wooden linear parts that meet end to end at
+// a gentle infeasible kink, in one plane, are made one part sawn from a board
+// to their outline (beyond the paper: sawnKinkAngle).
 // Every other contact of a moving part is kept: an end on a linear part slides
 // along it, an end on a board slides over the board's face, an end on any
 // other part stays where it is, an end on the ground slides over the ground
@@ -122,6 +125,19 @@ struct AngleOptimizationOptions
   // not to a bin's centre. Off (0 and paperTargets), the paper's targets.
   bool paperTargets = false;
   double feasibleMargin = 2.0;
+  // Beyond the paper: wooden linear parts that meet end to end (within
+  // half of endFraction of an end of each) at an infeasible kink of at most
+  // this many degrees (a bent back leg split into
+  // its members, a post that carries a leg on at an angle) and lie in one
+  // plane are made one part before the solve, sawn from one board to their
+  // outline, as a joiner makes a kinked leg; the grain then runs along each
+  // within this angle (a sharper kink would leave short grain across it).
+  // Kinks the solve leaves this gentle are sawn after it. 0: off, as in the
+  // paper (the solve turns them or leaves them).
+  double sawnKinkAngle = 20.0;
+  // They lie in one plane where the box of them all is at most this many
+  // times as deep as the deepest of them.
+  double sawnDepthFactor = 1.25;
 
   // Assignments solved at most per group of interacting contacts. A group of
   // no more is enumerated whole (the paper's search); a larger one is
@@ -143,6 +159,8 @@ enum class AngleRelaxation : int
   Release = 3,
   Turn = 4, // the part met mid-span turns about the contact
 };
+// (A kink sawn through, AngleOptimizationOptions::sawnKinkAngle, is no
+// relaxation of the solve: it is counted in AngleOptimizationReport::sawnContacts.)
 const char* angleRelaxationName(AngleRelaxation relaxation);
 
 struct AngleOptimizationReport
@@ -170,6 +188,15 @@ struct AngleOptimizationReport
   int brokenContacts = 0;
   int newContacts = 0;
   bool revertedNoGain = false; // the solution was undone (feasibleGainOnly)
+  // Contacts sawn through (sawnKinkAngle): their parts became one, before
+  // the solve or, for a kink the solve made gentle enough, after it.
+  // infeasibleContacts index the contacts of the model the solve starts
+  // from (after the first sawing; the model given where none is sawn),
+  // movedParts and movers the parts after the stage, and partMap gives, per
+  // part given, the part it is in after the stage.
+  int sawnContacts = 0;
+  std::vector<int> sawnParts; // the parts, after the stage, sawn from one board
+  std::vector<int> partMap;
   double seconds = 0.0;
 };
 

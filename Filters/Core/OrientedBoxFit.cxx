@@ -80,6 +80,24 @@ OrientedBox refineAroundAxis(const Eigen::MatrixX3d& points, const Eigen::Matrix
 }
 } // namespace
 
+std::vector<Eigen::Vector2d> convexHull2(const std::vector<Eigen::Vector2d>& points)
+{
+  std::vector<Point2> projected, hull;
+  projected.reserve(points.size());
+  for (const auto& p : points)
+  {
+    projected.emplace_back(p.x(), p.y());
+  }
+  CGAL::convex_hull_2(projected.begin(), projected.end(), std::back_inserter(hull));
+  std::vector<Eigen::Vector2d> out;
+  out.reserve(hull.size());
+  for (const auto& p : hull)
+  {
+    out.emplace_back(p.x(), p.y());
+  }
+  return out;
+}
+
 PlanCover planCover(const Eigen::MatrixX3d& vertices,
   const Eigen::MatrixX3i& faces,
   const Eigen::Matrix3d& axes,

@@ -47,6 +47,10 @@ struct PlanCover
   double faceArea = 0.0;
   bool cornersOnHull = false;
 };
+// The convex hull of points in a plane, counter-clockwise (CGAL); fewer
+// than three points where they have no area.
+std::vector<Eigen::Vector2d> convexHull2(const std::vector<Eigen::Vector2d>& points);
+
 PlanCover planCover(const Eigen::MatrixX3d& vertices,
   const Eigen::MatrixX3i& faces,
   const Eigen::Matrix3d& axes,

@@ -553,6 +553,10 @@ check(code == 0 and r5["reform_options"] == {"split_members": False, "cut_outlin
       and r5["parts"] == 6 and r5["split_parts"] == 0, "reform with the paper's switches: %d %s %s" % (code, text, r5))
 code, text = run("reform", os.path.join(data, "ikea", "table_lack"), "--foot-anchor", "-1", "--out", os.path.join(work, "r6"))
 check(code == 2 and "foot-anchor" in text, "negative foot anchor: %d %s" % (code, text))
+check(report["angles"]["sawn_kink_angle"] == 20.0 and report["angles"]["sawn_contacts"] >= 0
+      and report["angles"]["sawn_parts"] <= report["angles"]["sawn_contacts"], "sawn kinks: %s" % report["angles"])
+code, text = run("reform", os.path.join(data, "ikea", "table_lack"), "--sawn-kink-angle", "50", "--out", os.path.join(work, "r6"))
+check(code == 2 and "sawn-kink-angle" in text, "sawn kink angle out of range: %d %s" % (code, text))
 code, text = run("reform", os.path.join(data, "ikea", "chair_skogsta_2"), "--out", os.path.join(work, "r2"))
 check(code == 0, "reform real model: %d %s" % (code, text))
 code, text = run("reform", os.path.join(work, "wchair", "model.vtp"), "--to", "plastic", "--out", os.path.join(work, "r3"))

@@ -1,6 +1,7 @@
 // Angle optimization (section 4.4) on models built for the test.
 #include "AngleOptimization.h"
 #include "BenchmarkModels.h"
+#include "JointForming.h"
 #include "PartAnalysis.h"
 #include "TestShapes.h"
 
@@ -9,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
+#include <utility>
 
 namespace mesh2fab
 {
@@ -65,6 +68,19 @@ const Contact* contactBetween(const Model& model, int a, int b)
     }
   }
   return nullptr;
+}
+
+// The model with every part of wood, z up, analysed.
+Model woodenAndAnalysed(Model model)
+{
+  for (Part& part : model.parts)
+  {
+    part.material = Material::Wood;
+  }
+  model.up = Eigen::Vector3d::UnitZ();
+  Warnings warnings;
+  EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
+  return model;
 }
 
 // The leaning chair of the benchmarks, analysed, every part of `material`.
@@ -231,6 +247,105 @@ TEST(AngleOptimization, AMoveThatMakesNoContactFeasibleIsUndone)
         EXPECT_TRUE(model.parts[p].vertices.isApprox(before.parts[p].vertices)) << model.parts[p].name;
       }
     }
+  }
+}
+
+// A wooden back leg drawn as two members (a chair's leg and back post, split
+// where the post rakes back by `kink` degrees; `twist` turns the post about its
+// own axis; `lap` sets it beside the leg's top, along it by that length,
+// instead of on its end), a front leg and a seat rail between them, every
+// part of wood.
+Model makeKinkedLeg(double kink, double twist = 0.0, double lap = 0.0)
+{
+  Model model;
+  const double t = 0.04; // square section
+  model.parts.push_back(box("leg.1", { t, t, 0.45 }, { 0.0, 0.0, 0.225 }));
+  const Eigen::Matrix3d rake = Eigen::AngleAxisd(-kink * degree, Eigen::Vector3d::UnitY()).toRotationMatrix() *
+    Eigen::AngleAxisd(twist * degree, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  // The post stands on the leg's top, entering it by 2 mm.
+  const Eigen::Vector3d foot = lap > 0.0 ? Eigen::Vector3d(-t + 0.001, 0.0, 0.45 - lap) : Eigen::Vector3d(0.0, 0.0, 0.448);
+  model.parts.push_back(box("leg.2", { t, t, 0.25 }, foot + rake * Eigen::Vector3d(0.0, 0.0, 0.125), rake));
+  model.parts.push_back(box("front", { t, t, 0.45 }, { 0.4, 0.0, 0.225 }));
+  model.parts.push_back(box("rail", { 0.4 - t + 0.004, 0.02, 0.04 }, { 0.2, 0.0, 0.2 }));
+  return woodenAndAnalysed(std::move(model));
+}
+
+// A back leg that rakes back 10 degrees, which wood is not joined at, is sawn
+// from one board to the outline of both its members, as thick as they are;
+// the rail meets the leg as before, and nothing else changes. A kink of 30
+// degrees (short grain across it), one twisted out of the board's plane, a
+// post lapped along the leg's side instead of standing on its end, or the
+// paper's stage (sawnKinkAngle 0) leave the members apart.
+TEST(AngleOptimization, AGentlyKinkedWoodenLegIsSawnFromOneBoard)
+{
+  const TrainedDatabase database = histograms();
+  Model model = makeKinkedLeg(10.0);
+  ASSERT_EQ(model.parts.size(), 4u);
+  const Contact* kink = contactBetween(model, 0, 1);
+  ASSERT_NE(kink, nullptr);
+  EXPECT_NEAR(kink->angle, 10.0, 0.5);
+  const Model given = model;
+  AngleOptimizationOptions options;
+  AngleOptimizationReport report;
+  Warnings warnings;
+  ASSERT_TRUE(optimizeAngles(model, database, options, report, warnings).ok());
+  EXPECT_EQ(report.infeasibleBefore, 1);
+  EXPECT_EQ(report.infeasibleAfter, 0);
+  EXPECT_EQ(report.sawnContacts, 1);
+  ASSERT_EQ(model.parts.size(), 3u);
+  EXPECT_EQ(report.partMap, (std::vector<int>{ 0, 0, 1, 2 }));
+  EXPECT_EQ(report.sawnParts, (std::vector<int>{ 0 }));
+  const Part& leg = model.parts[0];
+  EXPECT_EQ(leg.name, "leg"); // all of the part's members: its name
+  EXPECT_EQ(leg.material, Material::Wood);
+  EXPECT_EQ(model.parts[1].name, "front");
+  EXPECT_EQ(model.parts[2].name, "rail");
+  EXPECT_TRUE(model.parts[1].vertices.isApprox(given.parts[2].vertices));
+  EXPECT_TRUE(model.parts[2].vertices.isApprox(given.parts[3].vertices));
+  std::string reason;
+  EXPECT_TRUE(isSolid(leg, reason)) << reason;
+  // As thick as the members (40 mm), as tall as both, and holding them:
+  // their volume, less the 2 mm they overlapped, and a little more where
+  // the elbow is filled and the outline holds them (to 1.4 mm).
+  EXPECT_NEAR(leg.box.extent[2], 0.04, 1e-3);
+  EXPECT_NEAR(leg.box.extent[0], 0.45 - 0.002 + 0.25 * std::cos(10.0 * degree) + 0.02 * std::sin(10.0 * degree), 0.005);
+  const double members = 0.04 * 0.04 * (0.45 + 0.25);
+  EXPECT_GE(solidVolume(leg), 0.99 * members);
+  EXPECT_LE(solidVolume(leg), 1.08 * members);
+  for (int m : { 0, 1 })
+  {
+    const Eigen::MatrixX3d local =
+      (given.parts[static_cast<std::size_t>(m)].vertices.rowwise() - leg.box.center.transpose()) * leg.box.axes;
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_LE(local.col(k).cwiseAbs().maxCoeff(), 0.5 * leg.box.extent[k] + 1e-3) << m << " " << k;
+    }
+  }
+  const Contact* rail = contactBetween(model, 0, 2);
+  ASSERT_NE(rail, nullptr);
+  EXPECT_NEAR(rail->angle, 90.0, 5.0);
+  EXPECT_TRUE(model.brokenContacts.empty());
+  EXPECT_TRUE(report.movedParts.empty());
+  EXPECT_NE(std::find_if(warnings.begin(), warnings.end(),
+              [](const std::string& w) { return w.find("sawn as one part, 'leg'") != std::string::npos; }),
+    warnings.end());
+
+  for (const auto& [angle, twist, lap, off] : { std::tuple{ 30.0, 0.0, 0.0, false },
+         std::tuple{ 10.0, 45.0, 0.0, false }, std::tuple{ 10.0, 0.0, 0.15, false }, std::tuple{ 10.0, 0.0, 0.0, true } })
+  {
+    Model apart = makeKinkedLeg(angle, twist, lap);
+    if (lap > 0.0)
+    {
+      const Contact* lapped = contactBetween(apart, 0, 1);
+      ASSERT_NE(lapped, nullptr);
+      EXPECT_NEAR(lapped->angle, 10.0, 0.5);
+    }
+    AngleOptimizationOptions paper;
+    paper.sawnKinkAngle = off ? 0.0 : paper.sawnKinkAngle;
+    ASSERT_TRUE(optimizeAngles(apart, database, paper, report, warnings).ok());
+    EXPECT_EQ(report.sawnContacts, 0) << angle << " " << twist << " " << lap;
+    EXPECT_EQ(apart.parts.size(), 4u) << angle << " " << twist << " " << lap;
+    EXPECT_EQ(report.partMap, (std::vector<int>{ 0, 1, 2, 3 }));
   }
 }
 
@@ -495,14 +610,7 @@ Model makeSplayedStool(double splay)
       Eigen::Vector3d(2.0 * inner, rail, rail),
       Eigen::Vector3d(0, 0.2 * sy, railHeight)));
   }
-  for (Part& part : model.parts)
-  {
-    part.material = Material::Wood;
-  }
-  model.up = Eigen::Vector3d::UnitZ();
-  Warnings warnings;
-  EXPECT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings).ok());
-  return model;
+  return woodenAndAnalysed(std::move(model));
 }
 
 TEST(AngleOptimization, SplayedWoodenLegsTurnUprightOnTheirFeet)
