@@ -234,6 +234,7 @@ int main(int argc, char* argv[])
           AngleOptimizationOptions paperOptions;
           paperOptions.paperTargets = true;
           paperOptions.feasibleGainOnly = false;
+          paperOptions.sawnKinkAngle = 0.0;
           AngleOptimizationReport paperReport;
           if (!optimizeAngles(paperModel, trained, paperOptions, paperReport, quiet))
           {
