@@ -5,7 +5,11 @@
 #include "vtkMesh2FabAngleOptimization.h"
 #include "vtkMesh2FabPartAnalysis.h"
 
+#include "vtkAppendPolyData.h"
+#include "vtkCellData.h"
 #include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkStringArray.h"
 #include "vtkPointData.h"
 
 #include <cmath>
@@ -86,6 +90,61 @@ int TestMesh2FabAngleOptimization(int, char*[])
     metal->GetOutput()->GetPoint(p, x);
     free->GetOutput()->GetPoint(p, y);
     M2F_CHECK(x[0] == y[0] && x[1] == y[1] && x[2] == y[2]);
+  }
+
+  // A wooden back leg drawn as two members, its post raked back 10 degrees
+  // on the leg's top (a kink wood is not joined at), a front leg and a rail
+  // between them: the two members are sawn as one part from one board, named
+  // as the part they came from; off (0, the paper), they stay apart.
+  for (const double sawn : { 20.0, 0.0 })
+  {
+    vtkNew<vtkAppendPolyData> append;
+    const double legSize[3] = { 0.04, 0.04, 0.45 }, legAt[3] = { 0.0, 0.0, 0.225 };
+    const double postSize[3] = { 0.04, 0.04, 0.25 };
+    const double postAt[3] = { 0.0, 0.125 * std::sin(10.0 * M_PI / 180.0), 0.448 + 0.125 * std::cos(10.0 * M_PI / 180.0) };
+    const double frontAt[3] = { 0.0, -0.4, 0.225 };
+    const double railSize[3] = { 0.02, 0.364, 0.04 }, railAt[3] = { 0.0, -0.2, 0.2 };
+    append->AddInputData(mesh2fab_test::TurnedBox(legSize, legAt, 0.0, 0));
+    append->AddInputData(mesh2fab_test::TurnedBox(postSize, postAt, -10.0, 1));
+    append->AddInputData(mesh2fab_test::TurnedBox(legSize, frontAt, 0.0, 2));
+    append->AddInputData(mesh2fab_test::TurnedBox(railSize, railAt, 0.0, 3));
+    append->Update();
+    vtkNew<vtkPolyData> kinked;
+    kinked->ShallowCopy(append->GetOutput());
+    vtkNew<vtkStringArray> names;
+    names->SetName(a::PartName);
+    vtkNew<vtkIntArray> materials;
+    materials->SetName(a::PartMaterial);
+    for (const char* name : { "back.1", "back.2", "front", "rail" })
+    {
+      names->InsertNextValue(name);
+      materials->InsertNextValue(1);
+    }
+    kinked->GetFieldData()->AddArray(names);
+    kinked->GetFieldData()->AddArray(materials);
+    vtkNew<vtkMesh2FabPartAnalysis> parts;
+    parts->SetInputData(kinked);
+    vtkNew<vtkMesh2FabAngleOptimization> saw;
+    saw->SetInputConnection(parts->GetOutputPort());
+    saw->SetSawnKinkAngle(sawn);
+    M2F_CHECK(Run(saw) == 0);
+    M2F_CHECK(saw->GetInfeasibleBefore() == 1);
+    auto* out = vtkStringArray::SafeDownCast(saw->GetOutput()->GetFieldData()->GetAbstractArray(a::PartName));
+    M2F_CHECK(out);
+    if (sawn > 0.0)
+    {
+      M2F_CHECK(saw->GetSawnContacts() == 1 && saw->GetSawnParts() == 1);
+      M2F_CHECK(saw->GetInfeasibleAfter() == 0);
+      M2F_CHECK(out->GetNumberOfValues() == 3 && out->GetValue(0) == "back" && out->GetValue(2) == "rail");
+      // Every point belongs to one of the three parts.
+      vtkDataArray* ids = saw->GetOutput()->GetCellData()->GetArray(a::PartId);
+      M2F_CHECK(ids && ids->GetRange()[0] == 0.0 && ids->GetRange()[1] == 2.0);
+    }
+    else
+    {
+      M2F_CHECK(saw->GetSawnContacts() == 0 && saw->GetSawnParts() == 0);
+      M2F_CHECK(out->GetNumberOfValues() == 4);
+    }
   }
 
   // Bad input: not analysed, empty, an unreadable database.
