@@ -27,6 +27,7 @@ int vtkMesh2FabAngleOptimization::RequestData(vtkInformation* vtkNotUsed(request
   this->Truncated = false;
   this->Undone = false;
   this->SawnContacts = this->SawnParts = 0;
+  this->Retried = this->RetryKept = false;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkDataObject* databaseInput = vtkDataObject::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
@@ -61,6 +62,7 @@ int vtkMesh2FabAngleOptimization::RequestData(vtkInformation* vtkNotUsed(request
   options.feasibleMargin = this->FeasibleMargin;
   options.feasibleGainOnly = this->FeasibleGainOnly;
   options.sawnKinkAngle = this->SawnKinkAngle;
+  options.retryMargin = this->RetryMargin;
   if (this->UpAxis != UP_AUTOMATIC)
   {
     const int axis = (this->UpAxis - 1) % 3;
@@ -83,6 +85,8 @@ int vtkMesh2FabAngleOptimization::RequestData(vtkInformation* vtkNotUsed(request
   this->Undone = report.revertedNoGain;
   this->SawnContacts = report.sawnContacts;
   this->SawnParts = static_cast<int>(report.sawnParts.size());
+  this->Retried = report.retried;
+  this->RetryKept = report.retryKept;
   if (report.movedParts.empty() && report.sawnParts.empty())
   {
     mesh2fab::WriteStageOutputs(read, output, graph);
@@ -113,4 +117,5 @@ void vtkMesh2FabAngleOptimization::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FeasibleMargin: " << this->FeasibleMargin << "\n";
   os << indent << "FeasibleGainOnly: " << this->FeasibleGainOnly << "\n";
   os << indent << "SawnKinkAngle: " << this->SawnKinkAngle << "\n";
+  os << indent << "RetryMargin: " << this->RetryMargin << "\n";
 }

@@ -126,6 +126,15 @@ public:
   vtkSetClampMacro(SawnKinkAngle, double, 0.0, 45.0);
   vtkGetMacro(SawnKinkAngle, double);
   ///@}
+  ///@{
+  /**
+   * Where contacts are left infeasible, run again asking them this many
+   * degrees inside their ranges, and keep that answer where it leaves fewer
+   * infeasible and lifts no foot (default 6; at most FeasibleMargin: off).
+   */
+  vtkSetClampMacro(RetryMargin, double, 0.0, 45.0);
+  vtkGetMacro(RetryMargin, double);
+  ///@}
 
   ///@{
   /** After an update: infeasible contacts before and after, assignments solved. */
@@ -138,6 +147,9 @@ public:
   /** Contacts sawn through (SawnKinkAngle), and the parts they made. */
   vtkGetMacro(SawnContacts, int);
   vtkGetMacro(SawnParts, int);
+  /** The stage was run again with RetryMargin, and that answer kept. */
+  vtkGetMacro(Retried, bool);
+  vtkGetMacro(RetryKept, bool);
   ///@}
 
 protected:
@@ -157,6 +169,7 @@ protected:
   double FeasibleMargin = 2.0;
   bool FeasibleGainOnly = true;
   double SawnKinkAngle = 20.0;
+  double RetryMargin = 6.0;
   int InfeasibleBefore = 0;
   int InfeasibleAfter = 0;
   int AssignmentsSolved = 0;
@@ -164,6 +177,8 @@ protected:
   bool Undone = false;
   int SawnContacts = 0;
   int SawnParts = 0;
+  bool Retried = false;
+  bool RetryKept = false;
 
 private:
   vtkMesh2FabAngleOptimization(const vtkMesh2FabAngleOptimization&) = delete;

@@ -555,6 +555,10 @@
         <DoubleRangeDomain name="range" min="0" max="45"/>
         <Documentation>Wooden bars that meet end to end at an infeasible kink of at most this many degrees, in one plane (a bent back leg split into its members), become one part sawn from one board to their outline (0: off, as in the paper).</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="RetryMargin" command="SetRetryMargin" number_of_elements="1" default_values="6" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="45"/>
+        <Documentation>Where contacts are left infeasible, run the stage again asking them this many degrees inside their ranges, and keep that answer where it leaves fewer infeasible and lifts no foot (at most FeasibleMargin: off).</Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="" panel_visibility="advanced">
         <Documentation>Folder of the training cache; empty for the default (~/.cache/mesh2fab).</Documentation>
       </StringVectorProperty>
@@ -571,6 +575,7 @@
         <Property name="FeasibleMargin"/>
         <Property name="FeasibleGainOnly"/>
         <Property name="SawnKinkAngle"/>
+        <Property name="RetryMargin"/>
         <Property name="CacheDirectory"/>
       </PropertyGroup>
       <Hints>

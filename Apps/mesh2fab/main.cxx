@@ -577,6 +577,8 @@ int runAnalyze(const CommonOptions& given, Stage stage)
     summary["sawn_contacts"] = angles->GetSawnContacts();
     summary["sawn_parts"] = angles->GetSawnParts();
     summary["sawn_kink_angle"] = options.paperAngles ? 0.0 : options.sawnKinkAngle;
+    summary["retried"] = angles->GetRetried();
+    summary["retry_kept"] = angles->GetRetryKept();
     vtkFieldData* afd = angles->GetOutput()->GetFieldData();
     auto* partNames =
       vtkStringArray::SafeDownCast(afd->GetAbstractArray(mesh2fab::arrays::PartName));

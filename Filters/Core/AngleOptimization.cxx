@@ -1,5 +1,6 @@
 #include "AngleOptimization.h"
 
+#include "DesignCheck.h"
 #include "DisjointSets.h"
 #include "OrientedBoxFit.h"
 #include "Outline.h"
@@ -1862,9 +1863,8 @@ int sawKinks(Model& model,
   return sawn;
 }
 
-} // namespace
-
-Status optimizeAngles(Model& model,
+// One run of the stage: optimizeAngles runs it once, or twice (retryMargin).
+Status optimizeAnglesOnce(Model& model,
   const TrainedDatabase& database,
   const AngleOptimizationOptions& options,
   AngleOptimizationReport& report,
@@ -2339,6 +2339,67 @@ Status optimizeAngles(Model& model,
   }
   range.report(1.0);
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return Status::success();
+}
+
+} // namespace
+
+Status optimizeAngles(Model& model,
+  const TrainedDatabase& database,
+  const AngleOptimizationOptions& options,
+  AngleOptimizationReport& report,
+  Warnings& warnings,
+  const ProgressCallback& progress)
+{
+  const bool retry = !options.paperTargets && options.retryMargin > options.feasibleMargin;
+  const Model given = model;
+  const ProgressRange range(progress);
+  Warnings said;
+  Status status = optimizeAnglesOnce(model, database, options, report, said,
+    [sub = range.sub(0.0, retry ? 0.5 : 1.0)](double f) { return sub.report(f); });
+  if (!status || !retry || report.infeasibleAfter == 0)
+  {
+    warnings.insert(warnings.end(), said.begin(), said.end());
+    return status;
+  }
+  // Contacts left short of their ranges: asked again, further inside. The
+  // answer is kept where it leaves fewer contacts infeasible and stands on
+  // every foot the first answer stood on, and no deeper below the floor.
+  Model again = given;
+  AngleOptimizationOptions further = options;
+  further.feasibleMargin = options.retryMargin;
+  AngleOptimizationReport second;
+  Warnings secondSaid;
+  status = optimizeAnglesOnce(again, database, further, second, secondSaid,
+    [sub = range.sub(0.5, 1.0)](double f) { return sub.report(f); });
+  if (!status)
+  {
+    model = given;
+    return status;
+  }
+  bool better = second.infeasibleAfter < report.infeasibleAfter;
+  if (better)
+  {
+    DesignCheckOptions checking;
+    checking.interference = false;
+    checking.samples = 500;
+    checking.footRadius *= 0.5;
+    DesignCheckResult first, other;
+    Warnings quiet;
+    better = checkDesign(given, model, checking, first, quiet).ok() &&
+      checkDesign(given, again, checking, other, quiet).ok() &&
+      other.liftedFeet.size() <= first.liftedFeet.size() &&
+      other.floorDepth <= std::max(first.floorDepth, checking.floorTolerance);
+  }
+  if (better)
+  {
+    model = std::move(again);
+    report = std::move(second);
+    said = std::move(secondSaid);
+  }
+  report.retried = true;
+  report.retryKept = better;
+  warnings.insert(warnings.end(), said.begin(), said.end());
   return Status::success();
 }
 

@@ -125,6 +125,15 @@ struct AngleOptimizationOptions
   // not to a bin's centre. Off (0 and paperTargets), the paper's targets.
   bool paperTargets = false;
   double feasibleMargin = 2.0;
+  // The solve's answer is a compromise, and a contact may end just short of
+  // its range. Where contacts are left infeasible, the stage is run again
+  // from the model given with this margin instead, and its answer kept where
+  // it leaves fewer contacts infeasible, lifts no foot the first answer
+  // stood on and goes no deeper below the floor (the design check's floor
+  // test against the model given, with half its foot radius, since reform
+  // has moved the feet a little already). At most feasibleMargin (or with
+  // paperTargets): no second run.
+  double retryMargin = 6.0;
   // Beyond the paper: wooden linear parts that meet end to end (within
   // half of endFraction of an end of each) at an infeasible kink of at most
   // this many degrees (a bent back leg split into
@@ -188,6 +197,8 @@ struct AngleOptimizationReport
   int brokenContacts = 0;
   int newContacts = 0;
   bool revertedNoGain = false; // the solution was undone (feasibleGainOnly)
+  bool retried = false;         // run again with retryMargin
+  bool retryKept = false;       // and that answer kept
   // Contacts sawn through (sawnKinkAngle): their parts became one, before
   // the solve or, for a kink the solve made gentle enough, after it.
   // infeasibleContacts index the contacts of the model the solve starts

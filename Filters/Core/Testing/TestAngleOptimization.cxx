@@ -231,6 +231,10 @@ TEST(AngleOptimization, AMoveThatMakesNoContactFeasibleIsUndone)
     Warnings warnings;
     ASSERT_TRUE(optimizeAngles(model, database, options, report, warnings).ok());
     EXPECT_EQ(report.revertedNoGain, !paper);
+    // Asked again further inside (retryMargin), the contacts stay infeasible
+    // just as well: the first answer stands.
+    EXPECT_TRUE(report.retried);
+    EXPECT_FALSE(report.retryKept);
     if (paper)
     {
       EXPECT_FALSE(report.movedParts.empty());
