@@ -1506,6 +1506,13 @@ TriangleMesh stacked(const Model& model, const std::vector<int>& parts)
   return mesh;
 }
 
+// A kink to be sawn through: its contact's point and parts.
+struct Kink
+{
+  Eigen::Vector3d point;
+  std::array<int, 2> parts;
+};
+
 // The board `parts` are sawn from, to their outline: the outline of their
 // faces seen along the thinnest axis of their box, with the elbow of each
 // kink filled (the convex hull of their corners within one and a half widths
@@ -1518,12 +1525,6 @@ TriangleMesh stacked(const Model& model, const std::vector<int>& parts)
 // `depthFactor` times the deepest of them), are not square to it (a side of
 // each one's section within 15 degrees of facing its normal) or do not make
 // one piece.
-struct Kink
-{
-  Eigen::Vector3d point; // the contact's
-  std::array<int, 2> parts;
-};
-
 bool sawnBoard(const Model& model,
   const std::vector<int>& parts,
   const std::vector<Kink>& kinks,
@@ -2363,8 +2364,9 @@ Status optimizeAngles(Model& model,
     return status;
   }
   // Contacts left short of their ranges: asked again, further inside. The
-  // answer is kept where it leaves fewer contacts infeasible and stands on
-  // every foot the first answer stood on, and no deeper below the floor.
+  // answer is kept where it leaves fewer contacts infeasible, stands on
+  // every foot the first answer stood on, and goes no deeper below the floor
+  // than the first answer or the design check's tolerance.
   Model again = given;
   AngleOptimizationOptions further = options;
   further.feasibleMargin = options.retryMargin;
@@ -2372,12 +2374,16 @@ Status optimizeAngles(Model& model,
   Warnings secondSaid;
   status = optimizeAnglesOnce(again, database, further, second, secondSaid,
     [sub = range.sub(0.5, 1.0)](double f) { return sub.report(f); });
-  if (!status)
+  if (status.wasAborted())
   {
     model = given;
     return status;
   }
-  bool better = second.infeasibleAfter < report.infeasibleAfter;
+  if (!status)
+  {
+    said.push_back("the angle stage's second run failed (" + status.message() + "); its first answer is kept");
+  }
+  bool better = status.ok() && second.infeasibleAfter < report.infeasibleAfter;
   if (better)
   {
     DesignCheckOptions checking;

@@ -129,9 +129,10 @@ struct AngleOptimizationOptions
   // its range. Where contacts are left infeasible, the stage is run again
   // from the model given with this margin instead, and its answer kept where
   // it leaves fewer contacts infeasible, lifts no foot the first answer
-  // stood on and goes no deeper below the floor (the design check's floor
-  // test against the model given, with half its foot radius, since reform
-  // has moved the feet a little already). At most feasibleMargin (or with
+  // stood on and goes no deeper below the floor than the first answer or the
+  // design check's tolerance (the design check's floor test against the
+  // model given, with half its foot radius, since reform has moved the feet
+  // a little already); a second run that fails leaves the first answer. At most feasibleMargin (or with
   // paperTargets): no second run.
   double retryMargin = 6.0;
   // Beyond the paper: wooden linear parts that meet end to end (within
