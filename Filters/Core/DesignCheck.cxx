@@ -5,6 +5,7 @@
 #include "Geometry.h"
 #include "JointForming.h"
 #include "MeshIndex.h"
+#include "Parallel.h"
 
 #include <Eigen/Geometry>
 
@@ -175,7 +176,7 @@ std::string partList(const Model& model, const std::vector<int>& parts, std::siz
 }
 } // namespace
 
-double surfaceDistance95(const Model& a, const Model& b, int samples, unsigned seed)
+double surfaceDistance95(const Model& a, const Model& b, int samples, unsigned seed, int threads)
 {
   Eigen::MatrixX3d av, bv;
   Eigen::MatrixX3i af, bf;
@@ -186,7 +187,17 @@ double surfaceDistance95(const Model& a, const Model& b, int samples, unsigned s
   {
     return std::numeric_limits<double>::infinity();
   }
-  return std::max(oneSided95(av, af, bi, samples, seed), oneSided95(bv, bf, ai, samples, seed + 1));
+  // The two sides on two threads (each reads its own index).
+  std::array<double, 2> side{ { 0.0, 0.0 } };
+  parallelFor(2,
+    [&](int k)
+    {
+      side[static_cast<std::size_t>(k)] =
+        k == 0 ? oneSided95(av, af, bi, samples, seed) : oneSided95(bv, bf, ai, samples, seed + 1);
+    },
+    ProgressRange(ProgressCallback()),
+    threads);
+  return std::max(side[0], side[1]);
 }
 
 std::vector<int> floatingParts(const Model& model, double touchFraction)
@@ -286,7 +297,7 @@ Status checkDesign(const Model& input,
   const ProgressRange range(progress);
 
   // Shape kept.
-  result.hd95 = surfaceDistance95(input, output, options.samples, options.seed) / input.scale;
+  result.hd95 = surfaceDistance95(input, output, options.samples, options.seed, options.threads) / input.scale;
   if (!range.report(0.3))
   {
     return Status::aborted();
@@ -409,19 +420,30 @@ Status checkDesign(const Model& input,
   const int n = output.numberOfParts();
   std::vector<char> solid(static_cast<std::size_t>(n), 0);
   std::vector<double> volume(static_cast<std::size_t>(n), 0.0);
+  std::vector<std::string> reasons(static_cast<std::size_t>(n));
+  if (!parallelFor(n,
+        [&](int p)
+        {
+          const auto i = static_cast<std::size_t>(p);
+          const Part& part = output.parts[i];
+          solid[i] = isSolid(part, reasons[i]) ? 1 : 0;
+          if (solid[i])
+          {
+            volume[i] = solidVolume(part);
+          }
+        },
+        range.sub(0.3, 0.45),
+        options.threads))
+  {
+    return Status::aborted();
+  }
   for (int p = 0; p < n; ++p)
   {
     const Part& part = output.parts[static_cast<std::size_t>(p)];
-    std::string reason;
-    solid[static_cast<std::size_t>(p)] = isSolid(part, reason) ? 1 : 0;
-    if (solid[static_cast<std::size_t>(p)])
-    {
-      volume[static_cast<std::size_t>(p)] = solidVolume(part);
-    }
-    else
+    if (!solid[static_cast<std::size_t>(p)])
     {
       result.open.push_back(p);
-      result.openReasons.push_back(reason);
+      result.openReasons.push_back(reasons[static_cast<std::size_t>(p)]);
     }
     double t = 0.0, w = 0.0;
     partSection(part, result.millimetresPerUnit, t, w);
@@ -432,7 +454,7 @@ Status checkDesign(const Model& input,
     {
       result.offStock.push_back(p);
     }
-    if (!range.report(0.3 + 0.2 * (p + 1) / n))
+    if (!range.report(0.45 + 0.05 * (p + 1) / n))
     {
       return Status::aborted();
     }
@@ -473,7 +495,7 @@ Status checkDesign(const Model& input,
     }
     const ProgressRange measuring = range.sub(0.55, 1.0);
     const std::vector<double> volumes = intersectionVolumes(
-      output.parts, meeting, [&measuring](double f) { return measuring.report(f); }, true);
+      output.parts, meeting, [&measuring](double f) { return measuring.report(f); }, true, options.threads);
     if (volumes.size() != meeting.size())
     {
       return Status::aborted();
@@ -515,7 +537,7 @@ Status checkDesign(const Model& input,
     }
     const ProgressRange colliding = range.sub(0.9, 1.0);
     const std::vector<double> crossing = intersectionVolumes(
-      output.parts, near, [&colliding](double f) { return colliding.report(f); }, true);
+      output.parts, near, [&colliding](double f) { return colliding.report(f); }, true, options.threads);
     if (crossing.size() != near.size())
     {
       return Status::aborted();

@@ -65,6 +65,9 @@ struct DesignCheckOptions
   double millimetresPerUnit = 0.0;
   // The stock table; the project's when null.
   const StockTable* stock = nullptr;
+  // Threads for the per-part and per-pair work (0: one per core); the
+  // figures are those of one thread.
+  int threads = 0;
 };
 
 struct InterferenceFigure
@@ -120,8 +123,9 @@ Status checkDesign(const Model& input,
   const ProgressCallback& progress = ProgressCallback());
 
 // The two-sided 95th-percentile surface distance between two models (model
-// units), from `samples` samples of each.
-double surfaceDistance95(const Model& a, const Model& b, int samples, unsigned seed);
+// units), from `samples` samples of each; its two sides on up to two threads
+// (`threads` 0: one per core).
+double surfaceDistance95(const Model& a, const Model& b, int samples, unsigned seed, int threads = 0);
 
 // Parts not in the main group (by surface area) of parts joined by the
 // contacts or lying within touchFraction of ModelScale of each other.

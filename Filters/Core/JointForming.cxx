@@ -6,6 +6,7 @@
 #include "Geometry.h"
 #include "Joints.h"
 #include "OrientedBoxFit.h"
+#include "Parallel.h"
 #include "Primitives.h"
 
 #include <CGAL/AABB_face_graph_triangle_primitive.h>
@@ -944,69 +945,88 @@ double intersectionVolume(const Part& a, const Part& b)
 std::vector<double> intersectionVolumes(const std::vector<Part>& parts,
   const std::vector<std::array<int, 2>>& pairs,
   const ProgressCallback& progress,
-  bool probeFirst)
+  bool probeFirst,
+  int threads)
 {
-  std::vector<std::unique_ptr<Probe>> probes(parts.size());
-  std::vector<std::optional<Mesh>> solids(parts.size());
-  std::vector<char> tried(parts.size(), 0);
-  auto solid = [&](int p) -> const Mesh*
+  // Each part a pair names made a solid once (and probed), then the pairs
+  // measured, both on every core: every item writes its own slot only, and
+  // the lazy exact kernel's shared numbers are thread-safe (CGAL 5.5), so
+  // the figures are those of a single thread.
+  const ProgressRange range(progress);
+  std::vector<int> named;
   {
-    if (p < 0 || p >= static_cast<int>(parts.size()))
+    std::vector<char> seen(parts.size(), 0);
+    for (const auto& pair : pairs)
     {
-      return nullptr;
-    }
-    const auto i = static_cast<std::size_t>(p);
-    if (!tried[i])
-    {
-      tried[i] = 1;
-      Mesh mesh;
-      std::string reason;
-      if (toSolid(parts[i], mesh, reason))
+      for (const int p : pair)
       {
-        solids[i] = std::move(mesh);
-      }
-    }
-    return solids[i] ? &*solids[i] : nullptr;
-  };
-  std::vector<double> volumes(pairs.size(), 0.0);
-  for (std::size_t k = 0; k < pairs.size(); ++k)
-  {
-    if (progress && !progress(static_cast<double>(k) / static_cast<double>(pairs.size())))
-    {
-      return {};
-    }
-    const Mesh* a = solid(pairs[k][0]);
-    const Mesh* b = solid(pairs[k][1]);
-    if (!a || !b || pairs[k][0] == pairs[k][1])
-    {
-      continue;
-    }
-    if (probeFirst)
-    {
-      for (const int p : pairs[k])
-      {
-        if (!probes[static_cast<std::size_t>(p)])
+        if (p >= 0 && p < static_cast<int>(parts.size()) && !seen[static_cast<std::size_t>(p)])
         {
-          probes[static_cast<std::size_t>(p)] = std::make_unique<Probe>(*solid(p), 1000);
+          seen[static_cast<std::size_t>(p)] = 1;
+          named.push_back(p);
         }
       }
-      const Probe& pa = *probes[static_cast<std::size_t>(pairs[k][0])];
-      const Probe& pb = *probes[static_cast<std::size_t>(pairs[k][1])];
-      AlignedBox box = boundingBox(parts[static_cast<std::size_t>(pairs[k][0])].vertices);
-      const AlignedBox other = boundingBox(parts[static_cast<std::size_t>(pairs[k][1])].vertices);
-      box.extend(other.min);
-      box.extend(other.max);
-      const double margin = 1e-6 * (box.max - box.min).norm();
-      if (!pa.holdsSomeOf(pb, margin) && !pb.holdsSomeOf(pa, margin))
-      {
-        continue;
-      }
     }
-    Mesh ca = *a, cb = *b, out;
-    if (PMP::corefine_and_compute_intersection(ca, cb, out) && !out.is_empty())
-    {
-      volumes[k] = volumeOf(out);
-    }
+  }
+  std::vector<std::optional<Mesh>> solids(parts.size());
+  std::vector<std::unique_ptr<Probe>> probes(parts.size());
+  if (!parallelFor(static_cast<int>(named.size()),
+        [&](int k)
+        {
+          const auto p = static_cast<std::size_t>(named[static_cast<std::size_t>(k)]);
+          Mesh mesh;
+          std::string reason;
+          if (toSolid(parts[p], mesh, reason))
+          {
+            if (probeFirst)
+            {
+              probes[p] = std::make_unique<Probe>(mesh, 1000);
+            }
+            solids[p] = std::move(mesh);
+          }
+        },
+        range.sub(0.0, 0.3),
+        threads))
+  {
+    return {};
+  }
+  std::vector<double> volumes(pairs.size(), 0.0);
+  if (!parallelFor(static_cast<int>(pairs.size()),
+        [&](int k)
+        {
+          const auto& pair = pairs[static_cast<std::size_t>(k)];
+          const int n = static_cast<int>(parts.size());
+          if (pair[0] == pair[1] || pair[0] < 0 || pair[1] < 0 || pair[0] >= n || pair[1] >= n)
+          {
+            return;
+          }
+          const auto i = static_cast<std::size_t>(pair[0]), j = static_cast<std::size_t>(pair[1]);
+          if (!solids[i] || !solids[j])
+          {
+            return;
+          }
+          if (probeFirst)
+          {
+            AlignedBox box = boundingBox(parts[i].vertices);
+            const AlignedBox other = boundingBox(parts[j].vertices);
+            box.extend(other.min);
+            box.extend(other.max);
+            const double margin = 1e-6 * (box.max - box.min).norm();
+            if (!probes[i]->holdsSomeOf(*probes[j], margin) && !probes[j]->holdsSomeOf(*probes[i], margin))
+            {
+              return;
+            }
+          }
+          Mesh ca = *solids[i], cb = *solids[j], out;
+          if (PMP::corefine_and_compute_intersection(ca, cb, out) && !out.is_empty())
+          {
+            volumes[static_cast<std::size_t>(k)] = volumeOf(out);
+          }
+        },
+        range.sub(0.3, 1.0),
+        threads))
+  {
+    return {};
   }
   return volumes;
 }

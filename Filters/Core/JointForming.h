@@ -163,10 +163,12 @@ double intersectionVolume(const Part& a, const Part& b);
 // progress callback asks to stop. With `probeFirst`, pairs whose surface
 // samples do not enter each other (by more than 1e-6 of their size) are taken
 // as apart without the exact computation: for the many pairs that are
-// expected apart.
+// expected apart. Parts and pairs are measured on up to `threads` threads
+// (0: one per core), with the figures of one.
 std::vector<double> intersectionVolumes(const std::vector<Part>& parts,
   const std::vector<std::array<int, 2>>& pairs,
   const ProgressCallback& progress = ProgressCallback(),
-  bool probeFirst = false);
+  bool probeFirst = false,
+  int threads = 0);
 
 } // namespace mesh2fab
