@@ -241,82 +241,18 @@ std::vector<std::vector<int>> skeletonFrameMembers(const Part& part)
     const int v = std::clamp(static_cast<int>(std::floor((l[1] + 0.5 * box.extent[1]) / cell)), 0, plan.height - 3);
     return plan.index(u + 1, v + 1);
   };
-  // Every cell a triangle's projection covers is set, row by row (the
-  // triangle clipped to each row's band gives the run of cells it covers).
-  // Cells only touched along an edge or at a corner are not, nor is a run
-  // that only touches the next cell: the set is the surface's plan.
-  constexpr double touch = 1e-9;
-  auto firstLast = [&](double lo, double hi, int top, int& first, int& last)
-  {
-    if (lo + touch <= hi - touch)
-    {
-      first = static_cast<int>(std::floor(lo + touch));
-      last = static_cast<int>(std::floor(hi - touch));
-    }
-    else
-    {
-      first = last = static_cast<int>(std::floor(0.5 * (lo + hi)));
-    }
-    first = std::clamp(first, 0, top);
-    last = std::clamp(last, 0, top);
-  };
+  double area = 0.0;
   for (int f = 0; f < nf; ++f)
   {
-    std::array<Eigen::Vector2d, 3> corner;
-    for (int k = 0; k < 3; ++k)
-    {
-      const Eigen::Vector3d l = box.axes.transpose() * (part.vertices.row(part.faces(f, k)).transpose() - box.center);
-      corner[static_cast<std::size_t>(k)] =
-        Eigen::Vector2d((l[0] + 0.5 * box.extent[0]) / cell, (l[1] + 0.5 * box.extent[1]) / cell);
-    }
-    const double vLow = std::min({ corner[0].y(), corner[1].y(), corner[2].y() });
-    const double vHigh = std::max({ corner[0].y(), corner[1].y(), corner[2].y() });
-    if (!std::isfinite(vLow) || !std::isfinite(vHigh))
-    {
-      continue;
-    }
-    int firstRow = 0, lastRow = 0;
-    firstLast(vLow, vHigh, plan.height - 3, firstRow, lastRow);
-    for (int row = firstRow; row <= lastRow; ++row)
-    {
-      // The triangle's extent along u within the band [row, row + 1].
-      const double y0 = std::max(static_cast<double>(row), vLow), y1 = std::min(row + 1.0, vHigh);
-      double uLow = std::numeric_limits<double>::infinity(), uHigh = -uLow;
-      for (int k = 0; k < 3; ++k)
-      {
-        const Eigen::Vector2d& a = corner[static_cast<std::size_t>(k)];
-        const Eigen::Vector2d& b = corner[static_cast<std::size_t>((k + 1) % 3)];
-        const double ya = std::max(std::min(a.y(), b.y()), y0), yb = std::min(std::max(a.y(), b.y()), y1);
-        if (ya > yb)
-        {
-          continue;
-        }
-        if (a.y() == b.y())
-        {
-          uLow = std::min({ uLow, a.x(), b.x() });
-          uHigh = std::max({ uHigh, a.x(), b.x() });
-          continue;
-        }
-        for (const double y : { ya, yb })
-        {
-          const double x = a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x());
-          uLow = std::min(uLow, x);
-          uHigh = std::max(uHigh, x);
-        }
-      }
-      if (!(uLow <= uHigh))
-      {
-        continue;
-      }
-      int first = 0, last = 0;
-      firstLast(uLow, uHigh, plan.width - 3, first, last);
-      for (int u = first; u <= last; ++u)
-      {
-        plan.on[static_cast<std::size_t>(plan.index(u + 1, row + 1))] = 1;
-      }
-    }
+    area += triangleArea(part.vertices, part.faces, f);
   }
-  // Close one-cell pinholes and notches: a cell with three or four set neighbours is set.
+  const std::size_t count = static_cast<std::size_t>(std::clamp(6.0 * area / (cell * cell), 20000.0, 400000.0));
+  std::mt19937_64 generator(7);
+  for (const SurfaceSample& s : sampleSurface(part.vertices, part.faces, count, generator))
+  {
+    plan.on[static_cast<std::size_t>(cellOf(s.position))] = 1;
+  }
+  // Close pinholes between samples: a cell with three or four set neighbours is set.
   {
     std::vector<char> closed = plan.on;
     for (int v = 1; v + 1 < plan.height; ++v)

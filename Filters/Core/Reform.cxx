@@ -423,7 +423,8 @@ bool placeOn(const Part& replacement,
   double millimetresPerUnit,
   Eigen::MatrixX3d& vertices,
   Eigen::MatrixX3i& faces,
-  double* fitDistance)
+  double* fitDistance,
+  double cutoff = std::numeric_limits<double>::infinity())
 {
   if (fitDistance)
   {
@@ -526,9 +527,20 @@ bool placeOn(const Part& replacement,
   const Eigen::Index stride = std::max<Eigen::Index>(1, targetSamples.rows() / options.orientationSamples);
   // The score of a map on every `step`-th sample each way: the larger of the
   // two one-sided 90th-percentile distances (a candidate must cover the
-  // original, not only lie on it, and lie on it).
-  auto scoreOf = [&](const Eigen::Matrix3d& map, Eigen::Index step, Eigen::Matrix3d& linear)
+  // original, not only lie on it, and lie on it). Infinite as soon as it is
+  // known to be at least `limit` (a map that cannot win is not measured to
+  // the end; one that can is measured whole, so the winner is the same).
+  auto scoreOf = [&](const Eigen::Matrix3d& map, Eigen::Index step, Eigen::Matrix3d& linear,
+                   double limit = std::numeric_limits<double>::infinity())
   {
+    // Ties (symmetric parts) go to the map nearest the sorted alignment, proper before mirrored.
+    const double tie = 1e-9 * to.extent.norm() *
+      ((map - Eigen::Matrix3d::Identity()).cwiseAbs().sum() + (map.determinant() < 0.0 ? 10.0 : 0.0));
+    const double bound = limit - tie; // a one-sided distance at least this cannot win
+    if (!(bound > 0.0))
+    {
+      return std::numeric_limits<double>::infinity();
+    }
     Eigen::Vector3d scale;
     for (int j = 0; j < 3; ++j)
     {
@@ -553,28 +565,43 @@ bool placeOn(const Part& replacement,
         placed.row(r) += profile.offset(s).transpose();
       }
     }
-    std::vector<double> there, back;
-    there.reserve(static_cast<std::size_t>(placed.rows()));
-    for (Eigen::Index r = 0; r < placed.rows(); ++r)
-    {
-      there.push_back(originalIndex.squaredDistance(placed.row(r).transpose()));
-    }
-    for (Eigen::Index r = 0; r < targetSamples.rows() && placed.rows() > 0; r += stride * step)
-    {
-      back.push_back((placed.rowwise() - targetSamples.row(r)).rowwise().squaredNorm().minCoeff());
-    }
     auto p90 = [](std::vector<double>& d)
     {
       const std::size_t k = (9 * d.size()) / 10;
       std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(k), d.end());
       return std::sqrt(d[k]);
     };
-    double score = there.empty() || back.empty() ? std::numeric_limits<double>::infinity()
-                                                  : std::max(p90(there), p90(back));
-    // Ties (symmetric parts) go to the map nearest the sorted alignment, proper before mirrored.
-    score += 1e-9 * to.extent.norm() * ((map - Eigen::Matrix3d::Identity()).cwiseAbs().sum() +
-                                         (map.determinant() < 0.0 ? 10.0 : 0.0));
-    return score;
+    // The 90th percentile of n values (the k-th smallest, k = 9n/10) is at
+    // least the bound once n - k of them are.
+    const bool bounded = std::isfinite(bound);
+    const double bound2 = bound * bound;
+    std::vector<double> there, back;
+    for (Eigen::Index r = 0; r < targetSamples.rows() && placed.rows() > 0; r += stride * step)
+    {
+      back.push_back((placed.rowwise() - targetSamples.row(r)).rowwise().squaredNorm().minCoeff());
+    }
+    if (back.empty() || placed.rows() == 0)
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+    const double backSide = p90(back);
+    if (bounded && backSide >= bound)
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+    const auto count = static_cast<std::size_t>(placed.rows());
+    const std::size_t enough = count - (9 * count) / 10;
+    std::size_t beyond = 0;
+    there.reserve(count);
+    for (Eigen::Index r = 0; r < placed.rows(); ++r)
+    {
+      there.push_back(originalIndex.squaredDistance(placed.row(r).transpose()));
+      if (bounded && there.back() >= bound2 && ++beyond >= enough)
+      {
+        return std::numeric_limits<double>::infinity();
+      }
+    }
+    return std::max(p90(there), backSide) + tie;
   };
   // Coarse to fine: every map on a quarter of the samples each way, then
   // the few best (those within half again of the best, four to eight) on
@@ -611,7 +638,7 @@ bool placeOn(const Part& replacement,
     {
       break;
     }
-    const double score = scoreOf(maps[coarse[c].second], 1, linear);
+    const double score = scoreOf(maps[coarse[c].second], 1, linear, std::min(best, cutoff));
     if (score < best)
     {
       best = score;
@@ -1628,6 +1655,16 @@ Status reformParts(Model& model,
 
   // Shells that keep their own form (ReformOptions::mouldedShellDistance).
   std::vector<char> moulded(static_cast<std::size_t>(n), 0);
+  // A replacement placed on its original: the design fitting's placement of
+  // the label it chose, reused where the part keeps that label.
+  struct Placement
+  {
+    int label = -1;
+    bool keptSection = false;
+    Eigen::MatrixX3d vertices;
+    Eigen::MatrixX3i faces;
+  };
+  std::vector<Placement> placed(static_cast<std::size_t>(n));
   // Design fitting: among the labels belief propagation ranks highest and the
   // closest boxes of the target material, each congruence class takes the one
   // that, fitted, lies closest to the original surface (the paper's choice
@@ -1696,38 +1733,44 @@ Status reformParts(Model& model,
         double bestScore = std::numeric_limits<double>::infinity(), firstScore = bestScore;
         int bestLabel = first;
         const FitTarget fit = fitTarget(original, options); // once for every candidate
+        Placement atFirst, atBest;
         for (int l : tried)
         {
           const DatabasePart& source =
             database.parts[static_cast<std::size_t>(labels[static_cast<std::size_t>(l)])];
           const Model& sourceModel = databaseModels[static_cast<std::size_t>(source.model)];
-          Eigen::MatrixX3d v;
-          Eigen::MatrixX3i f;
+          Placement trial;
+          trial.label = l;
           double score = 0.0;
-          placeOn(sourceModel.parts[static_cast<std::size_t>(source.part)],
+          trial.keptSection = placeOn(sourceModel.parts[static_cast<std::size_t>(source.part)],
             fit,
             m,
             sourceModel.scale,
             model.scale,
             options,
             report.millimetresPerUnit,
-            v,
-            f,
-            &score);
+            trial.vertices,
+            trial.faces,
+            &score,
+            l == first ? std::numeric_limits<double>::infinity() : bestScore);
           if (l == first)
           {
             firstScore = score;
+            atFirst = trial;
           }
           if (score < bestScore)
           {
             bestScore = score;
             bestLabel = l;
+            atBest = std::move(trial);
           }
         }
-        chosenOf[static_cast<std::size_t>(i)] = firstScore <= 1.1 * bestScore ? first : bestLabel;
-        fitOf[static_cast<std::size_t>(i)] = firstScore <= 1.1 * bestScore ? firstScore : bestScore;
+        const bool keepFirst = firstScore <= 1.1 * bestScore;
+        chosenOf[static_cast<std::size_t>(i)] = keepFirst ? first : bestLabel;
+        fitOf[static_cast<std::size_t>(i)] = keepFirst ? firstScore : bestScore;
+        placed[static_cast<std::size_t>(i)] = keepFirst ? std::move(atFirst) : std::move(atBest);
       },
-      range.sub(0.5, 0.6),
+      range.sub(0.5, 0.58),
       options.analysis.threads);
     if (!fitted)
     {
@@ -1760,10 +1803,40 @@ Status reformParts(Model& model,
     }
   }
 
-  // Replace: place each chosen database part on its original (ReformFit).
+  // Replace: place each chosen database part on its original (ReformFit),
+  // the parts in parallel (each writes only its own placement).
   Model reformed = model;
   report.chosen.resize(static_cast<std::size_t>(n));
   report.belief.resize(static_cast<std::size_t>(n));
+  const bool placing = parallelFor(
+    n,
+    [&](int i)
+    {
+      const int label = result.labels[static_cast<std::size_t>(i)];
+      Placement& placement = placed[static_cast<std::size_t>(i)];
+      if (moulded[static_cast<std::size_t>(i)] || placement.label == label)
+      {
+        return;
+      }
+      const DatabasePart& source = database.parts[static_cast<std::size_t>(labels[static_cast<std::size_t>(label)])];
+      const Model& sourceModel = databaseModels[static_cast<std::size_t>(source.model)];
+      placement.label = label;
+      placement.keptSection = placeReplacement(sourceModel.parts[static_cast<std::size_t>(source.part)],
+        model.parts[static_cast<std::size_t>(i)],
+        target[static_cast<std::size_t>(i)],
+        sourceModel.scale,
+        model.scale,
+        options,
+        report.millimetresPerUnit,
+        placement.vertices,
+        placement.faces);
+    },
+    range.sub(0.58, 0.6),
+    options.analysis.threads);
+  if (!placing)
+  {
+    return Status::aborted();
+  }
   for (int i = 0; i < n; ++i)
   {
     const int label = result.labels[static_cast<std::size_t>(i)];
@@ -1771,11 +1844,7 @@ Status reformParts(Model& model,
     report.chosen[static_cast<std::size_t>(i)] = chosen;
     report.belief[static_cast<std::size_t>(i)] = result.beliefs[static_cast<std::size_t>(i)][label];
     const DatabasePart& source = database.parts[static_cast<std::size_t>(chosen)];
-    const Part& replacement = databaseModels[static_cast<std::size_t>(source.model)]
-                                .parts[static_cast<std::size_t>(source.part)];
-    const Part& original = model.parts[static_cast<std::size_t>(i)];
     Part& part = reformed.parts[static_cast<std::size_t>(i)];
-    const Model& sourceModel = databaseModels[static_cast<std::size_t>(source.model)];
     if (moulded[static_cast<std::size_t>(i)])
     {
       // Its own surface, made of the target material: no database part; the
@@ -1792,15 +1861,10 @@ Status reformParts(Model& model,
       report.mouldedParts.push_back(i);
       continue;
     }
-    if (placeReplacement(replacement,
-          original,
-          target[static_cast<std::size_t>(i)],
-          sourceModel.scale,
-          model.scale,
-          options,
-          report.millimetresPerUnit,
-          part.vertices,
-          part.faces))
+    Placement& placement = placed[static_cast<std::size_t>(i)];
+    part.vertices = std::move(placement.vertices);
+    part.faces = std::move(placement.faces);
+    if (placement.keptSection)
     {
       ++report.keptSections;
     }
