@@ -203,10 +203,11 @@ Eigen::Vector3d triangleNormal(const Eigen::MatrixX3d& vertices,
   return length > 0.0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
 }
 
-std::vector<SurfaceSample> sampleSurface(const Eigen::MatrixX3d& vertices,
+void visitSurfaceSamples(const Eigen::MatrixX3d& vertices,
   const Eigen::MatrixX3i& faces,
   std::size_t count,
   std::mt19937_64& generator,
+  const std::function<void(const SurfaceSample&)>& visit,
   const std::vector<int>& faceSubset)
 {
   std::vector<int> candidates = faceSubset;
@@ -223,12 +224,10 @@ std::vector<SurfaceSample> sampleSurface(const Eigen::MatrixX3d& vertices,
     total += triangleArea(vertices, faces, f);
     cumulative.push_back(total);
   }
-  std::vector<SurfaceSample> samples;
   if (total <= 0.0 || count == 0)
   {
-    return samples;
+    return;
   }
-  samples.reserve(count);
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   for (std::size_t s = 0; s < count; ++s)
   {
@@ -249,8 +248,20 @@ std::vector<SurfaceSample> sampleSurface(const Eigen::MatrixX3d& vertices,
     const Eigen::Vector3d a = vertices.row(faces(face, 0)).transpose();
     const Eigen::Vector3d b = vertices.row(faces(face, 1)).transpose();
     const Eigen::Vector3d c = vertices.row(faces(face, 2)).transpose();
-    samples.push_back({ a + u * (b - a) + v * (c - a), face });
+    visit({ a + u * (b - a) + v * (c - a), face });
   }
+}
+
+std::vector<SurfaceSample> sampleSurface(const Eigen::MatrixX3d& vertices,
+  const Eigen::MatrixX3i& faces,
+  std::size_t count,
+  std::mt19937_64& generator,
+  const std::vector<int>& faceSubset)
+{
+  std::vector<SurfaceSample> samples;
+  samples.reserve(count);
+  visitSurfaceSamples(
+    vertices, faces, count, generator, [&samples](const SurfaceSample& s) { samples.push_back(s); }, faceSubset);
   return samples;
 }
 

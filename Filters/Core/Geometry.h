@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <random>
 #include <vector>
@@ -87,6 +88,17 @@ struct SurfaceSample
   Eigen::Vector3d position;
   int face;
 };
+
+// Draws `count` points uniformly by area over the triangles listed in `faceSubset`
+// (all triangles when empty), handing each to `visit` as it is drawn (no
+// list is kept). Deterministic for a given generator state: the points of
+// sampleSurface, in its order.
+void visitSurfaceSamples(const Eigen::MatrixX3d& vertices,
+  const Eigen::MatrixX3i& faces,
+  std::size_t count,
+  std::mt19937_64& generator,
+  const std::function<void(const SurfaceSample&)>& visit,
+  const std::vector<int>& faceSubset = {});
 
 // Draws `count` points uniformly by area over the triangles listed in `faceSubset`
 // (all triangles when empty). Deterministic for a given generator state.

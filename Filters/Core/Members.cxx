@@ -248,10 +248,8 @@ std::vector<std::vector<int>> skeletonFrameMembers(const Part& part)
   }
   const std::size_t count = static_cast<std::size_t>(std::clamp(6.0 * area / (cell * cell), 20000.0, 400000.0));
   std::mt19937_64 generator(7);
-  for (const SurfaceSample& s : sampleSurface(part.vertices, part.faces, count, generator))
-  {
-    plan.on[static_cast<std::size_t>(cellOf(s.position))] = 1;
-  }
+  visitSurfaceSamples(part.vertices, part.faces, count, generator,
+    [&](const SurfaceSample& s) { plan.on[static_cast<std::size_t>(cellOf(s.position))] = 1; });
   // Close pinholes between samples: a cell with three or four set neighbours is set.
   {
     std::vector<char> closed = plan.on;
