@@ -755,6 +755,51 @@ TEST(JointForming, IntersectionVolumesOfManyPairs)
   EXPECT_TRUE(intersectionVolumes(model.parts, { { 0, 1 } }, [](double) { return false; }).empty());
 }
 
+TEST(JointForming, IntersectionVolumesAreTheSameOnEveryNumberOfThreads)
+{
+  // Twelve boxes in a row, 0.2 long, each 0.15 on from the one before: each
+  // overlaps the next by 0.05 x 0.1 x 0.1 and no other; and a box with a face
+  // missing, no solid, which overlaps nothing. Every pair, on 1, 2 and every
+  // core, with and without the quick test first.
+  std::vector<Part> parts;
+  for (int k = 0; k < 12; ++k)
+  {
+    parts.push_back(boxPart("b" + std::to_string(k), { 0.15 * k, 0.0, 0.0 }, { 0.15 * k + 0.2, 0.1, 0.1 }));
+  }
+  Part open = boxPart("open", { 0.0, 0.0, 0.0 }, { 0.2, 0.1, 0.1 });
+  open.faces.conservativeResize(open.faces.rows() - 1, 3);
+  parts.push_back(open);
+  std::vector<std::array<int, 2>> pairs;
+  for (int a = 0; a < 13; ++a)
+  {
+    for (int b = a + 1; b < 13; ++b)
+    {
+      pairs.push_back({ { a, b } });
+    }
+  }
+  for (const bool probeFirst : { false, true })
+  {
+    const std::vector<double> one = intersectionVolumes(parts, pairs, ProgressCallback(), probeFirst, 1);
+    ASSERT_EQ(one.size(), pairs.size());
+    for (std::size_t k = 0; k < pairs.size(); ++k)
+    {
+      const bool next = pairs[k][1] == pairs[k][0] + 1 && pairs[k][1] < 12;
+      EXPECT_NEAR(one[k], next ? 0.05 * 0.1 * 0.1 : 0.0, 1e-12) << pairs[k][0] << " " << pairs[k][1];
+    }
+    // The same figures (a double read from a lazy exact number may differ
+    // in its last bit with the order its exact value was first needed in).
+    for (const int threads : { 2, 0 })
+    {
+      const std::vector<double> many = intersectionVolumes(parts, pairs, ProgressCallback(), probeFirst, threads);
+      ASSERT_EQ(many.size(), one.size());
+      for (std::size_t k = 0; k < one.size(); ++k)
+      {
+        EXPECT_NEAR(many[k], one[k], 1e-15) << pairs[k][0] << " " << pairs[k][1];
+      }
+    }
+  }
+}
+
 TEST(JointForming, TenonsMeetingInALegAreShortened)
 {
   // A leg 40 x 40 x 500 mm and two aprons 20 mm thick, 120 wide, meeting it
