@@ -28,10 +28,10 @@
 
 #include <Eigen/Geometry>
 
-// Solids are measured and trimmed on several threads, and share the lazy
-// exact kernel's numbers between them: CGAL makes those thread-safe (atomic
-// counts, each exact value computed once under std::call_once) only where it
-// knows of threads.
+// Solids are measured on several threads (intersectionVolumes), and share
+// the lazy exact kernel's numbers between them: CGAL makes those thread-safe
+// (atomic counts, each exact value computed once under std::call_once) only
+// where it knows of threads.
 #ifndef CGAL_HAS_THREADS
 #error "Mesh2Fab needs CGAL built with thread support (CGAL_HAS_THREADS)"
 #endif
@@ -47,7 +47,6 @@
 #include <optional>
 #include <random>
 #include <set>
-#include <thread>
 
 namespace mesh2fab
 {
@@ -1083,7 +1082,7 @@ Status formJoints(Model& model,
   report.notes.assign(model.contacts.size(), std::string());
   std::vector<std::optional<Mesh>> solids(model.parts.size());
   std::vector<std::string> notSolid(model.parts.size());
-  std::vector<char> tried(model.parts.size(), 0); // not vector<bool>: parts are made solid in parallel
+  std::vector<bool> tried(model.parts.size(), false);
   auto solid = [&](int p) -> Mesh*
   {
     const auto i = static_cast<std::size_t>(p);
@@ -1353,47 +1352,35 @@ Status formJoints(Model& model,
     const double margin = 1e-6 * model.scale;
     const double hair = 1e-5 * model.scale;
     const std::size_t total = model.contacts.size();
-    // What trimming one contact finds from its own parts alone: whether they
-    // enter each other, and the trimmed solid of the part that yields.
-    struct TrimTrial
+    for (std::size_t c = 0; c < total; ++c)
     {
-      bool ready = false;
-      bool overlap = false;
-      bool trimmed = false;
-      int yield = -1;
-      int keep = -1;
-      double smaller = 0.0;
-      double shared = 0.0; // the end part's volume inside the face part
-      double before = 0.0;
-      double kept = 0.0;
-      Mesh out;
-    };
-    auto tryTrim = [&](std::size_t c, TrimTrial& trial)
-    {
+      if (!range.report(0.05 + 0.25 * static_cast<double>(c) / std::max<std::size_t>(1, total)))
+      {
+        return Status::aborted();
+      }
       const Contact& contact = model.contacts[c];
       JointKind kind = JointKind::None;
       if (!contact.jointType.empty() && parseJointTag(contact.jointType, kind) &&
         kind == JointKind::HalfLap)
       {
-        return;
+        continue;
       }
       const int i = contact.parts[0], j = contact.parts[1];
       Mesh* mi = solid(i);
       Mesh* mj = solid(j);
       if (!mi || !mj)
       {
-        return; // said by the joint, where one is formed
+        continue; // said by the joint, where one is formed
       }
       if (!probe(i).holdsSomeOf(probe(j), margin) && !probe(j).holdsSomeOf(probe(i), margin))
       {
-        return; // they only touch
+        continue; // they only touch
       }
-      trial.overlap = true;
       const double smaller = std::min(volumeOf(*mi), volumeOf(*mj));
-      trial.smaller = smaller;
       int end = -1, face = -1;
       endAndFaceParts(model, contact, end, face);
-      double& shared = trial.shared;
+      bool trimmed = false;
+      double shared = 0.0; // the end part's volume inside the face part
       for (const auto& [yield, keep] : { std::pair<int, int>{ end, face }, { face, end } })
       {
         Mesh a = *solid(yield), b = *solid(keep), out;
@@ -1445,130 +1432,54 @@ Status formJoints(Model& model,
         {
           continue;
         }
-        trial.trimmed = true;
-        trial.yield = yield;
-        trial.keep = keep;
-        trial.before = before;
-        trial.kept = kept;
-        trial.out = std::move(out);
+        *solids[static_cast<std::size_t>(yield)] = std::move(out);
+        probes[static_cast<std::size_t>(yield)].reset();
+        changed.insert(yield);
+        // Its box shrinks along the same axes, for the joints that follow.
+        Part& part = model.parts[static_cast<std::size_t>(yield)];
+        toPart(*solids[static_cast<std::size_t>(yield)], part);
+        part.box = refitBox(part.box, part.vertices);
+        report.trimmedContacts.push_back(static_cast<int>(c));
+        report.trimmedParts.push_back(yield);
+        report.trimmedVolume += before - kept;
+        report.notes[c] = name(yield) + " trimmed to butt against " + name(keep);
+        trimmed = true;
         break;
       }
-    };
-    // The parts a contact's trim reads and may change.
-    auto partsOf = [&](std::size_t c)
-    {
-      const Contact& contact = model.contacts[c];
-      std::vector<int> parts{ contact.parts[0], contact.parts[1] };
-      for (const int p : { contact.tenonPart, contact.mortisePart })
+      if (!trimmed && !(shared > options.trimTolerance * smaller))
       {
-        if (p >= 0 && p < model.numberOfParts())
-        {
-          parts.push_back(p);
-        }
+        continue;
       }
-      return parts;
-    };
-    // The contacts are trimmed in their order, each against its parts as the
-    // contacts before left them. The trials run ahead in parallel where no
-    // contact before them not yet done shares a part with them (so each sees
-    // its parts as it would in order), and are applied one by one in order:
-    // the outcome is that of one contact after another.
-    const int width = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    constexpr std::size_t lookahead = 32;
-    std::vector<TrimTrial> trials(total);
-    std::size_t next = 0;
-    while (next < total)
-    {
-      if (!range.report(0.05 + 0.25 * static_cast<double>(next) / std::max<std::size_t>(1, total)))
+      // A part that lies inside the other (a glass in a tray, a panel in a
+      // frame's thickness) sits in a housing: the face part is pocketed
+      // from its nearer side, to the inner part's outline.
+      const bool iInner = volumeOf(*solid(i)) <= volumeOf(*solid(j));
+      const int inner = iInner ? i : j, outer = iInner ? j : i;
+      if (!trimmed && options.housings && shared >= 0.5 * volumeOf(*solid(inner)) && house(inner, outer))
       {
-        return Status::aborted();
+        report.trimmedContacts.push_back(static_cast<int>(c));
+        report.trimmedParts.push_back(outer);
+        report.notes[c] = name(outer) + " pocketed to house " + name(inner);
+        trimmed = true;
       }
-      std::vector<std::size_t> batch;
-      std::set<int> blocked;
-      for (std::size_t d = next; d < total && d < next + lookahead && static_cast<int>(batch.size()) < width; ++d)
+      if (!trimmed && moveApart(i, j, margin))
       {
-        const std::vector<int> parts = partsOf(d);
-        const bool free = std::none_of(parts.begin(), parts.end(), [&](int p) { return blocked.count(p) > 0; });
-        if (free && !trials[d].ready)
-        {
-          batch.push_back(d);
-        }
-        blocked.insert(parts.begin(), parts.end());
+        report.movedContacts.push_back(static_cast<int>(c));
+        std::ostringstream moved;
+        moved << name(report.movedParts.back()) << " moved "
+              << std::lround(report.movedDistances.back() * options.millimetresPerUnit) << " mm out of "
+              << name(report.movedParts.back() == i ? j : i) << " to rest against it";
+        report.notes[c] = moved.str();
+        trimmed = true;
       }
-      parallelFor(
-        static_cast<int>(batch.size()),
-        [&](int k)
-        {
-          TrimTrial& trial = trials[batch[static_cast<std::size_t>(k)]];
-          tryTrim(batch[static_cast<std::size_t>(k)], trial);
-          trial.ready = true;
-        },
-        ProgressRange(ProgressCallback()),
-        width);
-      for (; next < total && trials[next].ready; ++next)
+      if (!trimmed)
       {
-        const std::size_t c = next;
-        TrimTrial trial = std::move(trials[c]);
-        trials[c] = TrimTrial();
-        trials[c].ready = true;
-        if (!trial.overlap)
-        {
-          continue;
-        }
-        const int i = model.contacts[c].parts[0], j = model.contacts[c].parts[1];
-        const double smaller = trial.smaller, shared = trial.shared;
-        bool trimmed = false;
-        if (trial.trimmed)
-        {
-          const int yield = trial.yield, keep = trial.keep;
-          *solids[static_cast<std::size_t>(yield)] = std::move(trial.out);
-          probes[static_cast<std::size_t>(yield)].reset();
-          changed.insert(yield);
-          // Its box shrinks along the same axes, for the joints that follow.
-          Part& part = model.parts[static_cast<std::size_t>(yield)];
-          toPart(*solids[static_cast<std::size_t>(yield)], part);
-          part.box = refitBox(part.box, part.vertices);
-          report.trimmedContacts.push_back(static_cast<int>(c));
-          report.trimmedParts.push_back(yield);
-          report.trimmedVolume += trial.before - trial.kept;
-          report.notes[c] = name(yield) + " trimmed to butt against " + name(keep);
-          trimmed = true;
-        }
-        if (!trimmed && !(shared > options.trimTolerance * smaller))
-        {
-          continue;
-        }
-        // A part that lies inside the other (a glass in a tray, a panel in a
-        // frame's thickness) sits in a housing: the face part is pocketed
-        // from its nearer side, to the inner part's outline.
-        const bool iInner = volumeOf(*solid(i)) <= volumeOf(*solid(j));
-        const int inner = iInner ? i : j, outer = iInner ? j : i;
-        if (!trimmed && options.housings && shared >= 0.5 * volumeOf(*solid(inner)) && house(inner, outer))
-        {
-          report.trimmedContacts.push_back(static_cast<int>(c));
-          report.trimmedParts.push_back(outer);
-          report.notes[c] = name(outer) + " pocketed to house " + name(inner);
-          trimmed = true;
-        }
-        if (!trimmed && moveApart(i, j, margin))
-        {
-          report.movedContacts.push_back(static_cast<int>(c));
-          std::ostringstream moved;
-          moved << name(report.movedParts.back()) << " moved "
-                << std::lround(report.movedDistances.back() * options.millimetresPerUnit) << " mm out of "
-                << name(report.movedParts.back() == i ? j : i) << " to rest against it";
-          report.notes[c] = moved.str();
-          trimmed = true;
-        }
-        if (!trimmed)
-        {
-          report.overlappingContacts.push_back(static_cast<int>(c));
-          report.notes[c] = "the parts overlap and neither can be trimmed to the other";
-          warnings.push_back("parts " + name(i) + " and " + name(j) + " overlap by " +
-            std::to_string(static_cast<int>(std::lround(100.0 * shared / smaller))) +
-            "% of the smaller and neither can be trimmed to the other (one passes through or "
-            "lies mostly inside the other)");
-        }
+        report.overlappingContacts.push_back(static_cast<int>(c));
+        report.notes[c] = "the parts overlap and neither can be trimmed to the other";
+        warnings.push_back("parts " + name(i) + " and " + name(j) + " overlap by " +
+          std::to_string(static_cast<int>(std::lround(100.0 * shared / smaller))) +
+          "% of the smaller and neither can be trimmed to the other (one passes through or "
+          "lies mostly inside the other)");
       }
     }
   }
