@@ -228,16 +228,37 @@ void visitSurfaceSamples(const Eigen::MatrixX3d& vertices,
   {
     return;
   }
+  // The face of a pick is the first whose cumulative area exceeds it. A guide
+  // table (as many buckets as faces) narrows the search to the faces whose
+  // cumulative areas span the pick's bucket; the answer is checked against
+  // its neighbours and searched for over all faces where the bucket was
+  // misjudged by rounding, so the faces picked are those of a plain binary
+  // search over all, sample for sample.
+  const std::size_t buckets = cumulative.size();
+  std::vector<std::size_t> guide(buckets + 1);
+  for (std::size_t b = 0; b <= buckets; ++b)
+  {
+    const double at = total * static_cast<double>(b) / static_cast<double>(buckets);
+    guide[b] = static_cast<std::size_t>(
+      std::upper_bound(cumulative.begin(), cumulative.end(), at) - cumulative.begin());
+  }
+  auto faceOf = [&](double pick)
+  {
+    const double scaled = pick / total * static_cast<double>(buckets);
+    const std::size_t b = scaled >= 0.0 ? std::min(buckets - 1, static_cast<std::size_t>(scaled)) : 0;
+    const auto from = cumulative.begin() + static_cast<std::ptrdiff_t>(guide[b]);
+    const auto to = cumulative.begin() + static_cast<std::ptrdiff_t>(std::min(buckets, guide[b + 1] + 1));
+    auto it = std::upper_bound(from, to, pick);
+    if ((it != cumulative.begin() && *(it - 1) > pick) || (it == to && to != cumulative.end()))
+    {
+      it = std::upper_bound(cumulative.begin(), cumulative.end(), pick);
+    }
+    return it == cumulative.end() ? buckets - 1 : static_cast<std::size_t>(it - cumulative.begin());
+  };
   std::uniform_real_distribution<double> uniform(0.0, 1.0);
   for (std::size_t s = 0; s < count; ++s)
   {
-    const double pick = uniform(generator) * total;
-    auto it = std::upper_bound(cumulative.begin(), cumulative.end(), pick);
-    if (it == cumulative.end())
-    {
-      --it;
-    }
-    const int face = candidates[static_cast<std::size_t>(it - cumulative.begin())];
+    const int face = candidates[faceOf(uniform(generator) * total)];
     double u = uniform(generator);
     double v = uniform(generator);
     if (u + v > 1.0)

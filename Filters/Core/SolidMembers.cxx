@@ -219,19 +219,26 @@ std::vector<std::vector<int>> solidFrameMembers(const Part& part)
     {
       const std::size_t step = stride[static_cast<std::size_t>(axis)];
       const std::size_t span = step * static_cast<std::size_t>(n[static_cast<std::size_t>(axis)]);
-      for (std::size_t p = 0; p < grid.size(); ++p)
+      // Row by row of `span` cells: the first and last `step` cells of a
+      // row have a neighbour on one side only.
+      for (std::size_t row = 0; row < grid.size(); row += span)
       {
-        const std::size_t along = p % span;
-        char v = grid[p];
-        if (along >= step)
+        const char* in = grid.data() + row;
+        char* out = pass.data() + row;
+        const std::size_t inner = span > step ? span - step : 0;
+        for (std::size_t a = 0; a < span; ++a)
         {
-          v |= grid[p - step];
+          char v = in[a];
+          if (a >= step)
+          {
+            v |= in[a - step];
+          }
+          if (a < inner)
+          {
+            v |= in[a + step];
+          }
+          out[a] = v;
         }
-        if (along + step < span)
-        {
-          v |= grid[p + step];
-        }
-        pass[p] = v;
       }
       grid.swap(pass);
     }

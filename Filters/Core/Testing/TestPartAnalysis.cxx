@@ -10,6 +10,7 @@
 #include <array>
 #include <map>
 #include <cmath>
+#include <numeric>
 #include <random>
 
 namespace mesh2fab
@@ -288,6 +289,73 @@ TEST(PartAnalysis, OpenFlatSheetGetsZeroThicknessAndAWarning)
     named = named || w.find("'sheet'") != std::string::npos;
   }
   EXPECT_TRUE(named);
+}
+
+TEST(Geometry, SamplesPickTheFacesAPlainSearchOverTheAreasPicks)
+{
+  // A fan of 3000 triangles whose areas differ by nine orders of magnitude,
+  // with every fifth of zero area, and a face subset: each sample must lie
+  // on the face a binary search over the cumulative areas picks for it.
+  const int n = 3000;
+  Eigen::MatrixX3d vertices(n + 2, 3);
+  Eigen::MatrixX3i faces(n, 3);
+  std::mt19937_64 sizes(3);
+  std::uniform_real_distribution<double> exponent(-9.0, 0.0);
+  vertices.row(0) << 0.0, 0.0, 0.0;
+  double x = 0.0;
+  for (int i = 0; i <= n; ++i)
+  {
+    x += (i % 5 == 0) ? 0.0 : std::pow(10.0, exponent(sizes));
+    vertices.row(i + 1) << x, 1.0, 0.0;
+  }
+  for (int f = 0; f < n; ++f)
+  {
+    faces.row(f) << 0, f + 1, f + 2;
+  }
+  for (const bool subset : { false, true })
+  {
+    std::vector<int> chosen;
+    if (subset)
+    {
+      for (int f = 7; f < n; f += 3)
+      {
+        chosen.push_back(f);
+      }
+    }
+    std::vector<int> candidates = chosen;
+    if (candidates.empty())
+    {
+      candidates.resize(static_cast<std::size_t>(n));
+      std::iota(candidates.begin(), candidates.end(), 0);
+    }
+    std::vector<double> cumulative;
+    double total = 0.0;
+    for (int f : candidates)
+    {
+      total += triangleArea(vertices, faces, f);
+      cumulative.push_back(total);
+    }
+    std::mt19937_64 drawn(11), replay(11);
+    std::uniform_real_distribution<double> uniform(0.0, 1.0);
+    int checked = 0, wrong = 0;
+    visitSurfaceSamples(vertices, faces, 200000, drawn,
+      [&](const SurfaceSample& s)
+      {
+        auto it = std::upper_bound(cumulative.begin(), cumulative.end(), uniform(replay) * total);
+        if (it == cumulative.end())
+        {
+          --it;
+        }
+        const int expected = candidates[static_cast<std::size_t>(it - cumulative.begin())];
+        uniform(replay);
+        uniform(replay);
+        wrong += s.face != expected;
+        ++checked;
+      },
+      chosen);
+    EXPECT_EQ(checked, 200000);
+    EXPECT_EQ(wrong, 0);
+  }
 }
 
 TEST(Geometry, OffsettingAThinSheetThickensItEvenlyWhicheverWayItsFacesTurn)
