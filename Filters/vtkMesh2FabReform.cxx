@@ -10,6 +10,9 @@
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
+#include <string>
+#include <thread>
+
 vtkStandardNewMacro(vtkMesh2FabReform);
 
 //------------------------------------------------------------------------------
@@ -84,20 +87,6 @@ int vtkMesh2FabReform::RequestData(vtkInformation* vtkNotUsed(request),
     }
   }
   this->UpdateProgress(0.02);
-  mesh2fab::Warnings warnings;
-  mesh2fab::DatabaseSubset subset;
-  subset.categories = this->Categories ? this->Categories : "";
-  subset.models = this->SubsetSize;
-  subset.seed = this->SubsetSeed;
-  mesh2fab::DatabaseHandle database;
-  if (!run.database(databaseInput, this->CacheDirectory, subset, database, warnings))
-  {
-    return 0;
-  }
-  if (this->GetAbortExecute())
-  {
-    return 1;
-  }
   mesh2fab::ReformOptions options;
   options.alpha = this->Alpha;
   options.beta = this->Beta;
@@ -123,15 +112,46 @@ int vtkMesh2FabReform::RequestData(vtkInformation* vtkNotUsed(request),
   {
     return 0;
   }
+  // The database loads on a thread of its own while the parts of several
+  // members are split and the members analysed (the first step of reform,
+  // which needs no database; reform's own progress from 5% skips it): on a
+  // cold start the two take about as long.
+  mesh2fab::Warnings warnings;
+  mesh2fab::DatabaseSubset subset;
+  subset.categories = this->Categories ? this->Categories : "";
+  subset.models = this->SubsetSize;
+  subset.seed = this->SubsetSeed;
+  mesh2fab::DatabaseHandle database;
+  std::string databaseError;
+  bool loaded = false;
+  const std::string cache = this->CacheDirectory ? this->CacheDirectory : "";
+  std::thread loading([&]
+    { loaded = mesh2fab::DatabaseFor(databaseInput, cache, subset, database, databaseError, warnings); });
+  mesh2fab::ReformMembers members;
+  const mesh2fab::Status split = mesh2fab::splitReformMembers(model, options, members, run.progress(0.02, 0.05 + 0.95 * 0.15));
+  loading.join();
+  if (!loaded)
+  {
+    return run.fail("Cannot reform: " + databaseError);
+  }
+  if (this->GetAbortExecute())
+  {
+    return 1;
+  }
   mesh2fab::ReformReport report;
-  const mesh2fab::Status status = mesh2fab::reformModel(model,
-    targets,
-    *database.models,
-    *database.trained,
-    options,
-    report,
-    warnings,
-    run.progress(0.05, 1.0));
+  mesh2fab::Status status = split;
+  if (status)
+  {
+    status = mesh2fab::reformModel(model,
+      targets,
+      *database.models,
+      *database.trained,
+      options,
+      report,
+      warnings,
+      run.progress(0.05, 1.0),
+      &members);
+  }
   bool write = false;
   const int result = run.finish(status, "Reform failed", warnings, write);
   if (!write)

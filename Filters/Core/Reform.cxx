@@ -2286,6 +2286,46 @@ Status reformParts(Model& model,
 
 } // namespace
 
+namespace
+{
+Status tooManyParts(int parts, int given, int maximum)
+{
+  return Status::error("the model has " + std::to_string(parts) + " parts" +
+    (parts == given ? std::string() : " (of " + std::to_string(given) + " split into members)") +
+    "; reform takes at most " + std::to_string(maximum) +
+    " (an STL exported without its groups is a part per piece: export the model's parts as groups)");
+}
+} // namespace
+
+Status splitReformMembers(const Model& model,
+  const ReformOptions& options,
+  ReformMembers& out,
+  const ProgressCallback& progress)
+{
+  out = ReformMembers();
+  out.prepared = true;
+  if (options.fit != ReformFit::Design || !options.splitMembers || !model.analysed ||
+    model.numberOfParts() > options.maximumParts)
+  {
+    return Status::success(); // reformModel says what is wrong, if anything
+  }
+  // Parts of several members: each member reformed as a part of its own.
+  out.members = model;
+  out.split = splitMembers(out.members, out.origin, &out.warnings);
+  if (out.split == 0)
+  {
+    out.members = Model();
+    out.origin.clear();
+    return Status::success();
+  }
+  if (out.members.numberOfParts() > options.maximumParts)
+  {
+    return tooManyParts(out.members.numberOfParts(), model.numberOfParts(), options.maximumParts);
+  }
+  const ProgressRange range(progress);
+  return analyzeModel(out.members, options.analysis, out.warnings, [&range](double f) { return range.report(f); });
+}
+
 Status reformModel(Model& model,
   const std::vector<Material>& targets,
   const std::vector<Model>& databaseModels,
@@ -2293,7 +2333,8 @@ Status reformModel(Model& model,
   const ReformOptions& options,
   ReformReport& report,
   Warnings& warnings,
-  const ProgressCallback& progress)
+  const ProgressCallback& progress,
+  const ReformMembers* prepared)
 {
   report = ReformReport();
   if (!model.analysed || !(model.scale > 0.0))
@@ -2304,42 +2345,40 @@ Status reformModel(Model& model,
   {
     return Status::error("the target materials must list every part");
   }
-  auto tooMany = [&](int parts)
-  {
-    return Status::error("the model has " + std::to_string(parts) + " parts" +
-      (parts == model.numberOfParts() ? std::string() : " (of " + std::to_string(model.numberOfParts()) + " split into members)") +
-      "; reform takes at most " + std::to_string(options.maximumParts) +
-      " (an STL exported without its groups is a part per piece: export the model's parts as groups)");
-  };
   if (model.numberOfParts() > options.maximumParts)
   {
-    return tooMany(model.numberOfParts());
+    return tooManyParts(model.numberOfParts(), model.numberOfParts(), options.maximumParts);
   }
   if (options.fit != ReformFit::Design || !options.splitMembers)
   {
     return reformParts(model, targets, databaseModels, database, options, report, warnings, progress);
   }
-  // Parts of several members: each member reformed as a part of its own.
-  Model members = model;
-  std::vector<int> origin;
-  const int split = splitMembers(members, origin, &warnings);
-  if (members.numberOfParts() > options.maximumParts)
+  const ProgressRange range(progress);
+  ReformMembers own;
+  const ReformMembers* split = prepared && prepared->prepared ? prepared : &own;
+  if (split == &own)
   {
-    return tooMany(members.numberOfParts());
+    if (Status status = splitReformMembers(model, options, own, [sub = range.sub(0.0, 0.15)](double f) { return sub.report(f); });
+        !status)
+    {
+      return status;
+    }
   }
-  if (split == 0)
+  warnings.insert(warnings.end(), split->warnings.begin(), split->warnings.end());
+  if (split->split == 0)
   {
     return reformParts(model, targets, databaseModels, database, options, report, warnings, progress);
   }
-  const ProgressRange range(progress);
-  Status status = analyzeModel(members,
-    options.analysis,
-    warnings,
-    [sub = range.sub(0.0, 0.15)](double f) { return sub.report(f); });
-  if (!status)
+  if (split->members.numberOfParts() > options.maximumParts)
   {
-    return status;
+    return tooManyParts(split->members.numberOfParts(), model.numberOfParts(), options.maximumParts);
   }
+  if (!range.report(0.15))
+  {
+    return Status::aborted();
+  }
+  Model members = split->members;
+  const std::vector<int>& origin = split->origin;
   std::vector<Material> memberTargets;
   for (int o : origin)
   {
@@ -2347,7 +2386,7 @@ Status reformModel(Model& model,
   }
   members.up = model.up;
   members.category = model.category;
-  status = reformParts(members,
+  Status status = reformParts(members,
     memberTargets,
     databaseModels,
     database,
@@ -2360,8 +2399,8 @@ Status reformModel(Model& model,
   {
     return status;
   }
-  report.splitParts = split;
-  report.members = static_cast<int>(origin.size()) - (model.numberOfParts() - split);
+  report.splitParts = split->split;
+  report.members = static_cast<int>(origin.size()) - (model.numberOfParts() - split->split);
   model = std::move(members);
   return Status::success();
 }

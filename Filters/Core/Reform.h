@@ -222,6 +222,23 @@ bool placeReplacement(const Part& replacement,
   Eigen::MatrixX3i& faces,
   double* fitDistance = nullptr);
 
+// The first step of reformModel, which needs no database: with the design
+// fitting and member splitting on, the parts of several members (a side frame
+// of a chair drawn as one mesh) split and the members analysed. A caller may
+// run it while the database loads, and hand the result to reformModel.
+struct ReformMembers
+{
+  bool prepared = false; // false: reformModel splits the model itself
+  int split = 0;         // parts split into members (0: the parts as given)
+  Model members;         // the members, analysed (where split > 0)
+  std::vector<int> origin; // the part each member came from
+  Warnings warnings;
+};
+Status splitReformMembers(const Model& model,
+  const ReformOptions& options,
+  ReformMembers& members,
+  const ProgressCallback& progress = ProgressCallback());
+
 // Reforms `model` (analysed, every part with a known material or a target) for
 // `targets` (one per part; Material::Unknown keeps the part's own material),
 // with the database's models (`databaseModels`, for geometry) and their
@@ -234,7 +251,8 @@ Status reformModel(Model& model,
   const ReformOptions& options,
   ReformReport& report,
   Warnings& warnings,
-  const ProgressCallback& progress = ProgressCallback());
+  const ProgressCallback& progress = ProgressCallback(),
+  const ReformMembers* members = nullptr); // from splitReformMembers on `model`
 
 // equ:contact: translations t (#parts by 3) minimising
 //   sum over contacts (i, j) of |(p_i + t_i) - (p_j + t_j)|^2

@@ -575,6 +575,39 @@ TEST(ReformFit, BentFramesBecomeWoodenMembers)
   EXPECT_EQ(report.splitParts, 0);
 }
 
+// The members split beforehand (as the filter does while the database
+// loads) give the reform that reform's own split gives, part for part.
+TEST(ReformFit, MembersSplitBeforehandReformAsReformsOwnSplit)
+{
+  Model chair = testing::generatedModels(778, 1, { FurnitureCategory::Chair }, { FurnitureStyle::Metal })[0];
+  Warnings analysisWarnings;
+  ASSERT_TRUE(analyzeModel(chair, PartAnalysisOptions(), analysisWarnings).ok());
+  const std::vector<Material> wood(chair.parts.size(), Material::Wood);
+  ReformOptions options;
+  ReformMembers members;
+  ASSERT_TRUE(splitReformMembers(chair, options, members).ok());
+  EXPECT_TRUE(members.prepared);
+  ASSERT_GT(members.split, 0);
+  EXPECT_EQ(members.origin.size(), members.members.parts.size());
+  Model own = chair, given = chair;
+  ReformReport ownReport, givenReport;
+  Warnings ownWarnings, givenWarnings;
+  ASSERT_TRUE(reformModel(own, wood, fixture().models, fixture().trained, options, ownReport, ownWarnings).ok());
+  ASSERT_TRUE(reformModel(given, wood, fixture().models, fixture().trained, options, givenReport, givenWarnings,
+    ProgressCallback(), &members)
+                .ok());
+  EXPECT_EQ(givenReport.splitParts, ownReport.splitParts);
+  EXPECT_EQ(givenReport.members, ownReport.members);
+  EXPECT_EQ(givenWarnings, ownWarnings);
+  ASSERT_EQ(given.parts.size(), own.parts.size());
+  for (std::size_t p = 0; p < own.parts.size(); ++p)
+  {
+    EXPECT_EQ(given.parts[p].name, own.parts[p].name);
+    EXPECT_TRUE(given.parts[p].vertices == own.parts[p].vertices) << own.parts[p].name;
+    EXPECT_TRUE(given.parts[p].faces == own.parts[p].faces) << own.parts[p].name;
+  }
+}
+
 // A stool whose seat is a slab 50 mm thick (z 0.40 to 0.45) on four legs,
 // with two rails between the legs sunk 20 mm into the seat's underside, as a
 // moulded seat wraps its rails. To metal the seat becomes a plate thinner
