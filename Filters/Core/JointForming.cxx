@@ -150,6 +150,103 @@ AlignedBox meshBox(const Mesh& mesh)
   return extent;
 }
 
+// The mesh rebuilt in a canonical order: its vertices by position (the
+// nearest doubles, the exact points where those tie), each face from its
+// first vertex in that order, the faces sorted, and the halfedges as adding
+// the faces in that order makes them. The exact points are kept. CGAL's
+// corefinement builds its output in an order that follows the addresses its
+// containers were given, and its next corefinement of that output finds
+// the intersections in the order of the output's elements: where four
+// points are cocircular, that order chose the diagonal, so a run on a heap
+// laid out otherwise (another thread's allocations, address-space
+// randomisation) formed other triangles, and could take other decisions on
+// them. Every result of a Boolean operation here passes through this, so
+// the next one starts from the same mesh whatever the heap. A mesh whose
+// faces cannot be added back one by one (a vertex where two solids meet at
+// a point) is left as it is.
+void canonicalize(Mesh& mesh)
+{
+  std::vector<Mesh::Vertex_index> vertices(mesh.vertices().begin(), mesh.vertices().end());
+  std::vector<std::array<double, 3>> near(mesh.num_vertices());
+  for (const auto v : vertices)
+  {
+    const Point& p = mesh.point(v);
+    near[v.idx()] = { { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } };
+  }
+  std::sort(vertices.begin(), vertices.end(),
+    [&](Mesh::Vertex_index a, Mesh::Vertex_index b)
+    {
+      if (near[a.idx()] != near[b.idx()])
+      {
+        return near[a.idx()] < near[b.idx()];
+      }
+      return CGAL::compare_xyz(mesh.point(a), mesh.point(b)) == CGAL::SMALLER;
+    });
+  std::vector<int> rank(mesh.num_vertices(), -1);
+  for (std::size_t r = 0; r < vertices.size(); ++r)
+  {
+    rank[vertices[r].idx()] = static_cast<int>(r);
+  }
+  std::vector<std::vector<int>> faces;
+  faces.reserve(mesh.number_of_faces());
+  for (const auto f : mesh.faces())
+  {
+    std::vector<int> corners;
+    for (const auto v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+    {
+      corners.push_back(rank[v.idx()]);
+    }
+    std::rotate(corners.begin(), std::min_element(corners.begin(), corners.end()), corners.end());
+    faces.push_back(std::move(corners));
+  }
+  std::sort(faces.begin(), faces.end());
+  Mesh out;
+  out.reserve(static_cast<Mesh::size_type>(vertices.size()), static_cast<Mesh::size_type>(mesh.number_of_edges()),
+    static_cast<Mesh::size_type>(faces.size()));
+  std::vector<Mesh::Vertex_index> added;
+  added.reserve(vertices.size());
+  for (const auto v : vertices)
+  {
+    added.push_back(out.add_vertex(mesh.point(v)));
+  }
+  std::vector<Mesh::Vertex_index> corners;
+  for (const auto& face : faces)
+  {
+    corners.clear();
+    for (const int r : face)
+    {
+      corners.push_back(added[static_cast<std::size_t>(r)]);
+    }
+    if (out.add_face(corners) == Mesh::null_face())
+    {
+      return;
+    }
+  }
+  mesh = std::move(out);
+}
+
+// CGAL's Boolean operations, their results in canonical order.
+bool difference(Mesh& a, Mesh& b, Mesh& out)
+{
+  const bool done = PMP::corefine_and_compute_difference(a, b, out);
+  canonicalize(out);
+  return done;
+}
+
+bool unite(Mesh& a, Mesh& b, Mesh& out)
+{
+  const bool done = PMP::corefine_and_compute_union(a, b, out);
+  canonicalize(out);
+  return done;
+}
+
+bool intersect(Mesh& a, Mesh& b, Mesh& out)
+{
+  const bool done = PMP::corefine_and_compute_intersection(a, b, out);
+  canonicalize(out);
+  return done;
+}
+
 void toPart(const Mesh& mesh, Part& part)
 {
   // In a canonical order (vertices by position, each face from its first
@@ -912,7 +1009,7 @@ bool unitePieces(Part& part, std::string& reason)
       continue;
     }
     Mesh out;
-    if (!PMP::corefine_and_compute_union(*united, solid, out) || !CGAL::is_closed(out))
+    if (!unite(*united, solid, out) || !CGAL::is_closed(out))
     {
       reason = "the union of its pieces failed";
       return false;
@@ -943,7 +1040,7 @@ double intersectionVolume(const Part& a, const Part& b)
   {
     return 0.0;
   }
-  if (!PMP::corefine_and_compute_intersection(ma, mb, out))
+  if (!intersect(ma, mb, out))
   {
     return 0.0;
   }
@@ -1026,7 +1123,7 @@ std::vector<double> intersectionVolumes(const std::vector<Part>& parts,
             }
           }
           Mesh ca = *solids[i], cb = *solids[j], out;
-          if (PMP::corefine_and_compute_intersection(ca, cb, out) && !out.is_empty())
+          if (intersect(ca, cb, out) && !out.is_empty())
           {
             volumes[static_cast<std::size_t>(k)] = volumeOf(out);
           }
@@ -1163,7 +1260,7 @@ Status formJoints(Model& model,
       }
       toolPart.vertices = prism.vertices;
       toolPart.faces = prism.faces;
-      if (!toSolid(toolPart, tool, why) || !PMP::corefine_and_compute_difference(a, tool, out) ||
+      if (!toSolid(toolPart, tool, why) || !difference(a, tool, out) ||
         out.is_empty() || !CGAL::is_closed(out) || !solidOnceRounded(out, why))
       {
         continue;
@@ -1220,7 +1317,7 @@ Status formJoints(Model& model,
   auto moveApart = [&](int i, int j, double margin) -> bool
   {
     Mesh a = *solid(i), b = *solid(j), common;
-    if (!PMP::corefine_and_compute_intersection(a, b, common) || common.is_empty())
+    if (!intersect(a, b, common) || common.is_empty())
     {
       return false;
     }
@@ -1245,7 +1342,7 @@ Status formJoints(Model& model,
     auto clears = [&](int p, const Eigen::Vector3d& t)
     {
       Mesh x = translated(p, t), y = *solid(p == i ? j : i), left;
-      return PMP::corefine_and_compute_intersection(x, y, left) &&
+      return intersect(x, y, left) &&
         (left.is_empty() || volumeOf(left) <= options.trimTolerance * smaller);
     };
     struct Move
@@ -1385,7 +1482,7 @@ Status formJoints(Model& model,
       {
         Mesh a = *solid(yield), b = *solid(keep), out;
         const double before = volumeOf(a);
-        const bool done = PMP::corefine_and_compute_difference(a, b, out);
+        const bool done = difference(a, b, out);
         if (!done || !CGAL::is_closed(out) || out.is_empty())
         {
           if (yield == end && done && out.is_empty())
@@ -1415,7 +1512,7 @@ Status formJoints(Model& model,
           Mesh grown = inflated(*solid(keep), model.parts[static_cast<std::size_t>(keep)].box, hair);
           a = *solid(yield);
           out.clear();
-          if (!PMP::corefine_and_compute_difference(a, grown, out) || !CGAL::is_closed(out) || out.is_empty())
+          if (!difference(a, grown, out) || !CGAL::is_closed(out) || out.is_empty())
           {
             continue;
           }
@@ -1511,8 +1608,8 @@ Status formJoints(Model& model,
     for (Cut& cut : cuts)
     {
       Mesh target = result[cut.part], out;
-      const bool done = cut.add ? PMP::corefine_and_compute_union(target, cut.tool, out)
-                                : PMP::corefine_and_compute_difference(target, cut.tool, out);
+      const bool done = cut.add ? unite(target, cut.tool, out)
+                                : difference(target, cut.tool, out);
       if (!done || !CGAL::is_closed(out) || out.number_of_faces() == 0)
       {
         failure = "the CSG on part " + name(cut.part) + " failed";
@@ -2058,7 +2155,7 @@ Status formJoints(Model& model,
         }
         n.normalize();
         Mesh ca = *ma, cb = *mb, common;
-        if (!PMP::corefine_and_compute_intersection(ca, cb, common) || common.is_empty() ||
+        if (!intersect(ca, cb, common) || common.is_empty() ||
           volumeOf(common) <= 1e-9 * std::min(ba.volume(), bb.volume()))
         {
           skip("parts " + name(a) + " and " + name(b) +

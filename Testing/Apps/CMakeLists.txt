@@ -29,3 +29,9 @@ add_test(NAME Mesh2Fab.Quality.RealModels
       Table/bjorkudden Table/nesna Desk/fredrik Desk/alex Shelf/laiva Bench/sjalland Misc/satsumas
       Chair/stig Chair/glenn)
 set_tests_properties(Mesh2Fab.Quality.RealModels PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 1200)
+
+# A reform writes the same files whatever the state of its heap.
+add_test(NAME Mesh2Fab.App.SameWhateverTheHeap
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/test_same_whatever_the_heap.py"
+    "$<TARGET_FILE:mesh2fab>" "${mesh2fab_data}")
+set_tests_properties(Mesh2Fab.App.SameWhateverTheHeap PROPERTIES PROCESSORS 2 TIMEOUT 600)
