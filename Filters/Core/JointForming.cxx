@@ -41,6 +41,7 @@
 #include <chrono>
 #include <cmath>
 #include <deque>
+#include <future>
 #include <limits>
 #include <map>
 #include <numeric>
@@ -161,7 +162,9 @@ AlignedBox meshBox(const Mesh& mesh)
 // laid out otherwise (another thread's allocations, address-space
 // randomisation) formed other triangles, and could take other decisions on
 // them. Every result of a Boolean operation here passes through this, so
-// the next one starts from the same mesh whatever the heap. A mesh whose
+// the next one starts from the same mesh whatever the heap, and its points
+// are exact, so that their doubles (here, in the parts, in the files) are
+// the same whichever thread asked for them first. A mesh whose
 // faces cannot be added back one by one (a vertex where two solids meet at
 // a point) is left as it is.
 void canonicalize(Mesh& mesh)
@@ -170,7 +173,11 @@ void canonicalize(Mesh& mesh)
   std::vector<std::array<double, 3>> near(mesh.num_vertices());
   for (const auto v : vertices)
   {
+    // Exact first: a lazy number's double is refined once its exact value
+    // is known, which another thread may have made it compute; the exact
+    // value's double is the same whenever it is read.
     const Point& p = mesh.point(v);
+    CGAL::exact(p);
     near[v.idx()] = { { CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z()) } };
   }
   std::sort(vertices.begin(), vertices.end(),
@@ -1136,6 +1143,60 @@ std::vector<double> intersectionVolumes(const std::vector<Part>& parts,
   return volumes;
 }
 
+// A trim's first cut: the end part's solid minus the face part's, its
+// volume, and (once `finished`) its largest piece and whether that stays a
+// solid once rounded.
+struct FirstCut
+{
+  bool done = false;
+  bool closed = false;
+  bool empty = true;
+  double after = 0.0;
+  Mesh out;
+  bool finished = false;
+  bool rounded = false;
+};
+
+void finishFirstCut(FirstCut& cut)
+{
+  if (cut.finished)
+  {
+    return;
+  }
+  cut.finished = true;
+  PMP::keep_largest_connected_components(cut.out, 1);
+  std::string why;
+  cut.rounded = solidOnceRounded(cut.out, why);
+}
+
+FirstCut firstCut(Mesh a, Mesh b, bool finish)
+{
+  FirstCut cut;
+  cut.done = difference(a, b, cut.out);
+  cut.closed = CGAL::is_closed(cut.out);
+  cut.empty = cut.out.is_empty();
+  if (cut.done && cut.closed && !cut.empty)
+  {
+    cut.after = volumeOf(cut.out);
+    if (finish)
+    {
+      finishFirstCut(cut);
+    }
+  }
+  return cut;
+}
+
+// A first cut made ahead, on another thread, from the two parts' solids at
+// the revisions given.
+struct Ahead
+{
+  int end = -1;
+  int face = -1;
+  std::uint64_t endRevision = 0;
+  std::uint64_t faceRevision = 0;
+  std::future<FirstCut> cut;
+};
+
 Status formJoints(Model& model,
   const JointFormingOptions& options,
   JointFormingReport& report,
@@ -1206,6 +1267,9 @@ Status formJoints(Model& model,
   // Quick inside tests on the solids (of closed parts only), made again
   // when a part changes.
   std::vector<std::unique_ptr<Probe>> probes(model.parts.size());
+  // How many times each part's solid has been replaced (by a trim, a housing
+  // or a move), so that a cut made ahead from an older solid is known stale.
+  std::vector<std::uint64_t> revision(model.parts.size(), 0);
   auto probe = [&](int p) -> const Probe&
   {
     auto& slot = probes[static_cast<std::size_t>(p)];
@@ -1281,6 +1345,7 @@ Status formJoints(Model& model,
       return false;
     }
     *solids[static_cast<std::size_t>(outer)] = std::move(*best);
+    ++revision[static_cast<std::size_t>(outer)];
     probes[static_cast<std::size_t>(outer)].reset();
     changed.insert(outer);
     Part& part = model.parts[static_cast<std::size_t>(outer)];
@@ -1432,7 +1497,9 @@ Status formJoints(Model& model,
       {
         continue;
       }
+      canonicalize(moved); // its points exact, as every solid's
       *solids[static_cast<std::size_t>(move.part)] = std::move(moved);
+      ++revision[static_cast<std::size_t>(move.part)];
       probes[static_cast<std::size_t>(move.part)].reset();
       changed.insert(move.part);
       Part& part = model.parts[static_cast<std::size_t>(move.part)];
@@ -1449,19 +1516,113 @@ Status formJoints(Model& model,
     const double margin = 1e-6 * model.scale;
     const double hair = 1e-5 * model.scale;
     const std::size_t total = model.contacts.size();
+    auto halfLap = [&](std::size_t c)
+    {
+      JointKind kind = JointKind::None;
+      const Contact& contact = model.contacts[c];
+      return !contact.jointType.empty() && parseJointTag(contact.jointType, kind) && kind == JointKind::HalfLap;
+    };
+    // The trims run one contact after another (each may change a part the
+    // next one cuts), but the first cut of a later contact (its end part
+    // minus its face part, the costly step) is made ahead on a second
+    // thread where no contact before it, not yet trimmed, is expected to
+    // change either part (a contact's end part is the one it trims; both
+    // may be read by others). The cut ahead is used only where neither part
+    // has changed since and the contact still takes the same end and face
+    // parts; otherwise it is made again here. A cut is a function of its two
+    // solids alone (their points exact, their elements in canonical order),
+    // so the parts come out as they do with every cut made here.
+    std::map<std::size_t, Ahead> ahead;
+    std::vector<std::future<FirstCut>> stale; // left to finish, unread
+    std::size_t planned = 0; // contacts before this one were considered for a cut ahead
+    auto endPartOf = [&](std::size_t c)
+    {
+      int end = -1, face = -1;
+      endAndFaceParts(model, model.contacts[c], end, face);
+      return std::make_pair(end, face);
+    };
+    auto planAhead = [&](std::size_t current)
+    {
+      const std::size_t lookahead = 12;
+      if (ahead.size() >= 2 || !options.cutAhead)
+      {
+        return;
+      }
+      planned = std::max(planned, current + 1);
+      for (std::size_t d = planned; d < total && d < current + lookahead && ahead.size() < 2; ++d)
+      {
+        if (halfLap(d))
+        {
+          planned = d + 1;
+          continue;
+        }
+        const auto [end, face] = endPartOf(d);
+        if (end < 0 || face < 0 || !solid(end) || !solid(face))
+        {
+          planned = d + 1;
+          continue;
+        }
+        bool waits = false;
+        for (std::size_t k = current; k < d && !waits; ++k)
+        {
+          if (!halfLap(k))
+          {
+            const int writes = endPartOf(k).first;
+            waits = writes == end || writes == face;
+          }
+        }
+        if (waits)
+        {
+          break; // in order: a later contact would start ahead of it
+        }
+        Ahead next;
+        next.end = end;
+        next.face = face;
+        next.endRevision = revision[static_cast<std::size_t>(end)];
+        next.faceRevision = revision[static_cast<std::size_t>(face)];
+        next.cut = std::async(std::launch::async,
+          [a = *solid(end), b = *solid(face)]() mutable { return firstCut(a, b, true); });
+        ahead.emplace(d, std::move(next));
+        planned = d + 1;
+      }
+    };
+    // The first cut of contact c, end minus face: made ahead, or here.
+    auto firstCutOf = [&](std::size_t c, int end, int face) -> FirstCut
+    {
+      const auto it = ahead.find(c);
+      if (it != ahead.end())
+      {
+        Ahead made = std::move(it->second);
+        ahead.erase(it);
+        if (made.end == end && made.face == face &&
+          made.endRevision == revision[static_cast<std::size_t>(end)] &&
+          made.faceRevision == revision[static_cast<std::size_t>(face)])
+        {
+          ++report.cutsAhead;
+          return made.cut.get();
+        }
+        stale.push_back(std::move(made.cut));
+      }
+      return firstCut(*solid(end), *solid(face), false);
+    };
     for (std::size_t c = 0; c < total; ++c)
     {
       if (!range.report(0.05 + 0.25 * static_cast<double>(c) / std::max<std::size_t>(1, total)))
       {
         return Status::aborted();
       }
+      // Cuts made ahead for contacts passed over (they only touched) are not waited for.
+      while (!ahead.empty() && ahead.begin()->first < c)
+      {
+        stale.push_back(std::move(ahead.begin()->second.cut));
+        ahead.erase(ahead.begin());
+      }
       const Contact& contact = model.contacts[c];
-      JointKind kind = JointKind::None;
-      if (!contact.jointType.empty() && parseJointTag(contact.jointType, kind) &&
-        kind == JointKind::HalfLap)
+      if (halfLap(c))
       {
         continue;
       }
+      planAhead(c);
       const int i = contact.parts[0], j = contact.parts[1];
       Mesh* mi = solid(i);
       Mesh* mj = solid(j);
@@ -1480,18 +1641,19 @@ Status formJoints(Model& model,
       double shared = 0.0; // the end part's volume inside the face part
       for (const auto& [yield, keep] : { std::pair<int, int>{ end, face }, { face, end } })
       {
-        Mesh a = *solid(yield), b = *solid(keep), out;
-        const double before = volumeOf(a);
-        const bool done = difference(a, b, out);
-        if (!done || !CGAL::is_closed(out) || out.is_empty())
+        Mesh a;
+        const double before = volumeOf(*solid(yield));
+        FirstCut cut = yield == end ? firstCutOf(c, end, face) : firstCut(*solid(yield), *solid(keep), false);
+        Mesh& out = cut.out;
+        if (!cut.done || !cut.closed || cut.empty)
         {
-          if (yield == end && done && out.is_empty())
+          if (yield == end && cut.done && cut.empty)
           {
             shared = before; // wholly inside
           }
           continue;
         }
-        const double after = volumeOf(out);
+        const double after = cut.after;
         if (yield == end)
         {
           shared = before - after;
@@ -1502,9 +1664,10 @@ Status formJoints(Model& model,
         }
         // What sticks out beyond the other part, if small, goes with the trim;
         // a large piece there means the part passes through.
-        PMP::keep_largest_connected_components(out, 1);
-        if (std::string why; !solidOnceRounded(out, why))
+        finishFirstCut(cut);
+        if (!cut.rounded)
         {
+          std::string why;
           // Faces of the two that are coplanar but for rounding (two boards
           // of one thickness laid edge to edge) leave slivers that cross
           // once rounded: cut again by the other grown a hair, which puts
@@ -1530,6 +1693,7 @@ Status formJoints(Model& model,
           continue;
         }
         *solids[static_cast<std::size_t>(yield)] = std::move(out);
+        ++revision[static_cast<std::size_t>(yield)];
         probes[static_cast<std::size_t>(yield)].reset();
         changed.insert(yield);
         // Its box shrinks along the same axes, for the joints that follow.

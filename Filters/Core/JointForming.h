@@ -86,6 +86,10 @@ struct JointFormingOptions
   // A part that passes through the other where neither can be trimmed is
   // moved out of it, by at most this fraction of the model's size.
   double maxMoveFraction = 0.02;
+  // The first cut of a later trim made ahead on a second thread, where no
+  // earlier trim is expected to change its parts (the parts are the same
+  // either way; off, every cut is made in turn on the calling thread).
+  bool cutAhead = true;
   // Part refinement before the cuts (its `sizes` are taken from above).
   bool refine = true;
   PartRefinementOptions refinement;
@@ -115,6 +119,7 @@ struct JointFormingReport
   std::vector<int> movedParts;
   std::vector<double> movedDistances;
   std::vector<int> overlappingContacts;
+  int cutsAhead = 0; // trims whose first cut, made ahead (cutAhead), was used
   // Per contact: "cut", "marked" (welds, fasteners), "fitted" (hardware such
   // as cam locks and hinges), "rests" (tagged none, and the two parts are
   // held together through other joints), "not formed" or "none" (no joint

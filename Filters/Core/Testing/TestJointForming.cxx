@@ -696,6 +696,70 @@ TEST(JointForming, PartsThatEnterEachOtherAreTrimmedToButt)
 // one by one, whose faces are coplanar but for rounding): trimmed, the
 // slivers between their faces would cross once rounded to doubles; the trim
 // clears them, and the boards butt.
+// A stool whose four legs reach 20 mm into its top and whose four rails
+// reach 10 mm into the legs, all screwed: the legs are trimmed to the top's
+// underside and the rails to the legs' faces, the same parts whether each
+// trim's first cut is made ahead on a second thread (most are: a leg's trim
+// reads the top, which no trim before it changes) or every cut in turn.
+TEST(JointForming, TrimsMadeAheadGiveThePartsOfTrimsMadeInTurn)
+{
+  Model stool;
+  stool.parts.push_back(boxPart("top", { -0.2, -0.2, 0.45 }, { 0.2, 0.2, 0.47 }));
+  const double a = 0.15, w = 0.02;
+  for (int sx : { -1, 1 })
+  {
+    for (int sy : { -1, 1 })
+    {
+      stool.parts.push_back(boxPart("leg", { sx * a - w, sy * a - w, 0.0 }, { sx * a + w, sy * a + w, 0.47 }));
+    }
+  }
+  // Rails along x at y = +-a and along y at x = +-a, 10 mm into the legs.
+  for (int s : { -1, 1 })
+  {
+    stool.parts.push_back(boxPart("rail", { -a + w - 0.01, s * a - 0.01, 0.2 }, { a - w + 0.01, s * a + 0.01, 0.25 }));
+    stool.parts.push_back(boxPart("rail", { s * a - 0.01, -a + w - 0.01, 0.3 }, { s * a + 0.01, a - w + 0.01, 0.35 }));
+  }
+  for (std::size_t p = 0; p < stool.parts.size(); ++p)
+  {
+    stool.parts[p].name += std::to_string(p);
+  }
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(stool, PartAnalysisOptions(), warnings).ok());
+  ASSERT_EQ(stool.contacts.size(), 12u); // four legs to the top, two rails to each leg
+  for (Contact& contact : stool.contacts)
+  {
+    contact.jointType = "screw";
+  }
+  stool.jointsInferred = true;
+  Model ahead = stool, inTurn = stool;
+  JointFormingOptions options, oneByOne;
+  oneByOne.cutAhead = false;
+  JointFormingReport aheadReport, inTurnReport;
+  ASSERT_TRUE(formJoints(ahead, options, aheadReport, warnings).ok());
+  ASSERT_TRUE(formJoints(inTurn, oneByOne, inTurnReport, warnings).ok());
+  EXPECT_GT(aheadReport.cutsAhead, 0);
+  EXPECT_EQ(inTurnReport.cutsAhead, 0);
+  std::vector<int> trimmed = inTurnReport.trimmedParts;
+  std::sort(trimmed.begin(), trimmed.end());
+  EXPECT_EQ(trimmed, (std::vector<int>{ 1, 2, 3, 4, 5, 5, 6, 6, 7, 7, 8, 8 }));
+  EXPECT_EQ(aheadReport.trimmedParts, inTurnReport.trimmedParts);
+  EXPECT_EQ(aheadReport.trimmedContacts, inTurnReport.trimmedContacts);
+  EXPECT_EQ(aheadReport.notes, inTurnReport.notes);
+  ASSERT_EQ(ahead.parts.size(), inTurn.parts.size());
+  for (std::size_t p = 0; p < ahead.parts.size(); ++p)
+  {
+    EXPECT_TRUE(ahead.parts[p].vertices == inTurn.parts[p].vertices) << ahead.parts[p].name;
+    EXPECT_TRUE(ahead.parts[p].faces == inTurn.parts[p].faces) << ahead.parts[p].name;
+  }
+  // Each leg lost its 20 mm in the top and each rail its 10 mm ends.
+  for (int leg = 1; leg <= 4; ++leg)
+  {
+    EXPECT_NEAR(ahead.parts[static_cast<std::size_t>(leg)].vertices.col(2).maxCoeff(), 0.45, 1e-12);
+  }
+  EXPECT_NEAR(aheadReport.trimmedVolume, 4 * 0.04 * 0.04 * 0.02 + 8 * 0.01 * 0.02 * 0.05, 1e-9);
+  expectSolidsApart(ahead);
+}
+
 TEST(JointForming, BoardsEdgeToEdgeWhoseFacesAlmostMeetAreTrimmedToButt)
 {
   Part wide = boxPart("wide", { -0.72, -0.176, 0.203 }, { 0.72, 0.33, 0.225 });
