@@ -31,7 +31,7 @@ int vtkMesh2FabJointForming::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector* outputVector)
 {
   this->FormedJoints = this->SkippedJoints = this->RefinedParts = this->AddedParts = 0;
-  this->TrimmedParts = this->OverlappingPairs = 0;
+  this->TrimmedParts = this->OverlappingPairs = this->CutsAhead = 0;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
   vtkPolyData* graph = vtkPolyData::GetData(outputVector, 1);
@@ -73,6 +73,7 @@ int vtkMesh2FabJointForming::RequestData(vtkInformation* vtkNotUsed(request),
   this->TrimmedParts = static_cast<int>(report.trimmedParts.size());
   this->OverlappingPairs = static_cast<int>(report.overlappingContacts.size());
   this->MovedParts = static_cast<int>(report.movedParts.size());
+  this->CutsAhead = report.cutsAhead;
   if (report.formedParts.empty() && report.addedParts.empty())
   {
     mesh2fab::WriteStageOutputs(read, output, graph);

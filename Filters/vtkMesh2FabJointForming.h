@@ -95,6 +95,12 @@ public:
   vtkGetMacro(MovedParts, int);
   ///@}
 
+  /**
+   * After an update: the trims whose first cut was made ahead on a second
+   * thread and used (the parts are the same either way).
+   */
+  vtkGetMacro(CutsAhead, int);
+
 protected:
   vtkMesh2FabJointForming();
   ~vtkMesh2FabJointForming() override = default;
@@ -115,6 +121,7 @@ protected:
   int TrimmedParts = 0;
   int OverlappingPairs = 0;
   int MovedParts = 0;
+  int CutsAhead = 0;
 
 private:
   vtkMesh2FabJointForming(const vtkMesh2FabJointForming&) = delete;

@@ -633,6 +633,7 @@ int runAnalyze(const CommonOptions& given, Stage stage)
       report["trimmed_parts"] = forming->GetTrimmedParts();
       report["overlapping_pairs"] = forming->GetOverlappingPairs();
       report["moved_parts"] = forming->GetMovedParts();
+      report["cuts_ahead"] = forming->GetCutsAhead();
       // How every contact is joined (cut, marked, fitted), or why it is not.
       nlohmann::json statuses = nlohmann::json::object();
       if (auto* status = vtkStringArray::SafeDownCast(
