@@ -10,6 +10,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPolyData.h"
 
+#include <exception>
 #include <string>
 #include <thread>
 
@@ -125,8 +126,21 @@ int vtkMesh2FabReform::RequestData(vtkInformation* vtkNotUsed(request),
   std::string databaseError;
   bool loaded = false;
   const std::string cache = this->CacheDirectory ? this->CacheDirectory : "";
-  std::thread loading([&]
-    { loaded = mesh2fab::DatabaseFor(databaseInput, cache, subset, database, databaseError, warnings); });
+  // An exception on the thread (memory exhausted reading a huge database)
+  // becomes the stage's error, not the end of the process.
+  std::thread loading(
+    [&]
+    {
+      try
+      {
+        loaded = mesh2fab::DatabaseFor(databaseInput, cache, subset, database, databaseError, warnings);
+      }
+      catch (const std::exception& e)
+      {
+        loaded = false;
+        databaseError = std::string("the database could not be read (") + e.what() + ")";
+      }
+    });
   mesh2fab::ReformMembers members;
   const mesh2fab::Status split = mesh2fab::splitReformMembers(model, options, members, run.progress(0.02, 0.05 + 0.95 * 0.15));
   loading.join();
