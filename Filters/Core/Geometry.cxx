@@ -207,7 +207,7 @@ void visitSurfaceSamples(const Eigen::MatrixX3d& vertices,
   const Eigen::MatrixX3i& faces,
   std::size_t count,
   std::mt19937_64& generator,
-  const std::function<void(const SurfaceSample&)>& visit,
+  const std::function<bool(const SurfaceSample&)>& visit,
   const std::vector<int>& faceSubset)
 {
   std::vector<int> candidates = faceSubset;
@@ -269,7 +269,10 @@ void visitSurfaceSamples(const Eigen::MatrixX3d& vertices,
     const Eigen::Vector3d a = vertices.row(faces(face, 0)).transpose();
     const Eigen::Vector3d b = vertices.row(faces(face, 1)).transpose();
     const Eigen::Vector3d c = vertices.row(faces(face, 2)).transpose();
-    visit({ a + u * (b - a) + v * (c - a), face });
+    if (!visit({ a + u * (b - a) + v * (c - a), face }))
+    {
+      return;
+    }
   }
 }
 
@@ -282,7 +285,11 @@ std::vector<SurfaceSample> sampleSurface(const Eigen::MatrixX3d& vertices,
   std::vector<SurfaceSample> samples;
   samples.reserve(count);
   visitSurfaceSamples(
-    vertices, faces, count, generator, [&samples](const SurfaceSample& s) { samples.push_back(s); }, faceSubset);
+    vertices, faces, count, generator, [&samples](const SurfaceSample& s)
+    {
+      samples.push_back(s);
+      return true;
+    }, faceSubset);
   return samples;
 }
 

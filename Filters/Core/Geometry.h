@@ -91,13 +91,14 @@ struct SurfaceSample
 
 // Draws `count` points uniformly by area over the triangles listed in `faceSubset`
 // (all triangles when empty), handing each to `visit` as it is drawn (no
-// list is kept). Deterministic for a given generator state: the points of
-// sampleSurface, in its order.
+// list is kept), until `visit` returns false. Deterministic for a given
+// generator state: the points of sampleSurface, in its order, so that the
+// samples visited before a stop are the first of the whole draw.
 void visitSurfaceSamples(const Eigen::MatrixX3d& vertices,
   const Eigen::MatrixX3i& faces,
   std::size_t count,
   std::mt19937_64& generator,
-  const std::function<void(const SurfaceSample&)>& visit,
+  const std::function<bool(const SurfaceSample&)>& visit,
   const std::vector<int>& faceSubset = {});
 
 // Draws `count` points uniformly by area over the triangles listed in `faceSubset`

@@ -375,8 +375,23 @@ double volumeOf(const Mesh& mesh)
     const Point& p = mesh.point(v);
     return Eigen::Vector3d(middle(p.x()), middle(p.y()), middle(p.z()));
   };
-  const Eigen::Vector3d origin = approx(*mesh.vertices().begin());
-  double sixfold = 0.0;
+  // The same sum whatever the order of the mesh's elements (a Boolean result
+  // that canonicalize could not rebuild keeps the order of corefinement,
+  // which follows heap addresses): from the lowest corner, each face from
+  // its lowest corner, the faces' terms added in ascending order.
+  auto lower = [](const Eigen::Vector3d& p, const Eigen::Vector3d& q)
+  { return std::lexicographical_compare(p.data(), p.data() + 3, q.data(), q.data() + 3); };
+  Eigen::Vector3d origin = approx(*mesh.vertices().begin());
+  for (const auto v : mesh.vertices())
+  {
+    const Eigen::Vector3d p = approx(v);
+    if (lower(p, origin))
+    {
+      origin = p;
+    }
+  }
+  std::vector<double> terms;
+  terms.reserve(mesh.number_of_faces());
   for (const auto f : mesh.faces())
   {
     std::array<Eigen::Vector3d, 3> corner;
@@ -391,9 +406,13 @@ double volumeOf(const Mesh& mesh)
     }
     if (k == 3)
     {
-      sixfold += corner[0].dot(corner[1].cross(corner[2]));
+      const auto first = std::min_element(corner.begin(), corner.end(), lower);
+      std::rotate(corner.begin(), first, corner.end());
+      terms.push_back(corner[0].dot(corner[1].cross(corner[2])));
     }
   }
+  std::sort(terms.begin(), terms.end());
+  const double sixfold = std::accumulate(terms.begin(), terms.end(), 0.0);
   return std::abs(sixfold) / 6.0;
 }
 

@@ -247,9 +247,28 @@ std::vector<std::vector<int>> skeletonFrameMembers(const Part& part)
     area += triangleArea(part.vertices, part.faces, f);
   }
   const std::size_t count = static_cast<std::size_t>(std::clamp(6.0 * area / (cell * cell), 20000.0, 400000.0));
+  // A plan that fills more than 0.6 of its box is a board, not a frame.
+  // The cells set by the samples drawn so far are a part of those of the
+  // whole draw, and the closing below only adds cells: once they pass that
+  // share, the whole draw would too, and the drawing stops there.
+  const double board = 0.6 * (plan.width - 2) * (plan.height - 2);
+  double set = 0.0;
   std::mt19937_64 generator(7);
   visitSurfaceSamples(part.vertices, part.faces, count, generator,
-    [&](const SurfaceSample& s) { plan.on[static_cast<std::size_t>(cellOf(s.position))] = 1; });
+    [&](const SurfaceSample& s)
+    {
+      char& on = plan.on[static_cast<std::size_t>(cellOf(s.position))];
+      if (!on)
+      {
+        on = 1;
+        set += 1.0;
+      }
+      return !(set > board);
+    });
+  if (set > board)
+  {
+    return none; // a board
+  }
   // Close pinholes between samples: a cell with three or four set neighbours is set.
   {
     std::vector<char> closed = plan.on;
@@ -267,7 +286,7 @@ std::vector<std::vector<int>> skeletonFrameMembers(const Part& part)
     plan.on.swap(closed);
   }
   const double filled = static_cast<double>(std::count(plan.on.begin(), plan.on.end(), 1));
-  if (filled > 0.6 * (plan.width - 2) * (plan.height - 2))
+  if (filled > board)
   {
     return none; // a board, not a frame
   }

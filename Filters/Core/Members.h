@@ -51,12 +51,21 @@ bool convexPlan(const Part& part, const OrientedBox& box);
 // solid goes to the nearest member, and every face to its cell's member.
 //
 // Returns the members' face lists, or an empty list when the part is flat
-// (skeletonFrameMembers' domain), has fewer than two or more than 24
+// (skeletonFrameMembers' domain), convex (convexSolid, to a millionth of its
+// box's diagonal: a block, a prism, a turned leg), has fewer than two or more than 24
 // members, or when less than 60% of its solid lies in members or more than
 // 15% in blobs (a cushion, a moulded shell, a carving), or when its members
 // do not meet at an angle (bars side by side along one way are the layers of
 // one curved piece).
 std::vector<std::vector<int>> solidFrameMembers(const Part& part);
+
+// Whether every vertex of the part lies at most `tolerance` above the plane
+// of every face, the faces turned outward from the centre of the surface (a
+// convex solid). The answer of testing every vertex against every plane,
+// found by testing each plane against the boxes of a tree over the
+// vertices, so that a convex part costs about its faces times the log of
+// its vertices. False for a part without area or with a vertex not finite.
+bool convexSolid(const Part& part, double tolerance);
 
 // The members of a frame, flat or not: skeletonFrameMembers, else
 // solidFrameMembers; empty when the part is no frame.

@@ -103,11 +103,107 @@ struct Component
     outer += o.outer;
   }
 };
-// Whether every corner of the part lies on the inner side of every face's
-// plane (within `tolerance`), the faces turned as most of them are: a convex
-// solid, which is one member whatever its shape. Stops at the first corner
-// outside.
-bool isConvex(const Part& part, double tolerance)
+// A tree of boxes over points (median splits along the widest side, leaves
+// of at most 16 points), to find the points that may lie above a plane
+// without visiting those that cannot.
+class PointTree
+{
+public:
+  explicit PointTree(const Eigen::MatrixX3d& points)
+    : points_(points)
+  {
+    order_.resize(static_cast<std::size_t>(points.rows()));
+    std::iota(order_.begin(), order_.end(), Eigen::Index(0));
+    if (!order_.empty())
+    {
+      nodes_.emplace_back();
+      fill(0, 0, order_.size());
+    }
+  }
+
+  // Whether some point p has n.(p - a) > tolerance, the product computed as
+  // a plain pass over every point computes it. A box is passed over where
+  // its highest corner lies at least `margin` below that, a bound on the
+  // products' rounding, so that no point the plain pass finds is missed.
+  bool anyAbove(const Eigen::Vector3d& n, const Eigen::Vector3d& a, double tolerance, double margin) const
+  {
+    if (nodes_.empty())
+    {
+      return false;
+    }
+    std::vector<int> stack{ 0 };
+    while (!stack.empty())
+    {
+      const Node& node = nodes_[static_cast<std::size_t>(stack.back())];
+      stack.pop_back();
+      const Eigen::Vector3d centre = 0.5 * (node.box.min + node.box.max);
+      const Eigen::Vector3d half = 0.5 * (node.box.max - node.box.min);
+      if (n.dot(centre - a) + n.cwiseAbs().dot(half) <= tolerance - margin)
+      {
+        continue;
+      }
+      if (node.left < 0)
+      {
+        for (std::size_t k = node.begin; k < node.end; ++k)
+        {
+          if (n.dot(points_.row(order_[k]).transpose() - a) > tolerance)
+          {
+            return true;
+          }
+        }
+        continue;
+      }
+      stack.push_back(node.left);
+      stack.push_back(node.left + 1);
+    }
+    return false;
+  }
+
+private:
+  struct Node
+  {
+    AlignedBox box;
+    std::size_t begin = 0, end = 0;
+    int left = -1; // the children are left and left + 1
+  };
+
+  // The subtree of the points order_[begin, end) into the node at `at`.
+  void fill(int at, std::size_t begin, std::size_t end)
+  {
+    AlignedBox box;
+    for (std::size_t k = begin; k < end; ++k)
+    {
+      box.extend(points_.row(order_[k]).transpose());
+    }
+    nodes_[static_cast<std::size_t>(at)].box = box;
+    nodes_[static_cast<std::size_t>(at)].begin = begin;
+    nodes_[static_cast<std::size_t>(at)].end = end;
+    if (end - begin <= 16)
+    {
+      return;
+    }
+    int axis = 0;
+    (box.max - box.min).maxCoeff(&axis);
+    const std::size_t middle = begin + (end - begin) / 2;
+    std::nth_element(order_.begin() + static_cast<std::ptrdiff_t>(begin),
+      order_.begin() + static_cast<std::ptrdiff_t>(middle), order_.begin() + static_cast<std::ptrdiff_t>(end),
+      [&](Eigen::Index p, Eigen::Index q) { return points_(p, axis) < points_(q, axis); });
+    const int left = static_cast<int>(nodes_.size());
+    nodes_.emplace_back();
+    nodes_.emplace_back();
+    nodes_[static_cast<std::size_t>(at)].left = left;
+    fill(left, begin, middle);
+    fill(left + 1, middle, end);
+  }
+
+  const Eigen::MatrixX3d& points_;
+  std::vector<Eigen::Index> order_;
+  std::vector<Node> nodes_;
+};
+
+} // namespace
+
+bool convexSolid(const Part& part, double tolerance)
 {
   const Eigen::Index nf = part.faces.rows();
   std::vector<Eigen::Vector3d> normal(static_cast<std::size_t>(nf));
@@ -123,11 +219,15 @@ bool isConvex(const Part& part, double tolerance)
     centre += w * (a + b + c) / 3.0;
     area += w;
   }
-  if (!(area > 0.0))
+  if (!(area > 0.0) || !part.vertices.allFinite())
   {
     return false;
   }
   centre /= area; // inside a convex solid, whichever way its faces turn
+  // n.(p - a) is rounded by a few units in the last place of the largest
+  // coordinate; a thousand times that bounds it.
+  const double margin = 1e-12 * (part.vertices.cwiseAbs().maxCoeff() + std::abs(tolerance));
+  const PointTree tree(part.vertices);
   for (Eigen::Index f = 0; f < nf; ++f)
   {
     const double length = normal[static_cast<std::size_t>(f)].norm();
@@ -141,17 +241,13 @@ bool isConvex(const Part& part, double tolerance)
     {
       n = -n; // outward
     }
-    for (Eigen::Index v = 0; v < part.vertices.rows(); ++v)
+    if (tree.anyAbove(n, a, tolerance, margin))
     {
-      if (n.dot(part.vertices.row(v).transpose() - a) > tolerance)
-      {
-        return false;
-      }
+      return false;
     }
   }
   return true;
 }
-} // namespace
 
 std::vector<std::vector<int>> solidFrameMembers(const Part& part)
 {
@@ -167,7 +263,7 @@ std::vector<std::vector<int>> solidFrameMembers(const Part& part)
   {
     return none; // flat: skeletonFrameMembers' domain
   }
-  if (nf <= 4096 && isConvex(part, 1e-6 * box.diagonal()))
+  if (convexSolid(part, 1e-6 * box.diagonal()))
   {
     return none; // a turned leg, a prism, a block: one member, without voxels
   }

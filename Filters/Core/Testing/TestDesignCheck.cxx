@@ -575,6 +575,95 @@ TEST(Members, SolidFramesSplitAtTheChordsOfTheirSolid)
   EXPECT_TRUE(solidFrameMembers(testing::makePart("bent plank", merged(straight, bent))).empty());
 }
 
+// Every vertex against every face's plane, faces turned outward from the
+// area-weighted centre: the definition convexSolid answers.
+bool convexByEveryVertex(const Part& part, double tolerance)
+{
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double area = 0.0;
+  for (Eigen::Index f = 0; f < part.faces.rows(); ++f)
+  {
+    const Eigen::Vector3d a = part.vertices.row(part.faces(f, 0)).transpose();
+    const double w = (part.vertices.row(part.faces(f, 1)).transpose() - a)
+                       .cross(part.vertices.row(part.faces(f, 2)).transpose() - a)
+                       .norm();
+    centre += w * (a + part.vertices.row(part.faces(f, 1)).transpose() + part.vertices.row(part.faces(f, 2)).transpose()) / 3.0;
+    area += w;
+  }
+  centre /= area;
+  for (Eigen::Index f = 0; f < part.faces.rows(); ++f)
+  {
+    const Eigen::Vector3d a = part.vertices.row(part.faces(f, 0)).transpose();
+    const Eigen::Vector3d cross = (part.vertices.row(part.faces(f, 1)).transpose() - a)
+                                    .cross(part.vertices.row(part.faces(f, 2)).transpose() - a);
+    if (!(cross.norm() > 0.0))
+    {
+      continue;
+    }
+    Eigen::Vector3d n = cross / cross.norm();
+    if (n.dot(centre - a) > 0.0)
+    {
+      n = -n;
+    }
+    for (Eigen::Index v = 0; v < part.vertices.rows(); ++v)
+    {
+      if (n.dot(part.vertices.row(v).transpose() - a) > tolerance)
+      {
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+TEST(Members, ConvexSolidsAreToldAsATestOfEveryVertexTellsThem)
+{
+  const double tolerance = 1e-6;
+  // A block of 12,288 faces far from the origin, a turned leg of 1,000
+  // sides: convex. A tube with its bore and two blocks in an L: not.
+  const Part block = testing::makePart("block",
+    transformed(subdivided(makeBox(Eigen::Vector3d(0.04, 0.05, 0.7)), 5),
+      Eigen::Affine3d(Eigen::Translation3d(1000.0, -2000.0, 500.0))));
+  ASSERT_GT(block.faces.rows(), 12000);
+  const Part leg = testing::makePart("leg", makeCylinder(0.02, 0.45, 1000));
+  const Part tube = testing::makePart("tube", makeTube(0.012, 0.01, 0.4, 64));
+  const Part corner = testing::makePart("corner",
+    merged(subdivided(makeBox(Eigen::Vector3d(0.5, 0.04, 0.04)), 3),
+      transformed(subdivided(makeBox(Eigen::Vector3d(0.04, 0.04, 0.5)), 3),
+        Eigen::Affine3d(Eigen::Translation3d(0.23, 0.0, 0.23)))));
+  for (const Part* part : { &block, &leg, &tube, &corner })
+  {
+    EXPECT_EQ(convexSolid(*part, tolerance), convexByEveryVertex(*part, tolerance)) << part->name;
+  }
+  EXPECT_TRUE(convexSolid(block, tolerance));
+  EXPECT_TRUE(convexSolid(leg, tolerance));
+  EXPECT_FALSE(convexSolid(tube, tolerance));
+  EXPECT_FALSE(convexSolid(corner, tolerance));
+  // A block whose top has its middle vertex lifted by a micrometre: a bump,
+  // a micrometre above the top's other faces and a few above the planes of
+  // its own faces extended; convex to a tolerance of 100 micrometres, not
+  // to one of a tenth.
+  const Part top = testing::makePart("top", subdivided(makeBox(Eigen::Vector3d(0.4, 0.3, 0.2)), 2));
+  Eigen::Index middle = -1;
+  for (Eigen::Index v = 0; v < top.vertices.rows(); ++v)
+  {
+    if (std::abs(top.vertices(v, 2) - 0.1) < 1e-12 && top.vertices.row(v).head<2>().norm() < 1e-12)
+    {
+      middle = v;
+    }
+  }
+  ASSERT_GE(middle, 0);
+  Part lifted = top;
+  lifted.vertices(middle, 2) += 1e-6;
+  EXPECT_TRUE(convexSolid(top, 1e-7));
+  EXPECT_TRUE(convexSolid(lifted, 1e-4));
+  EXPECT_FALSE(convexSolid(lifted, 1e-7));
+  for (const double within : { 1e-7, 1e-6, 3e-6, 1e-4 })
+  {
+    EXPECT_EQ(convexSolid(lifted, within), convexByEveryVertex(lifted, within)) << within;
+  }
+}
+
 TEST(Members, PiecesOfOnePart)
 {
   // Two legs in one mesh are two members.

@@ -351,10 +351,29 @@ TEST(Geometry, SamplesPickTheFacesAPlainSearchOverTheAreasPicks)
         uniform(replay);
         wrong += s.face != expected;
         ++checked;
+        return true;
       },
       chosen);
     EXPECT_EQ(checked, 200000);
     EXPECT_EQ(wrong, 0);
+    // A visit that stops after 1,000 samples has seen the first 1,000 of
+    // the whole draw, and no more.
+    std::mt19937_64 whole(5), stopped(5);
+    const auto all = sampleSurface(vertices, faces, 3000, whole, chosen);
+    std::vector<SurfaceSample> first;
+    visitSurfaceSamples(vertices, faces, 3000, stopped,
+      [&](const SurfaceSample& s)
+      {
+        first.push_back(s);
+        return first.size() < 1000;
+      },
+      chosen);
+    ASSERT_EQ(first.size(), 1000u);
+    for (std::size_t k = 0; k < first.size(); ++k)
+    {
+      EXPECT_EQ(first[k].face, all[k].face);
+      EXPECT_EQ(first[k].position, all[k].position);
+    }
   }
 }
 
