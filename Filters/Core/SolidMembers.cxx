@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <queue>
@@ -121,16 +122,19 @@ public:
     }
   }
 
-  // Whether some point p has n.(p - a) > tolerance, the product computed as
-  // a plain pass over every point computes it. A box is passed over where
-  // its highest corner lies at least `margin` below that, a bound on the
-  // products' rounding, so that no point the plain pass finds is missed.
-  bool anyAbove(const Eigen::Vector3d& n, const Eigen::Vector3d& a, double tolerance, double margin) const
+  // The largest n.(p - a) over the points, each product computed as a plain
+  // pass over every point computes it, or the first found above `stop`. A
+  // box is passed over where its highest corner lies at least `margin` (a
+  // bound on the products' rounding) below the largest found so far, so the
+  // largest may be missed by no more than that.
+  double highest(const Eigen::Vector3d& n, const Eigen::Vector3d& a, double stop, double margin) const
   {
+    double best = -std::numeric_limits<double>::infinity();
     if (nodes_.empty())
     {
-      return false;
+      return best;
     }
+    const Eigen::Vector3d span = n.cwiseAbs();
     std::vector<int> stack{ 0 };
     while (!stack.empty())
     {
@@ -138,7 +142,7 @@ public:
       stack.pop_back();
       const Eigen::Vector3d centre = 0.5 * (node.box.min + node.box.max);
       const Eigen::Vector3d half = 0.5 * (node.box.max - node.box.min);
-      if (n.dot(centre - a) + n.cwiseAbs().dot(half) <= tolerance - margin)
+      if (n.dot(centre - a) + span.dot(half) <= best - margin)
       {
         continue;
       }
@@ -146,17 +150,18 @@ public:
       {
         for (std::size_t k = node.begin; k < node.end; ++k)
         {
-          if (n.dot(points_.row(order_[k]).transpose() - a) > tolerance)
-          {
-            return true;
-          }
+          best = std::max(best, n.dot(points_.row(order_[k]).transpose() - a));
+        }
+        if (best > stop)
+        {
+          return best;
         }
         continue;
       }
       stack.push_back(node.left);
       stack.push_back(node.left + 1);
     }
-    return false;
+    return best;
   }
 
 private:
@@ -228,6 +233,27 @@ bool convexSolid(const Part& part, double tolerance)
   // coordinate; a thousand times that bounds it.
   const double margin = 1e-12 * (part.vertices.cwiseAbs().maxCoeff() + std::abs(tolerance));
   const PointTree tree(part.vertices);
+  // The faces of one plane (a side drawn as many triangles) need one search.
+  // For a face of normal n through a and a plane searched before, of normal
+  // m through b whose highest point lay h above it, every point p has
+  //   n.(p - a) = m.(p - b) + (n - m).(p - o) + m.(b - o) - n.(a - o)
+  //             <= h + |n - m| R + m.(b - o) - n.(a - o),
+  // R the farthest point's distance from o. Where that bound is below the
+  // tolerance by the margin, the face passes without a search.
+  double reach = 0.0;
+  for (Eigen::Index v = 0; v < part.vertices.rows(); ++v)
+  {
+    reach = std::max(reach, (part.vertices.row(v).transpose() - centre).norm());
+  }
+  reach *= 1.0 + 1e-12;
+  struct Searched
+  {
+    Eigen::Vector3d normal;
+    double offset; // m.(b - o)
+    double height; // h
+  };
+  std::vector<Searched> searched; // the latest few
+  std::size_t next = 0;
   for (Eigen::Index f = 0; f < nf; ++f)
   {
     const double length = normal[static_cast<std::size_t>(f)].norm();
@@ -241,9 +267,34 @@ bool convexSolid(const Part& part, double tolerance)
     {
       n = -n; // outward
     }
-    if (tree.anyAbove(n, a, tolerance, margin))
+    const double offset = n.dot(a - centre);
+    bool passes = false;
+    for (const Searched& s : searched)
+    {
+      if (s.height + (n - s.normal).norm() * reach + (s.offset - offset) <= tolerance - 2.0 * margin)
+      {
+        passes = true;
+        break;
+      }
+    }
+    if (passes)
+    {
+      continue;
+    }
+    const double height = tree.highest(n, a, tolerance, margin);
+    if (height > tolerance)
     {
       return false;
+    }
+    const Searched found{ n, offset, height + margin };
+    if (searched.size() < 8)
+    {
+      searched.push_back(found);
+    }
+    else
+    {
+      searched[next] = found;
+      next = (next + 1) % searched.size();
     }
   }
   return true;
