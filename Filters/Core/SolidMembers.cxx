@@ -515,14 +515,16 @@ std::vector<std::vector<int>> solidFrameMembers(const Part& part)
       static_cast<int>((p / static_cast<std::size_t>(n[0])) % static_cast<std::size_t>(n[1])),
       static_cast<int>(p / (static_cast<std::size_t>(n[0]) * static_cast<std::size_t>(n[1]))) } };
   };
-  auto solidAt = [&](int i, int j, int k)
-  {
-    if (i < 0 || j < 0 || k < 0 || i >= n[0] || j >= n[1] || k >= n[2])
-    {
-      return -1;
-    }
-    return solidId[gridIndex(i, j, k)];
-  };
+  // Every solid cell lies at least two cells inside the grid: the surface
+  // is marked at least two cells in and dilated by one, so the outermost
+  // layer is outside, and the outside dilated by one takes the next. So a
+  // step of up to two cells along each axis from a solid cell stays in the
+  // grid, and its neighbours are found by adding an offset to its index.
+  const std::ptrdiff_t strideY = n[0], strideZ = static_cast<std::ptrdiff_t>(n[0]) * n[1];
+  auto offsetOf = [&](int i, int j, int k) { return i + j * strideY + k * strideZ; };
+  // The solid cell at `offset` from the solid cell at grid index p, or -1.
+  auto solidNear = [&](std::ptrdiff_t p, std::ptrdiff_t offset)
+  { return solidId[static_cast<std::size_t>(p + offset)]; };
 
   // Chords: for every solid cell and direction, the length of the run of
   // solid cells through it.
@@ -532,22 +534,24 @@ std::vector<std::vector<int>> solidFrameMembers(const Part& part)
   for (int d = 0; d < D; ++d)
   {
     const auto& s = dirs.step[static_cast<std::size_t>(d)];
+    const std::ptrdiff_t step = offsetOf(s[0], s[1], s[2]);
     for (std::size_t v = 0; v < S; ++v)
     {
-      const auto c = coordinates(static_cast<std::size_t>(voxel[v]));
-      if (solidAt(c[0] - s[0], c[1] - s[1], c[2] - s[2]) >= 0)
+      const std::ptrdiff_t p = voxel[v];
+      if (solidNear(p, -step) >= 0)
       {
         continue; // not the start of its run
       }
       int length = 0;
-      for (int i = c[0], j = c[1], k = c[2]; solidAt(i, j, k) >= 0; i += s[0], j += s[1], k += s[2])
+      for (std::ptrdiff_t q = p; solidNear(q, 0) >= 0; q += step)
       {
         ++length;
       }
       const std::uint16_t value = static_cast<std::uint16_t>(std::min(length, 65535));
-      for (int i = c[0], j = c[1], k = c[2], m = 0; m < length; i += s[0], j += s[1], k += s[2], ++m)
+      std::ptrdiff_t q = p;
+      for (int m = 0; m < length; q += step, ++m)
       {
-        run[static_cast<std::size_t>(solidAt(i, j, k)) * static_cast<std::size_t>(D) + static_cast<std::size_t>(d)] = value;
+        run[static_cast<std::size_t>(solidNear(q, 0)) * static_cast<std::size_t>(D) + static_cast<std::size_t>(d)] = value;
       }
     }
   }
@@ -561,11 +565,8 @@ std::vector<std::vector<int>> solidFrameMembers(const Part& part)
     {
       for (std::size_t v = 0; v < S; ++v)
       {
-        const auto c = coordinates(static_cast<std::size_t>(voxel[v]));
-        auto lo = c, hi = c;
-        --lo[static_cast<std::size_t>(axis)];
-        ++hi[static_cast<std::size_t>(axis)];
-        const int a = solidAt(lo[0], lo[1], lo[2]), b = solidAt(hi[0], hi[1], hi[2]);
+        const std::ptrdiff_t along = axis == 0 ? 1 : (axis == 1 ? strideY : strideZ);
+        const int a = solidNear(voxel[v], -along), b = solidNear(voxel[v], along);
         for (int d = 0; d < D; ++d)
         {
           std::uint16_t m = run[v * static_cast<std::size_t>(D) + static_cast<std::size_t>(d)];
@@ -666,6 +667,11 @@ std::vector<std::vector<int>> solidFrameMembers(const Part& part)
       }
     }
   }
+  std::vector<std::ptrdiff_t> around; // the offsets as index offsets
+  for (const auto& o : offsets)
+  {
+    around.push_back(offsetOf(o[0], o[1], o[2]));
+  }
   {
     std::vector<int> smoothed(label);
     std::vector<int> votes(static_cast<std::size_t>(2 * D + 1), 0);
@@ -673,12 +679,11 @@ std::vector<std::vector<int>> solidFrameMembers(const Part& part)
     seen.reserve(27);
     for (std::size_t v = 0; v < S; ++v)
     {
-      const auto c = coordinates(static_cast<std::size_t>(voxel[v]));
       seen.assign(1, label[v]);
       ++votes[static_cast<std::size_t>(label[v])];
-      for (const auto& o : offsets)
+      for (const std::ptrdiff_t o : around)
       {
-        const int q = solidAt(c[0] + o[0], c[1] + o[1], c[2] + o[2]);
+        const int q = solidNear(voxel[v], o);
         if (q >= 0)
         {
           const int l = label[static_cast<std::size_t>(q)];
@@ -729,9 +734,9 @@ std::vector<std::vector<int>> solidFrameMembers(const Part& part)
       comp.thin += shortest[w];
       comp.sum += x;
       comp.outer += x * x.transpose();
-      for (const auto& o : offsets)
+      for (const std::ptrdiff_t o : around)
       {
-        const int q = solidAt(c[0] + o[0], c[1] + o[1], c[2] + o[2]);
+        const int q = solidNear(voxel[w], o);
         if (q >= 0 && component[static_cast<std::size_t>(q)] < 0 && label[static_cast<std::size_t>(q)] == label[v])
         {
           component[static_cast<std::size_t>(q)] = id;
@@ -744,10 +749,9 @@ std::vector<std::vector<int>> solidFrameMembers(const Part& part)
   std::map<std::pair<int, int>, int> touching;
   for (std::size_t v = 0; v < S; ++v)
   {
-    const auto c = coordinates(static_cast<std::size_t>(voxel[v]));
     for (std::size_t o = 0; o < 13; ++o) // half of the 26 offsets: each pair once
     {
-      const int q = solidAt(c[0] + offsets[o][0], c[1] + offsets[o][1], c[2] + offsets[o][2]);
+      const int q = solidNear(voxel[v], around[o]);
       if (q >= 0 && component[static_cast<std::size_t>(q)] != component[v])
       {
         const int a = std::min(component[v], component[static_cast<std::size_t>(q)]);
