@@ -2,8 +2,11 @@
 
 #include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <sstream>
+#include <fcntl.h>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <utility>
@@ -69,51 +72,98 @@ bool makeDirectories(const std::string& path)
   return true;
 }
 
+CheckedFile::~CheckedFile()
+{
+  this->release();
+}
+
+void CheckedFile::release()
+{
+  if (this->mapped_)
+  {
+    munmap(this->mapped_, this->mappedSize_);
+  }
+  this->mapped_ = nullptr;
+  this->mappedSize_ = 0;
+  this->read_.clear();
+  this->payload_ = nullptr;
+  this->size_ = 0;
+}
+
+Status CheckedFile::open(const std::string& fileName, const char (&tag)[8], const char* what)
+{
+  this->release();
+  const int descriptor = ::open(fileName.c_str(), O_RDONLY | O_CLOEXEC);
+  if (descriptor < 0)
+  {
+    return Status::error("cannot open '" + fileName + "'");
+  }
+  struct stat info;
+  if (fstat(descriptor, &info) != 0 || !S_ISREG(info.st_mode) || info.st_size < 0)
+  {
+    ::close(descriptor);
+    return Status::error("cannot read '" + fileName + "'");
+  }
+  const auto size = static_cast<std::size_t>(info.st_size);
+  const char* bytes = nullptr;
+  if (size > 0)
+  {
+    void* map = mmap(nullptr, size, PROT_READ, MAP_PRIVATE | MAP_POPULATE, descriptor, 0);
+    if (map != MAP_FAILED)
+    {
+      this->mapped_ = map;
+      this->mappedSize_ = size;
+      bytes = static_cast<const char*>(map);
+    }
+  }
+  ::close(descriptor);
+  if (!bytes)
+  {
+    // Not mappable (an empty file, a file system without mappings): read
+    // in one read of the file's size (a stream iterator reads a character
+    // at a time: a tenth of a second for the default database's models).
+    std::ifstream file(fileName, std::ios::binary);
+    this->read_.resize(size);
+    if (!file || (size > 0 && !file.read(&this->read_[0], static_cast<std::streamsize>(size))))
+    {
+      this->release();
+      return Status::error("cannot read '" + fileName + "'");
+    }
+    bytes = this->read_.data();
+  }
+  std::uint64_t stored = 0;
+  if (size < sizeof tag + sizeof stored || std::memcmp(bytes, tag, sizeof tag) != 0)
+  {
+    this->release();
+    return Status::error("'" + fileName + "' is not " + what + " of this version");
+  }
+  const std::size_t payloadSize = size - sizeof tag - sizeof stored;
+  std::memcpy(&stored, bytes + sizeof tag + payloadSize, sizeof stored);
+  Hasher h;
+  h.bytes(bytes + sizeof tag, payloadSize);
+  if (h.value != stored)
+  {
+    this->release();
+    return Status::error("'" + fileName + "' fails its checksum (damaged or changed)");
+  }
+  this->payload_ = bytes + sizeof tag;
+  this->size_ = payloadSize;
+  return Status::success();
+}
+
 Status readCheckedFile(const std::string& fileName,
   const char (&tag)[8],
   const char* what,
   std::string& payload)
 {
   payload.clear();
-  std::string bytes;
+  CheckedFile file;
+  const Status status = file.open(fileName, tag, what);
+  if (status)
   {
-    std::ifstream file(fileName, std::ios::binary);
-    if (!file)
-    {
-      return Status::error("cannot open '" + fileName + "'");
-    }
-    // In one read of the file's size (a stream iterator reads a character
-    // at a time: a tenth of a second for the default database's models).
-    file.seekg(0, std::ios::end);
-    const std::streamoff size = file.tellg();
-    file.seekg(0, std::ios::beg);
-    if (size < 0 || !file)
-    {
-      return Status::error("cannot read '" + fileName + "'");
-    }
-    bytes.resize(static_cast<std::size_t>(size));
-    if (size > 0 && !file.read(&bytes[0], size))
-    {
-      return Status::error("cannot read '" + fileName + "'");
-    }
+    payload.assign(file.payload(), file.size());
   }
-  std::uint64_t stored = 0;
-  if (bytes.size() < sizeof tag + sizeof stored || std::memcmp(bytes.data(), tag, sizeof tag) != 0)
-  {
-    return Status::error("'" + fileName + "' is not " + what + " of this version");
-  }
-  const std::size_t payloadSize = bytes.size() - sizeof tag - sizeof stored;
-  std::memcpy(&stored, bytes.data() + sizeof tag + payloadSize, sizeof stored);
-  Hasher h;
-  h.bytes(bytes.data() + sizeof tag, payloadSize);
-  if (h.value != stored)
-  {
-    return Status::error("'" + fileName + "' fails its checksum (damaged or changed)");
-  }
-  bytes.resize(sizeof tag + payloadSize);
-  bytes.erase(0, sizeof tag);
-  payload = std::move(bytes);
-  return Status::success();
+  return status;
 }
 
 } // namespace mesh2fab

@@ -136,6 +136,35 @@ struct BinaryReader
 // own (mode 0644).
 Status writeCheckedFile(const std::string& fileName, const char (&tag)[8], const std::string& payload);
 
+// A file written by writeCheckedFile, mapped into memory read-only with its
+// pages read in at once (read into memory where it cannot be mapped), its tag
+// and checksum verified: payload() views it without them, for as long as the
+// object lives. Mapping spares the copy into a buffer of the file's size,
+// whose fresh pages cost more to fault in than the reading (8.7 MB of
+// database models: 0.05 s read, a few milliseconds mapped).
+class CheckedFile
+{
+public:
+  CheckedFile() = default;
+  ~CheckedFile();
+  CheckedFile(const CheckedFile&) = delete;
+  CheckedFile& operator=(const CheckedFile&) = delete;
+
+  // `what` names the kind in the messages ("a trained database").
+  Status open(const std::string& fileName, const char (&tag)[8], const char* what);
+  const char* payload() const { return this->payload_; }
+  std::size_t size() const { return this->size_; }
+
+private:
+  void release();
+
+  void* mapped_ = nullptr;
+  std::size_t mappedSize_ = 0;
+  std::string read_; // the file's bytes where it is not mapped
+  const char* payload_ = nullptr;
+  std::size_t size_ = 0;
+};
+
 // Reads a file written by writeCheckedFile into `payload` (without tag and
 // checksum). `what` names the kind in the messages ("a trained database").
 Status readCheckedFile(const std::string& fileName,

@@ -159,13 +159,13 @@ Status saveModels(const std::vector<Model>& models, const std::string& key, cons
 Status loadModels(const std::string& fileName, const std::string& key, std::vector<Model>& models)
 {
   models.clear();
-  std::string payload;
-  const Status read = readCheckedFile(fileName, tag, "a file of database models", payload);
+  CheckedFile file;
+  const Status read = file.open(fileName, tag, "a file of database models");
   if (!read)
   {
     return read;
   }
-  BinaryReader r{ payload.data(), payload.size() };
+  BinaryReader r{ file.payload(), file.size() };
   std::string stored;
   r.text(stored);
   if (r.ok && stored != key)

@@ -467,14 +467,14 @@ Status saveTrainedDatabase(const TrainedDatabase& t, const std::string& fileName
 
 Status loadTrainedDatabase(const std::string& fileName, TrainedDatabase& t)
 {
-  std::string payload;
-  const Status read = readCheckedFile(fileName, magic, "a trained database", payload);
+  CheckedFile file;
+  const Status read = file.open(fileName, magic, "a trained database");
   if (!read)
   {
     return read;
   }
   t = TrainedDatabase();
-  BinaryReader r{ payload.data(), payload.size() };
+  BinaryReader r{ file.payload(), file.size() };
   r.text(t.key);
   r.pod(t.numberOfModels);
   std::uint64_t n = 0;

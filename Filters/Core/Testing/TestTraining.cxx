@@ -1,5 +1,6 @@
 // Training of a database: k-means, histograms, pair tables, and the cache
 // (trained databases and database models).
+#include "BinaryFile.h"
 #include "Furniture.h"
 #include "ModelFile.h"
 #include "PartAnalysis.h"
@@ -446,6 +447,59 @@ void expectSameModels(const std::vector<Model>& a, const std::vector<Model>& b)
     EXPECT_EQ(x.up, y.up);
   }
   EXPECT_EQ(databaseKey(a, TrainingOptions()), databaseKey(b, TrainingOptions()));
+}
+
+TEST(CheckedFile, APayloadComesBackAsWrittenAndABadFileIsRefusedWithItsReason)
+{
+  const char tag[8] = { 'M', '2', 'F', 'T', 'E', 'S', 'T', '1' };
+  const std::string name = ::testing::TempDir() + "mesh2fab-checked-file.bin";
+  // 100,000 bytes with zeros among them, so that nothing stops at a zero.
+  std::string payload(100000, '\0');
+  for (std::size_t i = 0; i < payload.size(); ++i)
+  {
+    payload[i] = static_cast<char>((i * 7919) % 251 * (i % 3 != 0));
+  }
+  ASSERT_TRUE(writeCheckedFile(name, tag, payload).ok());
+  {
+    CheckedFile file;
+    ASSERT_TRUE(file.open(name, tag, "a test file").ok());
+    ASSERT_EQ(file.size(), payload.size());
+    EXPECT_EQ(std::string(file.payload(), file.size()), payload);
+    std::string copy;
+    ASSERT_TRUE(readCheckedFile(name, tag, "a test file", copy).ok());
+    EXPECT_EQ(copy, payload);
+  }
+  auto refusal = [&](const std::string& bytes)
+  {
+    {
+      std::ofstream out(name, std::ios::binary | std::ios::trunc);
+      out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    }
+    CheckedFile file;
+    const Status status = file.open(name, tag, "a test file");
+    EXPECT_EQ(file.payload(), nullptr);
+    EXPECT_EQ(file.size(), 0u);
+    return status.ok() ? std::string("accepted") : status.message();
+  };
+  std::string whole;
+  {
+    std::ifstream in(name, std::ios::binary);
+    whole.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  ASSERT_EQ(whole.size(), payload.size() + 16);
+  std::string damaged = whole;
+  damaged[5000] = static_cast<char>(damaged[5000] ^ 1);
+  EXPECT_NE(refusal(damaged).find("fails its checksum"), std::string::npos);
+  std::string foreign = whole;
+  foreign[7] = '2';
+  EXPECT_NE(refusal(foreign).find("is not a test file of this version"), std::string::npos);
+  EXPECT_NE(refusal(whole.substr(0, 12)).find("is not a test file"), std::string::npos);
+  EXPECT_NE(refusal(std::string()).find("is not a test file"), std::string::npos);
+  std::remove(name.c_str());
+  CheckedFile missing;
+  const Status status = missing.open(name, tag, "a test file");
+  ASSERT_FALSE(status.ok());
+  EXPECT_NE(status.message().find("cannot open"), std::string::npos);
 }
 
 TEST(ModelFile, ModelsComeBackWholeAndADamagedOrForeignFileIsRefused)
