@@ -11,6 +11,10 @@
 #include <unistd.h>
 #include <utility>
 
+#ifndef MAP_POPULATE
+#define MAP_POPULATE 0 // pages read in as touched
+#endif
+
 namespace mesh2fab
 {
 
@@ -149,21 +153,6 @@ Status CheckedFile::open(const std::string& fileName, const char (&tag)[8], cons
   this->payload_ = bytes + sizeof tag;
   this->size_ = payloadSize;
   return Status::success();
-}
-
-Status readCheckedFile(const std::string& fileName,
-  const char (&tag)[8],
-  const char* what,
-  std::string& payload)
-{
-  payload.clear();
-  CheckedFile file;
-  const Status status = file.open(fileName, tag, what);
-  if (status)
-  {
-    payload.assign(file.payload(), file.size());
-  }
-  return status;
 }
 
 } // namespace mesh2fab

@@ -141,7 +141,9 @@ Status writeCheckedFile(const std::string& fileName, const char (&tag)[8], const
 // and checksum verified: payload() views it without them, for as long as the
 // object lives. Mapping spares the copy into a buffer of the file's size,
 // whose fresh pages cost more to fault in than the reading (8.7 MB of
-// database models: 0.05 s read, a few milliseconds mapped).
+// database models: 0.05 s read, a few milliseconds mapped). Writers replace
+// a cache file by renaming a new one over it (writeCheckedFile), never in
+// place, so a mapping keeps the file it opened.
 class CheckedFile
 {
 public:
@@ -164,13 +166,6 @@ private:
   const char* payload_ = nullptr;
   std::size_t size_ = 0;
 };
-
-// Reads a file written by writeCheckedFile into `payload` (without tag and
-// checksum). `what` names the kind in the messages ("a trained database").
-Status readCheckedFile(const std::string& fileName,
-  const char (&tag)[8],
-  const char* what,
-  std::string& payload);
 
 // mkdir -p; false when the folder cannot be made.
 bool makeDirectories(const std::string& path);

@@ -465,9 +465,6 @@ TEST(CheckedFile, APayloadComesBackAsWrittenAndABadFileIsRefusedWithItsReason)
     ASSERT_TRUE(file.open(name, tag, "a test file").ok());
     ASSERT_EQ(file.size(), payload.size());
     EXPECT_EQ(std::string(file.payload(), file.size()), payload);
-    std::string copy;
-    ASSERT_TRUE(readCheckedFile(name, tag, "a test file", copy).ok());
-    EXPECT_EQ(copy, payload);
   }
   auto refusal = [&](const std::string& bytes)
   {
