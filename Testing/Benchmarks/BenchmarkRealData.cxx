@@ -9,9 +9,11 @@
 //
 //   BenchmarkRealData REAL.vtpc [--quick] [--misses]
 //
-// --misses prints every tagged contact that joint inference, each model left
-// out, gets wrong (the model's index in the set, its category, the two parts
-// with their materials, the tag and the guess).
+// --misses prints every part that suggestion trained on the generated set
+// gets wrong (the model's index in the set, its category, the part's name and
+// shape class, the tag and the guess) and every tagged contact that joint
+// inference, each model left out, gets wrong (the two parts with their
+// materials, the tag and the guess).
 // REAL.vtpc: `mesh2fab database build --out REAL.vtpc --tags-root Data/real
 // ../shared/data/ikea-manuals-at-work` (the build writes it as
 // share/mesh2fab/database-real.vtpc when the models are there).
@@ -56,12 +58,14 @@ TrainedDatabase train(const std::vector<Model>& models)
 // Suggestion on `tests` from `trained`: per part of known material; the
 // confusion counts [truth][guess] over wood (0) and metal (1).
 Score suggest(const TrainedDatabase& trained, const std::vector<Model>& tests,
-  std::map<std::string, Score>* perCategory = nullptr, int (*confusion)[2] = nullptr)
+  std::map<std::string, Score>* perCategory = nullptr, int (*confusion)[2] = nullptr,
+  bool printMisses = false)
 {
   Score score;
   Warnings warnings;
-  for (const Model& truth : tests)
+  for (std::size_t m = 0; m < tests.size(); ++m)
   {
+    const Model& truth = tests[m];
     Model query = truth;
     for (auto& part : query.parts)
     {
@@ -89,6 +93,13 @@ Score suggest(const TrainedDatabase& trained, const std::vector<Model>& tests,
       if (confusion && query.parts[p].material != Material::Unknown)
       {
         ++confusion[t == Material::Metal][query.parts[p].material == Material::Metal];
+      }
+      if (printMisses && !right)
+      {
+        std::printf("  miss: model %zu (%s) part %zu %s (%s): tagged %s, suggested %s\n", m,
+          truth.category.c_str(), p, truth.parts[p].name.c_str(),
+          shapeClassName(query.parts[p].shapeClass), materialName(t),
+          materialName(query.parts[p].material));
       }
     }
   }
@@ -239,7 +250,7 @@ int main(int argc, char* argv[])
   {
     std::map<std::string, Score> perCategory;
     int confusion[2][2] = { { 0, 0 }, { 0, 0 } };
-    const Score score = suggest(fromGenerated, real, &perCategory, confusion);
+    const Score score = suggest(fromGenerated, real, &perCategory, confusion, misses);
     std::printf("Material suggestion trained on the generated set, tested on the real set: %.3f "
                 "(%d of %d parts; goal 0.9)\n  per category:",
       score.accuracy(), score.right, score.total);
