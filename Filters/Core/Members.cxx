@@ -685,9 +685,11 @@ std::vector<std::vector<int>> skeletonFrameMembers(const Part& part)
       {
         ring.push_back(pixel(cuts[0] + k));
       }
+      // Read before the loop: the loop's first step sets cuts[0] itself to 0.
+      const int first = cuts[0];
       for (int& cut : cuts)
       {
-        cut = ((cut - cuts[0]) % n + n) % n;
+        cut = ((cut - first) % n + n) % n;
       }
       // Cut k is the node corners + k; piece k runs from cut k to the next.
       const int m = static_cast<int>(cuts.size());

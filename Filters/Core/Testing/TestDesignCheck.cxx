@@ -496,6 +496,45 @@ TEST(Members, SlantedAndRoundFramesSplitAtTheirSkeleton)
                                      Eigen::Vector3d(0.5, 0.0, 0.7), Eigen::Vector3d(0.5, 0.0, 0.0) },
     0.05, 8);
   EXPECT_EQ(partMembers(testing::makePart("u", sweptTube(line, 0.012, 0.0, 16))).size(), 3u);
+  // A closed rectangle of four rails, each with a tab on its inner side
+  // (a bracket for the glass it carries): its skeleton is one loop that
+  // starts at a tab, not at a corner, and is cut at its four corners into
+  // the four rails, each with its own tab.
+  std::vector<TriangleMesh> rails;
+  auto railBox = [](const Eigen::Vector3d& centre, const Eigen::Vector3d& size)
+  { return transformed(subdivided(makeBox(size), 3), Eigen::Affine3d(Eigen::Translation3d(centre))); };
+  rails.push_back(railBox({ 0.0, -0.28, 0.0 }, { 1.0, 0.04, 0.03 }));
+  rails.push_back(railBox({ 0.0, 0.28, 0.0 }, { 1.0, 0.04, 0.03 }));
+  rails.push_back(railBox({ -0.48, 0.0, 0.0 }, { 0.04, 0.52, 0.03 }));
+  rails.push_back(railBox({ 0.48, 0.0, 0.0 }, { 0.04, 0.52, 0.03 }));
+  const std::vector<TriangleMesh> tabs{ railBox({ 0.25, -0.25, 0.0 }, { 0.03, 0.02, 0.03 }),
+    railBox({ -0.25, 0.25, 0.0 }, { 0.03, 0.02, 0.03 }), railBox({ -0.45, 0.1, 0.0 }, { 0.02, 0.03, 0.03 }),
+    railBox({ 0.45, -0.1, 0.0 }, { 0.02, 0.03, 0.03 }) };
+  TriangleMesh ring = rails[0];
+  std::vector<int> ringCounts{ static_cast<int>(rails[0].faces.rows()) };
+  for (std::size_t k = 1; k < rails.size(); ++k)
+  {
+    ring = merged(ring, rails[k]);
+    ringCounts.push_back(static_cast<int>(rails[k].faces.rows()));
+  }
+  for (const TriangleMesh& tab : tabs)
+  {
+    ring = merged(ring, tab);
+    ringCounts.push_back(static_cast<int>(tab.faces.rows()));
+  }
+  const Part rectangle = testing::makePart("rectangle", ring);
+  const auto ringMembers = skeletonFrameMembers(rectangle);
+  ASSERT_EQ(ringMembers.size(), 4u);
+  const auto ringOwners = memberOfEachSource(rectangle, ringMembers, ringCounts);
+  for (std::size_t a = 0; a < 4; ++a)
+  {
+    EXPECT_GT(ringOwners[a].second, 0.9) << "rail " << a;
+    EXPECT_EQ(ringOwners[4 + a].first, ringOwners[a].first) << "the tab of rail " << a;
+    for (std::size_t b = a + 1; b < 4; ++b)
+    {
+      EXPECT_NE(ringOwners[a].first, ringOwners[b].first) << a << " " << b;
+    }
+  }
   // A board and a single slanted bar are not frames.
   EXPECT_TRUE(skeletonFrameMembers(testing::makePart("board", subdivided(makeBox(Eigen::Vector3d(0.6, 0.4, 0.02)), 2))).empty());
   EXPECT_TRUE(skeletonFrameMembers(testing::makePart("slanted", left)).empty());
