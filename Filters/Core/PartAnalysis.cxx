@@ -14,6 +14,7 @@
 #include <numeric>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 namespace mesh2fab
 {
@@ -342,7 +343,8 @@ bool congruent(const Part& a,
   const Part& b,
   const PartCache& cb,
   double tolerance,
-  const PartAnalysisOptions& options)
+  const PartAnalysisOptions& options,
+  Eigen::Matrix3d* found = nullptr)
 {
   const double extentTolerance =
     options.repetitionExtentTolerance * std::max(a.box.extent[0], b.box.extent[0]);
@@ -371,6 +373,10 @@ bool congruent(const Part& a,
         cb.repetitionSamples.size(),
         tolerance)))
     {
+      if (found)
+      {
+        *found = map;
+      }
       return true;
     }
   }
@@ -378,6 +384,23 @@ bool congruent(const Part& a,
 }
 
 } // namespace
+
+bool congruenceMap(const Part& a, const Part& b, double modelScale, const PartAnalysisOptions& options,
+  Eigen::Matrix3d& map)
+{
+  if (a.faces.rows() == 0 || b.faces.rows() == 0 || !(modelScale > 0.0))
+  {
+    return false;
+  }
+  PartCache ca(a), cb(b);
+  for (auto [part, cache, stream] : { std::tuple{ &a, &ca, 0 }, std::tuple{ &b, &cb, 1 } })
+  {
+    auto generator = seededGenerator(options.seed, static_cast<std::uint64_t>(stream), 3);
+    cache->repetitionSamples = sampleSurface(part->vertices, part->faces,
+      static_cast<std::size_t>(std::max(1, options.repetitionSamples)), generator);
+  }
+  return congruent(a, ca, b, cb, options.repetitionToleranceFraction * modelScale, options, &map);
+}
 
 Status validateModel(const Model& model)
 {

@@ -100,6 +100,17 @@ Status analyzeModel(Model& model,
   Warnings& warnings,
   const ProgressCallback& progress = ProgressCallback());
 
+// The map of congruence (section 4.1) from analysed part `a` onto analysed
+// part `b`: a rotation, or a reflection where they are mirror images, taking
+// a's box onto b's about their centres (p in a to b.center + map (p -
+// a.center)), as the repetition test of analyzeModel finds it for a model of
+// ModelScale `modelScale`. False where the two are not congruent.
+bool congruenceMap(const Part& a,
+  const Part& b,
+  double modelScale,
+  const PartAnalysisOptions& options,
+  Eigen::Matrix3d& map);
+
 // OBB diagonal of all the model's vertices.
 double computeModelScale(const Model& model, const OrientedBoxOptions& options);
 

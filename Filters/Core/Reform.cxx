@@ -14,6 +14,7 @@
 #include <Eigen/SparseCore>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -884,6 +885,134 @@ std::vector<std::vector<int>> partMembers(const Part& part, bool frames)
   return split;
 }
 
+namespace
+{
+// A part made ready for its members' search: its long triangles (a frame's
+// side drawn as one polygon fanned across its members) bisected, so that each
+// face lies in one member; `parent` gives each face's face of `given`, and
+// `box` is given's box. Returns the members' depth: about the part's
+// thickness, its box's depth for a flat frame, its voted thickness for one
+// that is not.
+double refineForMembers(const Part& given, OrientedBox& box, Part& refined, std::vector<int>& parent)
+{
+  box = given.faces.rows() > 0 ? fitOrientedBox(given.vertices, OrientedBoxOptions()) : OrientedBox();
+  const double depth = given.thickness > 0.0 ? std::min(box.extent[2], 2.0 * given.thickness) : box.extent[2];
+  refined = Part();
+  refined.thickness = given.thickness;
+  refined.vertices = given.vertices;
+  refined.faces = given.faces;
+  parent.clear();
+  // A flat part whose plan fills its hull (a board, a lone triangle) has
+  // no members to cut its faces at.
+  const bool oneMember = given.faces.rows() > 0 && box.extent[2] <= 0.35 * box.extent[1] && convexPlan(given, box);
+  if (given.faces.rows() > 0 && !oneMember)
+  {
+    bisectLongTriangles(refined.vertices, refined.faces, std::max(2.0 * depth, box.extent[0] / 64.0), 200000, &parent);
+  }
+  return depth;
+}
+
+// The members of `given` (named after it, ".1", ".2", ...), each made of its
+// group of faces of `refined` (the given part, its faces perhaps cut), whose
+// box is `box`.
+std::vector<Part> memberParts(const Part& given, const Part& refined, const OrientedBox& box,
+  std::vector<std::vector<int>> groups)
+{
+  // Faces of no area (a stray, collapsed triangle) are no surface of any
+  // member; left in, one would stretch its member's box to wherever it is.
+  const double negligible = 1e-12 * box.extent.squaredNorm();
+  for (auto& group : groups)
+  {
+    group.erase(std::remove_if(group.begin(), group.end(),
+                  [&](int f) { return triangleArea(refined.vertices, refined.faces, f) <= negligible; }),
+      group.end());
+  }
+  groups.erase(std::remove_if(groups.begin(), groups.end(), [](const std::vector<int>& g) { return g.empty(); }), groups.end());
+  std::vector<Part> out;
+  for (std::size_t m = 0; m < groups.size(); ++m)
+  {
+    Part member;
+    member.name = groups.size() == 1 ? given.name : given.name + "." + std::to_string(m + 1);
+    member.material = given.material;
+    member.materialConfidence = given.materialConfidence;
+    std::map<int, int> vertexOf;
+    member.faces.resize(static_cast<Eigen::Index>(groups[m].size()), 3);
+    for (std::size_t f = 0; f < groups[m].size(); ++f)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const int v = refined.faces(groups[m][f], c);
+        member.faces(static_cast<Eigen::Index>(f), c) =
+          vertexOf.emplace(v, static_cast<int>(vertexOf.size())).first->second;
+      }
+    }
+    member.vertices.resize(static_cast<Eigen::Index>(vertexOf.size()), 3);
+    for (const auto& [v, id] : vertexOf)
+    {
+      member.vertices.row(id) = refined.vertices.row(v);
+    }
+    out.push_back(std::move(member));
+  }
+  return out;
+}
+} // namespace
+
+std::vector<Part> transferredMembers(const Part& from, const std::vector<Part>& fromMembers, const Part& to,
+  double modelScale)
+{
+  Eigen::Matrix3d map;
+  if (fromMembers.empty() || !congruenceMap(from, to, modelScale, PartAnalysisOptions(), map))
+  {
+    return {};
+  }
+  if (fromMembers.size() == 1)
+  {
+    return { to };
+  }
+  OrientedBox box;
+  Part refined;
+  std::vector<int> parent;
+  refineForMembers(to, box, refined, parent);
+  std::vector<MeshIndex> indices;
+  for (const Part& member : fromMembers)
+  {
+    indices.emplace_back(member.vertices, member.faces);
+  }
+  std::vector<std::vector<int>> groups(fromMembers.size());
+  // The map takes from's box onto to's about their centres; its inverse is its transpose.
+  auto there = [&](const Eigen::Vector3d& p) { return Eigen::Vector3d(from.box.center + map.transpose() * (p - to.box.center)); };
+  for (Eigen::Index f = 0; f < refined.faces.rows(); ++f)
+  {
+    // The face's centre and corners: a face where two members meet (the
+    // side of a post under a foot's end) lies on both at its centre, and on
+    // its own member at every corner.
+    std::array<Eigen::Vector3d, 4> points;
+    points[3] = Eigen::Vector3d::Zero();
+    for (int k = 0; k < 3; ++k)
+    {
+      points[static_cast<std::size_t>(k)] = there(refined.vertices.row(refined.faces(f, k)).transpose());
+      points[3] += points[static_cast<std::size_t>(k)] / 3.0;
+    }
+    std::size_t nearest = 0;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t m = 0; m < indices.size(); ++m)
+    {
+      double d = 0.0;
+      for (const Eigen::Vector3d& p : points)
+      {
+        d += indices[m].squaredDistance(p);
+      }
+      if (d < best)
+      {
+        best = d;
+        nearest = m;
+      }
+    }
+    groups[nearest].push_back(static_cast<int>(f));
+  }
+  return memberParts(to, refined, box, groups);
+}
+
 int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings)
 {
   // Each part on its own (in parallel): its members, or itself, and what
@@ -898,22 +1027,10 @@ int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings)
     // members) are bisected first, so that each face lies in one member.
     // A face whose pieces all go to one member stays whole.
     const Part& given = model.parts[i];
-    // Members are about as thick as the part: its box's depth for a flat
-    // frame, its voted thickness for one that is not.
-    const OrientedBox box = given.faces.rows() > 0 ? fitOrientedBox(given.vertices, OrientedBoxOptions()) : OrientedBox();
-    const double depth = given.thickness > 0.0 ? std::min(box.extent[2], 2.0 * given.thickness) : box.extent[2];
+    OrientedBox box;
     Part refined;
-    refined.thickness = given.thickness;
-    refined.vertices = given.vertices;
-    refined.faces = given.faces;
     std::vector<int> parent;
-    // A flat part whose plan fills its hull (a board, a lone triangle) has
-    // no members to cut its faces at.
-    const bool oneMember = given.faces.rows() > 0 && box.extent[2] <= 0.35 * box.extent[1] && convexPlan(given, box);
-    if (given.faces.rows() > 0 && !oneMember)
-    {
-      bisectLongTriangles(refined.vertices, refined.faces, std::max(2.0 * depth, box.extent[0] / 64.0), 200000, &parent);
-    }
+    const double depth = refineForMembers(given, box, refined, parent);
     auto groups = partMembers(refined, true);
     bool dropped = false; // a stray sheet was left out
     // A member without depth (a cap or face of the mesh, far thinner than
@@ -1034,42 +1151,69 @@ int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings)
       return;
     }
     wasSplit[i] = 1; // (or only cleared of a stray sheet: one member, the part's name)
-    // Faces of no area (a stray, collapsed triangle) are no surface of any
-    // member; left in, one would stretch its member's box to wherever it is.
-    const double negligible = 1e-12 * box.extent.squaredNorm();
-    for (auto& group : groups)
-    {
-      group.erase(std::remove_if(group.begin(), group.end(),
-                    [&](int f) { return triangleArea(refined.vertices, refined.faces, f) <= negligible; }),
-        group.end());
-    }
-    groups.erase(std::remove_if(groups.begin(), groups.end(), [](const std::vector<int>& g) { return g.empty(); }), groups.end());
-    for (std::size_t m = 0; m < groups.size(); ++m)
-    {
-      Part member;
-      member.name = groups.size() == 1 ? given.name : given.name + "." + std::to_string(m + 1);
-      member.material = given.material;
-      member.materialConfidence = given.materialConfidence;
-      std::map<int, int> vertexOf;
-      member.faces.resize(static_cast<Eigen::Index>(groups[m].size()), 3);
-      for (std::size_t f = 0; f < groups[m].size(); ++f)
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          const int v = refined.faces(groups[m][f], c);
-          member.faces(static_cast<Eigen::Index>(f), c) =
-            vertexOf.emplace(v, static_cast<int>(vertexOf.size())).first->second;
-        }
-      }
-      member.vertices.resize(static_cast<Eigen::Index>(vertexOf.size()), 3);
-      for (const auto& [v, id] : vertexOf)
-      {
-        member.vertices.row(id) = refined.vertices.row(v);
-      }
-      out.push_back(std::move(member));
-    }
+    out = memberParts(given, refined, box, groups);
   };
   parallelFor(static_cast<int>(count), [&](int i) { one(static_cast<std::size_t>(i)); }, ProgressRange(ProgressCallback()));
+  // Congruent parts (four legs, two side frames) are made alike: where their
+  // searches split them differently (the samples of a plan fall differently
+  // on a mirrored part), each takes the members of one of them, the split
+  // most of the class share (the fewer members where as many share each),
+  // carried over by the map of their congruence: a face goes to the member
+  // nearest it there.
+  if (!model.repetitions.empty() && model.analysed)
+  {
+    DisjointSets classes(count);
+    for (const auto& r : model.repetitions)
+    {
+      classes.unite(r[0], r[1]);
+    }
+    std::map<int, std::vector<std::size_t>> byClass;
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      byClass[classes.find(static_cast<int>(i))].push_back(i);
+    }
+    std::vector<std::pair<std::size_t, std::size_t>> transfers; // (from, to)
+    for (const auto& [root, members] : byClass)
+    {
+      std::map<std::size_t, int> share; // member count -> parts with it
+      for (std::size_t i : members)
+      {
+        ++share[pieces[i].size()];
+      }
+      if (share.size() < 2)
+      {
+        continue;
+      }
+      std::size_t chosen = share.begin()->first;
+      for (const auto& [size, parts] : share)
+      {
+        chosen = parts > share[chosen] ? size : chosen;
+      }
+      const auto from = *std::find_if(members.begin(), members.end(), [&](std::size_t i) { return pieces[i].size() == chosen; });
+      for (std::size_t i : members)
+      {
+        if (pieces[i].size() != chosen)
+        {
+          transfers.emplace_back(from, i);
+        }
+      }
+    }
+    parallelFor(
+      static_cast<int>(transfers.size()),
+      [&](int t)
+      {
+        const auto [from, to] = transfers[static_cast<std::size_t>(t)];
+        std::vector<Part> members = transferredMembers(model.parts[from], pieces[from], model.parts[to], model.scale);
+        if (members.empty())
+        {
+          return; // congruent as a whole, not under one map: left as it was split
+        }
+        pieces[to] = std::move(members);
+        wasSplit[to] = pieces[to].size() >= 2 ? 1 : 0;
+        said[to].clear();
+      },
+      ProgressRange(ProgressCallback()));
+  }
   std::vector<Part> parts;
   origin.clear();
   int split = 0;
@@ -2001,7 +2145,12 @@ Status reformParts(Model& model,
   // all the solves, not each solve's (five solves of 15% each shrank a side
   // rail to half its length).
   std::vector<double> stretched(static_cast<std::size_t>(n), 1.0);
-  for (int solve = 0; solve < std::max(1, options.restoreIterations) && !pairs.empty(); ++solve)
+  // A part none of whose contacts comes within half the analysis's contact
+  // distance after the solves asked for would be left touching nothing: the
+  // solves go on (up to three times as many) while there is one.
+  const int solves = std::max(1, options.restoreIterations);
+  const double holding = 0.5 * options.analysis.contactDistanceFraction * model.scale;
+  for (int solve = 0; solve < 3 * solves && !pairs.empty(); ++solve)
   {
     std::vector<MeshIndex> indices;
     indices.reserve(static_cast<std::size_t>(n));
@@ -2020,6 +2169,23 @@ Status reformParts(Model& model,
     if (gap <= tolerance && solve > 0)
     {
       break;
+    }
+    if (solve >= solves)
+    {
+      std::vector<char> held(static_cast<std::size_t>(n), 0), met(static_cast<std::size_t>(n), 0);
+      for (std::size_t c = 0; c < pairs.size(); ++c)
+      {
+        const char closed = (feet[c][0] - feet[c][1]).norm() <= holding ? 1 : 0;
+        for (int p : pairs[c])
+        {
+          met[static_cast<std::size_t>(p)] = 1;
+          held[static_cast<std::size_t>(p)] |= closed;
+        }
+      }
+      if (held == met)
+      {
+        break;
+      }
     }
     Eigen::MatrixX3d translations;
     Eigen::VectorXd stretches = Eigen::VectorXd::Zero(n);
@@ -2131,7 +2297,7 @@ Status reformParts(Model& model,
     {
       points[c] = 0.5 * (feet[c][0] + feet[c][1]);
     }
-    if (!range.report(0.6 + 0.2 * (solve + 1) / std::max(1, options.restoreIterations)))
+    if (!range.report(0.6 + 0.2 * std::min(1.0, (solve + 1.0) / solves)))
     {
       return Status::aborted();
     }

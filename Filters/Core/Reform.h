@@ -128,7 +128,9 @@ struct ReformOptions
   BeliefPropagationOptions propagation;
   // Least-squares solves of equ:contact, each with the foot points recomputed;
   // stops early once every contact gap is below `contactTolerance` (a fraction
-  // of ModelScale).
+  // of ModelScale). Beyond the paper, while a part has no contact within half
+  // the analysis's contact distance after them (it would be left touching
+  // nothing), up to twice as many more.
   int restoreIterations = 5;
   double contactTolerance = 0.002;
   // Beyond the paper, whose foot points are the two parts' points nearest
@@ -203,6 +205,18 @@ std::vector<std::vector<int>> partMembers(const Part& part, bool frames = true);
 // far from every member of its part (a label, a stray sheet) is left out,
 // and said; without, it becomes a member of its own.
 int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings = nullptr);
+
+// The members of analysed part `to`, congruent to analysed part `from`
+// (congruenceMap, in a model of ModelScale `modelScale`), as `from` is split
+// into `fromMembers`: each face of `to` (its long triangles cut first, as for
+// the members' search) goes to the member of `from` nearest it under the map,
+// so that member k of both is the same piece; `to` whole where `from` is one
+// member. Empty where the two are not congruent under one map. splitMembers
+// makes congruent parts alike with it.
+std::vector<Part> transferredMembers(const Part& from,
+  const std::vector<Part>& fromMembers,
+  const Part& to,
+  double modelScale);
 
 // Places `replacement` (a database part, in database units) on `original`
 // (model units) by `options.fit`, for the target material; `databaseScale` is

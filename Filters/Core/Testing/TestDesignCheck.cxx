@@ -737,6 +737,55 @@ TEST(Members, PiecesOfOnePart)
   EXPECT_EQ(origin, (std::vector<int>{ 0, 0, 1 }));
 }
 
+TEST(Members, ACongruentPartTakesTheMembersOfItsTwin)
+{
+  // An L of a post (40 x 40 x 600 mm) and a foot (300 x 40 x 40 mm) in one
+  // mesh, split into its two bars; its twins: the L turned a quarter about
+  // the vertical and moved aside, and its mirror image, turned and moved.
+  const TriangleMesh post = transformed(subdivided(makeBox(Eigen::Vector3d(0.04, 0.04, 0.6)), 2),
+    Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, 0.3)));
+  const TriangleMesh foot = transformed(subdivided(makeBox(Eigen::Vector3d(0.3, 0.04, 0.04)), 2),
+    Eigen::Affine3d(Eigen::Translation3d(0.17, 0.0, 0.02)));
+  const Eigen::Affine3d turned(Eigen::Translation3d(1.0, 0.5, 0.0) *
+    Eigen::AngleAxisd(3.14159265358979 / 2.0, Eigen::Vector3d::UnitZ()));
+  const Eigen::Affine3d mirrored = Eigen::Translation3d(-1.0, 0.8, 0.0) *
+    Eigen::AngleAxisd(3.14159265358979 / 2.0, Eigen::Vector3d::UnitZ()) * Eigen::Scaling(-1.0, 1.0, 1.0);
+  TriangleMesh image = transformed(merged(post, foot), mirrored);
+  image.faces.col(1).swap(image.faces.col(2)); // a mirror turns the faces inside out
+  Model model;
+  model.parts = { testing::makePart("left", merged(post, foot)),
+    testing::makePart("turned", transformed(merged(post, foot), turned)), testing::makePart("image", image) };
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(model, PartAnalysisOptions(), warnings));
+  ASSERT_EQ(model.repetitions.size(), 3u); // one class of three, the image too
+  const std::vector<Part> bars{ testing::makePart("left.1", post), testing::makePart("left.2", foot) };
+  for (int twin : { 1, 2 })
+  {
+    const Part& part = model.parts[static_cast<std::size_t>(twin)];
+    const std::vector<Part> members = transferredMembers(model.parts[0], bars, part, model.scale);
+    ASSERT_EQ(members.size(), 2u) << part.name;
+    EXPECT_EQ(members[0].name, part.name + ".1");
+    EXPECT_EQ(members[1].name, part.name + ".2");
+    // Member k is the twin of bar k: its box is the bar's, moved as the part was.
+    for (std::size_t k = 0; k < 2; ++k)
+    {
+      const AlignedBox expected = boundingBox(transformed(k == 0 ? post : foot, twin == 1 ? turned : mirrored).vertices);
+      const AlignedBox got = boundingBox(members[k].vertices);
+      EXPECT_NEAR((got.min - expected.min).norm(), 0.0, 1e-9) << part.name << " " << k;
+      EXPECT_NEAR((got.max - expected.max).norm(), 0.0, 1e-9) << part.name << " " << k;
+    }
+    // Every face of the twin is in one of them.
+    EXPECT_GE(members[0].faces.rows() + members[1].faces.rows(), part.faces.rows());
+  }
+  // A part of one member gives its twin whole; a part of another shape, nothing.
+  EXPECT_EQ(transferredMembers(model.parts[0], { model.parts[0] }, model.parts[1], model.scale).size(), 1u);
+  Model other;
+  other.parts = { testing::makePart("left", merged(post, foot)),
+    testing::makePart("bar", transformed(post, Eigen::Affine3d(Eigen::Translation3d(1.0, 0.0, 0.0)))) };
+  ASSERT_TRUE(analyzeModel(other, PartAnalysisOptions(), warnings));
+  EXPECT_TRUE(transferredMembers(other.parts[0], bars, other.parts[1], other.scale).empty());
+}
+
 TEST(Members, AStraySheetOfNoThicknessIsNoMember)
 {
   // A leg whose mesh also holds a square of no thickness half a metre away
