@@ -211,8 +211,10 @@ int splitMembers(Model& model, std::vector<int>& origin, Warnings* warnings = nu
 // into `fromMembers`: each face of `to` (its long triangles cut first, as for
 // the members' search) goes to the member of `from` nearest it under the map,
 // so that member k of both is the same piece; `to` whole where `from` is one
-// member. Empty where the two are not congruent under one map. splitMembers
-// makes congruent parts alike with it.
+// member. Empty where the two are not congruent under one map of the
+// repetition test at its default tolerances (PartAnalysisOptions); a model
+// analysed with looser ones may have twins this leaves as they were split.
+// splitMembers makes congruent parts alike with it.
 std::vector<Part> transferredMembers(const Part& from,
   const std::vector<Part>& fromMembers,
   const Part& to,
