@@ -26,6 +26,7 @@ int vtkMesh2FabAngleOptimization::RequestData(vtkInformation* vtkNotUsed(request
   this->InfeasibleBefore = this->InfeasibleAfter = this->AssignmentsSolved = 0;
   this->Truncated = false;
   this->Undone = false;
+  this->UndoneDetached = false;
   this->SawnContacts = this->SawnParts = 0;
   this->Retried = this->RetryKept = false;
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
@@ -62,6 +63,7 @@ int vtkMesh2FabAngleOptimization::RequestData(vtkInformation* vtkNotUsed(request
   options.feasibleMargin = this->FeasibleMargin;
   options.feasibleGainOnly = this->FeasibleGainOnly;
   options.sawnKinkAngle = this->SawnKinkAngle;
+  options.judgeLaps = this->JudgeLaps;
   options.retryMargin = this->RetryMargin;
   if (this->UpAxis != UP_AUTOMATIC)
   {
@@ -83,6 +85,7 @@ int vtkMesh2FabAngleOptimization::RequestData(vtkInformation* vtkNotUsed(request
   this->AssignmentsSolved = report.assignmentsSolved;
   this->Truncated = report.truncated;
   this->Undone = report.revertedNoGain;
+  this->UndoneDetached = report.revertedDetached;
   this->SawnContacts = report.sawnContacts;
   this->SawnParts = static_cast<int>(report.sawnParts.size());
   this->Retried = report.retried;

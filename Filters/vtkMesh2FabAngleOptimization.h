@@ -128,6 +128,17 @@ public:
   ///@}
   ///@{
   /**
+   * Judge the angle of laps too, as the paper does (default off: two linear
+   * parts that meet along their sides, a slat on a rail, the bars of an X
+   * brace, a post beside a leg, are screwed, bolted or halved together at
+   * any angle, so their angle is feasible and free in the solve).
+   */
+  vtkSetMacro(JudgeLaps, bool);
+  vtkGetMacro(JudgeLaps, bool);
+  vtkBooleanMacro(JudgeLaps, bool);
+  ///@}
+  ///@{
+  /**
    * Where contacts are left infeasible, run again asking them this many
    * degrees inside their ranges, and keep that answer where it leaves fewer
    * infeasible and lifts no foot (default 6; at most FeasibleMargin: off).
@@ -144,6 +155,11 @@ public:
   vtkGetMacro(Truncated, bool);
   /** The solution found was undone, as it made no contact feasible (FeasibleGainOnly). */
   vtkGetMacro(Undone, bool);
+  /**
+   * The solution found was undone, as it left a part touching nothing or
+   * carried one further than half the model's size (a warning names it).
+   */
+  vtkGetMacro(UndoneDetached, bool);
   /** Contacts sawn through (SawnKinkAngle), and the parts they made. */
   vtkGetMacro(SawnContacts, int);
   vtkGetMacro(SawnParts, int);
@@ -169,6 +185,8 @@ protected:
   double FeasibleMargin = 2.0;
   bool FeasibleGainOnly = true;
   double SawnKinkAngle = 20.0;
+  bool JudgeLaps = false;
+  bool UndoneDetached = false;
   double RetryMargin = 6.0;
   int InfeasibleBefore = 0;
   int InfeasibleAfter = 0;

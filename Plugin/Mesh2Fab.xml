@@ -555,6 +555,10 @@
         <DoubleRangeDomain name="range" min="0" max="45"/>
         <Documentation>Wooden bars that meet end to end at an infeasible kink of at most this many degrees, in one plane (a bent back leg split into its members), become one part sawn from one board to their outline (0: off, as in the paper).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="JudgeLaps" command="SetJudgeLaps" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Judge the angle of laps too, as the paper does (off: two bars that meet along their sides, a slat on a rail, the bars of an X brace, a post beside a leg, are screwed, bolted or halved together at any angle, so their angle is feasible and free in the solve).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="RetryMargin" command="SetRetryMargin" number_of_elements="1" default_values="6" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="45"/>
         <Documentation>Where contacts are left infeasible, run the stage again asking them this many degrees inside their ranges, and keep that answer where it leaves fewer infeasible and lifts no foot (at most FeasibleMargin: off).</Documentation>
@@ -575,6 +579,7 @@
         <Property name="FeasibleMargin"/>
         <Property name="FeasibleGainOnly"/>
         <Property name="SawnKinkAngle"/>
+        <Property name="JudgeLaps"/>
         <Property name="RetryMargin"/>
         <Property name="CacheDirectory"/>
       </PropertyGroup>

@@ -562,6 +562,7 @@ int runAnalyze(const CommonOptions& given, Stage stage)
     angles->SetPaperTargets(options.paperAngles);
     angles->SetFeasibleGainOnly(!options.paperAngles);
     angles->SetSawnKinkAngle(options.paperAngles ? 0.0 : options.sawnKinkAngle);
+    angles->SetJudgeLaps(options.paperAngles);
     angles->SetUpAxis(options.up == "x" ? vtkMesh2FabAngleOptimization::UP_PLUS_X
         : options.up == "y"             ? vtkMesh2FabAngleOptimization::UP_PLUS_Y
         : options.up == "z"             ? vtkMesh2FabAngleOptimization::UP_PLUS_Z
@@ -578,9 +579,11 @@ int runAnalyze(const CommonOptions& given, Stage stage)
     summary["threshold"] = options.angleThreshold;
     summary["paper_targets"] = options.paperAngles;
     summary["undone"] = angles->GetUndone();
+    summary["undone_detached"] = angles->GetUndoneDetached();
     summary["sawn_contacts"] = angles->GetSawnContacts();
     summary["sawn_parts"] = angles->GetSawnParts();
     summary["sawn_kink_angle"] = options.paperAngles ? 0.0 : options.sawnKinkAngle;
+    summary["laps_judged"] = options.paperAngles;
     summary["retried"] = angles->GetRetried();
     summary["retry_kept"] = angles->GetRetryKept();
     vtkFieldData* afd = angles->GetOutput()->GetFieldData();
@@ -1170,8 +1173,8 @@ int main(int argc, char* argv[])
   reformCommand->add_flag("--paper-angles",
     options.paperAngles,
     "the paper's angle stage: infeasible angles asked for the nearest feasible bin's centre, the "
-    "others held, the least objective kept even where it makes no contact feasible, and no kink "
-    "sawn through");
+    "others held, the least objective kept even where it makes no contact feasible, no kink "
+    "sawn through, and the angle of laps judged too");
   reformCommand
     ->add_option("--sawn-kink-angle",
       options.sawnKinkAngle,

@@ -152,18 +152,69 @@ std::array<double, 2> feasibleRange(const TrainedDatabase& database,
   return range;
 }
 
-Material contactMaterial(const Model& model, const Contact& contact)
+namespace
+{
+// Whether a point lies at the end face of a linear part's box: no further
+// from the face across its longest axis than from the nearest side face, to a
+// tenth of the part's thickness (a point outside the box counts by how far it
+// lies beyond each face's plane), so that a contact at the edge where the end
+// meets a side (a rail set on a leg's top, flush with its side) is at the end.
+bool atEndFace(const Part& part, const Eigen::Vector3d& point)
+{
+  const OrientedBox& box = part.box;
+  const Eigen::Vector3d local = box.axes.transpose() * (point - box.center);
+  const double end = 0.5 * box.extent[0] - std::abs(local[0]);
+  const double side =
+    std::min(0.5 * box.extent[1] - std::abs(local[1]), 0.5 * box.extent[2] - std::abs(local[2]));
+  return end <= side + 0.1 * box.extent[2];
+}
+} // namespace
+
+// The normal of the side face of a linear part's box nearest a point.
+Eigen::Vector3d nearestSideNormal(const Part& part, const Eigen::Vector3d& point)
+{
+  const OrientedBox& box = part.box;
+  const Eigen::Vector3d local = box.axes.transpose() * (point - box.center);
+  const int k =
+    0.5 * box.extent[1] - std::abs(local[1]) <= 0.5 * box.extent[2] - std::abs(local[2]) ? 1 : 2;
+  return box.axes.col(k);
+}
+
+bool isLapContact(const Model& model, const Contact& contact)
+{
+  const Part& a = model.parts[static_cast<std::size_t>(contact.parts[0])];
+  const Part& b = model.parts[static_cast<std::size_t>(contact.parts[1])];
+  if (a.shapeClass != ShapeClass::Linear || b.shapeClass != ShapeClass::Linear ||
+    atEndFace(a, contact.point) || atEndFace(b, contact.point))
+  {
+    return false;
+  }
+  // Face on face: each side face across the other part's axis (to 15
+  // degrees), the parts in parallel planes, one over the other. Two bars side
+  // by side in one plane at an angle (a brace's side against a leg) touch
+  // along an edge, and their joint is cut to that angle.
+  const double most = std::sin(15.0 * M_PI / 180.0);
+  return std::abs(nearestSideNormal(a, contact.point).dot(b.box.axes.col(0))) <= most &&
+    std::abs(nearestSideNormal(b, contact.point).dot(a.box.axes.col(0))) <= most;
+}
+
+Material contactMaterial(const Model& model, const Contact& contact, bool judgeLaps)
 {
   const Material a = model.parts[static_cast<std::size_t>(contact.parts[0])].material;
   const Material b = model.parts[static_cast<std::size_t>(contact.parts[1])].material;
-  return (a == b && (a == Material::Wood || a == Material::Metal)) ? a : Material::Unknown;
+  if (!(a == b && (a == Material::Wood || a == Material::Metal)))
+  {
+    return Material::Unknown;
+  }
+  return !judgeLaps && isLapContact(model, contact) ? Material::Unknown : a;
 }
 
-void computeFeasibility(Model& model, const TrainedDatabase& database)
+void computeFeasibility(Model& model, const TrainedDatabase& database, bool judgeLaps)
 {
   for (Contact& contact : model.contacts)
   {
-    contact.feasibility = database.feasibility(contactMaterial(model, contact), contact.angle);
+    contact.feasibility =
+      database.feasibility(contactMaterial(model, contact, judgeLaps), contact.angle);
   }
 }
 
@@ -436,6 +487,7 @@ struct ContactInfo
   std::array<double, 2> lambda{ { 0.0, 0.0 } };    // projection of c on the part's segment
   std::array<int, 2> end{ { -1, -1 } };            // 0 or 1: c is at that end; -1: not at an end
   Material material = Material::Unknown;
+  bool lap = false; // a lap left unjudged (AngleOptimizationOptions::judgeLaps off)
   bool infeasible = false;
   double target = notApplicable; // degrees
   std::array<double, 2> range{ { notApplicable, notApplicable } }; // asked for, degrees
@@ -544,7 +596,8 @@ public:
           hasEnd[p][static_cast<std::size_t>(info.end[static_cast<std::size_t>(s)])] = true;
         }
       }
-      info.material = contactMaterial(model, contact);
+      info.material = contactMaterial(model, contact, options.judgeLaps);
+      info.lap = !options.judgeLaps && isLapContact(model, contact);
       info.target =
         targetAngle(database, info.material, contact.angle, options.feasibilityThreshold);
       info.infeasible = !std::isnan(contact.angle) && (info.segment[0] || info.segment[1]) &&
@@ -1023,8 +1076,9 @@ public:
           }
         }
       }
-      // The angle term, for every kept contact between two segments.
-      if (info.segment[0] && info.segment[1] && !std::isnan(contact.angle))
+      // The angle term, for every kept contact between two segments but a
+      // lap, which holds at any angle.
+      if (info.segment[0] && info.segment[1] && !std::isnan(contact.angle) && !info.lap)
       {
         auto* cost = new ceres::AutoDiffCostFunction<AngleCost, 1, 3, 3, 3, 3>(
           new AngleCost{ info.range[0] * M_PI / 180.0, info.range[1] * M_PI / 180.0 });
@@ -1462,6 +1516,59 @@ private:
   std::vector<std::vector<Choice>> Choices;
   std::vector<int> Representative;
 };
+
+// What is wrong with the parts of `after` (the model `before`, its parts
+// moved and analysed again), or empty: a part that touched another part or
+// stood on the ground and now does neither, or a part carried further than
+// half the model's size.
+std::string detachedPart(const Model& before,
+  const Model& after,
+  const Eigen::Vector3d& up,
+  const AngleOptimizationOptions& options)
+{
+  const double tolerance = options.analysis.contactDistanceFraction * before.scale;
+  auto held = [&](const Model& m)
+  {
+    std::vector<bool> touching(m.parts.size(), false);
+    double ground = std::numeric_limits<double>::infinity();
+    std::vector<double> lowest(m.parts.size(), std::numeric_limits<double>::infinity());
+    for (std::size_t p = 0; p < m.parts.size(); ++p)
+    {
+      if (m.parts[p].vertices.rows() > 0)
+      {
+        lowest[p] = (m.parts[p].vertices * up).minCoeff();
+      }
+      ground = std::min(ground, lowest[p]);
+    }
+    for (const Contact& contact : m.contacts)
+    {
+      for (int p : contact.parts)
+      {
+        touching[static_cast<std::size_t>(p)] = true;
+      }
+    }
+    for (std::size_t p = 0; p < m.parts.size(); ++p)
+    {
+      touching[p] = touching[p] || lowest[p] - ground <= tolerance;
+    }
+    return touching;
+  };
+  const std::vector<bool> was = held(before), is = held(after);
+  for (std::size_t p = 0; p < before.parts.size() && p < after.parts.size(); ++p)
+  {
+    const Part& part = after.parts[p];
+    if (was[p] && !is[p])
+    {
+      return "left '" + part.name + "' touching nothing";
+    }
+    if (part.vertices.rows() == before.parts[p].vertices.rows() && part.vertices.rows() > 0 &&
+      (part.vertices - before.parts[p].vertices).rowwise().norm().maxCoeff() > 0.5 * before.scale)
+    {
+      return "carried '" + part.name + "' further than half the model's size";
+    }
+  }
+  return std::string();
+}
 
 std::array<int, 2> pairKey(const Contact& contact)
 {
@@ -1924,7 +2031,7 @@ Status optimizeAnglesOnce(Model& model,
     int count = 0;
     for (const Contact& contact : m.contacts)
     {
-      count += database.feasibility(contactMaterial(m, contact), contact.angle) <
+      count += database.feasibility(contactMaterial(m, contact, options.judgeLaps), contact.angle) <
           options.feasibilityThreshold
         ? 1
         : 0;
@@ -2178,7 +2285,8 @@ Status optimizeAnglesOnce(Model& model,
       if (!std::isnan(contact.angle))
       {
         const double target = targetAngle(
-          database, contactMaterial(model, contact), contact.angle, options.feasibilityThreshold);
+          database, contactMaterial(model, contact, options.judgeLaps), contact.angle,
+          options.feasibilityThreshold);
         before += std::pow((contact.angle - target) * M_PI / 180.0, 2);
       }
     }
@@ -2237,17 +2345,27 @@ Status optimizeAnglesOnce(Model& model,
       model = before;
       return status;
     }
+    // A result that leaves a part touching nothing, neither another part
+    // nor the ground, where it touched something, or that carries a part
+    // further than half the model's size, is no answer (the solve's
+    // penalties gave way): the model stays as it was, with a warning.
+    const std::string detached = detachedPart(before, model, up, options);
+    if (!detached.empty())
+    {
+      warnings.push_back("angle optimization: its answer was undone, as it " + detached);
+      report.revertedDetached = true;
+    }
     // With feasibleGainOnly, a result that leaves no fewer contacts
     // infeasible, found anew, than there were (after sawing) is not kept:
     // the model stays as it was.
-    if (options.feasibleGainOnly && infeasibleIn(model) >= infeasibleSawn)
+    if (!detached.empty() || (options.feasibleGainOnly && infeasibleIn(model) >= infeasibleSawn))
     {
       model = before;
       report.movedParts.clear();
       std::fill(report.relaxations.begin(), report.relaxations.end(), AngleRelaxation::Keep);
       std::fill(report.movers.begin(), report.movers.end(), -1);
       report.objective = report.objectiveBefore;
-      report.revertedNoGain = true;
+      report.revertedNoGain = detached.empty();
     }
   }
 
@@ -2307,7 +2425,7 @@ Status optimizeAnglesOnce(Model& model,
     old.emplace(pairKey(now(contact)), &contact);
   }
   std::set<std::array<int, 2>> found;
-  computeFeasibility(model, database);
+  computeFeasibility(model, database, options.judgeLaps);
   for (Contact& contact : model.contacts)
   {
     const auto key = pairKey(contact);

@@ -148,6 +148,12 @@ struct AngleOptimizationOptions
   // They lie in one plane where the box of them all is at most this many
   // times as deep as the deepest of them.
   double sawnDepthFactor = 1.25;
+  // Beyond the paper, whose histogram judges the angle of every contact
+  // between linear parts: a lap (isLapContact: parts that meet along their
+  // sides, a slat on a rail, the bars of an X brace, a post beside a leg) is
+  // feasible at any angle, is no target of the solve and keeps no angle term
+  // in it. On: every contact is judged, as in the paper.
+  bool judgeLaps = false;
 
   // Assignments solved at most per group of interacting contacts. A group of
   // no more is enumerated whole (the paper's search); a larger one is
@@ -198,6 +204,10 @@ struct AngleOptimizationReport
   int brokenContacts = 0;
   int newContacts = 0;
   bool revertedNoGain = false; // the solution was undone (feasibleGainOnly)
+  // The solution was undone because it left a part touching nothing, or
+  // carried one further than half the model's size (the solve's penalties
+  // gave way); a warning says which part.
+  bool revertedDetached = false;
   bool retried = false;         // run again with retryMargin
   bool retryKept = false;       // and that answer kept
   // Contacts sawn through (sawnKinkAngle): their parts became one, before
@@ -236,12 +246,28 @@ std::array<double, 2> feasibleRange(const TrainedDatabase& database,
   double threshold,
   double margin);
 
-// The material whose histogram judges a contact: that of both parts when they
-// agree (wood or metal), Unknown otherwise (mixed contacts are not judged).
-Material contactMaterial(const Model& model, const Contact& contact);
+// Whether a contact between two linear parts is a lap: it lies on the sides
+// of both, within neither's end face (the face of its OBB across its longest
+// axis, where a rail butts against a leg), and face on face: the side face of
+// each that the contact is nearest lies across the other's axis, to 15
+// degrees, so that the two lie in parallel planes, one over the other. A slat
+// lying on a rail, the bars of an X brace where they cross and a post bolted
+// over a leg's face meet so; such parts are screwed, bolted or halved
+// together at whatever angle lies between them, in the plane where they
+// meet. The joints whose angle a joiner has to cut (a rail's end in a leg, a
+// tenon, a dowelled butt, a mitre, a brace's side against a leg in one plane)
+// are no laps. A contact with a part of another shape class is no lap.
+bool isLapContact(const Model& model, const Contact& contact);
 
-// Fills every contact's feasibility from the histograms.
-void computeFeasibility(Model& model, const TrainedDatabase& database);
+// The material whose histogram judges a contact: that of both parts when they
+// agree (wood or metal), Unknown otherwise (mixed contacts are not judged),
+// and Unknown for a lap (isLapContact) unless `judgeLaps` (the paper's
+// histogram judges every contact between linear parts).
+Material contactMaterial(const Model& model, const Contact& contact, bool judgeLaps);
+
+// Fills every contact's feasibility from the histograms (laps as
+// contactMaterial says).
+void computeFeasibility(Model& model, const TrainedDatabase& database, bool judgeLaps);
 
 // The up direction of a model that does not say: of the six axis directions,
 // the one below which the most parts stand on small feet (ends touching the

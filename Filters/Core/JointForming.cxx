@@ -829,6 +829,22 @@ double stockDowelDiameter(double diameter, double thickness, double millimetresP
   return best > 0.0 ? best / millimetresPerUnit : 0.0;
 }
 
+// The longest fastener of a kind one buys for furniture, in millimetres:
+// wood screws to 120 (6 x 120), bolts to 200 (M8 x 200, through a leg and a
+// rail), blind rivets to 30.
+double fastenerLength(JointKind kind)
+{
+  switch (kind)
+  {
+    case JointKind::Screw:
+      return 120.0;
+    case JointKind::Bolt:
+      return 200.0;
+    default:
+      return 30.0;
+  }
+}
+
 // Loops (or open chains) where the plane (point, normal) cuts a part's
 // triangles.
 std::vector<std::vector<Eigen::Vector3d>> sectionChains(const Part& part,
@@ -2501,13 +2517,22 @@ Status formJoints(Model& model,
         double faceSize = 0.0;
         const Eigen::Vector3d normal = contactFaceNormal(
           faceBox, model.parts[static_cast<std::size_t>(end)], contact.point, faceSize);
-        const double intoEnd = std::min(3.0 * faceSize, 0.5 * sizeAlong(endBox, normal));
         const double radius = std::min(faceSize, endBox.extent[2]) / 6.0;
         // In from the face part's far side: across its wall where it is
         // thinner than its box (a moulded shell's box is as deep as the seat
         // is curved).
         const double wall = model.parts[static_cast<std::size_t>(face)].thickness;
-        const double across = wall > 0.0 ? std::min(faceSize, wall) : faceSize;
+        double across = wall > 0.0 ? std::min(faceSize, wall) : faceSize;
+        // Into the end part by three times the wall it holds or six of its
+        // diameters, whichever is more (the thread's bite), within half the
+        // end part; and no longer than a fastener one can buy
+        // (fastenerLength): the bite gives way to the wall down to a quarter
+        // of that length, and where the wall is thicker than the rest, the
+        // fastener is sunk into a counterbore.
+        const double longest = fastenerLength(kind) / options.millimetresPerUnit;
+        const double intoEnd = std::min({ std::max(3.0 * across, 12.0 * radius),
+          0.5 * sizeAlong(endBox, normal), std::max(longest - across, 0.25 * longest) });
+        across = std::min(across, longest - intoEnd);
         Eigen::Vector3d entry = contact.point - across * normal;
         Eigen::Vector3d tip = contact.point + intoEnd * normal;
         // The axis runs only where it is inside the two parts: a face part's

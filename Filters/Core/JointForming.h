@@ -36,9 +36,11 @@
 //   loop near the contact (members side by side), a bead along the member
 //   through the contact point, as long as the two parts overlap along it.
 // - bolt, screw, rivet: no cut; a marker, the fastener's axis through the face
-//   part (normal to its face at the contact) into the end part, clipped to
-//   where it runs inside the two parts, and a ring of its diameter where it
-//   enters.
+//   part (normal to its face at the contact) into the end part by up to three
+//   times the face part's wall, no longer than a stock fastener (screws to
+//   120 mm, bolts to 200, rivets to 30; sunk into a counterbore where the face
+//   part is thicker than that leaves), clipped to where it runs inside the
+//   two parts, and a ring of its diameter where it enters.
 // Other types (cam locks, hinges, brackets, finger joints) are counted, not cut.
 //
 // A part whose mesh is not closed, not manifold, self-intersecting or does not

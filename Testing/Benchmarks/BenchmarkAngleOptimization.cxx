@@ -192,9 +192,9 @@ int main(int argc, char* argv[])
   // category and target.
   std::printf("\nOn reformed generated furniture (3 seeds of each category and style, each "
               "reformed to wood and to metal)\n");
-  std::printf("%-9s %-6s %6s %8s %7s %7s %7s %7s\n", "category", "to", "runs", "contacts", "before",
-    "after", "hanging", "paper");
-  int allBefore = 0, allAfter = 0, allRuns = 0, allPaper = 0;
+  std::printf("%-9s %-6s %6s %8s %7s %7s %7s %11s\n", "category", "to", "runs", "contacts", "before",
+    "after", "hanging", "paper b/a");
+  int allBefore = 0, allAfter = 0, allRuns = 0, allPaper = 0, allPaperBefore = 0;
   for (auto category : { FurnitureCategory::Chair,
          FurnitureCategory::Table,
          FurnitureCategory::Bed,
@@ -202,7 +202,7 @@ int main(int argc, char* argv[])
   {
     for (Material target : { Material::Wood, Material::Metal })
     {
-      int before = 0, after = 0, count = 0, contacts = 0, hanging = 0, paper = 0;
+      int before = 0, after = 0, count = 0, contacts = 0, hanging = 0, paper = 0, paperBefore = 0;
       for (auto style : { FurnitureStyle::Wood, FurnitureStyle::Metal, FurnitureStyle::Mixed })
       {
         for (std::uint64_t seed : { 9001u, 9002u, 9003u })
@@ -235,6 +235,7 @@ int main(int argc, char* argv[])
           paperOptions.paperTargets = true;
           paperOptions.feasibleGainOnly = false;
           paperOptions.sawnKinkAngle = 0.0;
+          paperOptions.judgeLaps = true;
           AngleOptimizationReport paperReport;
           if (!optimizeAngles(paperModel, trained, paperOptions, paperReport, quiet))
           {
@@ -282,12 +283,13 @@ int main(int argc, char* argv[])
           before += report.infeasibleBefore;
           after += report.infeasibleAfter;
           paper += paperReport.infeasibleAfter;
+          paperBefore += paperReport.infeasibleBefore;
           hanging += report.rejectedHanging > 0 && report.movedParts.empty() ? 1 : 0;
           contacts += static_cast<int>(model.contacts.size());
           ++count;
         }
       }
-      std::printf("%-9s %-6s %6d %8d %7d %7d %7d %7d\n",
+      std::printf("%-9s %-6s %6d %8d %7d %7d %7d %5d/%-5d\n",
         categoryName(category),
         target == Material::Wood ? "wood" : "metal",
         count,
@@ -295,20 +297,24 @@ int main(int argc, char* argv[])
         before,
         after,
         hanging,
+        paperBefore,
         paper);
       std::fflush(stdout);
       allBefore += before;
       allAfter += after;
       allRuns += count;
       allPaper += paper;
+      allPaperBefore += paperBefore;
     }
   }
   std::printf("all: %d runs, %d infeasible contacts before the stage, %d after (goal: after at "
-              "most a quarter of before), %d after with the paper's targets and choice "
-              "(paper); hanging: runs where every move found left a part hanging\n",
+              "most a quarter of before); the paper's stage (its targets and choice, no kink "
+              "sawn, laps judged): %d before, %d after; hanging: runs where every move found "
+              "left a part hanging\n",
     allRuns,
     allBefore,
     allAfter,
+    allPaperBefore,
     allPaper);
   return EXIT_SUCCESS;
 }

@@ -213,24 +213,53 @@ TEST(AngleOptimization, LeaningPostsAreRaisedJustIntoTheFeasibleRange)
   }
 }
 
-// Where wood is built with parallel contacts only, no move of the leaning
-// chair makes a contact feasible: the stage's best solution only brings
-// angles nearer, and would change the design for nothing. By default it is
-// undone and the chair kept as it was; the paper's choice applies it.
-TEST(AngleOptimization, AMoveThatMakesNoContactFeasibleIsUndone)
+// The leaning chair with posts at 70 degrees through the stage, where wood
+// is built with parallel contacts only: the paper's choice or ours, the legs
+// kept where they stand or free to turn.
+struct ParallelOnlyRun
+{
+  Model before, model;
+  AngleOptimizationReport report;
+  Warnings warnings;
+  bool ok = false;
+};
+
+ParallelOnlyRun runParallelOnly(bool paper, bool fixGrounded)
 {
   TrainedDatabase database = histograms();
   database.angleHistograms[0][17] = 0.0; // wood: parallel contacts only
+  ParallelOnlyRun run;
+  run.model = makeLeaningChair(70.0, Material::Wood);
+  run.before = run.model;
+  AngleOptimizationOptions options;
+  options.feasibleGainOnly = !paper;
+  options.fixGrounded = fixGrounded;
+  run.ok = optimizeAngles(run.model, database, options, run.report, run.warnings).ok();
+  return run;
+}
+
+void expectUnchanged(const Model& model, const Model& before)
+{
+  ASSERT_EQ(model.parts.size(), before.parts.size());
+  for (std::size_t p = 0; p < model.parts.size(); ++p)
+  {
+    EXPECT_TRUE(model.parts[p].vertices.isApprox(before.parts[p].vertices)) << model.parts[p].name;
+  }
+}
+
+// With its legs kept, no move of the posts makes a contact feasible: the
+// stage's best solution only brings angles nearer, and would change the
+// design for nothing. By default it is undone and the chair kept as it was;
+// the paper's choice applies it.
+TEST(AngleOptimization, AMoveThatMakesNoContactFeasibleIsUndone)
+{
   for (const bool paper : { false, true })
   {
-    Model model = makeLeaningChair(70.0, Material::Wood);
-    const Model before = model;
-    AngleOptimizationOptions options;
-    options.feasibleGainOnly = !paper;
-    AngleOptimizationReport report;
-    Warnings warnings;
-    ASSERT_TRUE(optimizeAngles(model, database, options, report, warnings).ok());
+    const ParallelOnlyRun run = runParallelOnly(paper, true);
+    ASSERT_TRUE(run.ok);
+    const AngleOptimizationReport& report = run.report;
     EXPECT_EQ(report.revertedNoGain, !paper);
+    EXPECT_FALSE(report.revertedDetached);
     // Asked again further inside (retryMargin), the contacts stay infeasible
     // just as well: the first answer stands.
     EXPECT_TRUE(report.retried);
@@ -244,11 +273,98 @@ TEST(AngleOptimization, AMoveThatMakesNoContactFeasibleIsUndone)
     {
       EXPECT_TRUE(report.movedParts.empty());
       EXPECT_EQ(report.infeasibleAfter, report.infeasibleBefore);
-      EXPECT_TRUE(model.brokenContacts.empty());
-      ASSERT_EQ(model.parts.size(), before.parts.size());
-      for (std::size_t p = 0; p < model.parts.size(); ++p)
+      EXPECT_TRUE(run.model.brokenContacts.empty());
+      expectUnchanged(run.model, run.before);
+    }
+  }
+}
+
+// With the legs free to turn as well, the solve has no answer that holds
+// together: it carries the legs away from the rails. Such an answer is
+// undone whatever the options, with a warning that names the part, and the
+// model is as it was.
+TEST(AngleOptimization, AnAnswerThatLeavesAPartTouchingNothingIsUndone)
+{
+  for (const bool paper : { false, true })
+  {
+    const ParallelOnlyRun run = runParallelOnly(paper, false);
+    ASSERT_TRUE(run.ok);
+    const AngleOptimizationReport& report = run.report;
+    EXPECT_TRUE(report.revertedDetached) << paper;
+    EXPECT_FALSE(report.revertedNoGain) << paper;
+    EXPECT_TRUE(report.movedParts.empty()) << paper;
+    EXPECT_EQ(report.infeasibleAfter, report.infeasibleBefore) << paper;
+    const bool warned = std::any_of(run.warnings.begin(), run.warnings.end(), [](const std::string& w) {
+      return w.find("its answer was undone, as it") != std::string::npos &&
+        w.find("'leg_") != std::string::npos;
+    });
+    EXPECT_TRUE(warned) << paper;
+    expectUnchanged(run.model, run.before);
+  }
+}
+
+Model makeFrameWithDiagonal();
+
+// A trestle: a rail across the tops of two legs, and on it a slat laid at
+// 30 degrees across it, near the rail's end; beside it a second slat whose
+// middle crosses the first's, face on face, at 50 degrees.
+Model makeTrestleWithSlats()
+{
+  Model model;
+  model.parts.push_back(box("left", { 0.04, 0.04, 0.45 }, { -0.3, 0.0, 0.225 }));
+  model.parts.push_back(box("right", { 0.04, 0.04, 0.45 }, { 0.3, 0.0, 0.225 }));
+  model.parts.push_back(box("rail", { 0.64, 0.04, 0.04 }, { 0.0, 0.0, 0.469 }));
+  const auto about = [](double angle)
+  { return Eigen::AngleAxisd(angle * degree, Eigen::Vector3d::UnitZ()).toRotationMatrix(); };
+  model.parts.push_back(box("slat", { 0.4, 0.06, 0.02 }, { 0.28, 0.0, 0.4979 }, about(30.0)));
+  model.parts.push_back(box("cross", { 0.3, 0.05, 0.02 }, { 0.28, 0.0, 0.5178 }, about(-20.0)));
+  return woodenAndAnalysed(std::move(model));
+}
+
+// A lap (two bars face on face: a slat on a rail, an X brace's bars) holds at
+// any angle: it is feasible and nothing moves for it. A rail on a leg's top,
+// a brace whose end meets a frame's corner in the frame's plane, are no
+// laps. With judgeLaps (the paper), the laps' angles are judged.
+TEST(AngleOptimization, ALapHoldsAtAnyAngle)
+{
+  Model model = makeTrestleWithSlats();
+  const int rail = partNamed(model, "rail"), slat = partNamed(model, "slat"),
+            cross = partNamed(model, "cross");
+  for (const auto& [a, b, lap] : std::vector<std::tuple<const char*, const char*, bool>>{
+         { "rail", "slat", true }, { "slat", "cross", true }, { "left", "rail", false },
+         { "right", "rail", false } })
+  {
+    const Contact* contact = contactBetween(model, partNamed(model, a), partNamed(model, b));
+    ASSERT_NE(contact, nullptr) << a << " " << b;
+    EXPECT_EQ(isLapContact(model, *contact), lap) << a << " " << b;
+  }
+  EXPECT_NEAR(contactBetween(model, rail, slat)->angle, 30.0, 1.0);
+  EXPECT_NEAR(contactBetween(model, slat, cross)->angle, 50.0, 1.0);
+  for (const Model& other : { makeFrameWithDiagonal(), makeLeaningChair(70.0, Material::Wood) })
+  {
+    for (const Contact& contact : other.contacts)
+    {
+      EXPECT_FALSE(isLapContact(other, contact))
+        << other.parts[static_cast<std::size_t>(contact.parts[0])].name << " "
+        << other.parts[static_cast<std::size_t>(contact.parts[1])].name;
+    }
+  }
+  for (const bool judge : { false, true })
+  {
+    Model m = model;
+    AngleOptimizationOptions options;
+    options.judgeLaps = judge;
+    AngleOptimizationReport report;
+    Warnings warnings;
+    ASSERT_TRUE(optimizeAngles(m, histograms(), options, report, warnings).ok());
+    EXPECT_EQ(report.infeasibleBefore, judge ? 2 : 0);
+    if (!judge)
+    {
+      EXPECT_TRUE(report.movedParts.empty());
+      EXPECT_EQ(report.infeasibleAfter, 0);
+      for (const Contact& contact : m.contacts)
       {
-        EXPECT_TRUE(model.parts[p].vertices.isApprox(before.parts[p].vertices)) << model.parts[p].name;
+        EXPECT_GE(contact.feasibility, 0.2);
       }
     }
   }

@@ -249,6 +249,17 @@ TEST(JointForming, DowelsAreDrilledIntoBothPartsAndAdded)
   EXPECT_EQ(rows[2].parts.size(), 2u);
 }
 
+// Forms the one fastener of a model of two parts and gives its axis.
+void formFastener(Model& model, JointMarker& axis)
+{
+  JointFormingReport report;
+  Warnings warnings;
+  ASSERT_TRUE(formJoints(model, JointFormingOptions(), report, warnings).ok());
+  ASSERT_EQ(report.markers.size(), 2u); // the axis and the ring
+  axis = report.markers[0];
+  ASSERT_EQ(axis.points.size(), 2u);
+}
+
 TEST(JointForming, AFastenerNearALegsFootCrossesTheLegNotItsLength)
 {
   // A 40 mm steel leg 700 mm tall and a stretcher bolted to its side at its
@@ -261,21 +272,48 @@ TEST(JointForming, AFastenerNearALegsFootCrossesTheLegNotItsLength)
     Model model = joined(boxPart("leg", { 0.0, 0.0, 0.0 }, { 0.04, 0.04, 0.7 }, Material::Metal),
       boxPart("stretcher", { 0.036, 0.01, 0.0 }, { 0.44, 0.03, 0.02 }, Material::Metal),
       type);
-    JointFormingReport report;
-    Warnings warnings;
-    ASSERT_TRUE(formJoints(model, JointFormingOptions(), report, warnings).ok());
-    ASSERT_EQ(report.markers.size(), 2u) << type;
-    const JointMarker& axis = report.markers[0];
-    ASSERT_EQ(axis.points.size(), 2u);
+    JointMarker axis;
+    ASSERT_NO_FATAL_FAILURE(formFastener(model, axis)) << type;
     const Eigen::Vector3d direction = (axis.points[1] - axis.points[0]).normalized();
     EXPECT_NEAR(direction.x(), 1.0, 1e-9) << type;
-    // It enters on the leg's far side and stays within the model's height.
-    EXPECT_NEAR(axis.points[0].x(), 0.0, 4e-3) << type;
+    // A bolt or a screw enters on the leg's far side; a rivet, 30 mm long
+    // at most, is sunk into the leg. Each stays within the model's height.
+    const double length = (axis.points[1] - axis.points[0]).norm();
+    if (std::string(type) == "rivet")
+    {
+      EXPECT_NEAR(length, 0.03, 1e-9);
+      EXPECT_GT(axis.points[1].x(), 0.04 + 1e-3);
+    }
+    else
+    {
+      EXPECT_NEAR(axis.points[0].x(), 0.0, 4e-3) << type;
+      // Through the leg and into the stretcher by three times the leg's 40
+      // mm, the screw within its 120 mm.
+      EXPECT_NEAR(length, std::string(type) == "screw" ? 0.12 : 0.16, 4e-3) << type;
+    }
     for (const Eigen::Vector3d& p : axis.points)
     {
       EXPECT_NEAR(p.z(), 0.01, 0.005) << type;
     }
   }
+}
+
+TEST(JointForming, AFastenerIsNoLongerThanOneCanBuy)
+{
+  // A 40 mm post under a 150 mm block, screwed: the screw is the longest
+  // stock one, 120 mm, sunk into the block and biting 30 mm into the post,
+  // not 450 mm down it (three times the block).
+  Model model = joined(boxPart("block", { -0.1, -0.1, 0.7 }, { 0.1, 0.1, 0.85 }, Material::Wood),
+    boxPart("post", { -0.02, -0.02, 0.0 }, { 0.02, 0.02, 0.7 }, Material::Wood),
+    "screw");
+  JointMarker axis;
+  ASSERT_NO_FATAL_FAILURE(formFastener(model, axis));
+  const double low = std::min(axis.points[0].z(), axis.points[1].z());
+  const double high = std::max(axis.points[0].z(), axis.points[1].z());
+  EXPECT_NEAR(high - low, 0.12, 1e-9);
+  // (at the contact point, which the samples find within 3 mm)
+  EXPECT_NEAR(low, 0.67, 3e-3);
+  EXPECT_NEAR(axis.points[0].x(), 0.0, 3e-3);
 }
 
 TEST(JointForming, AFastenerAxisStaysInsideItsParts)
@@ -289,12 +327,8 @@ TEST(JointForming, AFastenerAxisStaysInsideItsParts)
       Eigen::Translation3d(0.0, 0.0, 0.05) * Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitY())));
   tube.material = Material::Metal;
   Model model = joined(std::move(tube), boxPart("post", { 0.285, -0.015, 0.098 }, { 0.315, 0.015, 0.398 }, Material::Metal), "bolt");
-  JointFormingReport report;
-  Warnings warnings;
-  ASSERT_TRUE(formJoints(model, JointFormingOptions(), report, warnings).ok());
-  ASSERT_EQ(report.markers.size(), 2u);
-  const JointMarker& axis = report.markers[0];
-  ASSERT_EQ(axis.points.size(), 2u);
+  JointMarker axis;
+  ASSERT_NO_FATAL_FAILURE(formFastener(model, axis));
   const Eigen::Vector3d direction = (axis.points[1] - axis.points[0]).normalized();
   EXPECT_GT(std::abs(direction.z()), 0.98); // (across a facet of the 32-sided tube)
   const double low = std::min(axis.points[0].z(), axis.points[1].z());
