@@ -50,6 +50,9 @@ parser.add_argument("--shares", help="with --gate: the share of runs each goal n
                     "shape=0.5,box=0.7,... (goals: shape, box, floor, floating, closed, stock, "
                     "interference, collision, joined, placed, stability); "
                     "the others keep the report's goals")
+parser.add_argument("--angle-ratio", type=float,
+                    help="with --gate: the contacts the angle stage leaves infeasible, over all runs, "
+                    "at most this share of those infeasible before it (the issue's goal: 0.25)")
 parser.add_argument("--strict", action="store_true",
                     help="with --gate: every run must meet every goal (for one model)")
 parser.add_argument("--json", help="write every run's figures to this file")
@@ -201,6 +204,12 @@ for fit in arguments.fit:
         total = [sum(v[0] for v in counts.values()), sum(v[1] for v in counts.values())]
         print("infeasible contact angles, before / after the angle stage: %d / %d (%s)" % (
             total[0], total[1], ", ".join("%s %d/%d" % (k, v[0], v[1]) for k, v in sorted(counts.items()) if v[0])))
+        if arguments.angle_ratio is not None:
+            ok = total[1] <= arguments.angle_ratio * total[0]
+            print("goal angles: after at most %.2f of before: %d <= %.2f %s" % (
+                arguments.angle_ratio, total[1], arguments.angle_ratio * total[0], "met" if ok else "MISSED"))
+            if not ok and arguments.gate and fit == arguments.fit[0]:
+                exit_code = 1
     # The workshop: what is over-size, what tips, how much material is used.
     plans = [(r, r["checks"]["workshop"]) for r in rows if r["checks"] and r["checks"].get("workshop")]
     if plans:

@@ -13,7 +13,9 @@ set_tests_properties(Mesh2Fab.App.CommandLine PROPERTIES LABELS "render" RESOURC
 # subset: 31 of the 32 runs pass every goal: shape, box, floor and feet,
 # floating, closed, stock, no pair overlapping by more than 0.5%, no joints
 # colliding, every contact joined; APPLARO_3's chair to wood leaves its box
-# by 13%), so that a change that loses designs fails. The
+# by 13%), so that a change that loses designs fails; and the angle stage
+# leaving at most a quarter of the contacts it finds infeasible (8 before
+# and 1 after over the subset; 13 and 4, which fails, with laps judged). The
 # report's own goals (hd95 and box in 90% of runs, the rest in all) are not
 # all met yet; the whole report over all models is
 # the script's, not the suite's.
@@ -25,6 +27,7 @@ add_test(NAME Mesh2Fab.Quality.RealModels
   COMMAND /usr/bin/python3 "${CMAKE_SOURCE_DIR}/Scripts/quality_report.py" "${mesh2fab_shared_data}"
     --mesh2fab "$<TARGET_FILE:mesh2fab>" --fit design --gate --skip-missing --jobs 2
     --shares shape=0.96,box=0.96,floor=0.96,floating=0.96,closed=0.96,stock=0.96,interference=0.96,collision=0.96,joined=0.96
+    --angle-ratio 0.25
     --models Chair/stefan Chair/skogsta_2 Chair/norraker Chair/sigurd Chair/applaro_3 Table/jokkmokk Table/lack
       Table/bjorkudden Table/nesna Desk/fredrik Desk/alex Shelf/laiva Bench/sjalland Misc/satsumas
       Chair/stig Chair/glenn)
