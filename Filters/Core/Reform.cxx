@@ -262,14 +262,23 @@ struct FitTarget
   // A flat original's outline, where it is not its box's rectangle.
   Outline outline;
   ShapeClass shapeClass = ShapeClass::Other; // the original's
+  // A flat original that lies level (a seat, a top, a shelf; the model's up
+  // known): the span a sheet replacing it carries a load across, its box's
+  // shorter side in the plane (model units); 0 otherwise.
+  double loadSpan = 0.0;
 };
 
-FitTarget fitTarget(const Part& original, const ReformOptions& options)
+FitTarget fitTarget(const Part& original, const ReformOptions& options, const Eigen::Vector3d& up)
 {
   FitTarget fit;
   fit.shapeClass = original.shapeClass;
   OrientedBox& to = fit.to;
   to = skewOrientedBox(original);
+  if (up.squaredNorm() > 0.0 && to.extent[2] <= thinSection * to.extent[1] &&
+    std::abs(to.axes.col(2).dot(up.normalized())) >= std::cos(30.0 * M_PI / 180.0))
+  {
+    fit.loadSpan = to.extent[1];
+  }
   const bool round = options.fit == ReformFit::Design && to.extent[1] > 0.9 * to.extent[0];
   const bool flat = options.fit == ReformFit::Design && options.cutOutlines &&
     to.extent[2] <= thinSection * to.extent[1];
@@ -493,6 +502,18 @@ bool placeOn(const Part& replacement,
     stock.nearest(target, rt, bar ? rw : (bent ? rt : w * toMm), nt, nw);
     t = nt / toMm;
     w = bent ? w : nw / toMm;
+    // A level sheet of metal in place of a board carries its load across
+    // its span: it is at least as thick as sheetForSpan asks (a database
+    // sheet's 1.2 mm sags 40 mm under a sitter across a 450 mm seat).
+    if (target == Material::Metal && !bar && !bent && fit.loadSpan > 0.0)
+    {
+      const double need = sheetForSpan(fit.loadSpan * toMm);
+      if (t * toMm < need)
+      {
+        stock.nearest(target, need, w * toMm, nt, nw);
+        t = nt / toMm;
+      }
+    }
   }
   // A bulky original is filled at its own section where some stock form has
   // it (a glued-up block, plate, a large hollow section), else at the
@@ -702,10 +723,11 @@ bool placeReplacement(const Part& replacement,
   double millimetresPerUnit,
   Eigen::MatrixX3d& vertices,
   Eigen::MatrixX3i& faces,
-  double* fitDistance)
+  double* fitDistance,
+  const Eigen::Vector3d& up)
 {
   return placeOn(replacement,
-    fitTarget(original, options),
+    fitTarget(original, options, up),
     target,
     databaseScale,
     modelScale,
@@ -1876,7 +1898,7 @@ Status reformParts(Model& model,
         const Part& original = model.parts[static_cast<std::size_t>(i)];
         double bestScore = std::numeric_limits<double>::infinity(), firstScore = bestScore;
         int bestLabel = first;
-        const FitTarget fit = fitTarget(original, options); // once for every candidate
+        const FitTarget fit = fitTarget(original, options, model.up); // once for every candidate
         Placement atFirst, atBest;
         for (int l : tried)
         {
@@ -1973,7 +1995,9 @@ Status reformParts(Model& model,
         options,
         report.millimetresPerUnit,
         placement.vertices,
-        placement.faces);
+        placement.faces,
+        nullptr,
+        model.up);
     },
     range.sub(0.58, 0.6),
     options.analysis.threads);

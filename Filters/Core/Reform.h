@@ -226,7 +226,9 @@ std::vector<Part> transferredMembers(const Part& from,
 // Returns the placed vertices and faces (faces reversed under a reflection)
 // and whether the original's section was kept; `fitDistance`, where given,
 // gets the mean two-way distance of the placed part to the original surface
-// (Design; infinity for Paper).
+// (Design; infinity for Paper). `up` is the model's up direction (zero where
+// unknown): a metal sheet in place of a level board (within 30 degrees) is at
+// least as thick as sheetForSpan asks for its box's shorter side.
 bool placeReplacement(const Part& replacement,
   const Part& original,
   Material target,
@@ -236,7 +238,8 @@ bool placeReplacement(const Part& replacement,
   double millimetresPerUnit,
   Eigen::MatrixX3d& vertices,
   Eigen::MatrixX3i& faces,
-  double* fitDistance = nullptr);
+  double* fitDistance = nullptr,
+  const Eigen::Vector3d& up = Eigen::Vector3d::Zero());
 
 // The first step of reformModel, which needs no database: with the design
 // fitting and member splitting on, the parts of several members (a side frame

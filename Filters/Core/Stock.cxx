@@ -259,6 +259,22 @@ double bentDiameter(const Part& part)
 }
 } // namespace
 
+double sheetForSpan(double spanMm)
+{
+  if (!(spanMm > 0.0))
+  {
+    return 0.0;
+  }
+  constexpr double load = 1000.0;      // N
+  constexpr double modulus = 200000.0; // N/mm2
+  constexpr double poisson = 0.3;
+  constexpr double alpha = 0.0116;
+  constexpr double sagPerSpan = 0.01;
+  // alpha P a^2 12 (1 - nu^2) / (E t^3) <= a / 100
+  const double cube = alpha * load * spanMm * 12.0 * (1.0 - poisson * poisson) / (modulus * sagPerSpan);
+  return std::ceil(2.0 * std::cbrt(cube)) / 2.0;
+}
+
 void partSection(const Part& part, double millimetresPerUnit, double& t, double& w)
 {
   if (part.shapeClass == ShapeClass::Curvilinear)

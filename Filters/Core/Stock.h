@@ -74,6 +74,15 @@ Status readStockTable(const std::string& path, StockTable& table);
 // The project's table (Data/stock.json, compiled in).
 const StockTable& defaultStockTable();
 
+// The thinnest flat steel sheet, in millimetres, that carries a sitter
+// (1000 N at its centre, the workshop's load case) across a span of `spanMm`
+// millimetres, held at its edges, sagging at most a hundredth of the span:
+// the square plate simply supported on its edges under a central load,
+// w = 0.0116 P a^2 / D with D = E t^3 / (12 (1 - nu^2)), E = 200 GPa and
+// nu = 0.3 (Timoshenko and Woinowsky-Krieger, table 23), rounded up to half
+// a millimetre. 3.5 mm across a 450 mm seat; 0 for no span.
+double sheetForSpan(double spanMm);
+
 // A part's section in millimetres (t <= w), as defined above.
 void partSection(const Part& part, double millimetresPerUnit, double& t, double& w);
 

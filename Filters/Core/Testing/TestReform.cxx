@@ -2,9 +2,11 @@
 // metal to wood on generated models left out of the database.
 #include "DesignCheck.h"
 #include "JointForming.h"
+#include "OrientedBoxFit.h"
 #include "PartAnalysis.h"
 #include "Geometry.h"
 #include "Reform.h"
+#include "Stock.h"
 #include "TestShapes.h"
 #include "Training.h"
 
@@ -424,6 +426,46 @@ DesignCheckResult reformAndCheck(const Model& input, Material to, ReformFit fit,
   checkOptions.interference = false;
   EXPECT_TRUE(checkDesign(input, output, checkOptions, result, warnings).ok());
   return result;
+}
+
+TEST(ReformFit, ALevelSheetOfSteelIsAsThickAsItsSpanAsks)
+{
+  // sheetForSpan: t^3 = 12 (1 - 0.09) 0.0116 1000 a / (200000 0.01), up to
+  // half a millimetre.
+  EXPECT_DOUBLE_EQ(sheetForSpan(450.0), 3.5); // 3.05 mm
+  EXPECT_DOUBLE_EQ(sheetForSpan(300.0), 3.0); // 2.67 mm
+  EXPECT_DOUBLE_EQ(sheetForSpan(100.0), 2.0); // 1.85 mm
+  EXPECT_DOUBLE_EQ(sheetForSpan(0.0), 0.0);
+  // An 18 mm wooden seat board 450 by 400 mm, level, and the same board
+  // standing up (a back), reformed to metal from a 1.2 mm database sheet:
+  // the seat is a 3 mm sheet (its 400 mm span asks 2.94); the back, which
+  // carries no sitter, and any board of a model whose up is unknown, keep the
+  // database's 1.2 mm. To wood both keep their 18 mm.
+  Model seat;
+  seat.parts.push_back(testing::makePart("seat", makeBox(Eigen::Vector3d(0.45, 0.40, 0.018))));
+  Warnings warnings;
+  ASSERT_TRUE(analyzeModel(seat, PartAnalysisOptions(), warnings).ok());
+  Model back;
+  back.parts.push_back(testing::makePart("back",
+    transformed(makeBox(Eigen::Vector3d(0.45, 0.40, 0.018)),
+      Eigen::Affine3d(Eigen::AngleAxisd(0.5 * M_PI, Eigen::Vector3d::UnitX())))));
+  ASSERT_TRUE(analyzeModel(back, PartAnalysisOptions(), warnings).ok());
+  Model database;
+  database.parts.push_back(testing::makePart("sheet", makeBox(Eigen::Vector3d(0.5, 0.4, 0.0012))));
+  ASSERT_TRUE(analyzeModel(database, PartAnalysisOptions(), warnings).ok());
+  const Eigen::Vector3d up = Eigen::Vector3d::UnitZ();
+  auto thickness = [&](const Model& model, Material target, const Eigen::Vector3d& upward)
+  {
+    Eigen::MatrixX3d v;
+    Eigen::MatrixX3i f;
+    placeReplacement(database.parts[0], model.parts[0], target, database.scale, model.scale,
+      ReformOptions(), 1000.0, v, f, nullptr, upward);
+    return fitOrientedBox(v).extent[2];
+  };
+  EXPECT_NEAR(thickness(seat, Material::Metal, up), 0.003, 1e-9);
+  EXPECT_NEAR(thickness(back, Material::Metal, up), 0.0012, 1e-9);
+  EXPECT_NEAR(thickness(seat, Material::Metal, Eigen::Vector3d::Zero()), 0.0012, 1e-9);
+  EXPECT_NEAR(thickness(seat, Material::Wood, up), 0.018, 1e-9);
 }
 
 TEST(ReformFit, ASteelBarBendsAlongItsCentreLineAndAWoodenOneIsSawnStraight)
