@@ -168,7 +168,6 @@ bool atEndFace(const Part& part, const Eigen::Vector3d& point)
     std::min(0.5 * box.extent[1] - std::abs(local[1]), 0.5 * box.extent[2] - std::abs(local[2]));
   return end <= side + 0.1 * box.extent[2];
 }
-} // namespace
 
 // The normal of the side face of a linear part's box nearest a point.
 Eigen::Vector3d nearestSideNormal(const Part& part, const Eigen::Vector3d& point)
@@ -179,6 +178,7 @@ Eigen::Vector3d nearestSideNormal(const Part& part, const Eigen::Vector3d& point
     0.5 * box.extent[1] - std::abs(local[1]) <= 0.5 * box.extent[2] - std::abs(local[2]) ? 1 : 2;
   return box.axes.col(k);
 }
+} // namespace
 
 bool isLapContact(const Model& model, const Contact& contact)
 {
