@@ -47,6 +47,7 @@ int vtkMesh2FabJointInference::RequestData(vtkInformation* vtkNotUsed(request),
   options.similarity.sigmaObb = this->SigmaObb;
   options.similarity.sigmaDistance = this->SigmaDistance;
   options.similarity.sigmaAxisAngles = this->SigmaAxisAngles;
+  options.sigmaEndness = this->SigmaEndness;
   const mesh2fab::Status status =
     mesh2fab::inferJoints(read.model, *database.trained, options, warnings, run.progress(0.1, 1.0));
   bool write = false;
@@ -68,4 +69,5 @@ void vtkMesh2FabJointInference::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SigmaObb: " << this->SigmaObb << "\n";
   os << indent << "SigmaDistance: " << this->SigmaDistance << "\n";
   os << indent << "SigmaAxisAngles: " << this->SigmaAxisAngles << "\n";
+  os << indent << "SigmaEndness: " << this->SigmaEndness << "\n";
 }

@@ -5,7 +5,9 @@
  * Section 4.5 of the paper, "Fabrication type inference": each contact is
  * compared with every tagged joint of the database by the materials, boxes and
  * barycentre distance of its two parts and the angles between their principal
- * directions; the k nearest tagged joints vote its type. A joint whose
+ * directions, and (beyond the paper, where a part is wooden) whether the
+ * contact lies at each part's end or along it;
+ * the k nearest tagged joints vote its type. A joint whose
  * runner-up type comes close is marked ambiguous (the paper's dashed joints).
  * For mortise and tenon and dovetail joints, the tenon is the part whose end
  * meets the other.
@@ -54,6 +56,16 @@ public:
   vtkSetClampMacro(SigmaAxisAngles, double, 1e-3, 10000.0);
   vtkGetMacro(SigmaAxisAngles, double);
   ///@}
+  ///@{
+  /**
+   * Beyond the paper: sigma_e of the factor that compares whether the contact
+   * lies at each of its parts' ends or along them (a butt, a lap, or ends
+   * meeting), for contacts with a wooden part (default 0.3). 0 leaves it out:
+   * the paper's potential.
+   */
+  vtkSetClampMacro(SigmaEndness, double, 0.0, 10.0);
+  vtkGetMacro(SigmaEndness, double);
+  ///@}
 
 protected:
   vtkMesh2FabJointInference();
@@ -65,6 +77,7 @@ protected:
   double SigmaObb = 0.1;
   double SigmaDistance = 0.2;
   double SigmaAxisAngles = 360.0;
+  double SigmaEndness = 0.3;
 
 private:
   vtkMesh2FabJointInference(const vtkMesh2FabJointInference&) = delete;

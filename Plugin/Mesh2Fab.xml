@@ -638,6 +638,10 @@
         <DoubleRangeDomain name="range" min="1" max="10000"/>
         <Documentation>sigma_oa of the similarity of the 9 angles between the parts' principal directions, degrees.</Documentation>
       </DoubleVectorProperty>
+      <DoubleVectorProperty name="SigmaEndness" command="SetSigmaEndness" number_of_elements="1" default_values="0.3" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Beyond the paper: sigma of the similarity of whether the contact lies at each part's end or along it, which tells a butt from a lap, for contacts with a wooden part. 0 leaves it out, as the paper does.</Documentation>
+      </DoubleVectorProperty>
       <StringVectorProperty name="CacheDirectory" command="SetCacheDirectory" number_of_elements="1" default_values="" panel_visibility="advanced">
         <Documentation>Folder of the training cache; empty for the default (~/.cache/mesh2fab).</Documentation>
       </StringVectorProperty>

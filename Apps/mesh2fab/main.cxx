@@ -349,6 +349,7 @@ struct CommonOptions
   bool angles = true;
   double angleThreshold = 0.0; // the filter's default (main)
   bool paperAngles = false;
+  bool paperJoints = false;
   double sawnKinkAngle = 20.0;
   double millimetresPerUnit = 0.0; // 0: from --units
   std::string units = "auto";
@@ -615,6 +616,10 @@ int runAnalyze(const CommonOptions& given, Stage stage)
   if (stage == Stage::Reform)
   {
     joints->SetInputConnection(beforeJoints->GetOutputPort());
+    if (options.paperJoints)
+    {
+      joints->SetSigmaEndness(0.0); // the paper's potential
+    }
     if (!listener.run(joints, "joint inference", "joints", report))
     {
       return ExitInternal;
@@ -623,6 +628,7 @@ int runAnalyze(const CommonOptions& given, Stage stage)
     graph = vtkPolyData::SafeDownCast(joints->GetOutputDataObject(1));
     report["joints"] =
       model->GetFieldData()->GetArray(mesh2fab::arrays::ContactPair)->GetNumberOfTuples();
+    report["paper_joints"] = options.paperJoints;
     if (options.forming)
     {
       forming->SetInputConnection(joints->GetOutputPort());
@@ -1175,6 +1181,10 @@ int main(int argc, char* argv[])
     "the paper's angle stage: infeasible angles asked for the nearest feasible bin's centre, the "
     "others held, the least objective kept even where it makes no contact feasible, no kink "
     "sawn through, and the angle of laps judged too");
+  reformCommand->add_flag("--paper-joints",
+    options.paperJoints,
+    "the paper's joint potential: joint types learnt from the parts' boxes, distance and axis "
+    "angles, not also from where the contact lies along each part");
   reformCommand
     ->add_option("--sawn-kink-angle",
       options.sawnKinkAngle,

@@ -10,6 +10,19 @@
 namespace mesh2fab
 {
 
+namespace
+{
+// An endness (0 at a part's middle, 1 at its end) as "at its end": 0 up to
+// half way, 1 at the end, smooth between (a smoothstep). A rail that meets a
+// post anywhere along it is the same butt, and the contact point of a part's
+// end face lies a little short of its end where the other part is thick.
+double atEnd(double endness)
+{
+  const double t = std::clamp((endness - 0.5) / 0.5, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
+} // namespace
+
 
 Status inferJoints(Model& model,
   const TrainedDatabase& database,
@@ -79,6 +92,24 @@ Status inferJoints(Model& model,
       model.parts[static_cast<std::size_t>(i)].box, model.parts[static_cast<std::size_t>(j)].box);
     const Eigen::Matrix<double, 9, 1> aji = axisAngles(
       model.parts[static_cast<std::size_t>(j)].box, model.parts[static_cast<std::size_t>(i)].box);
+    // Where the contact lies along each part, as "at its end" (1) or "along
+    // it" (0); only between parts of which one at least is wooden.
+    const bool compareEnds =
+      options.sigmaEndness > 0.0 && (mi == Material::Wood || mj == Material::Wood);
+    const double endI =
+      compareEnds ? atEnd(endness(model.parts[static_cast<std::size_t>(i)], contact.point)) : 0.0;
+    const double endJ =
+      compareEnds ? atEnd(endness(model.parts[static_cast<std::size_t>(j)], contact.point)) : 0.0;
+    // log rho_end of the query's parts taken as (u, v) with ends (a, b).
+    auto logEnd = [&options, compareEnds](double a, double b, const DatabaseContact& example)
+    {
+      if (!compareEnds)
+      {
+        return 0.0;
+      }
+      return logGaussian(a - atEnd(example.endness[0]), options.sigmaEndness) +
+        logGaussian(b - atEnd(example.endness[1]), options.sigmaEndness);
+    };
     // (log potential, database contact) of the neighbours.
     std::vector<std::pair<double, int>> scored;
     scored.reserve(tagged.size());
@@ -93,13 +124,13 @@ Status inferJoints(Model& model,
       if (mi == mu && mj == mv)
       {
         best = std::max(best,
-          logObb(i, u) + logObb(j, v) + pr -
+          logObb(i, u) + logObb(j, v) + pr + logEnd(endI, endJ, example) -
             (aij - example.axisAngles).squaredNorm() / (s.sigmaAxisAngles * s.sigmaAxisAngles));
       }
       if (mi == mv && mj == mu)
       {
         best = std::max(best,
-          logObb(i, v) + logObb(j, u) + pr -
+          logObb(i, v) + logObb(j, u) + pr + logEnd(endJ, endI, example) -
             (aji - example.axisAngles).squaredNorm() / (s.sigmaAxisAngles * s.sigmaAxisAngles));
       }
       if (std::isfinite(best))

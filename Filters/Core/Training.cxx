@@ -1,6 +1,7 @@
 #include "Training.h"
 
 #include "BinaryFile.h"
+#include "Fabrication.h"
 #include "Geometry.h"
 
 #include <Eigen/SparseCore>
@@ -254,6 +255,8 @@ Status trainDatabase(const std::vector<Model>& models,
       entry.angle = contact.angle;
       entry.axisAngles = axisAngles(a.box, b.box);
       entry.jointType = contact.jointType;
+      entry.endness = { { endness(model.parts[static_cast<std::size_t>(contact.parts[0])], contact.point),
+        endness(model.parts[static_cast<std::size_t>(contact.parts[1])], contact.point) } };
       trained.contacts.push_back(entry);
     }
   }
@@ -398,7 +401,7 @@ Status trainDatabase(const std::vector<Model>& models,
 namespace
 {
 // The tag of the trained database's file (BinaryFile.h), with its version.
-constexpr char magic[8] = { 'M', '2', 'F', 'T', 'R', 'N', '0', '4' };
+constexpr char magic[8] = { 'M', '2', 'F', 'T', 'R', 'N', '0', '5' };
 
 } // namespace
 
@@ -437,6 +440,7 @@ Status saveTrainedDatabase(const TrainedDatabase& t, const std::string& fileName
       w.pod(c.angle);
       w.pod(c.axisAngles);
       w.text(c.jointType);
+      w.pod(c.endness);
     }
     w.pod(static_cast<std::uint64_t>(t.candidates.size()));
     for (int c : t.candidates)
@@ -511,6 +515,7 @@ Status loadTrainedDatabase(const std::string& fileName, TrainedDatabase& t)
     r.pod(c.angle);
     r.pod(c.axisAngles);
     r.text(c.jointType);
+    r.pod(c.endness);
     t.contacts.push_back(c);
   }
   r.pod(n);

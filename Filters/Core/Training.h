@@ -64,6 +64,9 @@ struct DatabaseContact
   double angle = notApplicable;           // contact angle, degrees
   Eigen::Matrix<double, 9, 1> axisAngles = Eigen::Matrix<double, 9, 1>::Zero();
   std::string jointType; // empty when untagged
+  // How near the contact point lies to each part's end along its longest
+  // axis: 0 at its middle, 1 at an end (endness, Fabrication.h).
+  std::array<double, 2> endness{ { 0.0, 0.0 } };
 };
 
 struct TrainedDatabase

@@ -29,6 +29,7 @@ int main(int argc, char* argv[])
   std::map<std::string, std::pair<int, int>> perCategory; // right, total
   std::map<std::string, std::map<std::string, int>> confusion;
   std::set<std::string> types;
+  int paperRight = 0; // with the paper's potential (no endness factor)
   for (std::size_t q = 0; q < queries; ++q)
   {
     const std::size_t m = quick ? q * (models.size() / queries) : q;
@@ -47,6 +48,14 @@ int main(int argc, char* argv[])
     trainDatabase(others, training, trained, warnings);
     Model query = models[m];
     inferJoints(query, trained, JointInferenceOptions(), warnings);
+    Model paperQuery = models[m];
+    JointInferenceOptions paper;
+    paper.sigmaEndness = 0.0;
+    inferJoints(paperQuery, trained, paper, warnings);
+    for (std::size_t c = 0; c < paperQuery.contacts.size(); ++c)
+    {
+      paperRight += paperQuery.contacts[c].jointType == models[m].contacts[c].jointType;
+    }
     for (std::size_t c = 0; c < query.contacts.size(); ++c)
     {
       const std::string& truth = models[m].contacts[c].jointType;
@@ -71,13 +80,10 @@ int main(int argc, char* argv[])
     right += score.first;
     total += score.second;
   }
-  std::printf(
-    "  %-8s %5.3f  (%d of %d joints)\n\nconfusion (rows: tagged, columns: inferred)\n%18s",
-    "all",
-    static_cast<double>(right) / total,
-    right,
-    total,
-    "");
+  std::printf("  %-8s %5.3f  (%d of %d joints)\n", "all", static_cast<double>(right) / total, right, total);
+  std::printf("  the paper's potential (no endness factor): %5.3f  (%d of %d joints)\n",
+    static_cast<double>(paperRight) / total, paperRight, total);
+  std::printf("\nconfusion (rows: tagged, columns: inferred)\n%18s", "");
   for (const auto& t : types)
   {
     std::printf("%7.6s", t.c_str());

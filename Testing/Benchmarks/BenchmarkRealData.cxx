@@ -3,7 +3,8 @@
 // generated database and tested on the real tagged set, trained on the real
 // set and tested on the generated one, and within the real set (material
 // suggestion: training ratios 0.2 to 0.8, ten random splits each, the mean
-// of the best four; joints: each model left out). Accuracies are per part
+// of the best four; joints: each model left out, also with the paper's
+// potential, without the endness factor). Accuracies are per part
 // and per tagged contact; parts tagged unknown and untagged contacts are not
 // counted.
 //
@@ -11,7 +12,8 @@
 //
 // --misses prints every part that suggestion trained on the generated set
 // gets wrong (the model's index in the set, its category, the part's name and
-// shape class, the tag and the guess) and every tagged contact that joint
+// shape class, the tag and the guess; its features, its unary term per
+// material and the nearest training part of each) and every tagged contact that joint
 // inference, each model left out, gets wrong (the two parts with their
 // materials, the tag and the guess).
 // REAL.vtpc: `mesh2fab database build --out REAL.vtpc --tags-root Data/real
@@ -53,6 +55,50 @@ TrainedDatabase train(const std::vector<Model>& models)
   training.clusters = 10; // candidates are not used here
   trainDatabase(models, training, trained, warnings);
   return trained;
+}
+
+// The part's features, its log unary term per material (equ:mat_part) and
+// the nearest training part of each material.
+void explainPart(const TrainedDatabase& trained, const Model& model, std::size_t p)
+{
+  const PartFeatures f = partFeatures(model.parts[p], model.scale);
+  const SimilarityOptions s;
+  double sum[2] = { 0.0, 0.0 };
+  double best[2] = { -1e300, -1e300 };
+  int nearest[2] = { -1, -1 };
+  for (std::size_t k = 0; k < trained.parts.size(); ++k)
+  {
+    const DatabasePart& d = trained.parts[k];
+    if (d.material == Material::Unknown)
+    {
+      continue;
+    }
+    const int m = d.material == Material::Metal;
+    const double l = logRhoShape(f, d.features, s);
+    sum[m] += std::exp(l);
+    if (l > best[m])
+    {
+      best[m] = l;
+      nearest[m] = static_cast<int>(k);
+    }
+  }
+  std::printf("        extent %.3f %.3f %.3f area ratio %.3f thickness %.3f; log phi wood %.1f "
+              "metal %.1f\n",
+    f.extent[0], f.extent[1], f.extent[2], f.areaRatio, f.thickness,
+    sum[0] > 0 ? std::log(sum[0]) : -690.0, sum[1] > 0 ? std::log(sum[1]) : -690.0);
+  for (int m = 0; m < 2; ++m)
+  {
+    if (nearest[m] < 0)
+    {
+      continue;
+    }
+    const DatabasePart& d = trained.parts[static_cast<std::size_t>(nearest[m])];
+    std::printf("        nearest %s: model %d (%s) part %d, extent %.3f %.3f %.3f area ratio "
+                "%.3f thickness %.3f, log rho %.1f\n",
+      materialName(d.material), d.model, trained.categories[static_cast<std::size_t>(d.model)].c_str(),
+      d.part, d.features.extent[0], d.features.extent[1], d.features.extent[2],
+      d.features.areaRatio, d.features.thickness, best[m]);
+  }
 }
 
 // Suggestion on `tests` from `trained`: per part of known material; the
@@ -100,6 +146,7 @@ Score suggest(const TrainedDatabase& trained, const std::vector<Model>& tests,
           truth.category.c_str(), p, truth.parts[p].name.c_str(),
           shapeClassName(query.parts[p].shapeClass), materialName(t),
           materialName(query.parts[p].material));
+        explainPart(trained, query, p);
       }
     }
   }
@@ -109,7 +156,7 @@ Score suggest(const TrainedDatabase& trained, const std::vector<Model>& tests,
 // Joint inference on a model (materials as tagged) from `trained`, over its tagged contacts.
 void inferTagged(const TrainedDatabase& trained, const Model& truth,
   std::map<std::string, Score>& perType, std::map<std::string, std::map<std::string, int>>& confusion,
-  int printMisses = -1)
+  int printMisses = -1, const JointInferenceOptions& options = JointInferenceOptions())
 {
   Model query = truth;
   Warnings warnings;
@@ -125,7 +172,7 @@ void inferTagged(const TrainedDatabase& trained, const Model& truth,
   {
     return;
   }
-  if (!inferJoints(query, trained, JointInferenceOptions(), warnings))
+  if (!inferJoints(query, trained, options, warnings))
   {
     return;
   }
@@ -298,19 +345,34 @@ int main(int argc, char* argv[])
     std::printf("\n\n");
   }
 
-  // Joint inference.
+  // Joint inference, and the share right with the paper's potential (no endness factor).
+  JointInferenceOptions paper;
+  paper.sigmaEndness = 0.0;
+  auto total = [](const std::map<std::string, Score>& perType)
   {
-    std::map<std::string, Score> perType;
-    std::map<std::string, std::map<std::string, int>> confusion;
+    Score all;
+    for (const auto& [type, score] : perType)
+    {
+      all.right += score.right;
+      all.total += score.total;
+    }
+    return all;
+  };
+  {
+    std::map<std::string, Score> perType, paperPerType;
+    std::map<std::string, std::map<std::string, int>> confusion, paperConfusion;
     for (const Model& m : real)
     {
       inferTagged(fromGenerated, m, perType, confusion);
+      inferTagged(fromGenerated, m, paperPerType, paperConfusion, -1, paper);
     }
     printJoints("Joint inference trained on the generated set, tested on the real set:", perType, confusion);
+    const Score p = total(paperPerType);
+    std::printf("  the paper's potential: %5.3f  (%d of %d)\n", p.accuracy(), p.right, p.total);
   }
   {
-    std::map<std::string, Score> perType;
-    std::map<std::string, std::map<std::string, int>> confusion;
+    std::map<std::string, Score> perType, paperPerType;
+    std::map<std::string, std::map<std::string, int>> confusion, paperConfusion;
     for (std::size_t m = 0; m < real.size(); ++m)
     {
       std::vector<Model> others;
@@ -321,9 +383,13 @@ int main(int argc, char* argv[])
           others.push_back(real[o]);
         }
       }
-      inferTagged(train(others), real[m], perType, confusion, misses ? static_cast<int>(m) : -1);
+      const TrainedDatabase trained = train(others);
+      inferTagged(trained, real[m], perType, confusion, misses ? static_cast<int>(m) : -1);
+      inferTagged(trained, real[m], paperPerType, paperConfusion, -1, paper);
     }
     printJoints("Joint inference within the real set, each model left out (goal 0.85):", perType, confusion);
+    const Score p = total(paperPerType);
+    std::printf("  the paper's potential: %5.3f  (%d of %d)\n", p.accuracy(), p.right, p.total);
   }
   return 0;
 }

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace mesh2fab
 {
 namespace
@@ -67,11 +69,13 @@ TEST(JointInference, LegsAndApronsAreMortiseAndTenonWithTheLegAsMortise)
           continue; // (a table on bolted legs)
         }
         ++checked;
-        // The database also bolts rails to legs (factory-assembled frames),
-        // as makers do: a few such contacts are taken for bolts.
+        // The database also bolts rails to legs (factory-assembled frames)
+        // and dowels them (a chair's legs and aprons, one time in five), as
+        // makers do: a few such contacts are taken for those.
         if (contact.jointType != "mortise_and_tenon")
         {
-          EXPECT_EQ(contact.jointType, "bolt") << categoryName(category) << " seed " << seed;
+          EXPECT_TRUE(contact.jointType == "bolt" || contact.jointType == "dowel")
+            << contact.jointType << ", " << categoryName(category) << " seed " << seed;
           continue;
         }
         ++tenons;
@@ -115,6 +119,60 @@ TEST(JointInference, MetalToMetalContactsAreWelded)
   }
   ASSERT_GT(tagged, 20);
   EXPECT_GE(welds, 0.9 * tagged) << welds << " of " << tagged;
+}
+
+// A 0.06 x 0.04 post and a rail of section 0.04 x 0.025 along x (sections
+// of unequal sides, so that their boxes' axes are each one way) that meet at
+// the post's middle with the rail's end (a butt) or, higher up, with the
+// rail's middle against the post's side (a lap).
+Model postAndRail(bool butt, double railLength, const std::string& type)
+{
+  using testing::boxPart;
+  Part post = boxPart("post", { 0.0, 0.0, 0.0 }, { 0.06, 0.04, 1.0 });
+  if (butt)
+  {
+    return testing::joined(std::move(post),
+      boxPart("rail", { 0.06, 0.0, 0.4875 }, { 0.06 + railLength, 0.04, 0.5125 }),
+      type);
+  }
+  // Its barycentre 0.28 from the post's, as the butt's with a 0.5 rail.
+  const double z = 0.5 + std::sqrt(0.28 * 0.28 - 0.04 * 0.04);
+  return testing::joined(std::move(post),
+    boxPart("rail",
+      { 0.03 - 0.5 * railLength, 0.04, z - 0.0125 },
+      { 0.03 + 0.5 * railLength, 0.08, z + 0.0125 }),
+    type);
+}
+
+TEST(JointInference, AButtIsToldFromALapByWhereTheContactLies)
+{
+  // The database: a butt of a 0.6 rail, screwed, and a lap whose boxes and
+  // barycentre distance are those of a butt of a 0.5 rail, halved.
+  TrainedDatabase trained;
+  Warnings warnings;
+  ASSERT_TRUE(trainDatabase({ postAndRail(true, 0.6, "screw"), postAndRail(false, 0.5, "half_lap") },
+    TrainingOptions(), trained, warnings)
+                .ok());
+  ASSERT_EQ(trained.contacts.size(), 2u);
+  // Where the contact lies along the post and along the rail.
+  EXPECT_NEAR(trained.contacts[0].endness[0], 0.0, 0.05);
+  EXPECT_NEAR(trained.contacts[0].endness[1], 1.0, 0.05);
+  EXPECT_NEAR(trained.contacts[1].endness[0], 0.55, 0.05);
+  EXPECT_NEAR(trained.contacts[1].endness[1], 0.0, 0.05);
+
+  for (bool butt : { true, false })
+  {
+    Model query = postAndRail(butt, 0.5, "");
+    ASSERT_TRUE(inferJoints(query, trained, JointInferenceOptions(), warnings).ok());
+    EXPECT_EQ(query.contacts[0].jointType, butt ? "screw" : "half_lap") << (butt ? "the butt" : "the lap");
+    // The paper's potential sees only the boxes and the distance: the butt
+    // of a 0.5 rail is nearer the lap than the butt of a 0.6 one.
+    Model paper = postAndRail(butt, 0.5, "");
+    JointInferenceOptions options;
+    options.sigmaEndness = 0.0;
+    ASSERT_TRUE(inferJoints(paper, trained, options, warnings).ok());
+    EXPECT_EQ(paper.contacts[0].jointType, "half_lap") << (butt ? "the butt" : "the lap");
+  }
 }
 
 TEST(JointInference, BadInput)
