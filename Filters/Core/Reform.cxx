@@ -1307,30 +1307,67 @@ Eigen::Vector3d contactNormal(const Part& a, const Part& b, const Eigen::Vector3
   return (b.box.center - a.box.center).dot(n) > 0.0 ? n : Eigen::Vector3d::Zero();
 }
 
-// Where a part's surface faces `direction` on the line through `point`
-// along it: the first hit coming from beyond the part (its vertices'
-// `centre` and `radius`). False where the line misses the part.
+// Where a part's surface faces `direction` at `point`: the first hit coming
+// from beyond the part (its vertices' `centre` and `radius`) on the line
+// through the point along it, or on a line parallel to it within `spread`
+// where that hit lies farther along `direction`, taken back onto the line.
+// False where every line misses the part.
 bool facingSurface(const MeshIndex& index,
   const Eigen::Vector3d& point,
   const Eigen::Vector3d& direction,
   const Eigen::Vector3d& centre,
   double radius,
+  double spread,
   Eigen::Vector3d& surface)
 {
-  const double reach = (point - centre).norm() + radius;
-  const Eigen::Vector3d origin = point + reach * direction;
-  double hit = 0.0;
-  if (!index.nearestHitAlongLine(origin, -direction, -1, 0.0, hit))
+  const double reach = (point - centre).norm() + radius + spread;
+  // Lines parallel to the one through the point, within `spread` of it: of a
+  // curved part (an oval or round tube, a rounded edge) the one that meets
+  // its crown, the surface farthest towards the other part; a flat face
+  // gives the same on every line.
+  const Eigen::Vector3d u = direction.unitOrthogonal(), w = direction.cross(u);
+  bool found = false;
+  double best = -std::numeric_limits<double>::infinity();
+  auto cast = [&](const Eigen::Vector3d& through)
+  {
+    const Eigen::Vector3d origin = through + reach * direction;
+    double hit = 0.0;
+    if (!index.nearestHitAlongLine(origin, -direction, -1, 0.0, hit))
+    {
+      return;
+    }
+    const double height = reach - hit; // of the surface along `direction`, from the point's plane
+    if (height > best)
+    {
+      best = height;
+      found = true;
+    }
+  };
+  cast(point);
+  if (spread > 0.0)
+  {
+    for (double ring : { 0.5, 1.0 })
+    {
+      for (int k = 0; k < 8; ++k)
+      {
+        const double a = k * M_PI / 4.0;
+        cast(point + ring * spread * (std::cos(a) * u + std::sin(a) * w));
+      }
+    }
+  }
+  if (!found)
   {
     return false;
   }
-  surface = origin - hit * direction;
+  // On the line through the point: the feet move the parts across the contact only.
+  surface = point + best * direction;
   return true;
 }
 
 // The feet of a contact at `point` on two parts. Across a known `normal`
 // (from a to b): a's surface facing b and b's facing a on the line through
-// the point along it, so that parts that have come to overlap are pushed
+// the point along it (or, within each part's `spreads`, its crown: a tube's
+// top off the line), so that parts that have come to overlap are pushed
 // apart by their depth, and parts apart are brought together by their gap.
 // Else (the normal unknown, the line missing a part or meeting it farther
 // than `farthest` from the point, as down the bore of a tube) their points
@@ -1341,12 +1378,14 @@ std::array<Eigen::Vector3d, 2> contactFeet(const MeshIndex& a,
   const Eigen::Vector3d& normal,
   const std::array<Eigen::Vector3d, 2>& centres,
   const std::array<double, 2>& radii,
+  const std::array<double, 2>& spreads,
   double farthest,
   bool& across)
 {
   std::array<Eigen::Vector3d, 2> feet{ point, point };
-  across = normal.squaredNorm() > 0.0 && facingSurface(a, point, normal, centres[0], radii[0], feet[0]) &&
-    facingSurface(b, point, -normal, centres[1], radii[1], feet[1]) &&
+  across = normal.squaredNorm() > 0.0 &&
+    facingSurface(a, point, normal, centres[0], radii[0], spreads[0], feet[0]) &&
+    facingSurface(b, point, -normal, centres[1], radii[1], spreads[1], feet[1]) &&
     (feet[0] - point).norm() <= farthest && (feet[1] - point).norm() <= farthest;
   if (across)
   {
@@ -2153,12 +2192,28 @@ Status reformParts(Model& model,
         v.rows() > 0 ? (v.rowwise() - centres[static_cast<std::size_t>(side)].transpose()).rowwise().norm().maxCoeff() : 0.0;
     }
     bool across = false;
+    // Where the line crosses a bar's side (across its length, not into its
+    // end), lines within half the original bar's depth of the point find its
+    // crown: an oval or round tube that the solves moved sideways would meet
+    // a seat with its flank, and be lifted through it. A board's face and a
+    // bar's end are flat there and keep the one line.
+    std::array<double, 2> spreads{ { 0.0, 0.0 } };
+    for (int side = 0; side < 2; ++side)
+    {
+      const Part& original = model.parts[static_cast<std::size_t>(pairs[c][static_cast<std::size_t>(side)])];
+      const bool bar = original.shapeClass == ShapeClass::Linear;
+      if (bar && std::abs(normals[c].dot(original.box.axes.col(0))) < 0.5)
+      {
+        spreads[static_cast<std::size_t>(side)] = 0.5 * original.box.extent[2];
+      }
+    }
     const auto feet = contactFeet(indices[static_cast<std::size_t>(pairs[c][0])],
       indices[static_cast<std::size_t>(pairs[c][1])],
       points[c],
       normals[c],
       centres,
       radii,
+      spreads,
       std::max(model.parts[static_cast<std::size_t>(pairs[c][0])].box.extent[2],
         model.parts[static_cast<std::size_t>(pairs[c][1])].box.extent[2]),
       across);

@@ -293,6 +293,24 @@ rows1, pairs1 = analysed(os.path.join(work, "scale-1"))
 code, text = run("reform", chair, "--to", "metal", "--out", os.path.join(work, "scale-1-reform"), "--no-picture")
 check(code == 0, "reform at scale 1: %d %s" % (code, text))
 hd95 = json.load(open(os.path.join(work, "scale-1-reform", "report.json")))["checks"]["hd95"]
+# The steel seat lies on its rails (oval tubes): each rail's crown meets the
+# seat's underside, none comes up through it, and the chair goes together
+# part by part.
+heights = {}
+name = None
+for line in open(os.path.join(work, "scale-1-reform", "model.obj")):
+    if line.startswith("o "):
+        name = line[2:].strip()
+        heights[name] = [float("inf"), -float("inf")]
+    elif line.startswith("v ") and name is not None:
+        y = float(line.split()[2])  # OBJ: +Y up
+        heights[name] = [min(heights[name][0], y), max(heights[name][1], y)]
+for rail in ("02", "03"):
+    check(abs(heights[rail][1] - heights["01"][0]) < 0.5,
+          "STEFAN to metal: rail %s's top %.1f mm is not at the seat's underside %.1f mm"
+          % (rail, heights[rail][1], heights["01"][0]))
+assembly = json.load(open(os.path.join(work, "scale-1-reform", "report.json")))["workshop"]["assembly"]
+check(assembly["complete"], "STEFAN to metal has no assembly order: %s" % assembly)
 for exponent in (100, -100):
     factor = 2.0 ** exponent
     folder = os.path.join(work, "chair-2^%d" % exponent)
