@@ -10,10 +10,10 @@ set_tests_properties(Mesh2Fab.App.CommandLine PROPERTIES LABELS "render" RESOURC
 # tables, desks, a shelf, a bench, a plant stand; STIG, whose rails went
 # through its seat, and GLENN, whose moulded shell became a block), to wood
 # and to metal, on the shares of runs this build reaches (measured over the
-# subset: 31 of the 32 runs pass every goal: shape, box, floor and feet,
+# subset: all 32 runs pass every goal: shape, box, floor and feet,
 # floating, closed, stock, no pair overlapping by more than 0.5%, no joints
-# colliding, every contact joined; APPLARO_3's chair to wood leaves its box
-# by 13%), so that a change that loses designs fails; and the angle stage
+# colliding, every contact joined), so that a change that loses designs
+# fails; and the angle stage
 # leaving at most a quarter of the contacts it finds infeasible (8 before
 # and 1 after over the subset; 13 and 4, which fails, with laps judged). The
 # report's own goals (hd95 and box in 90% of runs, the rest in all) are not
