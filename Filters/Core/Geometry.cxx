@@ -589,6 +589,63 @@ double levelOnFloor(Eigen::MatrixX3d& vertices, const Eigen::Vector3d& axis, con
   return below;
 }
 
+double levelFoot(Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const Eigen::Vector3d& axis,
+  const Eigen::Vector3d& up, double floorHeight, double touch)
+{
+  if (vertices.rows() == 0 || faces.rows() == 0)
+  {
+    return 0.0;
+  }
+  const double c = axis.dot(up);
+  if (std::abs(c) < std::cos(M_PI / 4.0))
+  {
+    return 0.0;
+  }
+  const Eigen::VectorXd h = vertices * up;
+  if (h.minCoeff() - floorHeight > touch)
+  {
+    return 0.0;
+  }
+  const Eigen::Vector3d a = c > 0.0 ? axis : Eigen::Vector3d(-axis); // pointing up
+  const Eigen::VectorXd s = vertices * a;
+  const double bottom = s.minCoeff(), length = s.maxCoeff() - bottom;
+  if (!(length > 0.0))
+  {
+    return 0.0;
+  }
+  // The end: the faces square to the axis (either way round) in the lowest
+  // tenth, and how far up the axis their points reach.
+  double band = -1.0;
+  for (Eigen::Index f = 0; f < faces.rows(); ++f)
+  {
+    const Eigen::Vector3d p0 = vertices.row(faces(f, 0)), p1 = vertices.row(faces(f, 1)),
+                          p2 = vertices.row(faces(f, 2));
+    const Eigen::Vector3d n = (p1 - p0).cross(p2 - p0);
+    const double reach = std::max({ s[faces(f, 0)], s[faces(f, 1)], s[faces(f, 2)] }) - bottom;
+    if (reach <= 0.1 * length && n.squaredNorm() > 0.0 && std::abs(n.normalized().dot(a)) >= 0.9)
+    {
+      band = std::max(band, reach);
+    }
+  }
+  if (band < 0.0)
+  {
+    return 0.0;
+  }
+  band += 1e-9 * length;
+  const double ca = a.dot(up);
+  double longest = 0.0;
+  for (Eigen::Index v = 0; v < vertices.rows(); ++v)
+  {
+    if (s[v] <= bottom + band)
+    {
+      const double slide = (h[v] - floorHeight) / ca; // down the axis; negative: up it
+      vertices.row(v) -= slide * a.transpose();
+      longest = std::max(longest, std::abs(slide));
+    }
+  }
+  return longest;
+}
+
 double reachFloor(Eigen::MatrixX3d& vertices, const Eigen::Vector3d& axis, const Eigen::Vector3d& up,
   double floorHeight, double largestGap)
 {

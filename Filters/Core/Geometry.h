@@ -165,6 +165,17 @@ double levelOnFloor(Eigen::MatrixX3d& vertices, const Eigen::Vector3d& axis, con
 double reachFloor(Eigen::MatrixX3d& vertices, const Eigen::Vector3d& axis, const Eigen::Vector3d& up,
   double floorHeight, double largestGap);
 
+// A leg standing on the floor (its `axis` within 45 degrees of `up`, its
+// lowest point within `touch` of `floorHeight`) on a square-cut end, as a
+// straight replacement of a raked leg stands on one corner of it, is cut
+// level with the floor, as a raked leg's foot is sawn: the points of its
+// bottom end (those of the faces square to the axis in its lowest tenth,
+// and every point as low along the axis) slide along the axis onto the
+// floor, so that it stands on its whole end. Returns the longest slide (0:
+// untouched).
+double levelFoot(Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& faces, const Eigen::Vector3d& axis,
+  const Eigen::Vector3d& up, double floorHeight, double touch);
+
 // A unit vector square to `axis` (any one: the tangent planes of contacts
 // and of the floor need a basis, whose choice does not change an equally
 // weighted least-squares answer).

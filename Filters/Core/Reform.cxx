@@ -1307,18 +1307,50 @@ Eigen::Vector3d contactNormal(const Part& a, const Part& b, const Eigen::Vector3
   return (b.box.center - a.box.center).dot(n) > 0.0 ? n : Eigen::Vector3d::Zero();
 }
 
+// The end of a part met end-on down its bore (a tube's hollow end, whose
+// axis the line runs along): the farthest along `direction` of its
+// `vertices` within `bore` of the line through the point and within
+// `farthest` of the point along it, its end face's ring. False where none is.
+bool boreEnd(const Eigen::MatrixX3d& vertices,
+  const Eigen::Vector3d& point,
+  const Eigen::Vector3d& direction,
+  double bore,
+  double farthest,
+  double& height)
+{
+  bool found = false;
+  height = -std::numeric_limits<double>::infinity();
+  for (Eigen::Index r = 0; r < vertices.rows(); ++r)
+  {
+    const Eigen::Vector3d d = vertices.row(r).transpose() - point;
+    const double along = d.dot(direction);
+    if (std::abs(along) <= farthest && (d - along * direction).squaredNorm() <= bore * bore && along > height)
+    {
+      height = along;
+      found = true;
+    }
+  }
+  return found;
+}
+
 // Where a part's surface faces `direction` at `point`: the first hit coming
 // from beyond the part (its vertices' `centre` and `radius`) on the line
 // through the point along it, or on a line parallel to it within `spread`
 // where that hit lies farther along `direction`, taken back onto the line.
-// False where every line misses the part.
+// Where every line misses the part, or meets it farther than `farthest`
+// from the point (down the bore of a tube to its other end), and the part
+// is met end-on (`bore` > 0, its section's half diagonal), the end face
+// around the line (boreEnd of its `vertices`). False where all of these miss.
 bool facingSurface(const MeshIndex& index,
   const Eigen::Vector3d& point,
   const Eigen::Vector3d& direction,
   const Eigen::Vector3d& centre,
   double radius,
   double spread,
-  Eigen::Vector3d& surface)
+  Eigen::Vector3d& surface,
+  const Eigen::MatrixX3d* vertices = nullptr,
+  double bore = 0.0,
+  double farthest = std::numeric_limits<double>::infinity())
 {
   const double reach = (point - centre).norm() + radius + spread;
   // Lines parallel to the one through the point, within `spread` of it: of a
@@ -1355,6 +1387,15 @@ bool facingSurface(const MeshIndex& index,
       }
     }
   }
+  if ((!found || std::abs(best) > farthest) && vertices && bore > 0.0)
+  {
+    double end = 0.0;
+    if (boreEnd(*vertices, point, direction, bore, farthest, end))
+    {
+      best = end;
+      found = true;
+    }
+  }
   if (!found)
   {
     return false;
@@ -1369,9 +1410,10 @@ bool facingSurface(const MeshIndex& index,
 // the point along it (or, within each part's `spreads`, its crown: a tube's
 // top off the line), so that parts that have come to overlap are pushed
 // apart by their depth, and parts apart are brought together by their gap.
-// Else (the normal unknown, the line missing a part or meeting it farther
-// than `farthest` from the point, as down the bore of a tube) their points
-// nearest it, the paper's. `across` says which.
+// A part met end-on down its bore (`bores`, with its `vertices`) meets the
+// other at its end face around the line. Else (the normal unknown, the line
+// missing a part or meeting it farther than `farthest` from the point) their
+// points nearest it, the paper's. `across` says which.
 std::array<Eigen::Vector3d, 2> contactFeet(const MeshIndex& a,
   const MeshIndex& b,
   const Eigen::Vector3d& point,
@@ -1380,12 +1422,14 @@ std::array<Eigen::Vector3d, 2> contactFeet(const MeshIndex& a,
   const std::array<double, 2>& radii,
   const std::array<double, 2>& spreads,
   double farthest,
-  bool& across)
+  bool& across,
+  const std::array<const Eigen::MatrixX3d*, 2>& vertices = { { nullptr, nullptr } },
+  const std::array<double, 2>& bores = { { 0.0, 0.0 } })
 {
   std::array<Eigen::Vector3d, 2> feet{ point, point };
   across = normal.squaredNorm() > 0.0 &&
-    facingSurface(a, point, normal, centres[0], radii[0], spreads[0], feet[0]) &&
-    facingSurface(b, point, -normal, centres[1], radii[1], spreads[1], feet[1]) &&
+    facingSurface(a, point, normal, centres[0], radii[0], spreads[0], feet[0], vertices[0], bores[0], farthest) &&
+    facingSurface(b, point, -normal, centres[1], radii[1], spreads[1], feet[1], vertices[1], bores[1], farthest) &&
     (feet[0] - point).norm() <= farthest && (feet[1] - point).norm() <= farthest;
   if (across)
   {
@@ -2132,6 +2176,10 @@ Status reformParts(Model& model,
   // model's height of the lowest of all), where the model says which way is up.
   const Eigen::Vector3d up = model.up.squaredNorm() > 0.0 ? Eigen::Vector3d(model.up.normalized()) : Eigen::Vector3d::Zero();
   std::vector<int> standing;
+  // Legs that stop just short of the floor (within 5% of the height: a
+  // chair drawn rocking onto its back legs), and the height of their foot:
+  // the solves hold them there, as they hold the standing ones on the floor.
+  std::vector<std::pair<int, double>> hovering;
   double floorHeight = 0.0;
   if (options.keepFloor && up.squaredNorm() > 0.0)
   {
@@ -2152,9 +2200,15 @@ Status reformParts(Model& model,
     }
     for (int i = 0; i < n; ++i)
     {
-      if (lowest[static_cast<std::size_t>(i)] <= floorHeight + 0.01 * (top - floorHeight))
+      const double above = lowest[static_cast<std::size_t>(i)] - floorHeight;
+      if (above <= 0.01 * (top - floorHeight))
       {
         standing.push_back(i);
+      }
+      else if (above <= 0.05 * (top - floorHeight) &&
+        std::abs(model.parts[static_cast<std::size_t>(i)].box.axes.col(0).dot(up)) > std::cos(M_PI / 4.0))
+      {
+        hovering.emplace_back(i, lowest[static_cast<std::size_t>(i)]);
       }
     }
   }
@@ -2197,14 +2251,31 @@ Status reformParts(Model& model,
     // crown: an oval or round tube that the solves moved sideways would meet
     // a seat with its flank, and be lifted through it. A board's face and a
     // bar's end are flat there and keep the one line.
-    std::array<double, 2> spreads{ { 0.0, 0.0 } };
+    // A part that is no board, met end-on at its end (a tube leg's end
+    // under a seat), may be hollow there: where the line runs down its
+    // bore, its end face around the line, within its section's half diagonal.
+    std::array<double, 2> spreads{ { 0.0, 0.0 } }, bores{ { 0.0, 0.0 } };
+    std::array<const Eigen::MatrixX3d*, 2> ends{ { nullptr, nullptr } };
     for (int side = 0; side < 2; ++side)
     {
-      const Part& original = model.parts[static_cast<std::size_t>(pairs[c][static_cast<std::size_t>(side)])];
+      const int p = pairs[c][static_cast<std::size_t>(side)];
+      const Part& original = model.parts[static_cast<std::size_t>(p)];
       const bool bar = original.shapeClass == ShapeClass::Linear;
-      if (bar && std::abs(normals[c].dot(original.box.axes.col(0))) < 0.5)
+      const bool endOn = std::abs(normals[c].dot(original.box.axes.col(0))) >= 0.5;
+      if (bar && !endOn)
       {
         spreads[static_cast<std::size_t>(side)] = 0.5 * original.box.extent[2];
+      }
+      // At its end, within its section's width of it: a post that runs on
+      // past a seat meets it along its length, not with its end.
+      const bool atEnd = 0.5 * original.box.extent[0] -
+          std::abs((points[c] - original.box.center).dot(original.box.axes.col(0))) <=
+        original.box.extent[1];
+      if (original.shapeClass != ShapeClass::Planar && endOn && atEnd)
+      {
+        bores[static_cast<std::size_t>(side)] =
+          0.5 * std::hypot(original.box.extent[1], original.box.extent[2]);
+        ends[static_cast<std::size_t>(side)] = &reformed.parts[static_cast<std::size_t>(p)].vertices;
       }
     }
     const auto feet = contactFeet(indices[static_cast<std::size_t>(pairs[c][0])],
@@ -2216,7 +2287,9 @@ Status reformParts(Model& model,
       spreads,
       std::max(model.parts[static_cast<std::size_t>(pairs[c][0])].box.extent[2],
         model.parts[static_cast<std::size_t>(pairs[c][1])].box.extent[2]),
-      across);
+      across,
+      ends,
+      bores);
     acrossNormals[c] = across ? normals[c] : Eigen::Vector3d::Zero();
     return feet;
   };
@@ -2229,6 +2302,14 @@ Status reformParts(Model& model,
   // solves go on (up to three times as many) while there is one.
   const int solves = std::max(1, options.restoreIterations);
   const double holding = 0.5 * options.analysis.contactDistanceFraction * model.scale;
+  // Each standing part and the height its foot is held at (the floor),
+  // then each hovering leg and its own.
+  std::vector<std::pair<int, double>> feetHeld;
+  for (int i : standing)
+  {
+    feetHeld.emplace_back(i, floorHeight);
+  }
+  feetHeld.insert(feetHeld.end(), hovering.begin(), hovering.end());
   for (int solve = 0; solve < 3 * solves && !pairs.empty(); ++solve)
   {
     std::vector<MeshIndex> indices;
@@ -2245,7 +2326,22 @@ Status reformParts(Model& model,
       gap = std::max(gap, (feet[c][0] - feet[c][1]).norm());
     }
     report.largestGap = gap;
-    if (gap <= tolerance && solve > 0)
+    // Closed only with the floor: a first solve that lifts every leg alike
+    // to a plate (thinner than the slab it replaces) closes the contacts
+    // and leaves the piece off the floor, which the next solves, that hold
+    // the standing parts on it, stretch the legs down to again.
+    double lifted = 0.0;
+    for (std::size_t k = 0; k < feetHeld.size(); ++k)
+    {
+      const Eigen::MatrixX3d& v = reformed.parts[static_cast<std::size_t>(feetHeld[k].first)].vertices;
+      if (v.rows() > 0)
+      {
+        const double off = (v * up).minCoeff() - feetHeld[k].second;
+        // Above the floor, or off a hovering leg's own height either way.
+        lifted = std::max(lifted, k < standing.size() ? off : std::abs(off));
+      }
+    }
+    if (gap <= tolerance && lifted <= tolerance && solve > 0)
     {
       break;
     }
@@ -2278,10 +2374,13 @@ Status reformParts(Model& model,
       axes.push_back(model.parts[static_cast<std::size_t>(i)].box.axes.col(0));
       lengths.push_back(model.parts[static_cast<std::size_t>(i)].box.extent[0]);
     }
-    // Where each standing part's lowest point now is, and where it stood.
+    // Where each standing part's (and hovering leg's) lowest point now is,
+    // and where it stood.
     std::vector<FloorFoot> floor;
-    for (int i : standing)
+    for (const auto& held : feetHeld)
     {
+      const int i = held.first;
+      const double height = held.second;
       const Eigen::MatrixX3d& v = reformed.parts[static_cast<std::size_t>(i)].vertices;
       if (v.rows() == 0)
       {
@@ -2289,17 +2388,22 @@ Status reformParts(Model& model,
       }
       Eigen::Index lowest = 0;
       (v * up).minCoeff(&lowest);
-      FloorFoot foot{ i, v.row(lowest).transpose(), floorHeight };
+      FloorFoot foot{ i, v.row(lowest).transpose(), height };
       // A leg (its length within 45 degrees of upright), not a runner lying
       // along the floor, whose replacement's foot is all of its length.
       const bool leg = std::abs(model.parts[static_cast<std::size_t>(i)].box.axes.col(0).dot(up)) > std::cos(M_PI / 4.0);
       if (options.footAnchorWeight > 0.0 && solve > 0 && leg)
       {
-        // The centres of the two feet's lowest points (within 1% of the
-        // height of each one's lowest), now and in the original.
+        // The centres of the two feet's ends (their points within 1% of
+        // the length of each one's lowest along the leg), now and in the
+        // original: a raked leg's straight replacement stands on the corner
+        // of its square end, not under its middle, where the original's
+        // round foot stood.
+        const Eigen::Vector3d axis = model.parts[static_cast<std::size_t>(i)].box.axes.col(0);
+        const Eigen::Vector3d along = axis.dot(up) > 0.0 ? axis : Eigen::Vector3d(-axis);
         auto centre = [&](const Eigen::MatrixX3d& points)
         {
-          const Eigen::VectorXd h = points * up;
+          const Eigen::VectorXd h = points * along;
           const double low = h.minCoeff(), reach = 0.01 * (h.maxCoeff() - low);
           Eigen::Vector3d sum = Eigen::Vector3d::Zero();
           int count = 0;
@@ -2434,6 +2538,13 @@ Status reformParts(Model& model,
         ground,
         0.01 * (top - floorHeight),
         options.reachFloorFraction * (top - floorHeight));
+      // A raked leg's square end, standing on a corner, cut level.
+      levelFoot(reformed.parts[static_cast<std::size_t>(i)].vertices,
+        reformed.parts[static_cast<std::size_t>(i)].faces,
+        original.box.axes.col(0),
+        up,
+        ground,
+        0.01 * (top - floorHeight));
     }
     for (int i = 0; i < n; ++i)
     {

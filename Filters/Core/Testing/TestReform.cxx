@@ -172,17 +172,29 @@ TEST(ContactSolve, ALegsFootKeepsWhereItStood)
   EXPECT_NEAR(t(1, 2), 0.0, 1e-6);
 }
 
+// A leg 40 mm square and 0.5 long raked `degrees` from upright about y,
+// its lower end's middle at the origin, and its axis.
+TriangleMesh rakedLeg(double degrees, Eigen::Vector3d& axis, int subdivisions = 0)
+{
+  const double angle = degrees * 3.14159265358979 / 180.0;
+  axis = Eigen::Vector3d(std::sin(angle), 0.0, std::cos(angle));
+  Eigen::Affine3d pose = Eigen::Affine3d::Identity();
+  pose.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  pose.translation() = axis * 0.25;
+  const TriangleMesh box = makeBox(Eigen::Vector3d(0.04, 0.04, 0.5));
+  return transformed(subdivisions > 0 ? subdivided(box, subdivisions) : box, pose);
+}
+
 TEST(ContactSolve, NothingIsLeftBelowTheFloor)
 {
   // A bar 0.5 long raked 30 degrees from upright, its lower end 0.02 below
   // the floor (z = 0): its vertices below are slid up along it onto the
   // floor, the upper end untouched. A bar lying across, 0.01 below, is lifted.
   const double angle = 30.0 * 3.14159265358979 / 180.0;
-  const Eigen::Vector3d axis(std::sin(angle), 0.0, std::cos(angle)), up(0.0, 0.0, 1.0);
-  Eigen::Affine3d pose = Eigen::Affine3d::Identity();
-  pose.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  pose.translation() = axis * 0.25 + Eigen::Vector3d(0.0, 0.0, -0.02);
-  TriangleMesh leg = transformed(makeBox(Eigen::Vector3d(0.04, 0.04, 0.5)), pose);
+  const Eigen::Vector3d up(0.0, 0.0, 1.0);
+  Eigen::Vector3d axis;
+  TriangleMesh leg = rakedLeg(30.0, axis);
+  leg.vertices.rowwise() -= Eigen::RowVector3d(0.0, 0.0, 0.02);
   const Eigen::VectorXd before = leg.vertices * up;
   const double below = levelOnFloor(leg.vertices, axis, up, 0.0);
   EXPECT_NEAR(below, 0.02 + 0.02 * std::sin(angle), 1e-12); // the lower corner
@@ -207,11 +219,9 @@ TEST(ContactSolve, ALegLeftShortReachesTheFloorAgain)
   // stretched down along its length onto it, its top end where it was. One
   // farther up than allowed, and a bar lying across, are left alone.
   const double angle = 30.0 * 3.14159265358979 / 180.0;
-  const Eigen::Vector3d axis(std::sin(angle), 0.0, std::cos(angle)), up(0.0, 0.0, 1.0);
-  Eigen::Affine3d pose = Eigen::Affine3d::Identity();
-  pose.linear() = Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitY()).toRotationMatrix();
-  pose.translation() = axis * 0.25;
-  TriangleMesh leg = transformed(makeBox(Eigen::Vector3d(0.04, 0.04, 0.5)), pose);
+  const Eigen::Vector3d up(0.0, 0.0, 1.0);
+  Eigen::Vector3d axis;
+  TriangleMesh leg = rakedLeg(30.0, axis);
   leg.vertices.rowwise() += (0.01 - (leg.vertices * up).minCoeff()) * up.transpose();
   const TriangleMesh before = leg;
   EXPECT_NEAR(reachFloor(leg.vertices, -axis, up, 0.0, 0.02), 0.01, 1e-12); // either way along
@@ -234,6 +244,49 @@ TEST(ContactSolve, ALegLeftShortReachesTheFloorAgain)
   TriangleMesh rail = transformed(makeBox(Eigen::Vector3d(0.5, 0.04, 0.04)),
     Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, 0.03)));
   EXPECT_EQ(reachFloor(rail.vertices, Eigen::Vector3d::UnitX(), up, 0.0, 0.02), 0.0);
+}
+
+TEST(ContactSolve, ARakedLegsSquareFootIsCutLevel)
+{
+  // A leg 40 mm square and 0.5 long raked 15 degrees, standing on the
+  // lower edge of its square end: the end's points slide along the leg onto
+  // the floor (the upper edge by 0.04 sin 15 / cos 15), its top end stays.
+  // One standing higher than `touch`, an upright one, and a bar lying
+  // across are left alone.
+  const double angle = 15.0 * 3.14159265358979 / 180.0;
+  const Eigen::Vector3d up(0.0, 0.0, 1.0);
+  Eigen::Vector3d axis;
+  TriangleMesh leg = rakedLeg(15.0, axis, 2);
+  leg.vertices.rowwise() -= (leg.vertices * up).minCoeff() * up.transpose();
+  const TriangleMesh before = leg;
+  EXPECT_NEAR(levelFoot(leg.vertices, leg.faces, axis, up, 0.0, 0.001), 0.04 * std::tan(angle), 1e-12);
+  const Eigen::VectorXd s0 = before.vertices * axis, h1 = leg.vertices * up;
+  int onFloor = 0;
+  for (Eigen::Index v = 0; v < leg.vertices.rows(); ++v)
+  {
+    const Eigen::Vector3d d = (leg.vertices.row(v) - before.vertices.row(v)).transpose();
+    EXPECT_LT((d - d.dot(axis) * axis).norm(), 1e-12); // along the leg only
+    if (s0[v] <= s0.minCoeff() + 1e-9)
+    {
+      EXPECT_NEAR(h1[v], 0.0, 1e-12);
+      ++onFloor;
+    }
+    else
+    {
+      EXPECT_LT(d.norm(), 1e-12) << v;
+    }
+  }
+  EXPECT_GE(onFloor, 4);
+  EXPECT_EQ(levelFoot(leg.vertices, leg.faces, axis, up, 0.0, 0.001), 0.0); // level now
+  TriangleMesh high = before;
+  high.vertices.rowwise() += Eigen::RowVector3d(0.0, 0.0, 0.01);
+  EXPECT_EQ(levelFoot(high.vertices, high.faces, axis, up, 0.0, 0.001), 0.0);
+  TriangleMesh upright = transformed(makeBox(Eigen::Vector3d(0.04, 0.04, 0.5)),
+    Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, 0.25)));
+  EXPECT_EQ(levelFoot(upright.vertices, upright.faces, up, up, 0.0, 0.001), 0.0);
+  TriangleMesh rail = transformed(makeBox(Eigen::Vector3d(0.5, 0.04, 0.04)),
+    Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, 0.02)));
+  EXPECT_EQ(levelFoot(rail.vertices, rail.faces, Eigen::Vector3d::UnitX(), up, 0.0, 0.001), 0.0);
 }
 
 TEST(ContactSolve, ARunnerTiltedOffTheFloorIsShearedBackOntoIt)
@@ -650,6 +703,25 @@ TEST(ReformFit, MembersSplitBeforehandReformAsReformsOwnSplit)
   }
 }
 
+// A stool's parts made wooden, z up, and analysed; and reformed to steel
+// with `options` (members not split): one part for each.
+void stoolToMetal(Model& stool, Model& steel, ReformOptions options, Warnings& warnings)
+{
+  for (auto& part : stool.parts)
+  {
+    part.material = Material::Wood;
+  }
+  stool.up = Eigen::Vector3d::UnitZ();
+  ASSERT_TRUE(analyzeModel(stool, PartAnalysisOptions(), warnings).ok());
+  steel = stool;
+  options.splitMembers = false;
+  ReformReport report;
+  ASSERT_TRUE(reformModel(steel, std::vector<Material>(stool.parts.size(), Material::Metal), fixture().models,
+    fixture().trained, options, report, warnings)
+                .ok());
+  ASSERT_EQ(steel.parts.size(), stool.parts.size());
+}
+
 // A stool whose seat is a slab 50 mm thick (z 0.40 to 0.45) on four legs,
 // with two rails between the legs sunk 20 mm into the seat's underside, as a
 // moulded seat wraps its rails. To metal the seat becomes a plate thinner
@@ -677,21 +749,14 @@ TEST(ReformFit, AThickSeatMadeOfAPlateLiesOnItsRailsNotThroughThem)
   {
     stool.parts.push_back(box("rail", Eigen::Vector3d(0.03, 0.36, 0.03), Eigen::Vector3d(x, 0.0, 0.405)));
   }
-  for (auto& part : stool.parts)
-  {
-    part.material = Material::Wood;
-  }
-  stool.up = Eigen::Vector3d::UnitZ();
   Warnings warnings;
-  ASSERT_TRUE(analyzeModel(stool, PartAnalysisOptions(), warnings).ok());
-  Model steel = stool;
+  Model steel;
   ReformOptions options;
-  options.splitMembers = false;
-  ReformReport report;
-  ASSERT_TRUE(reformModel(steel, std::vector<Material>(stool.parts.size(), Material::Metal), fixture().models,
-    fixture().trained, options, report, warnings)
-                .ok());
-  ASSERT_EQ(steel.parts.size(), stool.parts.size());
+  stoolToMetal(stool, steel, options, warnings);
+  if (HasFatalFailure())
+  {
+    return;
+  }
   const Eigen::VectorXd seat = steel.parts[0].vertices.col(2);
   EXPECT_LT(seat.maxCoeff() - seat.minCoeff(), 0.03); // a plate, not the slab
   EXPECT_GT(seat.minCoeff(), 0.399);
@@ -721,12 +786,66 @@ TEST(ReformFit, AThickSeatMadeOfAPlateLiesOnItsRailsNotThroughThem)
   EXPECT_TRUE(result.floorKept);
   // The paper's feet (the points of each part nearest the contact point)
   // take the rails' far sides to the plate's underside: through the plate.
-  Model paper = stool;
+  Model paper;
   options.contactNormals = false;
-  ASSERT_TRUE(reformModel(paper, std::vector<Material>(stool.parts.size(), Material::Metal), fixture().models,
-    fixture().trained, options, report, warnings)
-                .ok());
+  stoolToMetal(stool, paper, options, warnings);
+  if (HasFatalFailure())
+  {
+    return;
+  }
   EXPECT_GT(paper.parts[5].vertices.col(2).maxCoeff(), paper.parts[0].vertices.col(2).maxCoeff());
+}
+
+TEST(ReformFit, TubeLegsMetEndOnStandWhereTheyStoodUnderAPlate)
+{
+  // A stool of a 50 mm seat on four round legs 40 mm across. To metal the
+  // legs are tubes, whose ends the contact line meets down their bores, and
+  // the seat a plate at its middle: each leg reaches up to the plate's
+  // underside at its end's ring and stands where it stood, on the floor.
+  // The nearest points of a bore are on its wall beside the line, which
+  // took the legs sideways; and the solves stopped once the legs met the
+  // plate, with the stool lifted off the floor by half the seat.
+  Model stool;
+  stool.parts.push_back(testing::makePart("seat",
+    transformed(subdivided(makeBox(Eigen::Vector3d(0.46, 0.46, 0.05)), 2),
+      Eigen::Affine3d(Eigen::Translation3d(0.0, 0.0, 0.425)))));
+  const std::vector<Eigen::Vector2d> feet{ { -0.2, -0.2 }, { 0.2, -0.2 }, { -0.2, 0.2 }, { 0.2, 0.2 } };
+  for (const auto& at : feet)
+  {
+    stool.parts.push_back(testing::makePart(
+      "leg", transformed(makeCylinder(0.02, 0.4), Eigen::Affine3d(Eigen::Translation3d(at[0], at[1], 0.0)))));
+  }
+  Warnings warnings;
+  Model steel;
+  stoolToMetal(stool, steel, ReformOptions(), warnings);
+  if (HasFatalFailure())
+  {
+    return;
+  }
+  ASSERT_EQ(stool.contacts.size(), 4u);
+  const Eigen::VectorXd seat = steel.parts[0].vertices.col(2);
+  EXPECT_LT(seat.maxCoeff() - seat.minCoeff(), 0.03); // a plate, not the slab
+  for (std::size_t leg = 1; leg <= feet.size(); ++leg)
+  {
+    const Eigen::MatrixX3d& v = steel.parts[leg].vertices;
+    // A tube: its section's middle is hollow.
+    const Eigen::Vector2d axis = 0.5 * (v.leftCols<2>().colwise().minCoeff() + v.leftCols<2>().colwise().maxCoeff()).transpose();
+    double nearest = std::numeric_limits<double>::infinity();
+    for (Eigen::Index r = 0; r < v.rows(); ++r)
+    {
+      nearest = std::min(nearest, (v.row(r).leftCols<2>().transpose() - axis).norm());
+    }
+    ASSERT_GT(nearest, 0.005) << leg;
+    EXPECT_LT((axis - feet[leg - 1]).norm(), 0.002) << leg;
+    // On the floor: the first solve lifts every leg alike to the plate,
+    // and the next ones, holding them on the floor, stretch them down again.
+    EXPECT_NEAR(v.col(2).minCoeff(), 0.0, 0.0005) << leg;
+    EXPECT_NEAR(v.col(2).maxCoeff(), seat.minCoeff(), 0.001) << leg;
+  }
+  DesignCheckResult result;
+  ASSERT_TRUE(checkDesign(stool, steel, DesignCheckOptions(), result, warnings).ok());
+  EXPECT_TRUE(result.noInterference) << result.maxInterference;
+  EXPECT_TRUE(result.floorKept) << result.feetLift;
 }
 
 // A moulded tub 500 x 400 x 300 mm with walls 10 mm thick, drawn as five
