@@ -8,14 +8,15 @@ set_tests_properties(Mesh2Fab.App.CommandLine PROPERTIES LABELS "render" RESOURC
 # with the default fitting: the README's demo (the STEFAN chair to metal) on
 # every goal of the report; and a fixed subset of the shared IKEA set (chairs,
 # tables, desks, a shelf, a bench, a plant stand; STIG, whose rails went
-# through its seat, and GLENN, whose moulded shell became a block), to wood
-# and to metal, on the shares of runs this build reaches (measured over the
-# subset: all 32 runs pass every goal: shape, box, floor and feet,
+# through its seat, GLENN, whose moulded shell became a block, and SMUSSLA
+# and OMTANKSAM, whose tube feet went through what they carry), to wood and
+# to metal, on the shares of runs this build reaches (measured over the
+# subset: all 36 runs pass every goal: shape, box, floor and feet,
 # floating, closed, stock, no pair overlapping by more than 0.5%, no joints
 # colliding, every contact joined), so that a change that loses designs
 # fails; and the angle stage
-# leaving at most a quarter of the contacts it finds infeasible (8 before
-# and 1 after over the subset; 13 and 4, which fails, with laps judged). The
+# leaving at most a quarter of the contacts it finds infeasible (9 before
+# and 1 after over the subset). The
 # report's own goals (hd95 and box in 90% of runs, the rest in all) are not
 # all met yet; the whole report over all models is
 # the script's, not the suite's.
@@ -30,7 +31,7 @@ add_test(NAME Mesh2Fab.Quality.RealModels
     --angle-ratio 0.25
     --models Chair/stefan Chair/skogsta_2 Chair/norraker Chair/sigurd Chair/applaro_3 Table/jokkmokk Table/lack
       Table/bjorkudden Table/nesna Desk/fredrik Desk/alex Shelf/laiva Bench/sjalland Misc/satsumas
-      Chair/stig Chair/glenn)
+      Chair/stig Chair/glenn Misc/smussla Chair/omtanksam)
 set_tests_properties(Mesh2Fab.Quality.RealModels PROPERTIES SKIP_RETURN_CODE 77 PROCESSORS 2 TIMEOUT 1200)
 
 # A reform writes the same files whatever the state of its heap.
