@@ -127,6 +127,17 @@ def run(job):
             report = json.load(f)
     except (OSError, ValueError):
         pass
+    # Joints made between parts that the result's analysis finds more than
+    # 3 mm apart (a weld or a screw across a gap).
+    gapped = None
+    try:
+        import csv
+        with open(os.path.join(out, "contacts.csv")) as f:
+            mm = report.get("millimetres_per_unit", 1.0)
+            gapped = sum(1 for row in csv.DictReader(f)
+                         if row["joint_type"] not in ("", "none") and float(row["distance"]) * mm > 3.0)
+    except (OSError, ValueError, KeyError):
+        pass
     if not arguments.keep:
         shutil.rmtree(out, ignore_errors=True)
     checks = report.get("checks")
@@ -135,6 +146,10 @@ def run(job):
         status = report.get("joint_status", {})
         checks["unjoined"] = status.get("not formed", 0) + status.get("none", 0)
         checks["workshop"] = report.get("workshop")
+        checks["gapped_joints"] = gapped
+        import re
+        left = [re.match(r"contact restoration left (\d+) of", w) for w in report.get("warnings", [])]
+        checks["open_contacts"] = sum(int(m.group(1)) for m in left if m)
     angles = report.get("angles") or {}
     return {"model": name, "to": target, "fit": fit, "code": code, "checks": checks,
             "infeasible": [angles.get("infeasible_before"), angles.get("infeasible_after")]
@@ -229,6 +244,11 @@ for fit in arguments.fit:
                   "%.0f%%" % (100 * used[len(used) // 2]) if used else "-",
                   "%.0f%%" % (100 * lengths[len(lengths) // 2]) if lengths else "-",
                   len(tipping), (": " + "; ".join(tipping)) if tipping else ""))
+    measured = [r["checks"] for r in rows if r["checks"]]
+    gapped = [c["gapped_joints"] for c in measured if c.get("gapped_joints")]
+    left = [c["open_contacts"] for c in measured if c.get("open_contacts")]
+    print("gaps: %d joints made across more than 3 mm in %d runs; %d original contacts left open by contact "
+          "restoration in %d runs" % (sum(gapped), len(gapped), sum(left), len(left)))
     print("runs failed: %d" % sum(1 for r in rows if r["code"] != 0 or not r["checks"]))
 if arguments.json:
     with open(arguments.json, "w") as f:

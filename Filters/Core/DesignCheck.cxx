@@ -154,13 +154,6 @@ double oneSided95(const Eigen::MatrixX3d& fv,
   return percentile95(d);
 }
 
-std::string fixed(double v, int digits)
-{
-  char text[64];
-  std::snprintf(text, sizeof(text), "%.*f", digits, v);
-  return text;
-}
-
 std::string partList(const Model& model, const std::vector<int>& parts, std::size_t most = 6)
 {
   std::string s;
@@ -558,15 +551,15 @@ Status checkDesign(const Model& input,
   result.shapeKept = result.hd95 <= options.hd95Limit;
   if (!result.shapeKept)
   {
-    warnings.push_back("design check: the shape is not kept: hd95 " + fixed(result.hd95, 3) +
-      " of the model's size (at most " + fixed(options.hd95Limit, 3) + ")");
+    warnings.push_back("design check: the shape is not kept: hd95 " + decimals(result.hd95, 3) +
+      " of the model's size (at most " + decimals(options.hd95Limit, 3) + ")");
   }
   result.boxKept = ((result.boxRatio.array() - 1.0).abs() <= options.boxTolerance).all();
   if (!result.boxKept)
   {
-    warnings.push_back("design check: the bounding box changed: " + fixed(result.boxRatio[0], 2) +
-      " x " + fixed(result.boxRatio[1], 2) + " x " + fixed(result.boxRatio[2], 2) +
-      " of the input's (within " + fixed(100.0 * options.boxTolerance, 0) + "% wanted)");
+    warnings.push_back("design check: the bounding box changed: " + decimals(result.boxRatio[0], 2) +
+      " x " + decimals(result.boxRatio[1], 2) + " x " + decimals(result.boxRatio[2], 2) +
+      " of the input's (within " + decimals(100.0 * options.boxTolerance, 0) + "% wanted)");
   }
   result.floorKept = result.floorDepth <= options.floorTolerance && result.liftedFeet.empty();
   if (!result.floorKept)
@@ -575,7 +568,7 @@ Status checkDesign(const Model& input,
     std::string text = "design check: ";
     if (result.floorDepth > options.floorTolerance)
     {
-      text += "parts reach " + fixed(100.0 * result.floorDepth, 1) + "% of the height below the floor";
+      text += "parts reach " + decimals(100.0 * result.floorDepth, 1) + "% of the height below the floor";
     }
     if (!result.liftedFeet.empty())
     {
@@ -585,7 +578,7 @@ Status checkDesign(const Model& input,
         names += (names.empty() ? "'" : ", '") + input.parts[static_cast<std::size_t>(p)].name + "'";
       }
       text += std::string(result.floorDepth > options.floorTolerance ? "; it" : "the result") +
-        " does not stand where the input stood on " + names + " (up to " + fixed(100.0 * result.feetLift, 1) +
+        " does not stand where the input stood on " + names + " (up to " + decimals(100.0 * result.feetLift, 1) +
         "% of the height above the floor)";
     }
     warnings.push_back(text);
@@ -604,7 +597,7 @@ Status checkDesign(const Model& input,
     {
       overlapping.push_back("'" + output.parts[static_cast<std::size_t>(f.parts[0])].name + "' and '" +
         output.parts[static_cast<std::size_t>(f.parts[1])].name + "' (" +
-        fixed(100.0 * f.ratio, 1) + "%)");
+        decimals(100.0 * f.ratio, 1) + "%)");
     }
   }
   result.noInterference = overlapping.empty();
@@ -617,13 +610,13 @@ Status checkDesign(const Model& input,
       const auto& f = result.collisions[k];
       list += std::string(k ? ", " : "") + "'" +
         output.parts[static_cast<std::size_t>(f.parts[0])].name + "' and '" +
-        output.parts[static_cast<std::size_t>(f.parts[1])].name + "' (" + fixed(100.0 * f.ratio, 1) +
+        output.parts[static_cast<std::size_t>(f.parts[1])].name + "' (" + decimals(100.0 * f.ratio, 1) +
         "%)";
     }
     warnings.push_back("design check: " + std::to_string(result.collisions.size()) +
       " pairs of parts that do not touch in the design cut into each other (joints crossing "
       "inside a part) by more than " +
-      fixed(100.0 * options.interferenceLimit, 1) + "% of the smaller part: " + list);
+      decimals(100.0 * options.interferenceLimit, 1) + "% of the smaller part: " + list);
   }
   if (!result.noInterference)
   {
@@ -633,7 +626,7 @@ Status checkDesign(const Model& input,
       list += (k ? ", " : "") + overlapping[k];
     }
     warnings.push_back("design check: " + std::to_string(overlapping.size()) +
-      " touching pairs overlap by more than " + fixed(100.0 * options.interferenceLimit, 1) +
+      " touching pairs overlap by more than " + decimals(100.0 * options.interferenceLimit, 1) +
       "% of the smaller part: " + list);
   }
   result.closed = result.open.empty();
@@ -650,8 +643,8 @@ Status checkDesign(const Model& input,
     warnings.push_back("design check: " + std::to_string(result.offStock.size()) +
       " parts have a section no stock form of their material admits: " +
       partList(output, result.offStock) + " (first: " +
-      fixed(result.sections[static_cast<std::size_t>(p)][0], 1) + " x " +
-      fixed(result.sections[static_cast<std::size_t>(p)][1], 1) + " mm of " +
+      decimals(result.sections[static_cast<std::size_t>(p)][0], 1) + " x " +
+      decimals(result.sections[static_cast<std::size_t>(p)][1], 1) + " mm of " +
       materialName(output.parts[static_cast<std::size_t>(p)].material) + ")");
   }
   range.report(1.0);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 
 namespace mesh2fab
 {
@@ -69,6 +70,13 @@ std::size_t Model::numberOfTriangles() const
     n += static_cast<std::size_t>(part.faces.rows());
   }
   return n;
+}
+
+std::string decimals(double v, int digits)
+{
+  char text[64];
+  std::snprintf(text, sizeof(text), "%.*f", digits, v);
+  return text;
 }
 
 } // namespace mesh2fab

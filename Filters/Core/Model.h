@@ -120,4 +120,7 @@ struct Model
   std::size_t numberOfTriangles() const;
 };
 
+// `v` written with `digits` decimals (as "%.*f"), for messages.
+std::string decimals(double v, int digits);
+
 } // namespace mesh2fab

@@ -18,6 +18,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <memory>
 #include <numeric>
 #include <sstream>
@@ -2133,12 +2134,14 @@ Status reformParts(Model& model,
   std::vector<int> degree(static_cast<std::size_t>(n), 0);
   std::vector<std::array<int, 2>> pairs;
   std::vector<Eigen::Vector3d> points;
+  std::vector<double> pairDistances; // in the original
   for (const auto& c : model.contacts)
   {
     ++degree[static_cast<std::size_t>(c.parts[0])];
     ++degree[static_cast<std::size_t>(c.parts[1])];
     pairs.push_back(c.parts);
     points.push_back(c.point);
+    pairDistances.push_back(c.distance);
   }
   // One fixed part per connected group of touching parts.
   DisjointSets touching(static_cast<std::size_t>(n));
@@ -2636,6 +2639,62 @@ Status reformParts(Model& model,
     }
   }
   warnings.insert(warnings.end(), analysisWarnings.begin(), analysisWarnings.end());
+  // The original contacts restoration left open: farther apart, in the
+  // analysis of the result, than they were in the original by more than the
+  // solves' tolerance, or no longer in contact at all. A joint there spans
+  // a gap (a weld, a screw across it) until the parts are brought together.
+  {
+    std::map<std::pair<int, int>, double> found;
+    for (const Contact& c : reformed.contacts)
+    {
+      found[std::minmax(c.parts[0], c.parts[1])] = c.distance;
+    }
+    // The result's contacts: the original ones, restored, and the pairs
+    // that touch. A pair the analysis finds within its contact distance
+    // that is neither (a member that comes near a rail another member of its
+    // part meets, 17 mm off) does not touch: no joint is made across it.
+    std::set<std::pair<int, int>> original;
+    for (const auto& pair : pairs)
+    {
+      original.insert(std::minmax(pair[0], pair[1]));
+    }
+    reformed.contacts.erase(std::remove_if(reformed.contacts.begin(),
+                              reformed.contacts.end(),
+                              [&](const Contact& c)
+                              {
+                                return c.distance > tolerance &&
+                                  original.count(std::minmax(c.parts[0], c.parts[1])) == 0;
+                              }),
+      reformed.contacts.end());
+    const double reach = options.analysis.contactDistanceFraction * reformed.scale;
+    std::string listed;
+    for (std::size_t c = 0; c < pairs.size(); ++c)
+    {
+      const auto it = found.find(std::minmax(pairs[c][0], pairs[c][1]));
+      const double gap = it == found.end() ? std::numeric_limits<double>::infinity() : it->second;
+      if (!(gap > pairDistances[c] + tolerance))
+      {
+        continue;
+      }
+      report.openContacts.push_back({ { pairs[c][0], pairs[c][1] }, gap });
+      if (report.openContacts.size() <= 6)
+      {
+        listed += std::string(listed.empty() ? "" : ", ") + "'" +
+          reformed.parts[static_cast<std::size_t>(pairs[c][0])].name + "' and '" +
+          reformed.parts[static_cast<std::size_t>(pairs[c][1])].name + "' (" +
+          (std::isfinite(gap) ? decimals(gap * report.millimetresPerUnit, 1) + " mm"
+                              : "over " + decimals(reach * report.millimetresPerUnit, 1) + " mm") +
+          ")";
+      }
+    }
+    if (!report.openContacts.empty())
+    {
+      warnings.push_back("contact restoration left " + std::to_string(report.openContacts.size()) + " of " +
+        std::to_string(pairs.size()) + " original contacts open: " + listed +
+        (report.openContacts.size() > 6 ? ", ..." : "") +
+        "; their joints span the gap until the parts are brought together");
+    }
+  }
   model = std::move(reformed);
   return Status::success();
 }

@@ -172,6 +172,15 @@ struct ReformReport
   std::vector<double> belief; // marginal of the chosen label
   int fixedPart = -1;         // the part with most contacts, not translated
   double largestGap = 0.0;    // after restoration, over the original contacts
+  // The original contacts (as pairs of the result's parts) that the result's
+  // analysis finds farther apart than the original by more than
+  // contactTolerance, and that distance (infinite: no longer in contact).
+  struct OpenContact
+  {
+    std::array<int, 2> parts{ { -1, -1 } };
+    double gap = 0.0;
+  };
+  std::vector<OpenContact> openContacts;
   int solves = 0;
   double millimetresPerUnit = 1000.0; // of the model, as used
   int keptSections = 0;               // Design: parts that kept their own section
