@@ -311,6 +311,13 @@ for rail in ("02", "03"):
           % (rail, heights[rail][1], heights["01"][0]))
 assembly = json.load(open(os.path.join(work, "scale-1-reform", "report.json")))["workshop"]["assembly"]
 check(assembly["complete"], "STEFAN to metal has no assembly order: %s" % assembly)
+# Joints only where parts touch or were in contact: no weld or bolt across a
+# gap (the front stretcher was welded to a back leg's lower member 17 mm off).
+mm = json.load(open(os.path.join(work, "scale-1-reform", "report.json")))["millimetres_per_unit"]
+gapped = [(r["name_a"], r["name_b"], float(r["distance"]) * mm)
+          for r in csv.DictReader(open(os.path.join(work, "scale-1-reform", "contacts.csv")))
+          if r["joint_type"] not in ("", "none") and float(r["distance"]) * mm > 3.0]
+check(not gapped, "STEFAN to metal: joints across a gap: %s" % gapped)
 for exponent in (100, -100):
     factor = 2.0 ** exponent
     folder = os.path.join(work, "chair-2^%d" % exponent)
